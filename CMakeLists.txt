@@ -1,0 +1,28 @@
+cmake_minimum_required(VERSION 3.25)
+project(mexi_twin VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+endif()
+
+option(MEXI_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(MEXI_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
+
+include(cmake/mexi_deps.cmake)
+include(cmake/mexi_helpers.cmake)
+
+# firmware first: it depends on nothing in src/
+add_subdirectory(firmware_sim)
+add_subdirectory(src)
+
+if(MEXI_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(MEXI_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
