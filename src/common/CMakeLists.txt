@@ -1,0 +1,3 @@
+mexi_add_library(mexi_common
+  SOURCES input_error.cc
+  DEPS fmt::fmt)
