@@ -1,0 +1,12 @@
+mexi_add_library(mexi_perception
+  SOURCES
+    color_segmenter.cc
+    face_detector.cc
+    haar_face_detector.cc
+    object_detectors.cc
+    overlay.cc
+    perception.cc
+    perception_config.cc
+    ratio_template.cc
+    sound.cc
+  DEPS mexi_common opencv_core opencv_imgproc opencv_imgcodecs opencv_objdetect yaml-cpp)

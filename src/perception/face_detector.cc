@@ -1,0 +1,100 @@
+#include "perception/face_detector.h"
+
+#include <algorithm>
+
+#include <opencv2/imgproc.hpp>
+
+namespace mexi {
+
+FaceDetector::FaceDetector(const FaceConfig& config)
+    : config_(config), template_(config.ratio_template) {}
+
+bool FaceDetector::ShapeOk(const Region& r) const {
+  const auto& c = config_.candidate;
+  if (r.semi_minor_px <= 0) return false;
+  return r.semi_major_px / r.semi_minor_px <= c.max_axis_ratio && r.fill() >= c.min_fill;
+}
+
+TemplateMatch FaceDetector::SearchGrey(const cv::Mat& grey, const cv::Rect& roi,
+                                       double min_width_px) {
+  template_.SetImage(grey);
+  return template_.Search(roi, min_width_px);
+}
+
+void FaceDetector::Detect(const cv::Mat& bgr, const std::vector<Region>& regions, int skin_id,
+                          double focal_px, std::vector<FaceCandidate>* candidates) {
+  candidates->clear();
+  const auto& cc = config_.candidate;
+  const cv::Rect image(0, 0, bgr.cols, bgr.rows);
+  for (int i = 0; i < static_cast<int>(regions.size()); ++i) {
+    const Region& r = regions[i];
+    if (r.color != skin_id) continue;
+    FaceCandidate c;
+    c.region_index = i;
+    c.region_box = r.box();
+    if (r.area_px < cc.min_area_px || r.width_px() < cc.min_width_px) {
+      c.verdict = CandidateVerdict::kTooSmall;
+      candidates->push_back(c);
+      continue;
+    }
+    if (!ShapeOk(r)) {
+      c.verdict = CandidateVerdict::kBadShape;
+      candidates->push_back(c);
+      continue;
+    }
+
+    // cut out the bbox grown by the slack; the integral image covers only that
+    const int gx = static_cast<int>(cc.slack * r.width_px() + 0.5);
+    const int gy = static_cast<int>(cc.slack * r.height_px() + 0.5);
+    c.search_roi =
+        cv::Rect(r.x_min - gx, r.y_min - gy, r.width_px() + 2 * gx, r.height_px() + 2 * gy) &
+        image;
+    cv::cvtColor(bgr(c.search_roi), grey_, cv::COLOR_BGR2GRAY);
+    template_.SetImage(grey_);
+    const double min_width =
+        std::max(config_.ratio_template.min_window_fraction * r.width_px(),
+                 config_.ratio_template.min_cell_px * kTemplateCols);
+    c.match = template_.Search(cv::Rect(0, 0, grey_.cols, grey_.rows), min_width);
+    c.match.x_px += c.search_roi.x;
+    c.match.y_px += c.search_roi.y;
+    c.verdict = c.match.accepted ? CandidateVerdict::kFace : CandidateVerdict::kRejected;
+    if (c.match.valid) {
+      c.distance_m = DistanceM(c.match.width_px(), focal_px);
+      c.strength = c.match.accepted ? config_.strength.Strength(c.distance_m) : 0.0;
+    }
+    candidates->push_back(c);
+  }
+
+  // overlapping faces are one face: keep the better score; then at most max_faces
+  std::vector<int> faces;
+  for (int i = 0; i < static_cast<int>(candidates->size()); ++i) {
+    if ((*candidates)[i].verdict == CandidateVerdict::kFace) faces.push_back(i);
+  }
+  std::sort(faces.begin(), faces.end(), [&](int a, int b) {
+    const auto& ma = (*candidates)[a].match;
+    const auto& mb = (*candidates)[b].match;
+    if (ma.score != mb.score) return ma.score > mb.score;
+    return a < b;
+  });
+  int kept = 0;
+  for (size_t k = 0; k < faces.size(); ++k) {
+    FaceCandidate& c = (*candidates)[faces[k]];
+    const cv::Rect2d box(c.match.x_px, c.match.y_px, c.match.width_px(), c.match.height_px());
+    bool duplicate = kept >= config_.max_faces;
+    for (size_t j = 0; j < k && !duplicate; ++j) {
+      const FaceCandidate& o = (*candidates)[faces[j]];
+      if (o.verdict != CandidateVerdict::kFace) continue;
+      const cv::Rect2d ob(o.match.x_px, o.match.y_px, o.match.width_px(), o.match.height_px());
+      const double overlap = (box & ob).area();
+      duplicate = overlap > 0.5 * std::min(box.area(), ob.area());
+    }
+    if (duplicate) {
+      c.verdict = CandidateVerdict::kDuplicate;
+      c.strength = 0;
+    } else {
+      ++kept;
+    }
+  }
+}
+
+}  // namespace mexi

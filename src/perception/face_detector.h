@@ -1,0 +1,58 @@
+#pragma once
+// Faces: skin regions that pass shape checks are candidates; the ratio template searches the
+// cut-out around each (bbox + slack) at several scales; the window width gives the distance.
+
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "perception/color_segmenter.h"
+#include "perception/perception_config.h"
+#include "perception/ratio_template.h"
+
+namespace mexi {
+
+/// Why a skin region is or is not a face.
+enum class CandidateVerdict { kTooSmall, kBadShape, kRejected, kFace, kDuplicate };
+
+/// A skin region looked at as a face candidate.
+struct FaceCandidate {
+  int region_index = -1;   // into the segmenter's regions
+  cv::Rect region_box;     // the skin region's bbox
+  cv::Rect search_roi;     // where the template was scanned (image pixels)
+  CandidateVerdict verdict = CandidateVerdict::kTooSmall;
+  TemplateMatch match;     // best window, image coordinates
+  double distance_m = 0;   // from the window width (pinhole)
+  double strength = 0;     // StrengthMapping of distance_m
+};
+
+class FaceDetector {
+ public:
+  explicit FaceDetector(const FaceConfig& config);
+
+  /// Examines every region of class `skin_id`; fills `candidates` (cleared first). Faces are
+  /// those with verdict kFace, at most max_faces, best score first.
+  void Detect(const cv::Mat& bgr, const std::vector<Region>& regions, int skin_id,
+              double focal_px, std::vector<FaceCandidate>* candidates);
+
+  /// Searches a grey image inside `roi` (no skin step): the best template window.
+  TemplateMatch SearchGrey(const cv::Mat& grey, const cv::Rect& roi, double min_width_px);
+
+  /// Pinhole distance of a face whose template window is `width_px` wide.
+  double DistanceM(double width_px, double focal_px) const {
+    return focal_px * config_.width_m / width_px;
+  }
+
+  /// Shape checks only.
+  bool ShapeOk(const Region& r) const;
+
+  const FaceConfig& config() const { return config_; }
+  const RatioTemplate& ratio_template() const { return template_; }
+
+ private:
+  FaceConfig config_;
+  RatioTemplate template_;
+  cv::Mat grey_;  // reused cut-out buffer
+};
+
+}  // namespace mexi

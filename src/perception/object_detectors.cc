@@ -1,0 +1,130 @@
+#include "perception/object_detectors.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mexi {
+
+std::vector<ObjectDetection> DetectToys(const std::vector<Region>& regions, int toy_a_id,
+                                        int toy_b_id, const ToyConfig& config, double focal_px) {
+  struct Pair {
+    int a, b;
+    double confidence;
+  };
+  auto ball_ok = [&](const Region& r) {
+    return r.area_px >= config.min_area_px && r.roundness() >= config.min_roundness;
+  };
+  std::vector<Pair> pairs;
+  for (int i = 0; i < static_cast<int>(regions.size()); ++i) {
+    if (regions[i].color != toy_a_id || !ball_ok(regions[i])) continue;
+    for (int j = 0; j < static_cast<int>(regions.size()); ++j) {
+      if (regions[j].color != toy_b_id || !ball_ok(regions[j])) continue;
+      const Region& a = regions[i];
+      const Region& b = regions[j];
+      const double area_ratio = static_cast<double>(std::max(a.area_px, b.area_px)) /
+                                std::min(a.area_px, b.area_px);
+      if (area_ratio > config.max_area_ratio) continue;
+      // the semi-major axis is the radius even when the other ball hides part of this one
+      const double touch = a.semi_major_px + b.semi_major_px;
+      const double d = std::hypot(a.cx_px - b.cx_px, a.cy_px - b.cy_px);
+      const double err = std::abs(d / touch - 1.0);
+      if (err > config.touch_tolerance) continue;
+      const double fit = config.touch_tolerance > 0 ? 1.0 - err / config.touch_tolerance : 1.0;
+      pairs.push_back({i, j, std::clamp(0.5 + 0.5 * fit, 0.0, 1.0) *
+                                 std::min(1.0, 0.5 * (a.roundness() + b.roundness()) + 0.1)});
+    }
+  }
+  std::sort(pairs.begin(), pairs.end(), [](const Pair& p, const Pair& q) {
+    if (p.confidence != q.confidence) return p.confidence > q.confidence;
+    return p.a != q.a ? p.a < q.a : p.b < q.b;
+  });
+
+  std::vector<ObjectDetection> out;
+  std::vector<bool> used(regions.size(), false);
+  for (const Pair& p : pairs) {
+    if (used[p.a] || used[p.b]) continue;
+    used[p.a] = used[p.b] = true;
+    const Region& a = regions[p.a];
+    const Region& b = regions[p.b];
+    ObjectDetection t;
+    t.box = a.box() | b.box();
+    t.cx_px = 0.5 * (a.cx_px + b.cx_px);
+    t.cy_px = 0.5 * (a.cy_px + b.cy_px);
+    t.size_px = std::max(a.semi_major_px, b.semi_major_px);
+    t.distance_m = focal_px * 0.5 * config.ball_diameter_m / t.size_px;
+    t.strength = config.strength.Strength(t.distance_m);
+    t.confidence = p.confidence;
+    t.regions = {p.a, p.b};
+    out.push_back(t);
+  }
+  return out;
+}
+
+std::vector<ObjectDetection> DetectTux(const std::vector<Region>& regions, int black_id,
+                                       int white_id, int yellow_id, const TuxConfig& config,
+                                       double focal_px) {
+  std::vector<ObjectDetection> out;
+  std::vector<bool> used(regions.size(), false);
+  // regions come largest first, so the largest black body is tried first
+  for (int i = 0; i < static_cast<int>(regions.size()); ++i) {
+    const Region& body = regions[i];
+    if (body.color != black_id || body.area_px < config.min_black_area_px || used[i]) continue;
+
+    // the belly: the largest fitting white region
+    int belly = -1;
+    for (int j = 0; j < static_cast<int>(regions.size()); ++j) {
+      const Region& w = regions[j];
+      if (w.color != white_id || used[j]) continue;
+      const double fraction = static_cast<double>(w.area_px) / body.area_px;
+      if (fraction < config.min_white_fraction || fraction > config.max_white_fraction) continue;
+      const bool inside_rows = w.cy_px >= body.y_min && w.cy_px <= body.y_max;
+      const bool near_column =
+          std::abs(w.cx_px - body.cx_px) <= config.max_white_offset * body.width_px();
+      // the belly touches or lies inside the body's box
+      const bool touches = (w.box() & cv::Rect(body.x_min - 1, body.y_min - 1,
+                                               body.width_px() + 2, body.height_px() + 2))
+                               .area() > 0;
+      if (inside_rows && near_column && touches &&
+          (belly < 0 || w.area_px > regions[belly].area_px)) {
+        belly = j;
+      }
+    }
+    if (belly < 0) continue;
+
+    // beak and feet: yellow regions near the body
+    const double mx = config.yellow_margin * body.width_px();
+    const double my = config.yellow_margin * body.height_px();
+    std::vector<int> yellow;
+    for (int j = 0; j < static_cast<int>(regions.size()); ++j) {
+      const Region& y = regions[j];
+      if (y.color != yellow_id || used[j] || y.area_px < config.min_yellow_area_px) continue;
+      if (y.cx_px >= body.x_min - mx && y.cx_px <= body.x_max + mx &&
+          y.cy_px >= body.y_min - my && y.cy_px <= body.y_max + my) {
+        yellow.push_back(j);
+      }
+    }
+    if (yellow.empty()) continue;
+
+    ObjectDetection t;
+    t.box = body.box() | regions[belly].box();
+    t.regions = {i, belly};
+    used[i] = used[belly] = true;
+    for (int j : yellow) {
+      t.regions.push_back(j);
+      used[j] = true;
+    }
+    // feet may hang below the body; the body and belly give the height
+    t.cx_px = body.cx_px;
+    t.cy_px = body.cy_px;
+    t.size_px = t.box.height;
+    for (int j : yellow) t.box |= regions[j].box();
+    t.distance_m = focal_px * config.height_m / t.size_px;
+    t.strength = config.strength.Strength(t.distance_m);
+    // one yellow part is enough; beak plus feet fit better
+    t.confidence = std::min(1.0, 0.7 + 0.1 * static_cast<double>(yellow.size()));
+    out.push_back(t);
+  }
+  return out;
+}
+
+}  // namespace mexi

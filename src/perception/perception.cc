@@ -1,0 +1,172 @@
+#include "perception/perception.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "common/input_error.h"
+
+namespace mexi {
+
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+// direction of an image point from the camera's optical axis (+x), azimuth > 0 to the left
+void Direction(double u_px, double v_px, const cv::Size& size, double focal_px,
+               const EyePose& pose, Percept* p) {
+  const double cx = 0.5 * (size.width - 1), cy = 0.5 * (size.height - 1);
+  p->azimuth_rad = pose.yaw_rad + std::atan2(cx - u_px, focal_px);
+  p->elevation_rad = pose.pitch_rad + std::atan2(cy - v_px, focal_px);
+}
+
+PerceptionConfig WithCamera(PerceptionConfig c, const CameraIntrinsics& camera) {
+  c.camera = camera;
+  ValidatePerceptionConfig(c, "perception config");
+  return c;
+}
+
+}  // namespace
+
+Perception::Perception(const PerceptionConfig& config, const CameraIntrinsics& camera)
+    : config_(WithCamera(config, camera)),
+      lut_(config_.color_classes),
+      segmenter_(&lut_, config_.segmentation),
+      faces_(config_.face),
+      skin_id_(config_.ClassId("skin")),
+      toy_a_id_(config_.ClassId("toy_a")),
+      toy_b_id_(config_.ClassId("toy_b")),
+      black_id_(config_.ClassId("tux_black")),
+      white_id_(config_.ClassId("tux_white")),
+      yellow_id_(config_.ClassId("tux_yellow")) {
+  class_colors_.push_back(cv::Scalar(128, 128, 128));
+  for (const auto& c : config_.color_classes) {
+    class_colors_.push_back(cv::Scalar(c.draw_bgr[0], c.draw_bgr[1], c.draw_bgr[2]));
+  }
+}
+
+Perception Perception::FromFile(const std::string& config_path) {
+  return Perception(LoadPerceptionConfig(config_path));
+}
+
+void Perception::ProcessEye(const cv::Mat& bgr, Eye eye, EyeResult* r) {
+  r->eye = eye;
+  r->image_size = bgr.size();
+  r->percepts.clear();
+  r->face_candidates.clear();
+  r->toys.clear();
+  r->tuxes.clear();
+  r->regions.clear();
+  r->class_colors = class_colors_;
+  if (bgr.empty()) return;
+  CV_Assert(bgr.type() == CV_8UC3);
+  // the field of view is fixed; the focal length follows the frame's height
+  r->focal_px = config_.camera.FocalPxForHeight(bgr.rows);
+  const EyePose& pose = eye == Eye::kRight ? right_pose_ : left_pose_;
+
+  segmenter_.Segment(bgr);
+  r->regions = segmenter_.regions();
+
+  faces_.Detect(bgr, r->regions, skin_id_, r->focal_px, &r->face_candidates);
+  for (const auto& c : r->face_candidates) {
+    if (c.verdict != CandidateVerdict::kFace) continue;
+    Percept p;
+    p.type = PerceptType::kFace;
+    p.strength = c.strength;
+    p.box_x = static_cast<int>(std::lround(c.match.x_px));
+    p.box_y = static_cast<int>(std::lround(c.match.y_px));
+    p.box_w = static_cast<int>(std::lround(c.match.width_px()));
+    p.box_h = static_cast<int>(std::lround(c.match.height_px()));
+    p.image_x_px = c.match.x_px + 0.5 * c.match.width_px();
+    p.image_y_px = c.match.y_px + 0.5 * c.match.height_px();
+    p.distance_m = c.distance_m;
+    p.eye = eye;
+    Direction(p.image_x_px, p.image_y_px, r->image_size, r->focal_px, pose, &p);
+    r->percepts.push_back(p);
+  }
+
+  r->toys = DetectToys(r->regions, toy_a_id_, toy_b_id_, config_.toy, r->focal_px);
+  r->tuxes =
+      DetectTux(r->regions, black_id_, white_id_, yellow_id_, config_.tux, r->focal_px);
+  auto add_object = [&](PerceptType type, const ObjectDetection& d) {
+    Percept p;
+    p.type = type;
+    p.strength = d.strength;
+    p.box_x = d.box.x;
+    p.box_y = d.box.y;
+    p.box_w = d.box.width;
+    p.box_h = d.box.height;
+    p.image_x_px = d.cx_px;
+    p.image_y_px = d.cy_px;
+    p.distance_m = d.distance_m;
+    p.eye = eye;
+    Direction(p.image_x_px, p.image_y_px, r->image_size, r->focal_px, pose, &p);
+    r->percepts.push_back(p);
+  };
+  for (const auto& t : r->toys) add_object(PerceptType::kToy, t);
+  for (const auto& t : r->tuxes) add_object(PerceptType::kTux, t);
+}
+
+void Perception::Process(const cv::Mat& left_bgr, const cv::Mat& right_bgr,
+                         const SoundInput& sound, PerceptFrame* out) {
+  ProcessEye(left_bgr, Eye::kLeft, &left_);
+  ProcessEye(right_bgr, Eye::kRight, &right_);
+  out->percepts.clear();
+  for (PerceptType type : {PerceptType::kFace, PerceptType::kToy, PerceptType::kTux}) {
+    Fuse(type, out);
+  }
+  mic_levels_ = ComputeMicLevels(sound, config_.sound);
+  Percept noise;
+  if (MakeNoisePercept(mic_levels_, config_.sound, &noise)) out->percepts.push_back(noise);
+}
+
+void Perception::Fuse(PerceptType type, PerceptFrame* out) const {
+  // greedy: the closest left/right pair in direction first; both within max_angle_deg
+  const double max_angle = config_.fusion.max_angle_deg * kDegToRad;
+  struct Match {
+    double angle;
+    int l, r;
+  };
+  std::vector<const Percept*> ls, rs;
+  for (const auto& p : left_.percepts) {
+    if (p.type == type) ls.push_back(&p);
+  }
+  for (const auto& p : right_.percepts) {
+    if (p.type == type) rs.push_back(&p);
+  }
+  std::vector<Match> matches;
+  for (int i = 0; i < static_cast<int>(ls.size()); ++i) {
+    for (int j = 0; j < static_cast<int>(rs.size()); ++j) {
+      const double a = std::hypot(ls[i]->azimuth_rad - rs[j]->azimuth_rad,
+                                  ls[i]->elevation_rad - rs[j]->elevation_rad);
+      if (a <= max_angle) matches.push_back({a, i, j});
+    }
+  }
+  std::sort(matches.begin(), matches.end(), [](const Match& a, const Match& b) {
+    if (a.angle != b.angle) return a.angle < b.angle;
+    return a.l != b.l ? a.l < b.l : a.r < b.r;
+  });
+  std::vector<bool> lused(ls.size(), false), rused(rs.size(), false);
+  for (const Match& m : matches) {
+    if (lused[m.l] || rused[m.r]) continue;
+    lused[m.l] = rused[m.r] = true;
+    const Percept& a = *ls[m.l];
+    const Percept& b = *rs[m.r];
+    // the image box comes from the eye that sees it more strongly (ties: left)
+    Percept f = b.strength > a.strength ? b : a;
+    f.strength = std::max(a.strength, b.strength);
+    f.azimuth_rad = 0.5 * (a.azimuth_rad + b.azimuth_rad);
+    f.elevation_rad = 0.5 * (a.elevation_rad + b.elevation_rad);
+    f.distance_m = 0.5 * (a.distance_m + b.distance_m);
+    f.eye = Eye::kBoth;
+    out->percepts.push_back(f);
+  }
+  for (size_t i = 0; i < ls.size(); ++i) {
+    if (!lused[i]) out->percepts.push_back(*ls[i]);
+  }
+  for (size_t j = 0; j < rs.size(); ++j) {
+    if (!rused[j]) out->percepts.push_back(*rs[j]);
+  }
+}
+
+}  // namespace mexi

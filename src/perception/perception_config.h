@@ -1,0 +1,152 @@
+#pragma once
+// Perception configuration: plain structs, loaded from config/perception.yaml and validated
+// at load time (InputError with the file and line) and again by Perception's constructor.
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace mexi {
+
+/// Pinhole model of one eye camera (MuJoCo style: square pixels, vertical field of view).
+struct CameraIntrinsics {
+  int width_px = 320;
+  int height_px = 240;
+  double fovy_deg = 60.0;
+
+  /// Focal length in pixels for an image of `height_px` rows.
+  double FocalPx() const;
+  /// Same field of view, another image height (real photos, other render sizes).
+  double FocalPxForHeight(int rows) const;
+};
+
+/// One box in one colour space; a pixel passes when every channel lies in [min, max].
+///   ycrcb: Y, Cr, Cb in 0..255 (BT.601, offset 128)
+///   hsv:   H in degrees 0..360 (min > max wraps around red), S and V in 0..1
+///   rg:    r = R/(R+G+B), g = G/(R+G+B) in 0..1, and the sum R+G+B in 0..765
+///   rgb:   R, G, B in 0..255
+struct ColorRule {
+  std::string space = "ycrcb";
+  std::array<double, 3> min{0, 0, 0};
+  std::array<double, 3> max{255, 255, 255};
+};
+
+/// A colour class: a pixel belongs to it when all its rules hold (AND). Classes are tried in
+/// config order; the first that holds wins.
+struct ColorClassConfig {
+  std::string name;
+  std::vector<ColorRule> rules;
+  std::array<int, 3> draw_bgr{255, 255, 255};  // overlay colour
+};
+
+struct SegmentationConfig {
+  int min_area_px = 12;   // smaller regions are dropped
+  int connectivity = 8;   // 4 or 8
+  int max_regions = 1024;  // the largest are kept when there are more
+};
+
+/// Shape checks a skin region must pass before the template looks at it.
+struct FaceCandidateConfig {
+  int min_area_px = 40;
+  int min_width_px = 10;
+  double max_axis_ratio = 2.2;   // semi-major / semi-minor
+  double min_fill = 0.40;        // area / bbox area
+  double slack = 0.25;           // cut-out = bbox grown by this fraction on each side
+};
+
+/// A relation of the ratio template: mean(bright) > ratio_threshold * mean(dark).
+struct TemplateRelation {
+  std::string bright;
+  std::string dark;
+  int group = 1;  // 1..4, weight = group_weights[group - 1]
+};
+
+struct RatioTemplateConfig {
+  double ratio_threshold = 1.1;
+  double accept_score = 0.8;   // weighted fraction of satisfied relations
+  double scale_step = 1.1;     // window growth per scale
+  double min_cell_px = 1.0;    // smallest template cell (window 14 x 16 cells)
+  double min_window_fraction = 0.4;  // window width >= this * candidate bbox width
+  int position_steps = 12;     // position step = window width / position_steps (>= 1 px)
+  std::array<double, 4> group_weights{1, 2, 3, 4};
+  std::vector<TemplateRelation> relations;  // empty = the 23 default relations
+};
+
+/// Strength as a function of distance: 1 at <= near_m, falling linearly to 0 at far_m.
+struct StrengthMapping {
+  double near_m = 0.5;
+  double far_m = 3.0;
+  double Strength(double distance_m) const;
+};
+
+struct FaceConfig {
+  FaceCandidateConfig candidate;
+  RatioTemplateConfig ratio_template;
+  double width_m = 0.15;  // real face width that the template window spans
+  StrengthMapping strength{0.5, 3.0};
+  int max_faces = 4;      // per eye, strongest kept
+};
+
+struct ToyConfig {
+  double ball_diameter_m = 0.07;
+  double min_roundness = 0.6;     // semi-minor / semi-major of each ball
+  double max_area_ratio = 2.5;    // larger / smaller ball area
+  double touch_tolerance = 0.3;   // centre distance within (rA + rB) * (1 +- tol)
+  int min_area_px = 12;
+  StrengthMapping strength{0.3, 3.0};
+};
+
+struct TuxConfig {
+  double height_m = 0.35;          // body height the black region spans
+  int min_black_area_px = 40;
+  double min_white_fraction = 0.05;  // white area / black area
+  double max_white_fraction = 1.2;
+  double max_white_offset = 0.35;  // |white cx - black cx| / black width
+  double yellow_margin = 0.25;     // yellow centre within the black bbox grown by this fraction
+  int min_yellow_area_px = 4;
+  StrengthMapping strength{0.5, 3.5};
+};
+
+/// Microphones and hearing: level = loudness * (1 m / max(r, min_distance_m))^2 * shadow gain.
+struct SoundConfig {
+  std::array<double, 3> left_mic_m{0.0, 0.08, 0.0};    // head frame: +x forward, +y left
+  std::array<double, 3> right_mic_m{0.0, -0.08, 0.0};
+  double min_distance_m = 0.1;
+  double head_shadow = 0.5;   // 0 = none; 1 = the far side hears nothing of a source at 90 deg
+  double full_scale = 1.0;    // mic level mapped to strength 1
+  double min_strength = 0.02; // weaker sound gives no percept
+};
+
+struct FusionConfig {
+  double max_angle_deg = 10.0;  // left/right detections of a type closer than this are one object
+};
+
+struct PerceptionConfig {
+  CameraIntrinsics camera;
+  std::vector<ColorClassConfig> color_classes;
+  SegmentationConfig segmentation;
+  FaceConfig face;
+  ToyConfig toy;
+  TuxConfig tux;
+  SoundConfig sound;
+  FusionConfig fusion;
+
+  /// Index (1-based class id) of a class by name, 0 when absent.
+  int ClassId(const std::string& name) const;
+};
+
+/// The 23 default relations of the reconstructed template (docs/perception.md).
+std::vector<TemplateRelation> DefaultTemplateRelations();
+
+/// Built-in defaults, equal to config/perception.yaml as shipped.
+PerceptionConfig DefaultPerceptionConfig();
+
+/// Loads and validates a YAML file; throws InputError(file, line, what).
+PerceptionConfig LoadPerceptionConfig(const std::string& path);
+/// Same from YAML text; `file` names it in errors.
+PerceptionConfig ParsePerceptionConfig(const std::string& yaml_text, const std::string& file);
+
+/// Throws InputError(file, 0, what) when a value is out of range.
+void ValidatePerceptionConfig(const PerceptionConfig& config, const std::string& file);
+
+}  // namespace mexi

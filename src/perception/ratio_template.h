@@ -1,0 +1,74 @@
+#pragma once
+// Sinha's ratio template (reconstruction, docs/perception.md): 14 x 16 cells, 16 regions,
+// 23 relations "mean(bright) > threshold * mean(dark)" in four weighted groups, matched on a
+// grey integral image at several scales and positions.
+
+#include <array>
+#include <string_view>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "perception/perception_config.h"
+
+namespace mexi {
+
+inline constexpr int kTemplateCols = 14;
+inline constexpr int kTemplateRows = 16;
+inline constexpr int kTemplateRegionCount = 16;
+
+/// A template region in cells (x, y = top-left; image left = L).
+struct TemplateRegion {
+  std::string_view name;
+  int x, y, w, h;
+};
+
+/// The 16 regions; index = region id.
+const std::array<TemplateRegion, kTemplateRegionCount>& TemplateRegions();
+/// Region id by name, -1 when unknown.
+int TemplateRegionId(std::string_view name);
+
+/// A window of the template on an image.
+struct TemplateMatch {
+  bool valid = false;     // a window was evaluated
+  bool accepted = false;  // score >= accept_score
+  double x_px = 0, y_px = 0;  // top-left, in the coordinates of the searched image
+  double cell_px = 0;     // scale: pixels per template cell
+  double score = 0;       // weighted fraction of satisfied relations, [0, 1]
+  double margin = 0;      // tie-break: weighted mean of the clipped log ratios
+  double width_px() const { return cell_px * kTemplateCols; }
+  double height_px() const { return cell_px * kTemplateRows; }
+};
+
+/// Evaluates and searches the template. Holds its buffers; not thread-safe.
+class RatioTemplate {
+ public:
+  explicit RatioTemplate(const RatioTemplateConfig& config);
+
+  /// Integral image of a grey (8UC1) image; the image itself is not kept.
+  void SetImage(const cv::Mat& grey);
+
+  /// Score of one window on the image last set (window must lie inside it).
+  TemplateMatch Evaluate(double x_px, double y_px, double cell_px) const;
+
+  /// Best window inside `roi` (in image pixels) with widths from min_width_px up to what
+  /// fits; scales grow by scale_step, positions step width / position_steps.
+  TemplateMatch Search(const cv::Rect& roi, double min_width_px) const;
+
+  const RatioTemplateConfig& config() const { return config_; }
+  double total_weight() const { return total_weight_; }
+
+ private:
+  struct Relation {
+    int bright, dark;
+    double weight;
+  };
+
+  RatioTemplateConfig config_;
+  std::vector<Relation> relations_;
+  double total_weight_ = 0;
+  double log_threshold_ = 0;
+  cv::Mat integral_;  // CV_32S, (rows + 1) x (cols + 1)
+};
+
+}  // namespace mexi

@@ -1,0 +1,27 @@
+#pragma once
+// Shared helpers of the perception tests: colours of the default classes, paths.
+
+#include <filesystem>
+#include <string>
+
+#include <opencv2/core.hpp>
+
+namespace mexi::test {
+
+// BGR colours that fall well inside the default classes
+inline const cv::Scalar kToyA(255, 40, 0);        // blue
+inline const cv::Scalar kToyB(0, 220, 30);        // green
+inline const cv::Scalar kSkin(120, 160, 220);     // a light skin tone
+inline const cv::Scalar kBlack(20, 20, 20);
+inline const cv::Scalar kWhite(245, 245, 245);
+inline const cv::Scalar kYellow(0, 220, 240);
+inline const cv::Scalar kBackground(128, 128, 128);  // grey: no class
+
+inline std::string SourcePath(const std::string& rel) {
+  return std::string(MEXI_SOURCE_DIR) + "/" + rel;
+}
+
+inline const char* kLfwPath = "/usr/lib/python3/dist-packages/skimage/data/lfw_subset.npy";
+inline const char* kAstronautPath = "/usr/lib/python3/dist-packages/skimage/data/astronaut.png";
+
+}  // namespace mexi::test
