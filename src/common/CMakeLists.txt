@@ -1,3 +1,3 @@
 mexi_add_library(mexi_common
-  SOURCES input_error.cc
-  DEPS fmt::fmt)
+  SOURCES input_error.cc yaml_fields.cc
+  DEPS fmt::fmt yaml-cpp)

@@ -1,0 +1,8 @@
+mexi_add_library(mexi_app
+  SOURCES trace.cc expectations.cc plot.cc video_recorder.cc run_config.cc runner.cc
+  DEPS mexi_common mexi_scenario mexi_sim opencv_videoio nlohmann_json::nlohmann_json fmt::fmt spdlog::spdlog)
+target_compile_definitions(mexi_app PRIVATE MEXI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(mexi main.cc)
+target_link_libraries(mexi PRIVATE mexi_app CLI11::CLI11 mexi_warnings)
+set_target_properties(mexi PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,0 +1,120 @@
+#include "app/expectations.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <map>
+
+#include "common/input_error.h"
+
+namespace mexi {
+
+namespace {
+
+void RequireSignal(const Scenario& s, const Trace& trace, const Expectation& e, const std::string& name) {
+  if (trace.ColumnIndex(name) >= 0) return;
+  // list close names, so a typo is quick to fix
+  std::string similar;
+  const auto dot = name.find('.');
+  for (const auto& c : trace.columns()) {
+    if (dot != std::string::npos && c.compare(0, dot + 1, name, 0, dot + 1) == 0 && similar.size() < 300) {
+      similar += (similar.empty() ? "" : ", ") + c;
+    }
+  }
+  throw InputError(s.file, e.line,
+                   fmt::format("unknown signal '{}'{}", name, similar.empty() ? "" : " (the trace has: " + similar + ")"));
+}
+
+bool Holds(const Condition& c, double lhs, double rhs) {
+  if (std::isnan(lhs) || std::isnan(rhs)) return false;
+  if (c.op == ">") return lhs > rhs;
+  if (c.op == ">=") return lhs >= rhs;
+  if (c.op == "<") return lhs < rhs;
+  return lhs <= rhs;
+}
+
+}  // namespace
+
+void CheckExpectationSignals(const Scenario& s, const Trace& trace) {
+  for (const auto& e : s.expectations) {
+    if (e.kind == Expectation::Kind::kEvent) {
+      RequireSignal(s, trace, e, e.condition.lhs);
+      if (e.condition.rhs_signal) RequireSignal(s, trace, e, *e.condition.rhs_signal);
+    } else if (e.kind == Expectation::Kind::kRange) {
+      RequireSignal(s, trace, e, e.signal);
+    }
+  }
+}
+
+std::vector<ExpectationResult> EvaluateExpectations(const Scenario& s, const Trace& trace) {
+  std::vector<ExpectationResult> results;
+  std::map<std::string, std::optional<double>> event_time;
+  const auto& t = trace.Column("t");
+  for (const auto& e : s.expectations) {
+    ExpectationResult r;
+    r.name = e.name;
+    switch (e.kind) {
+      case Expectation::Kind::kEvent: {
+        r.kind = "event";
+        const auto& lhs = trace.Column(e.condition.lhs);
+        const std::vector<double>* rhs = e.condition.rhs_signal ? &trace.Column(*e.condition.rhs_signal) : nullptr;
+        double from = e.within_from_s;
+        bool after_known = true;
+        if (e.after_event) {
+          const auto& at = event_time[*e.after_event];
+          after_known = at.has_value();
+          if (at) from = std::max(from, *at);
+        }
+        // the n-th rising edge: false (or the window's start) -> true
+        int seen = 0;
+        bool previous = false;
+        for (std::size_t i = 0; after_known && i < t.size(); ++i) {
+          if (t[i] < from || t[i] > e.within_to_s) { previous = false; continue; }
+          const bool now = Holds(e.condition, lhs[i], rhs ? (*rhs)[i] : e.condition.rhs_value);
+          if (now && !previous && ++seen == e.occurrence) { r.time_s = t[i]; break; }
+          previous = now;
+        }
+        r.passed = r.time_s.has_value();
+        r.detail = r.passed ? fmt::format("at t = {:.2f} s", *r.time_s)
+                            : (!after_known ? fmt::format("not looked for: '{}' never happened", *e.after_event)
+                                            : fmt::format("never happened (occurrence {} wanted, {} seen)", e.occurrence, seen));
+        event_time[e.name] = r.time_s;
+        break;
+      }
+      case Expectation::Kind::kRange: {
+        r.kind = "range";
+        const auto& v = trace.Column(e.signal);
+        double lo = 1e300, hi = -1e300;
+        std::optional<double> first_bad;
+        for (std::size_t i = 0; i < t.size(); ++i) {
+          if (t[i] < e.within_from_s || t[i] > e.within_to_s || std::isnan(v[i])) continue;
+          lo = std::min(lo, v[i]);
+          hi = std::max(hi, v[i]);
+          if (!first_bad && (v[i] < e.min || v[i] > e.max)) first_bad = t[i];
+        }
+        r.passed = !first_bad && lo <= hi;
+        r.detail = lo > hi ? "no samples in the window"
+                           : fmt::format("values in [{:.4g}, {:.4g}]{}", lo, hi,
+                                         first_bad ? fmt::format(", first outside at t = {:.2f} s", *first_bad) : "");
+        break;
+      }
+      case Expectation::Kind::kOrder: {
+        r.kind = "order";
+        r.passed = true;
+        double last = -1e300;
+        for (const auto& name : e.order) {
+          const auto& at = event_time[name];
+          if (!at) { r.passed = false; r.detail += fmt::format("{} never happened; ", name); continue; }
+          if (*at <= last) { r.passed = false; r.detail += fmt::format("{} ({:.2f} s) is not after the previous; ", name, *at); }
+          last = std::max(last, *at);
+        }
+        if (r.passed) r.detail = "in order";
+        break;
+      }
+    }
+    results.push_back(std::move(r));
+  }
+  return results;
+}
+
+}  // namespace mexi

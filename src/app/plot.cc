@@ -1,0 +1,82 @@
+#include "app/plot.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+namespace mexi {
+
+namespace {
+constexpr int kWidth = 1200, kPanelHeight = 150, kLeft = 70, kRight = 230, kTop = 40, kGap = 28;
+
+void Text(cv::Mat& img, const std::string& s, cv::Point at, double scale = 0.45, cv::Scalar c = {30, 30, 30}) {
+  cv::putText(img, s, at, cv::FONT_HERSHEY_SIMPLEX, scale, c, 1, cv::LINE_AA);
+}
+}  // namespace
+
+bool WritePlot(const Trace& trace, const std::vector<PlotPanel>& panels, const std::string& title,
+               const std::string& path) {
+  const int height = kTop + static_cast<int>(panels.size()) * (kPanelHeight + kGap) + 30;
+  cv::Mat img(height, kWidth, CV_8UC3, cv::Scalar(255, 255, 255));
+  Text(img, title, {kLeft, 25}, 0.6);
+  const auto& t = trace.Column("t");
+  const double t_end = t.empty() ? 1.0 : std::max(t.back(), 1e-3);
+  const int plot_w = kWidth - kLeft - kRight;
+
+  for (std::size_t p = 0; p < panels.size(); ++p) {
+    const PlotPanel& panel = panels[p];
+    const int y0 = kTop + static_cast<int>(p) * (kPanelHeight + kGap);
+    double lo = panel.y_min, hi = panel.y_max;
+    if (lo == hi) {
+      lo = 1e300; hi = -1e300;
+      for (const auto& s : panel.series) {
+        if (trace.ColumnIndex(s.column) < 0) continue;
+        for (double v : trace.Column(s.column)) {
+          if (!std::isnan(v)) { lo = std::min(lo, v); hi = std::max(hi, v); }
+        }
+      }
+      if (lo > hi) { lo = 0; hi = 1; }
+      if (hi - lo < 1e-9) { lo -= 0.5; hi += 0.5; }
+    }
+    const auto to_px = [&](double tt, double v) {
+      return cv::Point(kLeft + static_cast<int>(std::lround(tt / t_end * plot_w)),
+                       y0 + kPanelHeight - static_cast<int>(std::lround((v - lo) / (hi - lo) * kPanelHeight)));
+    };
+    cv::rectangle(img, {kLeft, y0}, {kLeft + plot_w, y0 + kPanelHeight}, {200, 200, 200});
+    if (lo < 0 && hi > 0) cv::line(img, to_px(0, 0), to_px(t_end, 0), {215, 215, 215});
+    Text(img, panel.title, {kLeft, y0 - 6}, 0.5);
+    Text(img, fmt::format("{:.3g}", hi), {8, y0 + 12});
+    Text(img, fmt::format("{:.3g}", lo), {8, y0 + kPanelHeight});
+    int legend_y = y0 + 14;
+    for (const auto& s : panel.series) {
+      if (trace.ColumnIndex(s.column) < 0) continue;
+      const auto& v = trace.Column(s.column);
+      std::vector<cv::Point> line;
+      const auto flush = [&] {
+        if (line.size() > 1) cv::polylines(img, line, false, s.color_bgr, 2, cv::LINE_AA);
+        line.clear();
+      };
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        if (std::isnan(v[i])) { flush(); continue; }
+        line.push_back(to_px(t[i], std::clamp(v[i], lo, hi)));
+      }
+      flush();
+      cv::line(img, {kLeft + plot_w + 12, legend_y - 4}, {kLeft + plot_w + 32, legend_y - 4}, s.color_bgr, 2);
+      Text(img, s.label.empty() ? s.column : s.label, {kLeft + plot_w + 38, legend_y});
+      legend_y += 16;
+    }
+  }
+  // time axis
+  const int axis_y = kTop + static_cast<int>(panels.size()) * (kPanelHeight + kGap) - kGap + 18;
+  for (int i = 0; i <= 10; ++i) {
+    const double tt = t_end * i / 10.0;
+    Text(img, fmt::format("{:.0f}", tt), {kLeft + static_cast<int>(i * plot_w / 10.0) - 6, axis_y});
+  }
+  Text(img, "simulated time (s)", {kLeft + plot_w / 2 - 60, axis_y + 18});
+  return cv::imwrite(path, img);
+}
+
+}  // namespace mexi

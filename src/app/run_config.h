@@ -1,0 +1,21 @@
+#pragma once
+// Settings of a run that are not part of the scenario (config/run.yaml, `--config FILE`).
+
+#include <string>
+
+#include "sim/renderer.h"
+
+namespace mexi {
+
+struct RunConfig {
+  double tick_rate_hz = 25.0;      // the paper's frame rate: perception, behaviour, emotion
+  double pwm_frame_s = 0.02;       // servo PWM frames (50 Hz); physics steps in between
+  RenderSettings render;           // eye and outside-camera sizes, render quality
+  std::string video_camera = "three_quarter";  // the model camera that films the head
+  double progress_after_s = 3.0;   // show a progress bar on a terminal for longer runs
+};
+
+/// Loads a run config. @throws InputError (file, line, what) on bad input.
+RunConfig LoadRunConfig(const std::string& path);
+
+}  // namespace mexi

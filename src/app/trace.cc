@@ -1,0 +1,69 @@
+#include "app/trace.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <stdexcept>
+
+#include "common/input_error.h"
+
+namespace mexi {
+
+int Trace::AddColumn(const std::string& name) {
+  if (rows() > 0 || file_ != nullptr) throw std::logic_error("Trace: columns must be declared before the first row");
+  if (index_.count(name)) throw std::logic_error("Trace: duplicate column " + name);
+  index_[name] = static_cast<int>(names_.size());
+  names_.push_back(name);
+  values_.emplace_back();
+  row_.push_back(std::numeric_limits<double>::quiet_NaN());
+  return static_cast<int>(names_.size()) - 1;
+}
+
+int Trace::ColumnIndex(const std::string& name) const {
+  const auto it = index_.find(name);
+  return it == index_.end() ? -1 : it->second;
+}
+
+const std::vector<double>& Trace::Column(const std::string& name) const {
+  const int i = ColumnIndex(name);
+  if (i < 0) throw std::out_of_range("Trace: no column " + name);
+  return values_[i];
+}
+
+void Trace::OpenFile(const std::string& path) {
+  path_ = path;
+  file_ = std::fopen((path + ".part").c_str(), "w");
+  if (file_ == nullptr) throw InputError(path + ".part", 0, "cannot write the trace (is the output folder writable?)");
+  std::string header;
+  for (const auto& n : names_) header += (header.empty() ? "" : ",") + n;
+  std::fprintf(file_, "%s\n", header.c_str());
+}
+
+void Trace::CommitRow() {
+  line_.clear();
+  for (std::size_t c = 0; c < row_.size(); ++c) {
+    values_[c].push_back(row_[c]);
+    if (c) line_ += ',';
+    // shortest text that reads back to the same double: traces compare bit for bit
+    if (!std::isnan(row_[c])) fmt::format_to(std::back_inserter(line_), "{}", row_[c]);
+    row_[c] = std::numeric_limits<double>::quiet_NaN();
+  }
+  if (file_ != nullptr) {
+    line_ += '\n';
+    std::fwrite(line_.data(), 1, line_.size(), file_);
+  }
+}
+
+void Trace::Close() {
+  if (file_ == nullptr) return;
+  std::fclose(file_);
+  file_ = nullptr;
+  std::error_code ec;
+  std::filesystem::rename(path_ + ".part", path_, ec);
+}
+
+Trace::~Trace() { Close(); }
+
+}  // namespace mexi

@@ -1,0 +1,44 @@
+#pragma once
+// The run's trace (SPEC §8): one row per 25 Hz tick, one column per signal. Columns are
+// declared before the first row; rows are streamed to `<path>.part` as they come and the file
+// is renamed to its final name when the run ends, so a crash leaves a valid prefix.
+
+#include <cstdio>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace mexi {
+
+class Trace {
+ public:
+  /// Declares a column and returns its index. Only before the first row.
+  int AddColumn(const std::string& name);
+  int ColumnIndex(const std::string& name) const;  // -1 when unknown
+  const std::vector<std::string>& columns() const { return names_; }
+
+  /// Opens `<path>.part` for streaming. @throws InputError when it cannot be written.
+  void OpenFile(const std::string& path);
+  /// The row being filled (all NaN at start).
+  void Set(int column, double value) { row_[column] = value; }
+  /// Ends the row: keeps it in memory and appends it to the file.
+  void CommitRow();
+  /// Flushes and renames `<path>.part` to `<path>`. Safe to call twice.
+  void Close();
+  ~Trace();
+
+  std::size_t rows() const { return values_.empty() ? 0 : values_[0].size(); }
+  const std::vector<double>& Column(int index) const { return values_[index]; }
+  const std::vector<double>& Column(const std::string& name) const;
+
+ private:
+  std::vector<std::string> names_;
+  std::unordered_map<std::string, int> index_;
+  std::vector<std::vector<double>> values_;  // column-major, for expectations and plots
+  std::vector<double> row_;
+  std::FILE* file_ = nullptr;
+  std::string path_;
+  std::string line_;  // reused per row
+};
+
+}  // namespace mexi

@@ -1,0 +1,43 @@
+#pragma once
+// Expectations on a run's trace (docs/scenario-format.md#expect):
+//   event:  the first time a condition becomes true (optionally within a window, after another
+//           event, or its n-th occurrence); fails when it never happens
+//   range:  a signal stays within [min, max] over a window
+//   order:  named events happened in this order (strictly increasing times)
+// Conditions are "<signal> <op> <signal or number>" with op one of > >= < <=.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace mexi {
+
+struct Condition {
+  std::string lhs;                 // a trace column
+  std::string op;                  // > >= < <=
+  std::optional<std::string> rhs_signal;
+  double rhs_value = 0.0;          // used when rhs_signal is unset
+};
+
+struct Expectation {
+  enum class Kind { kEvent, kRange, kOrder };
+  Kind kind = Kind::kEvent;
+  std::string name;  // events: referenced by order/after; others: for the report
+  int line = 0;
+  // event
+  Condition condition;
+  std::optional<std::string> after_event;  // only look after this event's time
+  double within_from_s = 0.0;
+  double within_to_s = 1e300;
+  int occurrence = 1;                      // the n-th rising edge
+  // range
+  std::string signal;
+  double min = -1e300, max = 1e300;
+  // order
+  std::vector<std::string> order;
+};
+
+/// Parses "<signal> <op> <signal|number>"; returns nullopt with `error` set on bad syntax.
+std::optional<Condition> ParseCondition(const std::string& text, std::string* error);
+
+}  // namespace mexi

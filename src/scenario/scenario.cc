@@ -1,0 +1,295 @@
+#include "scenario/scenario.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+#include "common/yaml_fields.h"
+
+namespace mexi {
+
+namespace y = mexi::yaml;
+
+std::string_view Name(ActorType type) {
+  switch (type) {
+    case ActorType::kFace: return "face";
+    case ActorType::kTux: return "tux";
+    case ActorType::kToy: return "toy";
+    case ActorType::kBall: return "ball";
+  }
+  return "?";
+}
+
+namespace {
+
+// positions farther than this from the head are almost certainly a typo (mm for m)
+constexpr double kMaxCoordinate_m = 50.0;
+constexpr double kMaxDuration_s = 24.0 * 3600.0;
+
+bool IsIdentifier(const std::string& s) {
+  if (s.empty() || s.size() > 40) return false;
+  return std::all_of(s.begin(), s.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
+  });
+}
+
+void CheckTexture(const std::string& file, const YAML::Node& node, const std::string& texture) {
+  const auto colon = texture.find(':');
+  const std::string scheme = texture.substr(0, colon);
+  const std::string rest = colon == std::string::npos ? "" : texture.substr(colon + 1);
+  if (colon == std::string::npos || rest.empty() ||
+      (scheme != "photo" && scheme != "lfw" && scheme != "drawn")) {
+    y::Fail(file, node,
+            fmt::format("texture '{}': expected photo:<name>, lfw:<0-99> or drawn:<name>", texture));
+  }
+  if (scheme == "lfw") {
+    const bool digits = std::all_of(rest.begin(), rest.end(), [](char c) { return c >= '0' && c <= '9'; });
+    if (!digits || rest.size() > 2) {
+      y::Fail(file, node, fmt::format("texture '{}': lfw:<n> needs a face number 0-99", texture));
+    }
+  }
+}
+
+Keyframe ParseKeyframe(const std::string& file, const YAML::Node& node) {
+  y::CheckKeys(file, node, "keyframe", {"t", "pos", "yaw"});
+  Keyframe k;
+  k.t_s = y::NumberIn(file, y::Require(file, node, "t", "keyframe"), "keyframe t", 0.0, kMaxDuration_s);
+  k.pos_m = y::Vector<Eigen::Vector3d>(file, y::Require(file, node, "pos", "keyframe"), "keyframe pos",
+                                       3, -kMaxCoordinate_m, kMaxCoordinate_m);
+  if (auto yaw = y::Field(node, "yaw"); yaw.IsDefined()) k.yaw_rad = y::NumberIn(file, yaw, "yaw", -10, 10);
+  return k;
+}
+
+ActorSpec ParseActor(const std::string& file, const YAML::Node& node) {
+  y::CheckKeys(file, node, "actor",
+               {"name", "type", "texture", "color", "color2", "size", "path", "interpolation"});
+  ActorSpec a;
+  a.line = y::LineOf(node);
+  a.name = y::String(file, y::Require(file, node, "name", "actor"), "actor name");
+  if (!IsIdentifier(a.name)) {
+    y::Fail(file, node["name"],
+            fmt::format("actor name '{}': use letters, digits and '_' only (it names trace columns)", a.name));
+  }
+  const auto type_node = y::Require(file, node, "type", "actor " + a.name);
+  const std::string type = y::String(file, type_node, "actor type");
+  if (type == "face") a.type = ActorType::kFace;
+  else if (type == "tux") a.type = ActorType::kTux;
+  else if (type == "toy") a.type = ActorType::kToy;
+  else if (type == "ball") a.type = ActorType::kBall;
+  else y::Fail(file, type_node, fmt::format("unknown actor type '{}' (expected face, tux, toy or ball)", type));
+
+  if (auto t = y::Field(node, "texture"); t.IsDefined()) {
+    if (a.type != ActorType::kFace) y::Fail(file, t, "only face actors carry a texture");
+    a.texture = y::String(file, t, "texture");
+    CheckTexture(file, t, a.texture);
+  } else if (a.type == ActorType::kFace) {
+    y::Fail(file, node, fmt::format("face actor '{}': missing field 'texture'", a.name));
+  }
+  if (auto c = y::Field(node, "color"); c.IsDefined()) a.color = y::Vector<Eigen::Vector3d>(file, c, "color", 3, 0, 1);
+  if (auto c = y::Field(node, "color2"); c.IsDefined()) a.color2 = y::Vector<Eigen::Vector3d>(file, c, "color2", 3, 0, 1);
+  if (auto s = y::Field(node, "size"); s.IsDefined()) a.size_m = y::NumberIn(file, s, "size", 0.01, 2.0);
+  if (auto i = y::Field(node, "interpolation"); i.IsDefined()) {
+    const std::string v = y::String(file, i, "interpolation");
+    if (v == "linear") a.interpolation = Interpolation::kLinear;
+    else if (v == "smooth") a.interpolation = Interpolation::kSmooth;
+    else y::Fail(file, i, fmt::format("interpolation '{}': expected linear or smooth", v));
+  }
+
+  const auto path = y::Require(file, node, "path", "actor " + a.name);
+  if (!path.IsSequence() || path.size() == 0) {
+    y::Fail(file, path, fmt::format("actor '{}': path must be a list of at least one keyframe", a.name));
+  }
+  for (const auto& k : path) {
+    Keyframe kf = ParseKeyframe(file, k);
+    if (!a.path.empty() && kf.t_s <= a.path.back().t_s) {
+      y::Fail(file, k, fmt::format("actor '{}': keyframes out of order (t = {} after t = {})", a.name,
+                                   kf.t_s, a.path.back().t_s));
+    }
+    a.path.push_back(kf);
+  }
+  // a path that sets a yaw anywhere sets it everywhere: keyframes without one hold the
+  // previous one's (the first ones take the first given)
+  const auto given = std::find_if(a.path.begin(), a.path.end(), [](const Keyframe& k) { return k.yaw_rad.has_value(); });
+  if (given != a.path.end()) {
+    double last = *given->yaw_rad;
+    for (auto& k : a.path) {
+      if (k.yaw_rad) last = *k.yaw_rad; else k.yaw_rad = last;
+    }
+  }
+  return a;
+}
+
+SoundSpec ParseSound(const std::string& file, const YAML::Node& node) {
+  y::CheckKeys(file, node, "sound", {"t", "pos", "loudness", "duration"});
+  SoundSpec s;
+  s.t_s = y::NumberIn(file, y::Require(file, node, "t", "sound"), "sound t", 0, kMaxDuration_s);
+  s.pos_m = y::Vector<Eigen::Vector3d>(file, y::Require(file, node, "pos", "sound"), "sound pos", 3,
+                                       -kMaxCoordinate_m, kMaxCoordinate_m);
+  if (auto l = y::Field(node, "loudness"); l.IsDefined()) s.loudness = y::NumberIn(file, l, "loudness", 0, 10);
+  if (auto d = y::Field(node, "duration"); d.IsDefined()) s.duration_s = y::NumberIn(file, d, "duration", 1e-3, 3600);
+  return s;
+}
+
+ServoKeyframe ParseServoKeyframe(const std::string& file, const YAML::Node& node) {
+  y::CheckKeys(file, node, "servo keyframe", {"t", "targets", "velocity", "leds"});
+  ServoKeyframe k;
+  k.line = y::LineOf(node);
+  k.t_s = y::NumberIn(file, y::Require(file, node, "t", "servo keyframe"), "servo keyframe t", 0, kMaxDuration_s);
+  if (auto targets = y::Field(node, "targets"); targets.IsDefined()) {
+    if (!targets.IsMap()) y::Fail(file, targets, "targets: expected a mapping servo_name: angle_rad");
+    for (const auto& kv : targets) {
+      const auto name = kv.first.as<std::string>();
+      const auto index = ServoIndex(name);
+      if (!index) y::Fail(file, kv.first, fmt::format("unknown servo '{}' (names: docs/model.md)", name));
+      k.target_rad[*index] = y::NumberIn(file, kv.second, name, -3.2, 3.2);
+    }
+  }
+  if (auto v = y::Field(node, "velocity"); v.IsDefined()) k.velocity_rad_s = y::NumberIn(file, v, "velocity", 0, 100);
+  if (auto leds = y::Field(node, "leds"); leds.IsDefined()) {
+    const auto levels = y::Vector<std::array<double, kLedBlockCount>>(file, leds, "leds", kLedBlockCount, 0, 255);
+    LedLevels l{};
+    for (std::size_t i = 0; i < kLedBlockCount; ++i) l[i] = static_cast<std::uint8_t>(std::lround(levels[i]));
+    k.led_level = l;
+  }
+  return k;
+}
+
+std::pair<double, double> ParseWindow(const std::string& file, const YAML::Node& node) {
+  const auto w = y::Vector<std::array<double, 2>>(file, node, "within", 2, 0, kMaxDuration_s);
+  if (w[1] < w[0]) y::Fail(file, node, "within: [from, to] with from <= to");
+  return {w[0], w[1]};
+}
+
+Expectation ParseExpectation(const std::string& file, const YAML::Node& node) {
+  if (!node.IsMap()) y::Fail(file, node, "expectation: expected a mapping with event, range or order");
+  Expectation e;
+  e.line = y::LineOf(node);
+  std::string error;
+  if (auto ev = y::Field(node, "event"); ev.IsDefined()) {
+    y::CheckKeys(file, node, "event expectation", {"event", "name", "after", "within", "occurrence"});
+    e.kind = Expectation::Kind::kEvent;
+    const std::string text = y::String(file, ev, "event");
+    auto c = ParseCondition(text, &error);
+    if (!c) y::Fail(file, ev, fmt::format("event '{}': {}", text, error));
+    e.condition = *c;
+    e.name = text;
+  } else if (auto r = y::Field(node, "range"); r.IsDefined()) {
+    y::CheckKeys(file, node, "range expectation", {"range", "name", "min", "max", "within"});
+    e.kind = Expectation::Kind::kRange;
+    e.signal = y::String(file, r, "range");
+    e.name = "range " + e.signal;
+    if (auto mn = y::Field(node, "min"); mn.IsDefined()) e.min = y::Number(file, mn, "min");
+    if (auto mx = y::Field(node, "max"); mx.IsDefined()) e.max = y::Number(file, mx, "max");
+    if (e.min > e.max) y::Fail(file, node, "range: min is above max");
+  } else if (auto o = y::Field(node, "order"); o.IsDefined()) {
+    y::CheckKeys(file, node, "order expectation", {"order", "name"});
+    e.kind = Expectation::Kind::kOrder;
+    if (!o.IsSequence() || o.size() < 2) y::Fail(file, o, "order: expected a list of at least two event names");
+    for (const auto& n : o) e.order.push_back(y::String(file, n, "order entry"));
+    e.name = "order";
+  } else {
+    y::Fail(file, node, "expectation: needs one of 'event', 'range' or 'order'");
+  }
+  if (auto n = y::Field(node, "name"); n.IsDefined()) e.name = y::String(file, n, "name");
+  if (auto a = y::Field(node, "after"); a.IsDefined()) e.after_event = y::String(file, a, "after");
+  if (auto w = y::Field(node, "within"); w.IsDefined()) std::tie(e.within_from_s, e.within_to_s) = ParseWindow(file, w);
+  if (auto oc = y::Field(node, "occurrence"); oc.IsDefined()) e.occurrence = static_cast<int>(y::Integer(file, oc, "occurrence", 1, 100000));
+  return e;
+}
+
+}  // namespace
+
+Scenario ParseScenario(const std::string& yaml_text, const std::string& file) {
+  const YAML::Node root = y::LoadText(yaml_text, file);
+  y::CheckKeys(file, root, "scenario", {"name", "duration", "seed", "actors", "sounds", "servo_script", "expect"});
+  Scenario s;
+  s.file = file;
+  s.name = std::filesystem::path(file).stem().string();
+  if (auto n = y::Field(root, "name"); n.IsDefined()) {
+    s.name = y::String(file, n, "name");
+    if (!IsIdentifier(s.name)) y::Fail(file, n, "name: use letters, digits and '_' only (it names the output folder)");
+  }
+  s.duration_s = y::NumberIn(file, y::Require(file, root, "duration", "scenario"), "duration", 0.04, kMaxDuration_s);
+  if (auto seed = y::Field(root, "seed"); seed.IsDefined()) {
+    s.seed = static_cast<std::uint64_t>(y::Integer(file, seed, "seed", 0, (1LL << 53)));
+  }
+
+  std::set<std::string> names;
+  if (auto actors = y::Field(root, "actors"); actors.IsDefined() && !actors.IsNull()) {
+    if (!actors.IsSequence()) y::Fail(file, actors, "actors: expected a list");
+    for (const auto& a : actors) {
+      ActorSpec actor = ParseActor(file, a);
+      if (!names.insert(actor.name).second) y::Fail(file, a, fmt::format("actor '{}' is declared twice", actor.name));
+      s.actors.push_back(std::move(actor));
+    }
+  }
+  if (auto sounds = y::Field(root, "sounds"); sounds.IsDefined() && !sounds.IsNull()) {
+    if (!sounds.IsSequence()) y::Fail(file, sounds, "sounds: expected a list");
+    for (const auto& n : sounds) s.sounds.push_back(ParseSound(file, n));
+  }
+  if (auto script = y::Field(root, "servo_script"); script.IsDefined() && !script.IsNull()) {
+    if (!script.IsSequence()) y::Fail(file, script, "servo_script: expected a list");
+    for (const auto& n : script) {
+      ServoKeyframe k = ParseServoKeyframe(file, n);
+      if (!s.servo_script.empty() && k.t_s < s.servo_script.back().t_s) {
+        y::Fail(file, n, fmt::format("servo_script: keyframes out of order (t = {} after t = {})", k.t_s,
+                                     s.servo_script.back().t_s));
+      }
+      s.servo_script.push_back(k);
+    }
+  }
+  if (auto expect = y::Field(root, "expect"); expect.IsDefined() && !expect.IsNull()) {
+    if (!expect.IsSequence()) y::Fail(file, expect, "expect: expected a list");
+    std::set<std::string> events;
+    for (const auto& n : expect) {
+      Expectation e = ParseExpectation(file, n);
+      if (e.after_event && !events.count(*e.after_event)) {
+        y::Fail(file, n, fmt::format("after: '{}' is not an event declared above", *e.after_event));
+      }
+      if (e.kind == Expectation::Kind::kOrder) {
+        for (const auto& name : e.order) {
+          if (!events.count(name)) y::Fail(file, n, fmt::format("order: '{}' is not an event declared above", name));
+        }
+      }
+      if (e.kind == Expectation::Kind::kEvent && !events.insert(e.name).second) {
+        y::Fail(file, n, fmt::format("event name '{}' is used twice", e.name));
+      }
+      s.expectations.push_back(std::move(e));
+    }
+  }
+  return s;
+}
+
+Scenario LoadScenario(const std::string& path) { return ParseScenario(y::ReadTextFile(path), path); }
+
+namespace {
+// index of the segment [k, k+1] that holds t, and the fraction within it
+template <typename Fn>
+auto Interpolate(const ActorSpec& a, double t_s, Fn&& value) {
+  const auto& p = a.path;
+  if (t_s <= p.front().t_s || p.size() == 1) return value(p.front());
+  if (t_s >= p.back().t_s) return value(p.back());
+  const auto it = std::upper_bound(p.begin(), p.end(), t_s, [](double t, const Keyframe& k) { return t < k.t_s; });
+  const Keyframe& k1 = *it;
+  const Keyframe& k0 = *(it - 1);
+  double u = (t_s - k0.t_s) / (k1.t_s - k0.t_s);
+  // smooth: ease in and out of every keyframe (zero velocity at keyframes)
+  if (a.interpolation == Interpolation::kSmooth) u = u * u * (3.0 - 2.0 * u);
+  return decltype(value(k0))((1.0 - u) * value(k0) + u * value(k1));
+}
+}  // namespace
+
+Eigen::Vector3d PositionAt(const ActorSpec& actor, double t_s) {
+  return Interpolate(actor, t_s, [](const Keyframe& k) -> Eigen::Vector3d { return k.pos_m; });
+}
+
+std::optional<double> YawAt(const ActorSpec& actor, double t_s) {
+  // the parser fills every keyframe's yaw when any has one
+  if (!actor.path.front().yaw_rad) return std::nullopt;
+  return Interpolate(actor, t_s, [](const Keyframe& k) -> double { return *k.yaw_rad; });
+}
+
+}  // namespace mexi

@@ -1,0 +1,61 @@
+#pragma once
+// Off-screen rendering of the two eye cameras (for Perception) and of an outside camera
+// (for videos), through MuJoCo's renderer on a headless GL context.
+
+#include <mujoco/mujoco.h>
+
+#include <memory>
+#include <opencv2/core.hpp>
+#include <string>
+
+#include "sim/gl_context.h"
+
+namespace mexi {
+
+struct RenderSettings {
+  int eye_width_px = 320;
+  int eye_height_px = 240;
+  int view_width_px = 640;   // outside camera, for videos
+  int view_height_px = 480;
+  bool shadows = false;      // about 2.3x slower in software (notes/mujoco-2.2.2.md §3)
+  bool reflections = false;
+  int multisamples = 0;      // MSAA costs about 1.8x and the eyes do not need it
+};
+
+class OffscreenRenderer {
+ public:
+  /// Sizes the model's off-screen buffer and creates MuJoCo's GL resources.
+  /// @throws std::runtime_error when the GL context or the framebuffer cannot be made.
+  OffscreenRenderer(mjModel* model, const RenderSettings& settings);
+  ~OffscreenRenderer();
+  OffscreenRenderer(const OffscreenRenderer&) = delete;
+  OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
+
+  /// Renders both eye cameras side by side in one pass and one read-back. `left` and `right`
+  /// become views (BGR, upright) into the renderer's buffer, valid until the next call.
+  void RenderEyes(const mjData* data, int left_camera_id, int right_camera_id, cv::Mat* left, cv::Mat* right);
+  /// Renders a model camera at the view size into `out` (BGR, upright; reused buffer).
+  void RenderView(const mjData* data, int camera_id, cv::Mat* out);
+  /// Re-uploads a texture after its pixels changed in the model.
+  void UploadTexture(int texture_id);
+
+  const RenderSettings& settings() const { return settings_; }
+  const std::string& gl_renderer() const { return gl_renderer_; }
+
+ private:
+  void Render(const mjData* data, int camera_id, const mjrRect& viewport);
+  void ReadBack(const mjrRect& rect, cv::Mat* bgr);
+
+  const mjModel* model_;
+  RenderSettings settings_;
+  std::unique_ptr<GlContext> gl_;
+  mjvScene scene_;
+  mjrContext context_;
+  mjvOption option_;
+  mjvCamera camera_;
+  std::string gl_renderer_;
+  cv::Mat rgb_;   // read-back buffer, rows bottom-up
+  cv::Mat eyes_;  // both eyes, BGR upright
+};
+
+}  // namespace mexi
