@@ -1,0 +1,14 @@
+mexi_add_library(mexi_behavior
+  SOURCES
+    accumulator.cc
+    behavior_factory.cc
+    behavior_system.cc
+    yaml_config.cc
+    behaviors/avoid_tux.cc
+    behaviors/expression_behavior.cc
+    behaviors/follow_face.cc
+    behaviors/follow_toy.cc
+    behaviors/look_around.cc
+    behaviors/tracking_behavior.cc
+    behaviors/turn_to_sound.cc
+  DEPS mexi_common yaml-cpp fmt::fmt)

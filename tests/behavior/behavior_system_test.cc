@@ -1,0 +1,105 @@
+#include "behavior/behavior_system.h"
+
+#include <gtest/gtest.h>
+
+#include "common/input_error.h"
+
+namespace mexi {
+namespace {
+
+BehaviorSystemConfig Parse(const std::string& text) {
+  return ParseBehaviorSystemConfig(LoadYamlText(text, "test.yaml"), YamlSource{"test.yaml"});
+}
+
+// the line of the InputError thrown by f, or -1
+template <class F>
+int ErrorLine(F f, std::string* message = nullptr) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    if (message) *message = e.what();
+    return e.line();
+  }
+  return -1;
+}
+
+GTEST_TEST(BehaviorSystem, LoadsTheShippedConfig) {
+  const BehaviorSystem dut(LoadBehaviorSystemConfig(MEXI_SOURCE_DIR "/config/behavior.yaml"));
+  const std::vector<std::string> expected = {"LookAround", "FollowFace", "FollowToy", "TurnToSound",
+                                             "AvoidTux", "Smile", "LookSad", "LookAngry",
+                                             "LookDisgusted", "Neutral"};
+  EXPECT_EQ(dut.Names(), expected);
+  EXPECT_EQ(dut.gain(*dut.Find("LookAround")), 1.0);
+  EXPECT_EQ(dut.behavior(*dut.Find("FollowFace")).primary_mode(), VoteMode::kCompetitive);
+  EXPECT_EQ(dut.behavior(*dut.Find("Smile")).primary_mode(), VoteMode::kCooperative);
+  EXPECT_FALSE(dut.Find("Nobody").has_value());
+}
+
+GTEST_TEST(BehaviorSystem, ErrorsNameTheLine) {
+  std::string message;
+  EXPECT_EQ(ErrorLine([] { BehaviorSystem(Parse("behaviors:\n  - name: Foo\n")); }, &message), 2);
+  EXPECT_NE(message.find("unknown behaviour type 'Foo'"), std::string::npos) << message;
+  EXPECT_EQ(ErrorLine([] {
+              Parse("behaviors:\n  - name: Neutral\n    gain: 1.5\n");
+            }, &message), 3);
+  EXPECT_NE(message.find("gain"), std::string::npos) << message;
+  EXPECT_EQ(ErrorLine([] {
+              BehaviorSystem(Parse("behaviors:\n  - name: Neutral\n    pose: {mouth_upper_left: 0.1}\n"
+                                   "    voet: 0.3\n"));
+            }, &message), 4);
+  EXPECT_NE(message.find("unknown key 'voet'"), std::string::npos) << message;
+  EXPECT_EQ(ErrorLine([] {
+              BehaviorSystem(Parse("behaviors:\n  - name: Neutral\n    pose: {mouth_middle: 0.1}\n"));
+            }, &message), 3);
+  EXPECT_NE(message.find("unknown servo 'mouth_middle'"), std::string::npos) << message;
+  EXPECT_EQ(ErrorLine([] {
+              Parse("behaviors:\n  - name: Neutral\n  - name: Neutral\n");
+            }, &message), 3);
+  EXPECT_EQ(ErrorLine([] { Parse("behaviours: []\n"); }, &message), 1);
+}
+
+GTEST_TEST(BehaviorSystem, TwoInstancesOfOneTypeAndGainClamping) {
+  BehaviorSystem dut(Parse(R"(behaviors:
+  - {name: Calm, type: Neutral, gain: 0.5, pose: {mouth_upper_left: 0.1}}
+  - {name: Grin, type: Smile, gain: 0.0, pose: {mouth_upper_left: 0.4}}
+)"));
+  EXPECT_EQ(dut.size(), 2u);
+  EXPECT_EQ(dut.name(1), "Grin");
+  dut.set_gain(1, 3.0);
+  EXPECT_EQ(dut.gain(1), 1.0);
+  PerceptFrame frame;
+  BehaviorInput in;
+  in.percepts = &frame;
+  dut.Tick(in);
+  EXPECT_EQ(dut.commands().target_rad[Index(Servo::kMouthUpperLeft)], 0.4);
+  EXPECT_EQ(dut.influence()[1], 1.0 / 1.5);
+  EXPECT_EQ(dut.max_weight()[0], 0.5);
+}
+
+// a scripted stand-in swapped in by type name, as BT.CPP's substitution rules do
+class ScriptedNeck final : public Behavior {
+ public:
+  explicit ScriptedNeck(const BehaviorSpec& spec) : Behavior(spec.name) {}
+  VoteMode primary_mode() const override { return VoteMode::kCompetitive; }
+
+ protected:
+  void Compute(const BehaviorInput& in, BehaviorOutput* out) override {
+    out->servo[Index(Servo::kNeckPan)] = {0.01 * in.t_s, 1.0, VoteMode::kCompetitive, 2.0};
+  }
+};
+
+GTEST_TEST(BehaviorSystem, FactorySubstitutesABehaviour) {
+  BehaviorFactory factory = MakeDefaultBehaviorFactory();
+  factory.Register<ScriptedNeck>("FollowFace");
+  BehaviorSystem dut(LoadBehaviorSystemConfig(MEXI_SOURCE_DIR "/config/behavior.yaml"), factory);
+  PerceptFrame frame;
+  BehaviorInput in;
+  in.percepts = &frame;
+  in.t_s = 20.0;
+  dut.Tick(in);
+  EXPECT_EQ(dut.commands().target_rad[Index(Servo::kNeckPan)], 0.2);
+  EXPECT_EQ(dut.influence()[*dut.Find("FollowFace")], 1.0);
+}
+
+}  // namespace
+}  // namespace mexi
