@@ -50,13 +50,21 @@ void FaceDetector::Detect(const cv::Mat& bgr, const std::vector<Region>& regions
         cv::Rect(r.x_min - gx, r.y_min - gy, r.width_px() + 2 * gx, r.height_px() + 2 * gy) &
         image;
     cv::cvtColor(bgr(c.search_roi), grey_, cv::COLOR_BGR2GRAY);
-    template_.SetImage(grey_);
+    // far faces are a few pixels wide: scale the cut-out up so template cells stay >= 1 px
+    const double k = std::max(1.0, static_cast<double>(cc.upsample_to_px) / r.width_px());
+    const cv::Mat* search = &grey_;
+    if (k > 1.0) {
+      cv::resize(grey_, scaled_, cv::Size(), k, k, cv::INTER_LINEAR);
+      search = &scaled_;
+    }
+    template_.SetImage(*search);
     const double min_width =
-        std::max(config_.ratio_template.min_window_fraction * r.width_px(),
+        std::max(config_.ratio_template.min_window_fraction * r.width_px() * k,
                  config_.ratio_template.min_cell_px * kTemplateCols);
-    c.match = template_.Search(cv::Rect(0, 0, grey_.cols, grey_.rows), min_width);
-    c.match.x_px += c.search_roi.x;
-    c.match.y_px += c.search_roi.y;
+    c.match = template_.Search(cv::Rect(0, 0, search->cols, search->rows), min_width);
+    c.match.x_px = c.match.x_px / k + c.search_roi.x;
+    c.match.y_px = c.match.y_px / k + c.search_roi.y;
+    c.match.cell_px /= k;
     c.verdict = c.match.accepted ? CandidateVerdict::kFace : CandidateVerdict::kRejected;
     if (c.match.valid) {
       c.distance_m = DistanceM(c.match.width_px(), focal_px);

@@ -38,9 +38,10 @@ class FaceDetector {
   /// Searches a grey image inside `roi` (no skin step): the best template window.
   TemplateMatch SearchGrey(const cv::Mat& grey, const cv::Rect& roi, double min_width_px);
 
-  /// Pinhole distance of a face whose template window is `width_px` wide.
+  /// Pinhole distance of a face whose template window is `width_px` wide; the window spans
+  /// window_fraction of the face's width_m.
   double DistanceM(double width_px, double focal_px) const {
-    return focal_px * config_.width_m / width_px;
+    return focal_px * config_.width_m * config_.window_fraction / width_px;
   }
 
   /// Shape checks only.
@@ -52,7 +53,8 @@ class FaceDetector {
  private:
   FaceConfig config_;
   RatioTemplate template_;
-  cv::Mat grey_;  // reused cut-out buffer
+  cv::Mat grey_;  // reused cut-out buffers
+  cv::Mat scaled_;
 };
 
 }  // namespace mexi

@@ -198,22 +198,30 @@ void ReadColorClasses(const Reader& r, const YAML::Node& n, PerceptionConfig* c)
 
 void ReadFace(const Reader& r, const YAML::Node& n, FaceConfig* f) {
   r.RequireMap(n, "face");
-  r.CheckKeys(n, "face", {"candidate", "template", "width_m", "strength", "max_faces"});
+  r.CheckKeys(n, "face", {"candidate", "template", "width_m", "window_fraction", "strength",
+                          "max_faces"});
   r.Get(n, "width_m", &f->width_m);
   r.Check(f->width_m > 0, n["width_m"], "face width_m must be > 0");
+  r.Get(n, "window_fraction", &f->window_fraction);
+  r.Check(f->window_fraction > 0 && f->window_fraction <= 2, n["window_fraction"],
+          "window_fraction must be in (0, 2]");
   r.Get(n, "max_faces", &f->max_faces);
   r.Check(f->max_faces >= 1, n["max_faces"], "max_faces must be >= 1");
   ReadStrength(r, n["strength"], &f->strength);
   if (const YAML::Node c = n["candidate"]; c.IsDefined()) {
     r.RequireMap(c, "face.candidate");
     r.CheckKeys(c, "face.candidate",
-                {"min_area_px", "min_width_px", "max_axis_ratio", "min_fill", "slack"});
+                {"min_area_px", "min_width_px", "max_axis_ratio", "min_fill", "slack",
+                 "upsample_to_px"});
     auto& k = f->candidate;
     r.Get(c, "min_area_px", &k.min_area_px);
     r.Get(c, "min_width_px", &k.min_width_px);
     r.Get(c, "max_axis_ratio", &k.max_axis_ratio);
     r.Get(c, "min_fill", &k.min_fill);
     r.Get(c, "slack", &k.slack);
+    r.Get(c, "upsample_to_px", &k.upsample_to_px);
+    r.Check(k.upsample_to_px >= 0 && k.upsample_to_px <= 512, c["upsample_to_px"],
+            "upsample_to_px must be in [0, 512]");
     r.Check(k.max_axis_ratio >= 1.0, c, "max_axis_ratio must be >= 1");
     r.Check(k.min_fill >= 0 && k.min_fill <= 1, c, "min_fill must be in [0, 1]");
     r.Check(k.slack >= 0 && k.slack <= 2, c, "slack must be in [0, 2]");

@@ -52,6 +52,7 @@ struct FaceCandidateConfig {
   double max_axis_ratio = 2.2;   // semi-major / semi-minor
   double min_fill = 0.40;        // area / bbox area
   double slack = 0.25;           // cut-out = bbox grown by this fraction on each side
+  int upsample_to_px = 48;       // smaller skin regions are scaled up to this width first
 };
 
 /// A relation of the ratio template: mean(bright) > ratio_threshold * mean(dark).
@@ -82,7 +83,8 @@ struct StrengthMapping {
 struct FaceConfig {
   FaceCandidateConfig candidate;
   RatioTemplateConfig ratio_template;
-  double width_m = 0.15;  // real face width that the template window spans
+  double width_m = 0.15;  // real face width (cheek to cheek; the twin's face pictures)
+  double window_fraction = 0.62;  // template window width / face width (measured)
   StrengthMapping strength{0.5, 3.0};
   int max_faces = 4;      // per eye, strongest kept
 };

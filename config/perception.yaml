@@ -1,0 +1,122 @@
+# Perception (SPEC §4, docs/perception.md). Every threshold of the tower lives here; the
+# built-in defaults (DefaultPerceptionConfig) equal this file. Unknown keys are errors.
+
+camera:                 # the eye cameras; the focal length follows the frame height
+  width_px: 320
+  height_px: 240
+  fovy_deg: 60
+
+# Colour classes, tried in this order (the first that holds wins). A class holds when all of
+# its rules hold. Spaces: ycrcb (Y, Cr, Cb 0..255), hsv (H deg 0..360, wraps if min > max;
+# S, V 0..1), rg (r = R/sum, g = G/sum, sum = R+G+B 0..765), rgb (0..255).
+# skin, toy_a, toy_b, tux_black, tux_white and tux_yellow are required names.
+color_classes:
+  - name: tux_yellow          # beak and feet; before skin so yellow never counts as skin
+    space: hsv
+    min: [40, 0.55, 0.45]
+    max: [70, 1.0, 1.0]
+    draw_bgr: [0, 255, 255]
+  - name: toy_a               # the toy's first ball: blue
+    space: hsv
+    min: [200, 0.45, 0.2]
+    max: [250, 1.0, 1.0]
+    draw_bgr: [255, 0, 0]
+  - name: toy_b               # the toy's second ball: green
+    space: hsv
+    min: [90, 0.45, 0.2]
+    max: [150, 1.0, 1.0]
+    draw_bgr: [0, 200, 0]
+  - name: skin                # Chai & Ngan YCrCb box with a luminance gate, AND normalised rg
+    rules:
+      - {space: ycrcb, min: [50, 133, 77], max: [240, 173, 127]}
+      - {space: rg, min: [0.36, 0.28, 90], max: [0.465, 0.363, 765]}
+    draw_bgr: [180, 105, 255]
+  - name: tux_black
+    space: hsv
+    min: [0, 0.0, 0.0]
+    max: [360, 1.0, 0.18]
+    draw_bgr: [90, 90, 90]
+  - name: tux_white
+    space: hsv
+    min: [0, 0.0, 0.85]
+    max: [360, 0.12, 1.0]
+    draw_bgr: [255, 255, 255]
+
+segmentation:
+  min_area_px: 12       # smaller regions are dropped
+  connectivity: 8       # 4 or 8
+  max_regions: 1024     # the largest kept
+
+face:
+  width_m: 0.15         # real face width, cheek to cheek (the twin's face pictures)
+  window_fraction: 0.62 # template window width / face width, measured on the astronaut crop
+  max_faces: 4          # per eye
+  strength: {near_m: 0.5, far_m: 3.0}   # 1 at <= near_m, linear to 0 at far_m
+  candidate:            # shape checks on a skin region before the template looks
+    min_area_px: 40
+    min_width_px: 10
+    max_axis_ratio: 2.2 # ellipse semi-major / semi-minor
+    min_fill: 0.40      # area / bbox area
+    slack: 0.25         # the cut-out: bbox grown by this fraction on each side
+    upsample_to_px: 48  # narrower skin regions are scaled up to this width before the search
+  template:
+    ratio_threshold: 1.1
+    accept_score: 0.8   # weighted fraction of satisfied relations
+    scale_step: 1.1
+    min_cell_px: 1.0    # window 14 x 16 cells
+    min_window_fraction: 0.4   # window width >= this * skin bbox width
+    position_steps: 12  # position step = window width / 12
+    group_weights: [1, 2, 3, 4]   # weight of groups 1..4
+    relations:          # [bright, dark, group]: mean(bright) > ratio_threshold * mean(dark)
+      - [L_forehead, L_eye, 4]
+      - [R_forehead, R_eye, 4]
+      - [L_temple, L_eye, 1]
+      - [R_temple, R_eye, 1]
+      - [nose_bridge, L_eye, 3]
+      - [nose_bridge, R_eye, 3]
+      - [L_cheek, L_eye, 2]
+      - [R_cheek, R_eye, 2]
+      - [nose_tip, mouth, 3]
+      - [L_cheek, mouth, 2]
+      - [R_cheek, mouth, 2]
+      - [M_forehead, L_eye, 4]
+      - [M_forehead, R_eye, 4]
+      - [nose_tip, L_eye, 2]
+      - [nose_tip, R_eye, 2]
+      - [chin, mouth, 1]
+      - [L_jaw, mouth, 1]
+      - [R_jaw, mouth, 1]
+      - [upper_lip, mouth, 3]
+      - [M_forehead, mouth, 3]
+      - [nose_bridge, mouth, 3]
+      - [L_forehead, mouth, 3]
+      - [R_forehead, mouth, 3]
+
+toy:                    # two touching balls, toy_a and toy_b
+  ball_diameter_m: 0.07
+  min_roundness: 0.6    # semi-minor / semi-major of each ball
+  max_area_ratio: 2.5
+  touch_tolerance: 0.3  # centre distance = (rA + rB) * (1 +- 0.3)
+  min_area_px: 12
+  strength: {near_m: 0.3, far_m: 3.0}
+
+tux:
+  height_m: 0.35        # body height (black + belly)
+  min_black_area_px: 40
+  min_white_fraction: 0.05
+  max_white_fraction: 1.2
+  max_white_offset: 0.35
+  yellow_margin: 0.25
+  min_yellow_area_px: 4
+  strength: {near_m: 0.5, far_m: 3.5}
+
+sound:                  # head frame: +x forward, +y left, +z up
+  left_mic_m: [0.0, 0.08, 0.0]
+  right_mic_m: [0.0, -0.08, 0.0]
+  min_distance_m: 0.1
+  head_shadow: 0.5
+  full_scale: 1.0       # mic level giving strength 1 (loudness 1 at 1 m, facing the mic)
+  min_strength: 0.02
+
+fusion:
+  max_angle_deg: 10     # one object when the eyes' directions differ less

@@ -1,0 +1,149 @@
+#include "perception/face_detector.h"
+
+#include <cstdio>
+#include <filesystem>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "perception/haar_face_detector.h"
+#include "perception/perception.h"
+#include "perception/test_util.h"
+
+namespace mexi {
+namespace {
+
+double Iou(const cv::Rect2d& a, const cv::Rect2d& b) {
+  const double i = (a & b).area();
+  return i / (a.area() + b.area() - i);
+}
+
+TEST(FaceDetectorTest, AstronautFaceFoundNearTheHaarBox) {
+  const cv::Mat img = cv::imread(test::kAstronautPath, cv::IMREAD_COLOR);
+  if (img.empty()) GTEST_SKIP() << test::kAstronautPath << " missing (python3-skimage)";
+  Perception perception(LoadPerceptionConfig(test::SourcePath("config/perception.yaml")));
+  EyeResult r;
+  perception.ProcessEye(img, Eye::kLeft, &r);
+  const cv::Rect2d haar(177, 67, 93, 93);
+  int faces = 0;
+  for (const auto& c : r.face_candidates) {
+    if (c.verdict == CandidateVerdict::kTooSmall) continue;
+    std::printf("candidate box %d,%d %dx%d verdict %d score %.2f window %.0f,%.0f %.0fx%.0f\n",
+                c.region_box.x, c.region_box.y, c.region_box.width, c.region_box.height,
+                static_cast<int>(c.verdict), c.match.score, c.match.x_px, c.match.y_px,
+                c.match.width_px(), c.match.height_px());
+  }
+  for (const Percept& p : r.percepts) {
+    if (p.type != PerceptType::kFace) continue;
+    ++faces;
+    const cv::Rect2d box(p.box_x, p.box_y, p.box_w, p.box_h);
+    // the window centre lies in the Haar box and the boxes overlap well
+    EXPECT_TRUE(haar.contains(cv::Point2d(p.image_x_px, p.image_y_px)));
+    EXPECT_GT(Iou(box, haar), 0.4);
+  }
+  EXPECT_EQ(faces, 1);
+  cv::Mat overlay = img.clone();
+  DrawOverlay(overlay, r);
+  cv::imwrite(std::string(MEXI_BINARY_DIR) + "/astronaut_overlay.png", overlay);
+}
+
+TEST(FaceDetectorTest, HaarPeerFindsTheAstronaut) {
+  const cv::Mat img = cv::imread(test::kAstronautPath, cv::IMREAD_COLOR);
+  HaarFaceDetector haar;
+  if (img.empty() || !haar.loaded()) GTEST_SKIP() << "astronaut.png or the Haar cascade missing";
+  const auto faces = haar.Detect(img);
+  ASSERT_EQ(faces.size(), 1u);
+  EXPECT_NEAR(faces[0].x, 177, 3);
+  EXPECT_NEAR(faces[0].y, 67, 3);
+  EXPECT_NEAR(faces[0].width, 93, 4);
+}
+
+TEST(FaceDetectorTest, DistanceFromWindowWidthByPinhole) {
+  FaceConfig config;
+  FaceDetector d(config);
+  CameraIntrinsics cam;  // 320 x 240, 60 deg
+  const double f = cam.FocalPx();
+  EXPECT_NEAR(f, 120.0 / std::tan(M_PI / 6), 1e-9);
+  // a 0.15 m face 1 m away is f * 0.15 px wide
+  const double w = 0.15 * config.window_fraction;  // the window spans part of the face
+  EXPECT_NEAR(d.DistanceM(f * w, f), 1.0, 1e-12);
+  EXPECT_NEAR(d.DistanceM(f * w / 2, f), 2.0, 1e-12);
+  // strength: 1 up to 0.5 m, 0 from 3 m, linear between
+  EXPECT_EQ(config.strength.Strength(0.3), 1.0);
+  EXPECT_EQ(config.strength.Strength(3.5), 0.0);
+  EXPECT_NEAR(config.strength.Strength(1.75), 0.5, 1e-12);
+}
+
+TEST(FaceDetectorTest, OrangeDiscIsNoFace) {
+  // a skin-coloured disc passes the colour rule and the shape checks; the template refuses it
+  PerceptionConfig config = DefaultPerceptionConfig();
+  Perception p(config);
+  cv::Mat img(240, 320, CV_8UC3, test::kBackground);
+  cv::circle(img, cv::Point(160, 120), 30, test::kSkin, cv::FILLED);
+  EyeResult r;
+  p.ProcessEye(img, Eye::kLeft, &r);
+  ASSERT_FALSE(r.face_candidates.empty());
+  EXPECT_EQ(r.face_candidates[0].verdict, CandidateVerdict::kRejected);
+  EXPECT_TRUE(r.percepts.empty());
+}
+
+}  // namespace
+}  // namespace mexi
+
+namespace mexi {
+namespace {
+
+// the astronaut's face as the twin shows it: a picture 0.15 m across, cropped to the face
+const cv::Rect kAstronautFaceCrop(180, 62, 90, 104);  // tools/extract_faces.py
+
+TEST(FaceDetectorTest, WindowSpansTheConfiguredFractionOfTheFace) {
+  const cv::Mat img = cv::imread(test::kAstronautPath, cv::IMREAD_COLOR);
+  if (img.empty()) GTEST_SKIP() << "astronaut.png missing";
+  const cv::Mat face = img(kAstronautFaceCrop);
+  cv::Mat grey;
+  cv::cvtColor(face, grey, cv::COLOR_BGR2GRAY);
+  FaceConfig config;
+  FaceDetector d(config);
+  const TemplateMatch m = d.SearchGrey(grey, cv::Rect(0, 0, grey.cols, grey.rows),
+                                       config.ratio_template.min_window_fraction * grey.cols);
+  ASSERT_TRUE(m.accepted);
+  const double fraction = m.width_px() / face.cols;
+  std::printf("astronaut crop: window %.1f px of %d px = %.3f, score %.2f\n", m.width_px(),
+              face.cols, fraction, m.score);
+  EXPECT_NEAR(fraction, config.window_fraction, 0.08);
+}
+
+// the face picture pasted into an eye image at the size a 0.15 m face has at distance_m
+TEST(FaceDetectorTest, DistanceOfAScaledFacePicture) {
+  const cv::Mat img = cv::imread(test::kAstronautPath, cv::IMREAD_COLOR);
+  if (img.empty()) GTEST_SKIP() << "astronaut.png missing";
+  Perception perception(DefaultPerceptionConfig());
+  const double f = perception.config().camera.FocalPx();
+  for (double distance_m : {0.5, 0.8, 1.2, 1.6, 2.0, 2.5}) {
+    const int w = static_cast<int>(std::lround(f * 0.15 / distance_m));
+    const int h = static_cast<int>(std::lround(w * 104.0 / 90.0));
+    cv::Mat eye(240, 320, CV_8UC3, cv::Scalar(90, 110, 100));
+    cv::Mat face;
+    cv::resize(img(kAstronautFaceCrop), face, cv::Size(w, h), 0, 0, cv::INTER_AREA);
+    const cv::Rect where(150 - w / 2, 110 - h / 2, w, h);
+    face.copyTo(eye(where));
+    EyeResult r;
+    perception.ProcessEye(eye, Eye::kLeft, &r);
+    const Percept* best = nullptr;
+    for (const auto& p : r.percepts) {
+      if (p.type == PerceptType::kFace && (!best || p.strength > best->strength)) best = &p;
+    }
+    ASSERT_NE(best, nullptr) << distance_m << " m, face " << w << " px";
+    std::printf("face at %.2f m (%d px): distance %.2f m, strength %.2f\n", distance_m, w,
+                best->distance_m, best->strength);
+    EXPECT_NEAR(best->distance_m, distance_m, 0.2 * distance_m);
+    EXPECT_TRUE(where.contains(cv::Point(static_cast<int>(best->image_x_px),
+                                         static_cast<int>(best->image_y_px))));
+    EXPECT_NEAR(best->strength, perception.config().face.strength.Strength(best->distance_m),
+                1e-12);
+  }
+}
+
+}  // namespace
+}  // namespace mexi
