@@ -1,0 +1,102 @@
+#pragma once
+// Immutable parameters of the Emotion Engine (SPEC §6, paper §5), loaded from
+// config/emotion.yaml. Behaviour names are resolved against the Behavior System when the
+// engine is built.
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "behavior/yaml_config.h"
+#include "perception/percept.h"
+
+namespace mexi {
+
+struct EmotionParams {
+  /// An emotion, strength in [0, 1].
+  struct Emotion {
+    std::string name;
+    double initial = 0.0;
+    double threshold = 1.0;          // at/above: its behaviours' gains are set to gain_on
+    double gain_on = 1.0;
+    double gain_fall_per_s = 0.25;   // below threshold: gains fall to 0 at this rate
+    double decay_per_s = 0.1;        // negative excitation once switched on by Evaluation
+    double base_decay_per_s = 0.0;   // negative excitation that is always on
+    std::vector<std::string> behaviors;  // show it; their dominance switches decay on
+    int line = 0;
+  };
+
+  /// A homeostatic drive, strength in [-1, 1] (0 = homeostasis).
+  struct Drive {
+    std::string name;
+    double initial = 0.0;
+    double excitation_per_s = 0.02;     // positive time-triggered excitation
+    double upper_threshold = 0.0;       // at/above: satisfying gains rise
+    double lower_threshold = 0.0;       // at/below: satisfying gains fall
+    double satisfaction_per_s = 0.1;    // decrease while a satisfying behaviour dominates
+    double gain_rise_per_s = 0.1;
+    double gain_fall_per_s = 0.1;
+    int priority = 1;                   // 1 = most important; unique
+    std::vector<std::string> satisfied_by;
+    int line = 0;
+  };
+
+  /// The exploratory drive: keeps its behaviours' gain constant; reported as a strength.
+  struct Exploration {
+    std::string name = "exploration";
+    std::vector<std::string> behaviors;
+    double gain = 1.0;
+    int line = 0;
+  };
+
+  enum class StimulusKind { kPercept, kPerceptAbsent, kDominanceStart, kDriveAbove, kDriveBelow };
+
+  /// A rule that raises (rate_per_s) or sets (set_to) an emotion.
+  struct Stimulus {
+    StimulusKind kind = StimulusKind::kPercept;
+    std::string emotion;
+    // percept / percept_absent: "present" = strongest percept of the type has
+    // strength >= min_strength (and distance_m <= max_distance_m when given)
+    PerceptType percept = PerceptType::kFace;
+    double min_strength = 0.0;
+    double max_distance_m = std::numeric_limits<double>::infinity();
+    std::string behavior;   // dominance_start
+    std::string drive;      // drive_above / drive_below
+    double level = 0.0;     // drive_above: drive >= level; drive_below: drive <= level
+    double after_s = 0.0;   // the condition must have held this long
+    double rate_per_s = 0.0;                                  // while it holds, or
+    double set_to = std::numeric_limits<double>::quiet_NaN();  // once when it starts to hold
+    int line = 0;
+  };
+
+  /// d(to)/dt += rate_per_s * strength(from): negative inhibits, positive enforces.
+  struct Interdependency {
+    std::string from;
+    std::string to;
+    double rate_per_s = 0.0;
+    int line = 0;
+  };
+
+  /// Evaluation: when a behaviour dominates the actions performed.
+  struct Dominance {
+    double competitive_influence = 1.0;  // competitive behaviours: I >= this (i.e. 1)
+    double cooperative_influence = 0.5;  // cooperative behaviours: I >= this
+  };
+
+  std::string file;  // for errors at construction
+  Dominance dominance;
+  std::vector<Emotion> emotions;
+  std::vector<Drive> drives;
+  Exploration exploration;
+  std::vector<Stimulus> stimuli;
+  std::vector<Interdependency> interdependencies;
+};
+
+/// Parses the root of an emotion.yaml document. @throws InputError with the line.
+EmotionParams ParseEmotionParams(const YAML::Node& root, const YamlSource& source);
+/// Loads and parses an emotion.yaml file. @throws InputError.
+EmotionParams LoadEmotionParams(const std::string& path);
+
+}  // namespace mexi

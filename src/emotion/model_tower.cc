@@ -1,0 +1,28 @@
+#include "emotion/model_tower.h"
+
+namespace mexi {
+
+ModelTower::ModelTower(const BehaviorSystemConfig& behaviors, EmotionParams emotions,
+                       const BehaviorFactory& factory)
+    : behaviors_(behaviors, factory), emotions_(std::move(emotions), behaviors_) {}
+
+std::unique_ptr<ModelTower> ModelTower::FromFiles(const std::string& behavior_yaml,
+                                                  const std::string& emotion_yaml) {
+  return std::make_unique<ModelTower>(LoadBehaviorSystemConfig(behavior_yaml),
+                                      LoadEmotionParams(emotion_yaml));
+}
+
+const ServoCommands& ModelTower::Tick(double t_s, double dt_s, const PerceptFrame& percepts,
+                                      const ServoStates& states) {
+  input_.t_s = t_s;
+  input_.dt_s = dt_s;
+  input_.percepts = &percepts;
+  input_.position_rad = states.position_rad;
+  behaviors_.Tick(input_);
+  emotions_.Update(t_s, dt_s, percepts,
+                   BehaviorFeedback{behaviors_.influence(), behaviors_.max_vote()},
+                   behaviors_.mutable_gains());
+  return behaviors_.commands();
+}
+
+}  // namespace mexi

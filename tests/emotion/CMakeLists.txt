@@ -1,0 +1,6 @@
+mexi_add_test(emotion_test
+  SOURCES
+    emotion_engine_test.cc
+    emotion_params_test.cc
+    model_tower_test.cc
+  DEPS mexi_emotion mexi_behavior)

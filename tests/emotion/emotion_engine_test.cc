@@ -1,0 +1,271 @@
+#include "emotion/emotion_engine.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace mexi {
+namespace {
+
+constexpr double kDt = 0.04;
+constexpr double kTol = 1e-12;
+
+// behaviours: 0 LookAround (coop), 1 FollowFace (comp), 2 FollowToy (comp), 3 Smile (coop),
+// 4 LookSad (coop)
+const std::vector<BehaviorInfo> kBehaviors = {{"LookAround", VoteMode::kCooperative},
+                                              {"FollowFace", VoteMode::kCompetitive},
+                                              {"FollowToy", VoteMode::kCompetitive},
+                                              {"Smile", VoteMode::kCooperative},
+                                              {"LookSad", VoteMode::kCooperative}};
+
+// the engine with scripted influences, votes and percepts
+struct Rig {
+  explicit Rig(const std::string& yaml)
+      : dut(ParseEmotionParams(LoadYamlText(yaml, "t.yaml"), YamlSource{"t.yaml"}), kBehaviors) {}
+
+  void Step(int ticks = 1) {
+    for (int k = 0; k < ticks; ++k) {
+      t_s += kDt;
+      dut.Update(t_s, kDt, frame, BehaviorFeedback{influence, vote}, gains);
+    }
+  }
+
+  EmotionEngine dut;
+  double t_s = 0.0;
+  std::vector<double> gains = std::vector<double>(5, 0.5);
+  std::vector<double> influence = std::vector<double>(5, 0.0);
+  std::vector<double> vote = std::vector<double>(5, 0.0);
+  PerceptFrame frame;
+};
+
+const char* kOneDrive = R"(
+emotions: [{name: joy, threshold: 1.0, decay_per_s: 0.1, gain_fall_per_s: 0.25, behaviors: [Smile]}]
+drives:
+  - {name: communication, initial: 0.0, excitation_per_s: 0.02, satisfaction_per_s: 0.1,
+     upper_threshold: 0.0, lower_threshold: 0.0, gain_rise_per_s: 0.1, gain_fall_per_s: 0.2,
+     priority: 1, satisfied_by: [FollowFace]}
+exploration: {behaviors: [LookAround], gain: 1.0}
+stimuli:
+  - {emotion: joy, on: dominance_start, behavior: FollowFace, set_to: 1.0}
+)";
+
+GTEST_TEST(EmotionEngine, DriveExcitationAndSatisfaction) {
+  Rig rig(kOneDrive);
+  EXPECT_EQ(rig.dut.drive(0), 0.0);
+  rig.Step(10);
+  EXPECT_NEAR(rig.dut.drive(0), 10 * 0.02 * kDt, kTol);
+  EXPECT_EQ(rig.dut.exploration(), 1.0);
+  EXPECT_EQ(rig.gains[0], 1.0);  // exploration keeps LookAround at its gain
+  // competitive: an influence just under 1 does not dominate
+  rig.influence[1] = 0.999;
+  rig.Step(5);
+  EXPECT_NEAR(rig.dut.drive(0), 15 * 0.02 * kDt, kTol);
+  EXPECT_FALSE(rig.dut.state().dominates[1]);
+  // influence 1: drive falls by (0.1 - 0.02) per second
+  rig.influence[1] = 1.0;
+  rig.Step(5);
+  EXPECT_NEAR(rig.dut.drive(0), 15 * 0.02 * kDt - 5 * 0.08 * kDt, kTol);
+  EXPECT_TRUE(rig.dut.state().drive_satisfied[0]);
+  EXPECT_EQ(rig.dut.exploration(), 0.0);
+  // clamped at -1
+  rig.Step(2000);
+  EXPECT_EQ(rig.dut.drive(0), -1.0);
+}
+
+GTEST_TEST(EmotionEngine, GainsFollowTheDriveThresholds) {
+  Rig rig(kOneDrive);
+  rig.Step();  // drive 0.0008 >= upper 0: rises by 0.1 * 0.04
+  EXPECT_NEAR(rig.gains[1], 0.5 + 0.004, kTol);
+  EXPECT_EQ(rig.dut.state().trend[0], GainTrend::kRising);
+  rig.Step(200);
+  EXPECT_EQ(rig.gains[1], 1.0);  // clamped
+  // satisfied until below 0: then falls by 0.2 * 0.04 per tick
+  rig.influence[1] = 1.0;
+  const double d0 = rig.dut.drive(0);
+  const int ticks_to_zero = static_cast<int>(std::floor(d0 / (0.08 * kDt))) + 1;
+  rig.Step(ticks_to_zero);
+  EXPECT_LT(rig.dut.drive(0), 0.0);
+  EXPECT_NEAR(rig.gains[1], 1.0 - 0.2 * kDt, kTol);
+  EXPECT_EQ(rig.dut.state().trend[0], GainTrend::kFalling);
+  rig.Step(1000);
+  EXPECT_EQ(rig.gains[1], 0.0);
+}
+
+GTEST_TEST(EmotionEngine, HysteresisBandHoldsTheGain) {
+  Rig rig(R"(
+emotions: []
+drives:
+  - {name: communication, initial: -0.1, excitation_per_s: 0.0, upper_threshold: 0.2,
+     lower_threshold: -0.2, priority: 1, satisfied_by: [FollowFace]}
+)");
+  rig.Step(10);
+  EXPECT_EQ(rig.gains[1], 0.5);
+  EXPECT_EQ(rig.dut.state().trend[0], GainTrend::kHolding);
+}
+
+const char* kTwoDrives = R"(
+emotions: []
+drives:
+  - {name: communication, initial: 0.5, excitation_per_s: 0.0, gain_rise_per_s: 0.1,
+     gain_fall_per_s: 0.3, priority: 1, satisfied_by: [FollowFace]}
+  - {name: playing, initial: 0.5, excitation_per_s: 0.0, gain_rise_per_s: 0.1,
+     gain_fall_per_s: 0.3, priority: 2, satisfied_by: [FollowToy]}
+)";
+
+GTEST_TEST(EmotionEngine, PriorityResolvesConflictsBetweenDrives) {
+  Rig rig(kTwoDrives);
+  // no face, a toy: no conflict, playing's gain rises, communication's too (nothing to do)
+  rig.vote[2] = 0.7;
+  rig.Step();
+  EXPECT_NEAR(rig.gains[1], 0.504, kTol);
+  EXPECT_NEAR(rig.gains[2], 0.504, kTol);
+  // face and toy: both needy and actionable -> communication (priority 1) rises, playing yields
+  rig.vote[1] = 0.6;
+  rig.Step();
+  EXPECT_NEAR(rig.gains[1], 0.508, kTol);
+  EXPECT_NEAR(rig.gains[2], 0.504 - 0.3 * kDt, kTol);
+  EXPECT_EQ(rig.dut.state().trend[1], GainTrend::kFalling);
+  EXPECT_EQ(rig.dut.state().trend[0], GainTrend::kRising);
+}
+
+GTEST_TEST(EmotionEngine, SwappedPrioritiesSwapTheWinner) {
+  std::string yaml = kTwoDrives;
+  yaml.replace(yaml.find("priority: 1"), 11, "priority: 3");
+  Rig rig(yaml);
+  rig.vote[1] = 0.6;
+  rig.vote[2] = 0.7;
+  rig.Step();
+  EXPECT_NEAR(rig.gains[1], 0.5 - 0.3 * kDt, kTol);
+  EXPECT_NEAR(rig.gains[2], 0.504, kTol);
+}
+
+GTEST_TEST(EmotionEngine, JoyIsSetWhenFollowFaceStartsToDominate) {
+  Rig rig(kOneDrive);
+  rig.gains[3] = 0.0;
+  rig.Step();
+  EXPECT_EQ(rig.dut.emotion(0), 0.0);
+  EXPECT_EQ(rig.gains[3], 0.0);
+  rig.influence[1] = 1.0;
+  rig.Step();
+  EXPECT_EQ(rig.dut.emotion(0), 1.0);  // threshold 1 reached: Smile's gain set to 1
+  EXPECT_EQ(rig.gains[3], 1.0);
+  // Smile does not dominate yet: no decay
+  rig.Step(3);
+  EXPECT_EQ(rig.dut.emotion(0), 1.0);
+  EXPECT_EQ(rig.gains[3], 1.0);
+  // Smile dominates (cooperative, influence >= 0.5): decay is switched on at once
+  rig.influence[3] = 0.5;
+  rig.Step();
+  EXPECT_NEAR(rig.dut.emotion(0), 1.0 - 0.1 * kDt, kTol);
+  EXPECT_NEAR(rig.gains[3], 1.0 - 0.25 * kDt, kTol);
+  // switched on for the following ticks even when Smile no longer dominates
+  rig.influence[3] = 0.3;
+  rig.Step(4);
+  EXPECT_NEAR(rig.dut.emotion(0), 1.0 - 5 * 0.1 * kDt, kTol);
+  EXPECT_NEAR(rig.gains[3], 1.0 - 5 * 0.25 * kDt, kTol);
+  EXPECT_TRUE(rig.dut.state().decay_on[0]);
+  // FollowFace keeps dominating: no new event; when it starts again, joy is set again
+  rig.Step(10);
+  rig.influence[1] = 0.0;
+  rig.Step();
+  rig.influence[1] = 1.0;
+  rig.Step();
+  EXPECT_EQ(rig.dut.emotion(0), 1.0);
+  EXPECT_FALSE(rig.dut.state().decay_on[0]);
+  EXPECT_EQ(rig.gains[3], 1.0);
+}
+
+GTEST_TEST(EmotionEngine, PerceptStimuliWithHoldTimeAndDistance) {
+  Rig rig(R"(
+emotions:
+  - {name: disgust, decay_per_s: 0.2, base_decay_per_s: 0.01}
+  - {name: anger}
+  - {name: sadness}
+stimuli:
+  - {emotion: disgust, on: percept, percept: tux, min_strength: 0.2, after_s: 0.2, rate_per_s: 0.5}
+  - {emotion: anger, on: percept, percept: face, min_strength: 0.5, max_distance_m: 0.4, rate_per_s: 0.3}
+  - {emotion: sadness, on: percept_absent, percept: face, min_strength: 0.05, after_s: 1.0, rate_per_s: 0.25}
+)");
+  rig.frame.percepts.push_back({.type = PerceptType::kTux, .strength = 0.1});
+  rig.Step(10);
+  EXPECT_EQ(rig.dut.emotion(0), 0.0);  // too weak: only the base decay (clamped at 0)
+  rig.frame.percepts[0].strength = 0.6;
+  // held since the first tick (t) -> active from t + 0.2 s, i.e. the 6th tick on
+  rig.Step(5);
+  EXPECT_EQ(rig.dut.emotion(0), 0.0);
+  rig.Step(5);
+  EXPECT_NEAR(rig.dut.emotion(0), 5 * (0.5 - 0.01) * kDt, kTol);
+
+  // sadness: no face for 1 s (since the first tick at 0.04 s) -> rises from t = 1.04 s on
+  EXPECT_EQ(rig.dut.emotion(2), 0.0);  // 20 ticks: t = 0.8 s
+  rig.Step(6);  // 26 ticks: t = 1.04
+  EXPECT_NEAR(rig.dut.emotion(2), 0.25 * kDt, kTol);
+
+  // anger: a strong face without a distance does not count; one at 0.3 m does
+  rig.frame.percepts.push_back({.type = PerceptType::kFace, .strength = 0.9});
+  rig.Step(2);
+  EXPECT_EQ(rig.dut.emotion(1), 0.0);
+  EXPECT_NEAR(rig.dut.emotion(2), 0.25 * kDt, kTol);  // a face is there: sadness stops
+  rig.frame.percepts[1].distance_m = 0.3;
+  rig.Step(2);
+  EXPECT_NEAR(rig.dut.emotion(1), 2 * 0.3 * kDt, kTol);
+  rig.frame.percepts[1].distance_m = 0.5;
+  rig.Step(2);
+  EXPECT_NEAR(rig.dut.emotion(1), 2 * 0.3 * kDt, kTol);
+}
+
+GTEST_TEST(EmotionEngine, InterdependencyNetworkReadsStartOfTickStrengths) {
+  Rig rig(R"(
+emotions:
+  - {name: joy, initial: 1.0}
+  - {name: sadness, initial: 0.5}
+  - {name: anger, initial: 0.4}
+  - {name: disgust, initial: 0.0}
+interdependencies:
+  - {from: joy, to: sadness, rate_per_s: -0.5}
+  - {from: sadness, to: joy, rate_per_s: -0.25}
+  - {from: anger, to: disgust, rate_per_s: 0.1}
+)");
+  rig.Step();
+  EXPECT_NEAR(rig.dut.emotion(0), 1.0 - 0.25 * 0.5 * kDt, kTol);
+  EXPECT_NEAR(rig.dut.emotion(1), 0.5 - 0.5 * 1.0 * kDt, kTol);
+  EXPECT_NEAR(rig.dut.emotion(3), 0.1 * 0.4 * kDt, kTol);
+  EXPECT_NEAR(rig.dut.emotion(2), 0.4, kTol);
+  EXPECT_NEAR(rig.dut.Strength("disgust"), 0.1 * 0.4 * kDt, kTol);
+  EXPECT_TRUE(std::isnan(rig.dut.Strength("boredom")));
+}
+
+GTEST_TEST(EmotionEngine, ThresholdCrossingSetsAndReleasesTheGain) {
+  Rig rig(R"(
+emotions:
+  - {name: sadness, threshold: 0.6, gain_fall_per_s: 0.5, behaviors: [LookSad]}
+stimuli:
+  - {emotion: sadness, on: percept_absent, percept: face, rate_per_s: 1.0}
+)");
+  rig.gains[4] = 0.0;
+  rig.Step(14);  // 0.56
+  EXPECT_NEAR(rig.dut.emotion(0), 0.56, 1e-12);
+  EXPECT_EQ(rig.gains[4], 0.0);
+  rig.Step();  // 0.60: at the threshold
+  EXPECT_EQ(rig.gains[4], 1.0);
+  rig.frame.percepts.push_back({.type = PerceptType::kFace, .strength = 0.5});
+  rig.influence[4] = 0.8;  // shown: decay on, but decay_per_s defaults to 0.1
+  rig.Step();
+  EXPECT_NEAR(rig.dut.emotion(0), 0.6 - 0.1 * kDt, 1e-12);
+  EXPECT_NEAR(rig.gains[4], 1.0 - 0.5 * kDt, 1e-12);
+}
+
+GTEST_TEST(EmotionEngine, ResetRestoresTheInitialState) {
+  Rig rig(kOneDrive);
+  rig.influence[1] = 1.0;
+  rig.Step(20);
+  rig.dut.Reset();
+  EXPECT_EQ(rig.dut.drive(0), 0.0);
+  EXPECT_EQ(rig.dut.emotion(0), 0.0);
+  std::vector<double> signals(rig.dut.signal_names().size());
+  rig.dut.ReadSignals(signals);
+  EXPECT_EQ(signals, std::vector<double>({0.0, 0.0, 0.0}));
+}
+
+}  // namespace
+}  // namespace mexi

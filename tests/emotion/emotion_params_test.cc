@@ -1,0 +1,97 @@
+#include "emotion/emotion_params.h"
+
+#include <gtest/gtest.h>
+
+#include "behavior/behavior_system.h"
+#include "common/input_error.h"
+#include "emotion/emotion_engine.h"
+
+namespace mexi {
+namespace {
+
+EmotionParams Parse(const std::string& text) {
+  return ParseEmotionParams(LoadYamlText(text, "emo.yaml"), YamlSource{"emo.yaml"});
+}
+
+const std::vector<BehaviorInfo> kBehaviors = {{"LookAround", VoteMode::kCooperative},
+                                              {"FollowFace", VoteMode::kCompetitive},
+                                              {"FollowToy", VoteMode::kCompetitive},
+                                              {"Smile", VoteMode::kCooperative}};
+
+template <class F>
+int ErrorLine(F f, std::string* message) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    *message = e.what();
+    return e.line();
+  }
+  return -1;
+}
+
+GTEST_TEST(EmotionParams, ShippedConfigMatchesTheShippedBehaviours) {
+  const BehaviorSystem behaviors(LoadBehaviorSystemConfig(MEXI_SOURCE_DIR "/config/behavior.yaml"));
+  const EmotionEngine dut(LoadEmotionParams(MEXI_SOURCE_DIR "/config/emotion.yaml"), behaviors);
+  EXPECT_EQ(dut.emotion_count(), 4u);
+  EXPECT_EQ(dut.emotion_name(0), "joy");
+  EXPECT_EQ(dut.drive_count(), 2u);
+  EXPECT_EQ(dut.params().drives[0].satisfied_by, std::vector<std::string>{"FollowFace"});
+  const std::vector<std::string> signals = {"emotion.joy",   "emotion.anger",        "emotion.sadness",
+                                            "emotion.disgust", "drive.communication", "drive.playing",
+                                            "drive.exploration"};
+  EXPECT_EQ(dut.signal_names(), signals);
+  EXPECT_EQ(dut.params().emotions[0].threshold, 1.0);  // paper §6: joy threshold 1
+  EXPECT_EQ(dut.params().drives[0].upper_threshold, 0.0);
+  EXPECT_EQ(dut.params().drives[0].lower_threshold, 0.0);
+}
+
+GTEST_TEST(EmotionParams, ParseErrorsNameTheLine) {
+  std::string m;
+  EXPECT_EQ(ErrorLine([] { Parse("emotions:\n  - {name: joy, treshold: 1}\n"); }, &m), 2);
+  EXPECT_NE(m.find("unknown key 'treshold'"), std::string::npos) << m;
+  EXPECT_EQ(ErrorLine([] { Parse("emotions:\n  - name: joy\n    threshold: 2\n"); }, &m), 3);
+  EXPECT_EQ(ErrorLine([] {
+              Parse("emotions: []\ndrives:\n  - {name: c, priority: 1, satisfied_by: [A],\n"
+                    "     upper_threshold: -0.1, lower_threshold: 0.1}\n");
+            }, &m), 3);
+  EXPECT_NE(m.find("lower_threshold"), std::string::npos) << m;
+  EXPECT_EQ(ErrorLine([] {
+              Parse("emotions: []\nstimuli:\n  - {emotion: joy, on: percept, percept: face}\n");
+            }, &m), 3);
+  EXPECT_NE(m.find("exactly one of"), std::string::npos) << m;
+  EXPECT_EQ(ErrorLine([] {
+              Parse("emotions: []\nstimuli:\n  - {emotion: joy, on: percept, percept: cat, set_to: 1}\n");
+            }, &m), 3);
+  EXPECT_EQ(ErrorLine([] { Parse("emotions: []\ndrives: {a: 1}\n"); }, &m), 2);
+}
+
+GTEST_TEST(EmotionParams, NamesAreResolvedAgainstTheBehaviours) {
+  std::string m;
+  EXPECT_EQ(ErrorLine([] {
+              EmotionEngine(Parse("emotions:\n  - {name: joy}\n  - {name: anger, behaviors: [Frown]}\n"),
+                            kBehaviors);
+            }, &m), 3);
+  EXPECT_NE(m.find("unknown behaviour 'Frown'"), std::string::npos) << m;
+  EXPECT_EQ(ErrorLine([] {
+              EmotionEngine(Parse("emotions:\n  - {name: joy, behaviors: [FollowFace]}\ndrives:\n"
+                                  "  - {name: c, priority: 1, satisfied_by: [FollowFace]}\n"),
+                            kBehaviors);
+            }, &m), 4);
+  EXPECT_NE(m.find("managed by both"), std::string::npos) << m;
+  EXPECT_EQ(ErrorLine([] {
+              EmotionEngine(Parse("emotions: []\ndrives:\n"
+                                  "  - {name: c, priority: 1, satisfied_by: [FollowFace]}\n"
+                                  "  - {name: p, priority: 1, satisfied_by: [FollowToy]}\n"),
+                            kBehaviors);
+            }, &m), 4);
+  EXPECT_NE(m.find("share priority"), std::string::npos) << m;
+  EXPECT_EQ(ErrorLine([] {
+              EmotionEngine(Parse("emotions: [{name: joy}]\nstimuli:\n"
+                                  "  - {emotion: glee, on: percept, percept: toy, rate_per_s: 1}\n"),
+                            kBehaviors);
+            }, &m), 3);
+  EXPECT_NE(m.find("unknown emotion 'glee'"), std::string::npos) << m;
+}
+
+}  // namespace
+}  // namespace mexi

@@ -1,0 +1,207 @@
+#include "emotion/model_tower.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <new>
+
+// counts heap allocations while armed (the no-allocation-per-tick test); gcc cannot see
+// that the replaced new and delete pair malloc with free
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+namespace {
+std::atomic<bool> g_armed{false};
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t size) {
+  if (g_armed.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) { return operator new(size); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace mexi {
+namespace {
+
+constexpr double kDt = 0.04;  // 25 Hz
+
+std::unique_ptr<ModelTower> ShippedTower() {
+  return ModelTower::FromFiles(MEXI_SOURCE_DIR "/config/behavior.yaml",
+                               MEXI_SOURCE_DIR "/config/emotion.yaml");
+}
+
+// a face at a fixed direction of the neck base, seen head-relative; servos follow their
+// targets at the commanded speed (no physics, no rendering)
+struct Scene {
+  double face_azimuth_rad = 0.3;
+  double face_elevation_rad = 0.05;
+  double t0_s = 2.0;          // the person starts walking up
+  double ramp_s = 10.0;       // ... and stands in front of MEXI after this long
+  double held_strength = 0.8;
+
+  double Strength(double t_s) const {
+    if (t_s <= t0_s) return 0.0;
+    return held_strength * std::min(1.0, (t_s - t0_s) / ramp_s);
+  }
+
+  void Perceive(double t_s, const ServoStates& states, PerceptFrame* frame) const {
+    frame->t_s = t_s;
+    frame->percepts.clear();
+    const double strength = Strength(t_s);
+    if (strength <= 0.0) return;
+    Percept p;
+    p.type = PerceptType::kFace;
+    p.strength = strength;
+    p.azimuth_rad = face_azimuth_rad - states.position_rad[Index(Servo::kNeckPan)];
+    p.elevation_rad = face_elevation_rad - states.position_rad[Index(Servo::kNeckTilt)];
+    frame->percepts.push_back(p);
+  }
+
+  static void MoveServos(const ServoCommands& cmd, ServoStates* states) {
+    for (std::size_t s = 0; s < kServoCount; ++s) {
+      const double step = (cmd.velocity_rad_s[s] > 0.0 ? cmd.velocity_rad_s[s] : 10.0) * kDt;
+      double& x = states->position_rad[s];
+      x += std::clamp(cmd.target_rad[s] - x, -step, step);
+    }
+    states->led_level = cmd.led_level;
+  }
+};
+
+struct Sample {
+  double t_s, ff_weight, la_weight, ff_influence, ff_gain, smile_gain, drive, joy;
+};
+
+std::vector<Sample> RunSession(const Scene& scene, double duration_s) {
+  auto tower = ShippedTower();
+  const BehaviorSystem& bs = tower->behaviors();
+  const std::size_t ff = *bs.Find("FollowFace");
+  const std::size_t la = *bs.Find("LookAround");
+  const std::size_t smile = *bs.Find("Smile");
+  ServoStates states;
+  PerceptFrame frame;
+  frame.percepts.reserve(8);
+  std::vector<Sample> trace;
+  const int ticks = static_cast<int>(std::lround(duration_s / kDt));
+  for (int k = 1; k <= ticks; ++k) {
+    const double t_s = k * kDt;
+    scene.Perceive(t_s, states, &frame);
+    const ServoCommands& cmd = tower->Tick(t_s, kDt, frame, states);
+    Scene::MoveServos(cmd, &states);
+    trace.push_back({t_s, bs.max_weight()[ff], bs.max_weight()[la], bs.influence()[ff], bs.gain(ff),
+                     bs.gain(smile), tower->emotions().Strength("communication"),
+                     tower->emotions().Strength("joy")});
+  }
+  return trace;
+}
+
+// the first index >= from where pred holds, or -1
+template <class P>
+int First(const std::vector<Sample>& trace, int from, P pred) {
+  for (int k = std::max(from, 0); k < static_cast<int>(trace.size()); ++k) {
+    if (pred(trace[k])) return k;
+  }
+  return -1;
+}
+
+class Figure6 : public testing::TestWithParam<Scene> {};
+
+// paper §6 / SPEC §6: the event order t1 < t2 < t3 < t4 < t5 in the closed loop
+TEST_P(Figure6, EventsHappenInOrder) {
+  const std::vector<Sample> trace = RunSession(GetParam(), 60.0);
+  const int n = static_cast<int>(trace.size());
+  const int one_s = static_cast<int>(std::lround(1.0 / kDt));
+
+  // before anyone comes: LookAround rules, FollowFace has no vote
+  EXPECT_EQ(trace[10].ff_weight, 0.0);
+  EXPECT_EQ(trace[10].la_weight, 0.5);
+
+  // t1: FollowFace outweighs LookAround and wins (influence 1); joy 1, Smile's gain 1
+  const int t1 = First(trace, 0, [](const Sample& s) {
+    return s.ff_weight > s.la_weight && s.ff_influence == 1.0;
+  });
+  ASSERT_GE(t1, 0);
+  EXPECT_EQ(trace[t1].joy, 1.0);
+  EXPECT_EQ(trace[t1].smile_gain, 1.0);
+  ASSERT_LT(t1 + one_s, n);
+  EXPECT_LT(trace[t1 + one_s].drive, trace[t1].drive);  // the communication drive falls
+  // t2: the drive goes below its lower threshold 0 and FollowFace's gain starts falling
+  const int t2 = First(trace, t1, [](const Sample& s) { return s.drive < 0.0; });
+  ASSERT_GT(t2, t1);
+  ASSERT_LT(t2 + 1, n);
+  EXPECT_LT(trace[t2 + 1].ff_gain, trace[t2 - 1].ff_gain);
+  // t3: LookAround's weight is the highest again
+  const int t3 = First(trace, t2, [](const Sample& s) { return s.la_weight > s.ff_weight; });
+  ASSERT_GT(t3, t2);
+  EXPECT_EQ(trace[t3].ff_influence, 0.0);
+  EXPECT_LT(trace[t3].drive, 0.0);
+  // t4: the drive is above its upper threshold 0 again and FollowFace's gain rises
+  const int t4 = First(trace, t3, [](const Sample& s) { return s.drive > 0.0; });
+  ASSERT_GT(t4, t3);
+  ASSERT_LT(t4 + 1, n);
+  EXPECT_GT(trace[t4 + 1].ff_gain, trace[t4].ff_gain);
+  // t5: FollowFace wins again; joy is set again, Smile's gain is 1 again
+  const int t5 = First(trace, t4, [](const Sample& s) {
+    return s.ff_weight > s.la_weight && s.ff_influence == 1.0;
+  });
+  ASSERT_GT(t5, t4);
+  EXPECT_EQ(trace[t5].joy, 1.0);
+  EXPECT_EQ(trace[t5].smile_gain, 1.0);
+
+  // between t1 and t3 FollowFace keeps winning; between t3 and t5 LookAround does
+  for (int k = t1; k < t3; ++k) ASSERT_EQ(trace[k].ff_influence, 1.0) << trace[k].t_s;
+  for (int k = t3; k < t5; ++k) ASSERT_LT(trace[k].ff_weight, trace[k].la_weight) << trace[k].t_s;
+  RecordProperty("t1_s", std::to_string(trace[t1].t_s));
+  RecordProperty("t5_s", std::to_string(trace[t5].t_s));
+  std::printf("t1 %.2f  t2 %.2f  t3 %.2f  t4 %.2f  t5 %.2f s\n", trace[t1].t_s, trace[t2].t_s,
+              trace[t3].t_s, trace[t4].t_s, trace[t5].t_s);
+}
+
+INSTANTIATE_TEST_SUITE_P(Sessions, Figure6,
+                         testing::Values(Scene{},                                 // paper-like
+                                         Scene{-0.4, 0.0, 5.0, 20.0, 0.8},       // slower, right
+                                         Scene{0.1, -0.1, 1.0, 4.0, 0.95}));     // quick, close
+
+GTEST_TEST(ModelTower, TickAllocatesNothingAndIsDeterministic) {
+  auto a = ShippedTower();
+  auto b = ShippedTower();
+  Scene scene;
+  ServoStates sa, sb;
+  PerceptFrame frame;
+  frame.percepts.reserve(8);
+  long allocations = 0;
+  for (int k = 1; k <= 1500; ++k) {
+    const double t_s = k * kDt;
+    scene.Perceive(t_s, sa, &frame);
+    g_allocations = 0;
+    g_armed = true;
+    const ServoCommands& ca = a->Tick(t_s, kDt, frame, sa);
+    g_armed = false;
+    allocations += g_allocations.load();
+    const ServoCommands& cb = b->Tick(t_s, kDt, frame, sb);
+    for (std::size_t s = 0; s < kServoCount; ++s) {
+      ASSERT_EQ(ca.target_rad[s], cb.target_rad[s]) << "tick " << k;
+      ASSERT_EQ(ca.velocity_rad_s[s], cb.velocity_rad_s[s]) << "tick " << k;
+    }
+    Scene::MoveServos(ca, &sa);
+    Scene::MoveServos(cb, &sb);
+  }
+  EXPECT_EQ(allocations, 0);
+}
+
+GTEST_TEST(ModelTower, TraceSignalsAreReadable) {
+  auto tower = ShippedTower();
+  std::vector<double> values(tower->emotions().signal_names().size(), -1.0);
+  tower->emotions().ReadSignals(values);
+  EXPECT_EQ(values.back(), 0.0);
+  EXPECT_EQ(tower->behaviors().max_vote().size(), tower->behaviors().size());
+}
+
+}  // namespace
+}  // namespace mexi
