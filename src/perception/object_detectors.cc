@@ -113,9 +113,10 @@ std::vector<ObjectDetection> DetectTux(const std::vector<Region>& regions, int b
       t.regions.push_back(j);
       used[j] = true;
     }
-    // feet may hang below the body; the body and belly give the height
-    t.cx_px = body.cx_px;
-    t.cy_px = body.cy_px;
+    // the belly's hole pulls the black centroid up: the body box gives the position;
+    // feet may hang below the body, so body and belly give the height
+    t.cx_px = t.box.x + 0.5 * (t.box.width - 1);
+    t.cy_px = t.box.y + 0.5 * (t.box.height - 1);
     t.size_px = t.box.height;
     for (int j : yellow) t.box |= regions[j].box();
     t.distance_m = focal_px * config.height_m / t.size_px;

@@ -50,13 +50,19 @@ void DrawOverlay(cv::Mat& bgr, const EyeResult& r) {
   for (const auto& t : r.tuxes) cv::rectangle(bgr, t.box, cv::Scalar(255, 255, 0), 2);
 
   // percept strengths, top-left
-  int y = static_cast<int>(14 * font) + 2;
+  int baseline = 0;
+  const int line_px =
+      cv::getTextSize("Ag", cv::FONT_HERSHEY_SIMPLEX, font, 1, &baseline).height + baseline + 3;
+  int y = line_px;
   for (const Percept& p : r.percepts) {
     std::snprintf(text, sizeof(text), "%s %.2f %.2fm", std::string(Name(p.type)).c_str(),
                   p.strength, p.distance_m);
+    // dark outline keeps the text readable on any background
+    cv::putText(bgr, text, cv::Point(2, y), cv::FONT_HERSHEY_SIMPLEX, font, cv::Scalar(0, 0, 0),
+                2, cv::LINE_AA);
     cv::putText(bgr, text, cv::Point(2, y), cv::FONT_HERSHEY_SIMPLEX, font,
                 cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
-    y += static_cast<int>(14 * font) + 2;
+    y += line_px;
   }
 }
 

@@ -1,0 +1,114 @@
+#include "perception/perception_config.h"
+
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "common/input_error.h"
+#include "perception/test_util.h"
+
+namespace mexi {
+namespace {
+
+// the line a bad config is reported at, or -1 when it loads
+int ErrorLine(const std::string& yaml, std::string* message = nullptr) {
+  try {
+    ParsePerceptionConfig(yaml, "test.yaml");
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "test.yaml");
+    if (message) *message = e.message();
+    return e.line();
+  }
+  return -1;
+}
+
+TEST(PerceptionConfigTest, ShippedFileEqualsTheDefaults) {
+  const PerceptionConfig file = LoadPerceptionConfig(test::SourcePath("config/perception.yaml"));
+  const PerceptionConfig def = DefaultPerceptionConfig();
+  ASSERT_EQ(file.color_classes.size(), def.color_classes.size());
+  for (size_t i = 0; i < def.color_classes.size(); ++i) {
+    const auto& a = file.color_classes[i];
+    const auto& b = def.color_classes[i];
+    EXPECT_EQ(a.name, b.name);
+    ASSERT_EQ(a.rules.size(), b.rules.size()) << a.name;
+    for (size_t k = 0; k < a.rules.size(); ++k) {
+      EXPECT_EQ(a.rules[k].space, b.rules[k].space);
+      EXPECT_EQ(a.rules[k].min, b.rules[k].min) << a.name;
+      EXPECT_EQ(a.rules[k].max, b.rules[k].max) << a.name;
+    }
+    EXPECT_EQ(a.draw_bgr, b.draw_bgr);
+  }
+  const auto& ft = file.face.ratio_template;
+  const auto& dt = def.face.ratio_template;
+  EXPECT_EQ(ft.relations.size(), 23u);
+  for (size_t i = 0; i < dt.relations.size(); ++i) {
+    EXPECT_EQ(ft.relations[i].bright, dt.relations[i].bright);
+    EXPECT_EQ(ft.relations[i].dark, dt.relations[i].dark);
+    EXPECT_EQ(ft.relations[i].group, dt.relations[i].group);
+  }
+  EXPECT_EQ(ft.ratio_threshold, dt.ratio_threshold);
+  EXPECT_EQ(ft.accept_score, dt.accept_score);
+  EXPECT_EQ(ft.group_weights, dt.group_weights);
+  EXPECT_EQ(ft.position_steps, dt.position_steps);
+  EXPECT_EQ(file.face.width_m, def.face.width_m);
+  EXPECT_EQ(file.face.window_fraction, def.face.window_fraction);
+  EXPECT_EQ(file.face.candidate.upsample_to_px, def.face.candidate.upsample_to_px);
+  EXPECT_EQ(file.face.strength.far_m, def.face.strength.far_m);
+  EXPECT_EQ(file.toy.ball_diameter_m, def.toy.ball_diameter_m);
+  EXPECT_EQ(file.tux.height_m, def.tux.height_m);
+  EXPECT_EQ(file.sound.left_mic_m, def.sound.left_mic_m);
+  EXPECT_EQ(file.sound.head_shadow, def.sound.head_shadow);
+  EXPECT_EQ(file.camera.fovy_deg, 60.0);
+  EXPECT_EQ(file.segmentation.connectivity, def.segmentation.connectivity);
+}
+
+TEST(PerceptionConfigTest, BadValuesNameTheLine) {
+  std::string msg;
+  EXPECT_EQ(ErrorLine("camera:\n  fovy_deg: 60\n  fovx_deg: 60\n", &msg), 3);
+  EXPECT_NE(msg.find("fovx_deg"), std::string::npos);
+  EXPECT_EQ(ErrorLine("camera:\n  fovy_deg: wide\n"), 2);
+  EXPECT_EQ(ErrorLine("camera:\n  fovy_deg: 200\n"), 2);
+  EXPECT_EQ(ErrorLine("face:\n  template:\n    ratio_threshold: 0.9\n"), 3);
+  EXPECT_EQ(ErrorLine("face:\n  template:\n    relations:\n      - [L_eye, nose, 2]\n", &msg), 4);
+  EXPECT_NE(msg.find("nose"), std::string::npos);
+  EXPECT_EQ(ErrorLine("face:\n  template:\n    relations:\n      - [L_forehead, L_eye, 5]\n"), 4);
+  EXPECT_EQ(ErrorLine("segmentation:\n  connectivity: 6\n"), 2);
+  EXPECT_EQ(ErrorLine("sound:\n  head_shadow: 1.5\n"), 2);
+  EXPECT_EQ(ErrorLine("toy:\n  ball_diameter_m: -1\n"), 2);
+  EXPECT_EQ(ErrorLine("face:\n  strength: {near_m: 3, far_m: 1}\n"), 2);
+  // a parse error
+  EXPECT_EQ(ErrorLine("camera:\n  fovy_deg: [60\n"), 3);
+  // colour classes
+  const std::string skin_etc =
+      "  - {name: toy_a, space: hsv, min: [200, 0.4, 0.2], max: [250, 1, 1]}\n"
+      "  - {name: toy_b, space: hsv, min: [90, 0.4, 0.2], max: [150, 1, 1]}\n"
+      "  - {name: tux_black, space: hsv, min: [0, 0, 0], max: [360, 1, 0.2]}\n"
+      "  - {name: tux_white, space: hsv, min: [0, 0, 0.8], max: [360, 0.1, 1]}\n"
+      "  - {name: tux_yellow, space: hsv, min: [40, 0.5, 0.5], max: [70, 1, 1]}\n";
+  EXPECT_EQ(ErrorLine("color_classes:\n" + skin_etc +
+                      "  - {name: skin, space: lab, min: [0, 0, 0], max: [1, 1, 1]}\n", &msg), 7);
+  EXPECT_NE(msg.find("lab"), std::string::npos);
+  EXPECT_EQ(ErrorLine("color_classes:\n" + skin_etc +
+                      "  - name: skin\n    rules:\n      - {space: ycrcb, min: [0, 140, 0], "
+                      "max: [255, 130, 255]}\n"), 9);
+  // a missing required class has no line of its own
+  EXPECT_EQ(ErrorLine("color_classes:\n" + skin_etc, &msg), 0);
+  EXPECT_NE(msg.find("skin"), std::string::npos);
+  // good: the same with skin
+  EXPECT_EQ(ErrorLine("color_classes:\n" + skin_etc +
+                      "  - {name: skin, space: ycrcb, min: [50, 133, 77], max: [240, 173, 127]}\n"),
+            -1);
+}
+
+TEST(PerceptionConfigTest, MissingFileIsAnInputError) {
+  try {
+    LoadPerceptionConfig("/nonexistent/perception.yaml");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 0);
+    EXPECT_EQ(e.file(), "/nonexistent/perception.yaml");
+  }
+}
+
+}  // namespace
+}  // namespace mexi

@@ -1,0 +1,141 @@
+#include "perception/perception.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "common/input_error.h"
+#include "perception/test_util.h"
+
+namespace mexi {
+namespace {
+
+int Count(const PerceptFrame& f, PerceptType t) {
+  int n = 0;
+  for (const auto& p : f.percepts) n += p.type == t;
+  return n;
+}
+
+// an eye view: the toy left of centre, Tux right of it, the astronaut's face (if installed)
+// near the top; `shift_px` moves everything sideways (the other eye's parallax)
+cv::Mat Scene(int shift_px, const cv::Mat& face_photo) {
+  cv::Mat img(240, 320, CV_8UC3, cv::Scalar(90, 110, 100));
+  cv::circle(img, cv::Point(70 + shift_px, 150), 10, test::kToyA, cv::FILLED);
+  cv::circle(img, cv::Point(70 + shift_px, 170), 10, test::kToyB, cv::FILLED);
+  const cv::Point c(250 + shift_px, 160);
+  const int h = 70;
+  cv::ellipse(img, c, cv::Size(h * 3 / 10, h / 2), 0, 0, 360, test::kBlack, cv::FILLED);
+  cv::ellipse(img, c + cv::Point(0, h / 10), cv::Size(h / 5, h * 3 / 10), 0, 0, 360,
+              test::kWhite, cv::FILLED);
+  cv::ellipse(img, c + cv::Point(0, -h * 3 / 10), cv::Size(6, 3), 0, 0, 360, test::kYellow,
+              cv::FILLED);
+  if (!face_photo.empty()) {
+    cv::Mat face;
+    cv::resize(face_photo(cv::Rect(180, 62, 90, 104)), face, cv::Size(40, 46), 0, 0,
+               cv::INTER_AREA);
+    face.copyTo(img(cv::Rect(140 + shift_px, 20, 40, 46)));
+  }
+  return img;
+}
+
+TEST(PerceptionTest, BothEyesFuseIntoOnePerceptPerObject) {
+  const cv::Mat photo = cv::imread(test::kAstronautPath, cv::IMREAD_COLOR);
+  Perception perception(LoadPerceptionConfig(test::SourcePath("config/perception.yaml")));
+  SoundInput sound;
+  sound.sources.push_back({{1.0, 1.0, 0.5}, 0.8, true});
+  PerceptFrame frame;
+  perception.Process(Scene(0, photo), Scene(-4, photo), sound, &frame);
+
+  EXPECT_EQ(Count(frame, PerceptType::kToy), 1);
+  EXPECT_EQ(Count(frame, PerceptType::kTux), 1);
+  EXPECT_EQ(Count(frame, PerceptType::kNoise), 1);
+  if (!photo.empty()) {
+    EXPECT_EQ(Count(frame, PerceptType::kFace), 1);
+  }
+  for (const Percept& p : frame.percepts) {
+    EXPECT_GE(p.strength, 0.0);
+    EXPECT_LE(p.strength, 1.0);
+    if (p.type == PerceptType::kNoise) {
+      EXPECT_GT(p.azimuth_rad, 0.0);  // the sound is to the left
+      continue;
+    }
+    EXPECT_EQ(p.eye, Eye::kBoth) << Name(p.type);
+    EXPECT_TRUE(std::isfinite(p.distance_m));
+  }
+  const Percept* toy = frame.Strongest(PerceptType::kToy);
+  const Percept* tux = frame.Strongest(PerceptType::kTux);
+  ASSERT_TRUE(toy && tux);
+  // image left of centre = the head's left = azimuth > 0; below centre = elevation < 0
+  EXPECT_GT(toy->azimuth_rad, 0.0);
+  EXPECT_LT(tux->azimuth_rad, 0.0);
+  EXPECT_LT(toy->elevation_rad, 0.0);
+  // pinhole: azimuth = atan((cx - u) / f), averaged over the eyes (u = 70 and 66)
+  const double f = perception.config().camera.FocalPx();
+  EXPECT_NEAR(toy->azimuth_rad,
+              0.5 * (std::atan2(159.5 - 70, f) + std::atan2(159.5 - 66, f)), 0.01);
+  // the per-eye results stay for overlays
+  EXPECT_FALSE(perception.left().regions.empty());
+  EXPECT_EQ(perception.left().toys.size(), 1u);
+  EXPECT_EQ(perception.right().tuxes.size(), 1u);
+  EXPECT_GT(perception.mic_levels().left, perception.mic_levels().right);
+}
+
+TEST(PerceptionTest, EyePoseTurnsTheDirection) {
+  Perception perception(DefaultPerceptionConfig());
+  PerceptFrame frame;
+  perception.Process(Scene(0, cv::Mat()), cv::Mat(), SoundInput{}, &frame);
+  const Percept* toy = frame.Strongest(PerceptType::kToy);
+  ASSERT_NE(toy, nullptr);
+  EXPECT_EQ(toy->eye, Eye::kLeft);  // only the left eye saw it
+  const double az = toy->azimuth_rad;
+  perception.SetEyePoses({0.2, -0.1}, {0.2, -0.1});
+  perception.Process(Scene(0, cv::Mat()), cv::Mat(), SoundInput{}, &frame);
+  toy = frame.Strongest(PerceptType::kToy);
+  ASSERT_NE(toy, nullptr);
+  EXPECT_NEAR(toy->azimuth_rad, az + 0.2, 1e-12);
+  EXPECT_EQ(Count(frame, PerceptType::kNoise), 0);
+}
+
+TEST(PerceptionTest, FarApartDetectionsStaySeparate) {
+  // the toy in different places in the two eyes: two objects, one per eye
+  Perception perception(DefaultPerceptionConfig());
+  PerceptFrame frame;
+  perception.Process(Scene(0, cv::Mat()), Scene(150, cv::Mat()), SoundInput{}, &frame);
+  int left = 0, right = 0;
+  for (const auto& p : frame.percepts) {
+    if (p.type != PerceptType::kToy) continue;
+    left += p.eye == Eye::kLeft;
+    right += p.eye == Eye::kRight;
+  }
+  EXPECT_EQ(left, 1);
+  EXPECT_EQ(right, 1);
+}
+
+TEST(PerceptionTest, OverlayDrawsOnTheImage) {
+  Perception perception(DefaultPerceptionConfig());
+  PerceptFrame frame;
+  const cv::Mat img = Scene(0, cv::imread(test::kAstronautPath, cv::IMREAD_COLOR));
+  perception.Process(img, img, SoundInput{}, &frame);
+  cv::Mat drawn = img.clone();
+  DrawOverlay(drawn, perception.left());
+  cv::Mat diff;
+  cv::absdiff(drawn, img, diff);
+  cv::cvtColor(diff, diff, cv::COLOR_BGR2GRAY);
+  EXPECT_GT(cv::countNonZero(diff), 200);
+  // the toy's box is drawn in magenta
+  const auto& toy = perception.left().toys.at(0).box;
+  EXPECT_EQ(drawn.at<cv::Vec3b>(toy.y, toy.x + toy.width / 2), cv::Vec3b(255, 0, 255));
+  cv::imwrite(std::string(MEXI_BINARY_DIR) + "/perception_overlay.png", drawn);
+}
+
+TEST(PerceptionTest, InvalidConfigThrowsAtConstruction) {
+  PerceptionConfig c = DefaultPerceptionConfig();
+  c.color_classes.erase(c.color_classes.begin());  // no tux_yellow
+  EXPECT_THROW(Perception{c}, InputError);
+  EXPECT_THROW(Perception::FromFile("/nonexistent.yaml"), InputError);
+}
+
+}  // namespace
+}  // namespace mexi
