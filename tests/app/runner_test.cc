@@ -1,0 +1,100 @@
+// A whole run: the files SPEC §8 promises, the video's frame count, determinism.
+
+#include "app/runner.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <opencv2/videoio.hpp>
+#include <sstream>
+
+namespace mexi {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr char kScenario[] = R"(
+name: short_walk
+duration: 2
+actors:
+  - name: visitor
+    type: face
+    texture: "drawn:bob"
+    path:
+      - {t: 0, pos: [2.0, 0.3, 0.47]}
+      - {t: 2, pos: [0.9, 0.0, 0.47]}
+  - {name: tux, type: tux, path: [{t: 0, pos: [1.5, -0.8, 0.42]}]}
+servo_script:
+  - {t: 0, targets: {neck_pan: 0.3, ear_left_tilt: 0.5}, velocity: 2.0}
+expect:
+  - {event: "truth.visitor.distance < 1.2", name: near}
+  - {event: "servo.neck_pan.position > 0.25", name: turned}
+)";
+
+std::string ReadAll(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+RunResult RunInto(const std::string& dir, bool record) {
+  fs::remove_all(dir);
+  RunOptions options;
+  options.out_dir = dir;
+  options.record = record;
+  options.progress = false;
+  return RunScenario(ParseScenario(kScenario, "short_walk.yaml"), RunConfig{}, options);
+}
+
+TEST(RunnerTest, WritesTraceSummaryPlotAndVideo) {
+  const fs::path dir = fs::temp_directory_path() / "mexi_run_test";
+  const RunResult r = RunInto(dir.string(), true);
+  EXPECT_TRUE(r.passed);
+  EXPECT_EQ(r.ticks, 50);
+  for (const char* f : {"trace.csv", "summary.json", "state.png", "video.mp4", "scene.xml"}) {
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
+  }
+  EXPECT_FALSE(fs::exists(dir / "trace.csv.part"));
+
+  // the trace: a header with the SPEC's columns and one row per tick
+  std::ifstream trace(dir / "trace.csv");
+  std::string header;
+  std::getline(trace, header);
+  for (const char* col : {"t,", "servo.neck_pan.target", "servo.mouth_lower_right.position", "truth.visitor.visible",
+                          "truth.visitor.distance", "truth.tux.visible"}) {
+    EXPECT_NE(header.find(col), std::string::npos) << col;
+  }
+  int rows = 0;
+  for (std::string line; std::getline(trace, line);) ++rows;
+  EXPECT_EQ(rows, 50);
+
+  const auto summary = nlohmann::json::parse(ReadAll(dir / "summary.json"));
+  EXPECT_EQ(summary["scenario"], "short_walk");
+  EXPECT_EQ(summary["passed"], true);
+  EXPECT_EQ(summary["ended"], "completed");
+  ASSERT_EQ(summary["expectations"].size(), 2u);
+  EXPECT_GT(summary["expectations"][1]["t"].get<double>(), 0.0);
+
+  // the video: H.264, duration x 25 frames
+  cv::VideoCapture video((dir / "video.mp4").string());
+  ASSERT_TRUE(video.isOpened());
+  int frames = 0;
+  for (cv::Mat f; video.read(f);) ++frames;
+  EXPECT_NEAR(frames, 50, 1);
+  EXPECT_EQ(r.video_frames, 50);
+}
+
+TEST(RunnerTest, SameScenarioSameTraceBitForBit) {
+  const fs::path a = fs::temp_directory_path() / "mexi_run_det_a", b = fs::temp_directory_path() / "mexi_run_det_b";
+  RunInto(a.string(), false);
+  RunInto(b.string(), false);
+  const std::string ta = ReadAll(a / "trace.csv"), tb = ReadAll(b / "trace.csv");
+  EXPECT_GT(ta.size(), 1000u);
+  EXPECT_EQ(ta, tb);
+}
+
+}  // namespace
+}  // namespace mexi

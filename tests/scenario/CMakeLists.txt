@@ -1,0 +1,3 @@
+mexi_add_test(scenario_test
+  SOURCES scenario_test.cc expectation_test.cc
+  DEPS mexi_scenario)

@@ -1,0 +1,181 @@
+// Off-screen rendering: the eyes see the scene where the ground truth says, the cameras move
+// with the eyes, and the eyebrow LEDs change the rendered image.
+
+#include "sim/renderer.h"
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+#include <opencv2/imgproc.hpp>
+
+#include "sim/ground_truth.h"
+#include "sim_fixture.h"
+
+namespace mexi {
+namespace {
+
+using testing::SceneFixture;
+
+constexpr char kFaceAhead[] = R"(
+duration: 1
+actors:
+  - {name: visitor, type: face, texture: "drawn:alice", path: [{t: 0, pos: [0.8, 0.05, 0.5]}]}
+)";
+
+constexpr char kBallAhead[] = R"(
+duration: 1
+actors:
+  - {name: ball, type: ball, color: [0.1, 0.3, 0.9], path: [{t: 0, pos: [0.8, 0.04, 0.46]}]}
+)";
+
+CameraModel EyeCamera(const MujocoWorld& w, const RenderSettings& r) {
+  return {r.eye_width_px, r.eye_height_px, w.model()->cam_fovy[w.eye_camera_id(0)] * std::numbers::pi / 180.0};
+}
+
+// bounding box of the pixels that differ between two renders
+cv::Rect Difference(const cv::Mat& a, const cv::Mat& b) {
+  cv::Mat diff, grey, mask;
+  cv::absdiff(a, b, diff);
+  cv::cvtColor(diff, grey, cv::COLOR_BGR2GRAY);
+  cv::threshold(grey, mask, 25, 255, cv::THRESH_BINARY);
+  return cv::boundingRect(mask);
+}
+
+TEST(RendererTest, EyeImagesAreUprightBgrOfTheConfiguredSize) {
+  SceneFixture f(kBallAhead, "render_size");
+  RenderSettings settings;
+  settings.eye_width_px = 160;
+  settings.eye_height_px = 120;
+  OffscreenRenderer renderer(f.world->model(), settings);
+  cv::Mat left, right;
+  renderer.RenderEyes(f.world->data(), f.world->eye_camera_id(0), f.world->eye_camera_id(1), &left, &right);
+  ASSERT_EQ(left.size(), cv::Size(160, 120));
+  ASSERT_EQ(right.size(), cv::Size(160, 120));
+  EXPECT_EQ(left.type(), CV_8UC3);
+  // upright: the floor (dark checker) is at the bottom, the wall (light) above it
+  const double top = cv::mean(left.rowRange(20, 40))[1], bottom = cv::mean(left.rowRange(100, 120))[1];
+  EXPECT_GT(top, bottom + 20) << "the image seems upside down";
+  // BGR: the blue ball is blue in channel 0
+  const cv::Vec3b centre = left.at<cv::Vec3b>(static_cast<int>(60), static_cast<int>(80));
+  EXPECT_GT(centre[0], centre[2] + 60) << "centre pixel " << centre;
+  EXPECT_NE(renderer.gl_renderer().find("OpenGL"), std::string::npos);
+}
+
+TEST(RendererTest, FaceAppearsWhereTheGroundTruthSays) {
+  SceneFixture f(kFaceAhead, "render_face");
+  RenderSettings settings;
+  OffscreenRenderer renderer(f.world->model(), settings);
+  std::vector<ActorTruth> truth;
+  ComputeGroundTruth(*f.world, f.scene.actors, EyeCamera(*f.world, settings), &truth);
+  ASSERT_EQ(truth.size(), 1u);
+  cv::Mat left, right;
+  renderer.RenderEyes(f.world->data(), f.world->eye_camera_id(0), f.world->eye_camera_id(1), &left, &right);
+  const cv::Mat with_left = left.clone(), with_right = right.clone();
+  // the same view without the visitor: it steps away under the floor
+  f.world->SetMocapPose(f.world->MocapIndex("actor_visitor"), {0.8, 0.05, -5.0}, 0.0);
+  f.world->Forward();
+  renderer.RenderEyes(f.world->data(), f.world->eye_camera_id(0), f.world->eye_camera_id(1), &left, &right);
+  for (int eye = 0; eye < 2; ++eye) {
+    const EyeTruth& t = truth[0].eye[eye];
+    ASSERT_TRUE(t.visible);
+    // what changed in the image above the board's lower edge (the body below is wider)
+    const cv::Rect rows(0, 0, left.cols, static_cast<int>(t.box_y1_px) - 2);
+    const cv::Rect seen = Difference((eye == 0 ? with_left : with_right)(rows), (eye == 0 ? left : right)(rows));
+    EXPECT_NEAR(seen.x, t.box_x0_px, 3.0) << "eye " << eye << " seen " << seen << " truth " << t.box_x0_px << ","
+                                          << t.box_y0_px << " " << t.box_x1_px << "," << t.box_y1_px;
+    EXPECT_NEAR(seen.x + seen.width, t.box_x1_px, 3.0) << "eye " << eye;
+    EXPECT_NEAR(seen.y, t.box_y0_px, 3.0) << "eye " << eye;
+    EXPECT_NEAR(0.5 * (t.box_x0_px + t.box_x1_px), t.u_px, 1.0);
+  }
+  // 0.15 m at about 0.7 m: f * w / z pixels across
+  EXPECT_NEAR(truth[0].eye[0].box_x1_px - truth[0].eye[0].box_x0_px,
+              EyeCamera(*f.world, settings).focal_px() * kFaceWidth_m / truth[0].distance_m, 3.0);
+  // the left eye sits at +y: an actor straight ahead of the head is right of its centre
+  EXPECT_GT(truth[0].eye[0].u_px, truth[0].eye[1].u_px);
+}
+
+// centre of the blue pixels in an image
+cv::Point2d BlueCentroid(const cv::Mat& bgr) {
+  cv::Mat mask;
+  cv::inRange(bgr, cv::Scalar(150, 0, 0), cv::Scalar(255, 140, 100), mask);
+  const cv::Moments mo = cv::moments(mask, true);
+  return mo.m00 > 0 ? cv::Point2d(mo.m10 / mo.m00, mo.m01 / mo.m00) : cv::Point2d(-1, -1);
+}
+
+TEST(RendererTest, CameraTurnsWithTheEye) {
+  SceneFixture f(kBallAhead, "render_pan");
+  RenderSettings settings;
+  OffscreenRenderer renderer(f.world->model(), settings);
+  const CameraModel camera = EyeCamera(*f.world, settings);
+  cv::Mat left, right;
+  renderer.RenderEyes(f.world->data(), f.world->eye_camera_id(0), f.world->eye_camera_id(1), &left, &right);
+  const cv::Point2d before = BlueCentroid(left);
+  ASSERT_GT(before.x, 0);
+  std::vector<ActorTruth> truth_before, truth_after;
+  ComputeGroundTruth(*f.world, f.scene.actors, camera, &truth_before);
+
+  // the left eye turns left (+pan): what was ahead moves to the right of its image
+  f.world->SetServoTarget(Index(Servo::kEyeLeftPan), 0.3);
+  f.world->Step(500);
+  ASSERT_NEAR(f.world->ServoPosition(Index(Servo::kEyeLeftPan)), 0.3, 0.02);
+  renderer.RenderEyes(f.world->data(), f.world->eye_camera_id(0), f.world->eye_camera_id(1), &left, &right);
+  const cv::Point2d after = BlueCentroid(left);
+  ComputeGroundTruth(*f.world, f.scene.actors, camera, &truth_after);
+  EXPECT_GT(after.x - before.x, 40.0) << "about f * tan(0.3) = 64 px";
+  EXPECT_NEAR(after.x, truth_after[0].eye[0].u_px, 3.0);
+  EXPECT_NEAR(before.x, truth_before[0].eye[0].u_px, 3.0);
+  // the right eye did not move
+  EXPECT_NEAR(truth_after[0].eye[1].u_px, truth_before[0].eye[1].u_px, 1.0);
+}
+
+TEST(RendererTest, LedLevelsChangeTheRenderedBrows) {
+  SceneFixture f("duration: 1\n", "render_led");
+  RenderSettings settings;
+  OffscreenRenderer renderer(f.world->model(), settings);
+  const int front = f.world->camera_id("front");
+  ASSERT_GE(front, 0);
+  cv::Mat dark;
+  renderer.RenderView(f.world->data(), front, &dark);
+  const cv::Mat off = dark.clone();
+  // pixels that change against the all-off image
+  const auto changed = [&](const LedLevels& levels) {
+    f.world->SetLedLevels(levels);
+    cv::Mat view;
+    renderer.RenderView(f.world->data(), front, &view);
+    return Difference(view, off);
+  };
+  EXPECT_EQ(changed(LedLevels{}).area(), 0) << "rendering is repeatable";
+  LedLevels left_on{};
+  for (std::size_t i = 0; i < kBrowBlocks; ++i) left_on[i] = 255;
+  const cv::Rect left = changed(left_on);
+  LedLevels all_on;
+  all_on.fill(255);
+  const cv::Rect both = changed(all_on);
+  EXPECT_GT(left.area(), 100);
+  EXPECT_GT(both.width, left.width + 20) << "the other brow lights too";
+  // the front camera looks at the head: the head's left brow is on the image's right half
+  EXPECT_GT(left.x, off.cols / 2 - 40);
+  EXPECT_LT(both.y, off.rows / 2) << "the brows are in the upper half of the face view";
+}
+
+TEST(GroundTruthTest, AnActorBehindAnotherIsNotVisible) {
+  SceneFixture f(R"(
+duration: 1
+actors:
+  - {name: tux, type: tux, path: [{t: 0, pos: [1.0, 0.0, 0.42]}]}
+  - {name: ball, type: ball, path: [{t: 0, pos: [2.5, 0.0, 0.46]}]}
+  - {name: aside, type: ball, path: [{t: 0, pos: [2.5, 1.0, 0.46]}]}
+  - {name: behind_head, type: ball, path: [{t: 0, pos: [-1.0, 0.0, 0.46]}]}
+)", "truth_occlusion");
+  std::vector<ActorTruth> truth;
+  ComputeGroundTruth(*f.world, f.scene.actors, CameraModel{}, &truth);
+  EXPECT_TRUE(truth[0].visible());
+  EXPECT_FALSE(truth[1].visible()) << "hidden behind Tux";
+  EXPECT_TRUE(truth[2].visible());
+  EXPECT_FALSE(truth[3].visible()) << "behind the head";
+  EXPECT_NEAR(truth[2].azimuth_rad, std::atan2(1.0, 2.5 - f.world->HeadCentre().x()), 0.01);
+  EXPECT_NEAR(truth[0].distance_m, 1.0 - f.world->HeadCentre().x(), 0.05);
+}
+
+}  // namespace
+}  // namespace mexi

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Sets up a fresh Debian 12 machine for the MEXI twin (as root): installs the Debian packages,
+# extracts the face photographs from Debian's python3-skimage into data/, and builds.
+#   tools/setup.sh [BUILD_DIR]      (default: build)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build_dir=${1:-build}
+
+packages=(
+  cmake ninja-build pkg-config g++ git
+  libmujoco-dev libmujoco-samples libqhull-dev     # MuJoCo 2.2.2 (its CMake config needs qhull's headers)
+  libosmesa6-dev                                    # headless software OpenGL
+  libopencv-dev opencv-data                         # images, video, Haar cascades (the peer detector)
+  libeigen3-dev libglfw3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  ffmpeg                                            # H.264 through OpenCV's FFmpeg backend, ffprobe
+  python3-skimage python3-numpy                     # the astronaut photograph and the LFW face crops
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+# photographs are installed from Debian packages, never committed
+if [ ! -f data/faces/astronaut.png ] || [ ! -f data/lfw/face_099.png ]; then
+  /usr/bin/python3 tools/extract_faces.py data
+fi
+
+cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+cmake --build "$build_dir" -j"$(nproc)"
