@@ -1,0 +1,53 @@
+#pragma once
+// The firmware as its own serial device: a pseudo terminal whose slave side (/dev/pts/N)
+// speaks the Maestro protocol, as a real board on /dev/ttyACM0 would. Runs in real time
+// (the steady clock is this emulated board's own clock) and emulates the wire's byte
+// timing at the given baud rate. Used by `mexi firmware --pty` and the serial tests.
+
+#include <atomic>
+#include <cstdint>
+#include <cstdio>
+#include <mutex>
+#include <string>
+
+#include "firmware_sim/emulated_board.h"
+#include "firmware_sim/firmware_config.h"
+
+namespace mexi {
+
+struct PtyServerOptions {
+  std::uint32_t baud{115200};
+  int poll_period_ms{1};  // ramps, frames and watchdog run at least this often
+};
+
+class PtyFirmwareServer {
+ public:
+  /// Opens the pseudo terminal. @throws std::runtime_error when it cannot, or when the
+  /// firmware config is invalid.
+  explicit PtyFirmwareServer(const fw::FirmwareConfig& config, const PtyServerOptions& options = {});
+  ~PtyFirmwareServer();
+  PtyFirmwareServer(const PtyFirmwareServer&) = delete;
+  PtyFirmwareServer& operator=(const PtyFirmwareServer&) = delete;
+
+  /// Where clients connect (e.g. /dev/pts/3).
+  const std::string& slave_path() const { return slave_path_; }
+  /// Prints "pty: <path>" and a newline, then flushes.
+  void PrintPath(std::FILE* out) const;
+
+  /// Serves the protocol until stop becomes true (checked every poll period).
+  void Run(const std::atomic<bool>& stop);
+
+  /// Thread-safe snapshots of the firmware, for tests and status output.
+  std::uint16_t position_qus(std::size_t channel) const;
+  std::uint32_t command_count() const;
+
+ private:
+  PtyServerOptions options_;
+  mutable std::mutex mutex_;
+  fw::EmulatedBoard board_;
+  int master_fd_{-1};
+  int slave_fd_{-1};  // kept open so the master never sees a hang-up between clients
+  std::string slave_path_;
+};
+
+}  // namespace mexi

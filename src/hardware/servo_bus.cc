@@ -1,0 +1,66 @@
+#include "hardware/servo_bus.h"
+
+#include <fmt/format.h>
+
+#include "common/input_error.h"
+#include "hardware/mock_servo_bus.h"
+#include "hardware/serial_servo_bus.h"
+#include "hardware/sim_servo_bus.h"
+
+namespace mexi {
+
+const char* ToString(BusStatus status) {
+  switch (status) {
+    case BusStatus::kOk: return "ok";
+    case BusStatus::kNotConfigured: return "not configured";
+    case BusStatus::kNotActive: return "not active";
+    case BusStatus::kIoError: return "i/o error";
+    case BusStatus::kTimeout: return "timeout";
+    case BusStatus::kDisconnected: return "disconnected";
+  }
+  return "unknown";
+}
+
+BusStatus ServoBus::Configure() {
+  if (state_ != BusState::kUnconfigured) return BusStatus::kOk;
+  const BusStatus s = OnConfigure();
+  if (s == BusStatus::kOk) state_ = BusState::kInactive;
+  return s;
+}
+
+BusStatus ServoBus::Activate(double t_s) {
+  if (state_ == BusState::kUnconfigured) return BusStatus::kNotConfigured;
+  if (state_ == BusState::kActive) return BusStatus::kOk;
+  const BusStatus s = OnActivate(t_s);
+  if (s == BusStatus::kOk) state_ = BusState::kActive;
+  return s;
+}
+
+BusStatus ServoBus::Deactivate(double t_s) {
+  if (state_ != BusState::kActive) return BusStatus::kOk;
+  state_ = BusState::kInactive;
+  return OnDeactivate(t_s);
+}
+
+BusStatus ServoBus::Write(double t_s, const ServoCommands& commands) {
+  if (state_ == BusState::kUnconfigured) return BusStatus::kNotConfigured;
+  if (state_ != BusState::kActive) return BusStatus::kNotActive;
+  return OnWrite(t_s, commands);
+}
+
+BusStatus ServoBus::Read(double t_s, ServoStates* states) {
+  if (state_ == BusState::kUnconfigured) return BusStatus::kNotConfigured;
+  return OnRead(t_s, states);
+}
+
+std::unique_ptr<ServoBus> MakeServoBus(const ServoCalibration& calibration,
+                                       const ServoBusOptions& options) {
+  if (options.backend == "sim") return std::make_unique<SimServoBus>(calibration, options);
+  if (options.backend == "serial") return std::make_unique<SerialServoBus>(calibration, options);
+  if (options.backend == "mock") return std::make_unique<MockServoBus>(calibration);
+  throw InputError("--backend", 0,
+                   fmt::format("unknown servo bus backend '{}' (sim, serial or mock)",
+                               options.backend));
+}
+
+}  // namespace mexi

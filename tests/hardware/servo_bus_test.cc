@@ -1,0 +1,43 @@
+#include "hardware/servo_bus.h"
+
+#include <gtest/gtest.h>
+
+#include "common/input_error.h"
+#include "hardware/test_calibration.h"
+
+namespace mexi {
+namespace {
+
+GTEST_TEST(ServoBusTest, LifecycleGatesWrites) {
+  ServoBusOptions options;
+  options.backend = "mock";
+  auto dut = MakeServoBus(test::MexiCalibration(), options);
+  ServoStates states;
+  EXPECT_EQ(dut->state(), BusState::kUnconfigured);
+  EXPECT_EQ(dut->Write(0.0, ServoCommands{}), BusStatus::kNotConfigured);
+  EXPECT_EQ(dut->Read(0.0, &states), BusStatus::kNotConfigured);
+  EXPECT_EQ(dut->Activate(0.0), BusStatus::kNotConfigured);
+  ASSERT_EQ(dut->Configure(), BusStatus::kOk);
+  EXPECT_EQ(dut->state(), BusState::kInactive);
+  EXPECT_EQ(dut->Write(0.0, ServoCommands{}), BusStatus::kNotActive);
+  EXPECT_EQ(dut->Read(0.0, &states), BusStatus::kOk);
+  ASSERT_EQ(dut->Activate(0.0), BusStatus::kOk);
+  EXPECT_EQ(dut->state(), BusState::kActive);
+  EXPECT_EQ(dut->Write(0.0, ServoCommands{}), BusStatus::kOk);
+  ASSERT_EQ(dut->Deactivate(1.0), BusStatus::kOk);
+  EXPECT_EQ(dut->Write(1.0, ServoCommands{}), BusStatus::kNotActive);
+  EXPECT_STREQ(ToString(BusStatus::kDisconnected), "disconnected");
+}
+
+GTEST_TEST(ServoBusTest, FactoryPicksBackendByName) {
+  ServoBusOptions options;
+  for (const char* name : {"sim", "serial", "mock"}) {
+    options.backend = name;
+    EXPECT_EQ(MakeServoBus(test::MexiCalibration(), options)->backend(), name);
+  }
+  options.backend = "maestro";
+  EXPECT_THROW(MakeServoBus(test::MexiCalibration(), options), InputError);
+}
+
+}  // namespace
+}  // namespace mexi
