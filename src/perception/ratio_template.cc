@@ -48,7 +48,6 @@ RatioTemplate::RatioTemplate(const RatioTemplateConfig& config) : config_(config
     relations_.push_back({TemplateRegionId(r.bright), TemplateRegionId(r.dark), w});
     total_weight_ += w;
   }
-  log_threshold_ = std::log(config_.ratio_threshold);
 }
 
 void RatioTemplate::SetImage(const cv::Mat& grey) {
@@ -56,42 +55,60 @@ void RatioTemplate::SetImage(const cv::Mat& grey) {
   cv::integral(grey, integral_, CV_32S);
 }
 
-TemplateMatch RatioTemplate::Evaluate(double x_px, double y_px, double cell_px) const {
-  TemplateMatch m;
-  if (integral_.empty()) return m;
-  const int max_x = integral_.cols - 1, max_y = integral_.rows - 1;
-
-  // region means from four integral reads each; +1 keeps ratios finite on black
-  std::array<double, kTemplateRegionCount> mean{};
+RatioTemplate::Offsets RatioTemplate::MakeOffsets(double cell_px) const {
+  Offsets o;
   for (int i = 0; i < kTemplateRegionCount; ++i) {
     const auto& r = kRegions[i];
-    const int x0 = std::clamp(static_cast<int>(std::lround(x_px + r.x * cell_px)), 0, max_x);
-    const int y0 = std::clamp(static_cast<int>(std::lround(y_px + r.y * cell_px)), 0, max_y);
-    const int x1 = std::clamp(static_cast<int>(std::lround(x_px + (r.x + r.w) * cell_px)),
-                              x0 + 1, max_x);
-    const int y1 = std::clamp(static_cast<int>(std::lround(y_px + (r.y + r.h) * cell_px)),
-                              y0 + 1, max_y);
-    const int* row0 = integral_.ptr<int>(y0);
-    const int* row1 = integral_.ptr<int>(y1);
-    const double sum = static_cast<double>(row1[x1]) - row1[x0] - row0[x1] + row0[x0];
-    const double area = static_cast<double>(std::max(1, (x1 - x0) * (y1 - y0)));
-    mean[i] = sum / area + 1.0;
+    o.x0[i] = static_cast<int>(std::lround(r.x * cell_px));
+    o.y0[i] = static_cast<int>(std::lround(r.y * cell_px));
+    // every region keeps at least one pixel
+    o.x1[i] = std::max(o.x0[i] + 1, static_cast<int>(std::lround((r.x + r.w) * cell_px)));
+    o.y1[i] = std::max(o.y0[i] + 1, static_cast<int>(std::lround((r.y + r.h) * cell_px)));
+  }
+  return o;
+}
+
+TemplateMatch RatioTemplate::EvaluateAt(int x, int y, const Offsets& o, double cell_px) const {
+  const int max_x = integral_.cols - 1, max_y = integral_.rows - 1;
+  const auto step = static_cast<std::ptrdiff_t>(integral_.step1());
+  const int* base = integral_.ptr<int>(0);
+
+  // region means from four integral reads each; +1 keeps ratios finite on black
+  std::array<double, kTemplateRegionCount> mean;
+  for (int i = 0; i < kTemplateRegionCount; ++i) {
+    const int x0 = std::clamp(x + o.x0[i], 0, max_x - 1);
+    const int y0 = std::clamp(y + o.y0[i], 0, max_y - 1);
+    const int x1 = std::clamp(x + o.x1[i], x0 + 1, max_x);
+    const int y1 = std::clamp(y + o.y1[i], y0 + 1, max_y);
+    const int* row0 = base + y0 * step;
+    const int* row1 = base + y1 * step;
+    const int sum = row1[x1] - row1[x0] - row0[x1] + row0[x0];
+    mean[i] = static_cast<double>(sum) / ((x1 - x0) * (y1 - y0)) + 1.0;
   }
 
+  // margin: a cheap monotone stand-in for the log ratio, clipped
   double satisfied = 0, margin = 0;
+  const double thr = config_.ratio_threshold;
   for (const auto& rel : relations_) {
-    const double log_ratio = std::log(mean[rel.bright] / mean[rel.dark]);
-    if (log_ratio > log_threshold_) satisfied += rel.weight;
-    margin += rel.weight * std::clamp(log_ratio, -0.5, 0.5);
+    const double a = mean[rel.bright], b = mean[rel.dark];
+    if (a > thr * b) satisfied += rel.weight;
+    margin += rel.weight * std::clamp((a - b) / (a + b), -0.25, 0.25);
   }
+  TemplateMatch m;
   m.valid = true;
-  m.x_px = x_px;
-  m.y_px = y_px;
+  m.x_px = x;
+  m.y_px = y;
   m.cell_px = cell_px;
   m.score = total_weight_ > 0 ? satisfied / total_weight_ : 0.0;
   m.margin = total_weight_ > 0 ? margin / total_weight_ : 0.0;
   m.accepted = m.score >= config_.accept_score;
   return m;
+}
+
+TemplateMatch RatioTemplate::Evaluate(double x_px, double y_px, double cell_px) const {
+  if (integral_.empty() || integral_.cols < 2 || integral_.rows < 2) return TemplateMatch{};
+  return EvaluateAt(static_cast<int>(std::lround(x_px)), static_cast<int>(std::lround(y_px)),
+                    MakeOffsets(cell_px), cell_px);
 }
 
 TemplateMatch RatioTemplate::Search(const cv::Rect& roi_in, double min_width_px) const {
@@ -108,11 +125,15 @@ TemplateMatch RatioTemplate::Search(const cv::Rect& roi_in, double min_width_px)
   const int steps = std::max(1, config_.position_steps);
 
   for (; cell <= max_cell + 1e-9; cell *= step) {
-    const double w = cell * kTemplateCols, h = cell * kTemplateRows;
-    const double dp = std::max(1.0, w / steps);
-    for (double y = roi.y; y + h <= roi.y + roi.height + 1e-9; y += dp) {
-      for (double x = roi.x; x + w <= roi.x + roi.width + 1e-9; x += dp) {
-        const TemplateMatch m = Evaluate(x, y, cell);
+    const Offsets o = MakeOffsets(cell);
+    const int w = static_cast<int>(std::lround(cell * kTemplateCols));
+    const int h = static_cast<int>(std::lround(cell * kTemplateRows));
+    const double dp = std::max(1.0, cell * kTemplateCols / steps);
+    const int x_end = roi.x + roi.width - w;
+    const int y_end = roi.y + roi.height - h;
+    for (double yf = roi.y; yf <= y_end + 1e-9; yf += dp) {
+      for (double xf = roi.x; xf <= x_end + 1e-9; xf += dp) {
+        const TemplateMatch m = EvaluateAt(static_cast<int>(xf), static_cast<int>(yf), o, cell);
         // higher score wins; at equal score the stronger contrast
         if (!best.valid || m.score > best.score + 1e-12 ||
             (m.score > best.score - 1e-12 && m.margin > best.margin)) {

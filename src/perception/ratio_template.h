@@ -48,7 +48,8 @@ class RatioTemplate {
   /// Integral image of a grey (8UC1) image; the image itself is not kept.
   void SetImage(const cv::Mat& grey);
 
-  /// Score of one window on the image last set (window must lie inside it).
+  /// Score of one window on the image last set; the top-left is rounded to whole pixels and
+  /// regions outside the image are clipped to it.
   TemplateMatch Evaluate(double x_px, double y_px, double cell_px) const;
 
   /// Best window inside `roi` (in image pixels) with widths from min_width_px up to what
@@ -63,11 +64,16 @@ class RatioTemplate {
     int bright, dark;
     double weight;
   };
+  // region corners relative to the window's top-left at one scale, in pixels
+  struct Offsets {
+    std::array<int, kTemplateRegionCount> x0, y0, x1, y1;
+  };
+  Offsets MakeOffsets(double cell_px) const;
+  TemplateMatch EvaluateAt(int x, int y, const Offsets& o, double cell_px) const;
 
   RatioTemplateConfig config_;
   std::vector<Relation> relations_;
   double total_weight_ = 0;
-  double log_threshold_ = 0;
   cv::Mat integral_;  // CV_32S, (rows + 1) x (cols + 1)
 };
 

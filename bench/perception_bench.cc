@@ -1,0 +1,132 @@
+// Perception micro-benchmarks: segmentation of a 320 x 240 frame, the face search in one
+// candidate, Perception::Process on two eyes, and OpenCV's Haar cascade on one eye (the peer).
+//   build-perc/bench/mexi_micro_bench --benchmark_filter=Perception
+
+#include <benchmark/benchmark.h>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "perception/haar_face_detector.h"
+#include "perception/perception.h"
+
+namespace mexi {
+namespace {
+
+constexpr const char* kAstronaut = "/usr/lib/python3/dist-packages/skimage/data/astronaut.png";
+
+// an eye view like the twin's: textured background, the astronaut's face picture ~0.8 m away,
+// the toy and Tux
+cv::Mat EyeFrame(int shift_px) {
+  cv::Mat img(240, 320, CV_8UC3);
+  cv::RNG rng(1);
+  rng.fill(img, cv::RNG::UNIFORM, cv::Scalar(70, 90, 80), cv::Scalar(110, 130, 120));
+  cv::GaussianBlur(img, img, cv::Size(5, 5), 0);
+  cv::circle(img, cv::Point(60 + shift_px, 150), 10, cv::Scalar(255, 40, 0), cv::FILLED);
+  cv::circle(img, cv::Point(60 + shift_px, 170), 10, cv::Scalar(0, 220, 30), cv::FILLED);
+  cv::ellipse(img, cv::Point(250 + shift_px, 160), cv::Size(21, 35), 0, 0, 360,
+              cv::Scalar(20, 20, 20), cv::FILLED);
+  cv::ellipse(img, cv::Point(250 + shift_px, 167), cv::Size(14, 21), 0, 0, 360,
+              cv::Scalar(245, 245, 245), cv::FILLED);
+  cv::ellipse(img, cv::Point(250 + shift_px, 139), cv::Size(6, 3), 0, 0, 360,
+              cv::Scalar(0, 220, 240), cv::FILLED);
+  const cv::Mat photo = cv::imread(kAstronaut, cv::IMREAD_COLOR);
+  if (!photo.empty()) {
+    cv::Mat face;
+    cv::resize(photo(cv::Rect(180, 62, 90, 104)), face, cv::Size(39, 45), 0, 0, cv::INTER_AREA);
+    face.copyTo(img(cv::Rect(140 + shift_px, 40, 39, 45)));
+  }
+  return img;
+}
+
+void BM_PerceptionSegment320x240(benchmark::State& state) {
+  const PerceptionConfig config = DefaultPerceptionConfig();
+  const ColorLut lut(config.color_classes);
+  ColorSegmenter seg(&lut, config.segmentation);
+  const cv::Mat img = EyeFrame(0);
+  for (auto _ : state) {
+    seg.Segment(img);
+    benchmark::DoNotOptimize(seg.regions().data());
+  }
+  state.counters["regions"] = static_cast<double>(seg.regions().size());
+  state.counters["runs"] = static_cast<double>(seg.runs().size());
+}
+BENCHMARK(BM_PerceptionSegment320x240)->Unit(benchmark::kMicrosecond);
+
+// the astronaut photo scaled to 320 x 240: many more runs and regions than a rendered frame
+void BM_PerceptionSegmentPhoto320x240(benchmark::State& state) {
+  const cv::Mat photo = cv::imread(kAstronaut, cv::IMREAD_COLOR);
+  if (photo.empty()) {
+    state.SkipWithError("astronaut.png missing");
+    return;
+  }
+  cv::Mat img;
+  cv::resize(photo, img, cv::Size(320, 240), 0, 0, cv::INTER_AREA);
+  const PerceptionConfig config = DefaultPerceptionConfig();
+  const ColorLut lut(config.color_classes);
+  ColorSegmenter seg(&lut, config.segmentation);
+  for (auto _ : state) {
+    seg.Segment(img);
+    benchmark::DoNotOptimize(seg.regions().data());
+  }
+  state.counters["regions"] = static_cast<double>(seg.regions().size());
+  state.counters["runs"] = static_cast<double>(seg.runs().size());
+}
+BENCHMARK(BM_PerceptionSegmentPhoto320x240)->Unit(benchmark::kMicrosecond);
+
+// cut-out, grey integral image and the multi-scale template scan of one skin candidate
+void BM_PerceptionFaceSearchOneCandidate(benchmark::State& state) {
+  const PerceptionConfig config = DefaultPerceptionConfig();
+  const ColorLut lut(config.color_classes);
+  ColorSegmenter seg(&lut, config.segmentation);
+  const cv::Mat img = EyeFrame(0);
+  seg.Segment(img);
+  std::vector<Region> skin;
+  for (const auto& r : seg.regions()) {
+    if (r.color == config.ClassId("skin")) {
+      skin.push_back(r);
+      break;
+    }
+  }
+  FaceDetector faces(config.face);
+  std::vector<FaceCandidate> candidates;
+  for (auto _ : state) {
+    faces.Detect(img, skin, config.ClassId("skin"), config.camera.FocalPx(), &candidates);
+    benchmark::DoNotOptimize(candidates.data());
+  }
+  state.counters["accepted"] =
+      !candidates.empty() && candidates[0].verdict == CandidateVerdict::kFace ? 1 : 0;
+}
+BENCHMARK(BM_PerceptionFaceSearchOneCandidate)->Unit(benchmark::kMicrosecond);
+
+void BM_PerceptionProcessTwoEyes(benchmark::State& state) {
+  Perception perception(DefaultPerceptionConfig());
+  const cv::Mat left = EyeFrame(0), right = EyeFrame(-4);
+  SoundInput sound;
+  sound.sources.push_back({{1.0, 1.0, 0.5}, 0.8, true});
+  PerceptFrame frame;
+  for (auto _ : state) {
+    perception.Process(left, right, sound, &frame);
+    benchmark::DoNotOptimize(frame.percepts.data());
+  }
+  state.counters["percepts"] = static_cast<double>(frame.percepts.size());
+}
+BENCHMARK(BM_PerceptionProcessTwoEyes)->Unit(benchmark::kMicrosecond);
+
+void BM_PerceptionHaarOneEye(benchmark::State& state) {
+  HaarFaceDetector haar;
+  if (!haar.loaded()) {
+    state.SkipWithError("Haar cascade missing");
+    return;
+  }
+  const cv::Mat img = EyeFrame(0);
+  std::vector<cv::Rect> faces;
+  for (auto _ : state) {
+    faces = haar.Detect(img);
+    benchmark::DoNotOptimize(faces.data());
+  }
+  state.counters["faces"] = static_cast<double>(faces.size());
+}
+BENCHMARK(BM_PerceptionHaarOneEye)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace mexi
