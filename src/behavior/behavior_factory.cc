@@ -62,6 +62,7 @@ void CheckBehaviorKeys(const BehaviorSpec& spec, std::initializer_list<std::stri
 VoteMode ReadVoteMode(const BehaviorSpec& spec, const char* key, VoteMode fallback) {
   const YAML::Node node = spec.node[key];
   if (!node) return fallback;
+  if (!node.IsScalar()) FailAt(spec.source, node, fmt::format("'{}' must be a string", key));
   const std::string text = node.as<std::string>();
   if (text == "cooperative") return VoteMode::kCooperative;
   if (text == "competitive") return VoteMode::kCompetitive;

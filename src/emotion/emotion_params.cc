@@ -31,6 +31,7 @@ std::vector<std::string> ReadNames(const YamlSource& src, const YAML::Node& map,
 PerceptType ReadPerceptType(const YamlSource& src, const YAML::Node& map) {
   const YAML::Node node = map["percept"];
   if (!node) FailAt(src, map, "missing 'percept'");
+  if (!node.IsScalar()) FailAt(src, node, "'percept' must be a string");
   const std::string text = node.as<std::string>();
   for (int i = 0; i < kPerceptTypeCount; ++i) {
     const auto t = static_cast<PerceptType>(i);

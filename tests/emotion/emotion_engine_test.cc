@@ -255,6 +255,32 @@ stimuli:
   EXPECT_NEAR(rig.gains[4], 1.0 - 0.5 * kDt, 1e-12);
 }
 
+GTEST_TEST(EmotionEngine, DriveStimuliRaiseEmotions) {
+  // a lonely communication drive makes MEXI sad; an over-satisfied one (<= -0.5) sets joy
+  Rig rig(R"(
+emotions: [{name: joy}, {name: sadness}]
+drives:
+  - {name: communication, initial: 0.79, excitation_per_s: 0.25, satisfaction_per_s: 30.0,
+     priority: 1, satisfied_by: [FollowFace]}
+stimuli:
+  - {emotion: sadness, on: drive_above, drive: communication, level: 0.8, rate_per_s: 0.5}
+  - {emotion: joy, on: drive_below, drive: communication, level: -0.5, set_to: 0.7}
+)");
+  rig.Step();  // the condition reads the start-of-tick drive 0.79
+  EXPECT_EQ(rig.dut.emotion(1), 0.0);
+  EXPECT_NEAR(rig.dut.drive(0), 0.8, kTol);
+  rig.Step(2);
+  EXPECT_NEAR(rig.dut.emotion(1), 2 * 0.5 * kDt, kTol);
+  rig.influence[1] = 1.0;  // satisfied hard: 0.82 - 1.19 = -0.37, then -1
+  rig.Step(2);
+  EXPECT_EQ(rig.dut.emotion(0), 0.0);
+  EXPECT_EQ(rig.dut.drive(0), -1.0);
+  rig.Step();
+  EXPECT_EQ(rig.dut.emotion(0), 0.7);
+  rig.Step();
+  EXPECT_EQ(rig.dut.emotion(0), 0.7);  // set once, not every tick
+}
+
 GTEST_TEST(EmotionEngine, ResetRestoresTheInitialState) {
   Rig rig(kOneDrive);
   rig.influence[1] = 1.0;
