@@ -55,9 +55,10 @@ stimuli:
   # (strongest percept of a type with strength >= min_strength and, if given,
   # distance_m <= max_distance_m), drive_above / drive_below (drive >= / <= level).
   # The condition must have held after_s seconds; then rate_per_s applies while it holds, or
-  # set_to once when it starts to.
-  - {emotion: joy,     on: dominance_start, behavior: FollowFace, set_to: 1.0}
-  - {emotion: joy,     on: dominance_start, behavior: FollowToy,  set_to: 1.0}
+  # set_to once when it starts to. dominance_start fires only when the behaviour had not
+  # dominated for rearm_s (so a dropped frame of the face is not a new encounter).
+  - {emotion: joy,     on: dominance_start, behavior: FollowFace, rearm_s: 2.0, set_to: 1.0}
+  - {emotion: joy,     on: dominance_start, behavior: FollowToy,  rearm_s: 2.0, set_to: 1.0}
   - {emotion: disgust, on: percept, percept: tux,  min_strength: 0.2,  after_s: 0.5,  rate_per_s: 0.5}
   - {emotion: anger,   on: percept, percept: face, min_strength: 0.95, after_s: 3.0,  rate_per_s: 0.3}
   - {emotion: sadness, on: percept_absent, percept: face, min_strength: 0.05, after_s: 30.0, rate_per_s: 0.04}

@@ -123,6 +123,8 @@ void EmotionEngine::Reset() {
   state_.exploration = 0.0;
   state_.dominates.assign(behaviors_.size(), false);
   state_.condition_since_s.assign(params_.stimuli.size(), std::numeric_limits<double>::quiet_NaN());
+  state_.last_dominated_s.assign(behaviors_.size(), std::numeric_limits<double>::quiet_NaN());
+  state_.dominance_gap_s.assign(behaviors_.size(), std::numeric_limits<double>::infinity());
   prev_dominates_.assign(behaviors_.size(), false);
 }
 
@@ -158,7 +160,8 @@ bool EmotionEngine::Condition(std::size_t k, const PerceptFrame& percepts) const
       return s.kind == K::kPercept ? present : !present;
     }
     case K::kDominanceStart:
-      return started_[stimuli_[k].target];
+      return started_[stimuli_[k].target] &&
+             state_.dominance_gap_s[stimuli_[k].target] >= s.rearm_s - kEps;
     case K::kDriveAbove:
       return state_.drive[stimuli_[k].target] >= s.level - kEps;
     case K::kDriveBelow:
@@ -180,6 +183,12 @@ void EmotionEngine::Update(double t_s, double dt_s, const PerceptFrame& percepts
     const double influence = b < feedback.influence.size() ? feedback.influence[b] : 0.0;
     const bool dominates = influence > 0.0 && influence >= threshold - kEps;
     started_[b] = dominates && !prev_dominates_[b];
+    if (started_[b]) {
+      const double last = state_.last_dominated_s[b];
+      state_.dominance_gap_s[b] = std::isnan(last) ? std::numeric_limits<double>::infinity()
+                                                   : t_s - last;
+    }
+    if (dominates) state_.last_dominated_s[b] = t_s;
     state_.dominates[b] = dominates;
     prev_dominates_[b] = dominates;
   }

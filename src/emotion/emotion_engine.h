@@ -51,6 +51,9 @@ struct EmotionState {
   double exploration = 0.0;           // 1 while no homeostatic drive is being satisfied
   std::vector<bool> dominates;        // per behaviour, this tick
   std::vector<double> condition_since_s;  // per stimulus; NaN while its condition is false
+  std::vector<double> last_dominated_s;   // per behaviour; NaN = never
+  std::vector<double> dominance_gap_s;    // per behaviour: time without dominating before
+                                          // its latest start (inf for the first)
 };
 
 class EmotionEngine {

@@ -86,7 +86,7 @@ EmotionParams::Drive ReadDrive(const YamlSource& src, const YAML::Node& n) {
 EmotionParams::Stimulus ReadStimulus(const YamlSource& src, const YAML::Node& n) {
   CheckMapKeys(src, n, "a stimulus",
                {"emotion", "on", "percept", "min_strength", "max_distance_m", "behavior", "drive",
-                "level", "after_s", "rate_per_s", "set_to"});
+                "level", "after_s", "rate_per_s", "set_to", "rearm_s"});
   EmotionParams::Stimulus s;
   s.line = Line(n);
   s.emotion = ReadRequiredString(src, n, "emotion");
@@ -113,6 +113,7 @@ EmotionParams::Stimulus ReadStimulus(const YamlSource& src, const YAML::Node& n)
                                   std::numeric_limits<double>::infinity());
   } else if (s.kind == K::kDominanceStart) {
     s.behavior = ReadRequiredString(src, n, "behavior");
+    s.rearm_s = ReadDouble(src, n, "rearm_s", s.rearm_s, 0.0, 1e9);
   } else {
     s.drive = ReadRequiredString(src, n, "drive");
     s.level = ReadRequiredDouble(src, n, "level", -1.0, 1.0);

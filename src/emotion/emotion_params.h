@@ -63,6 +63,8 @@ struct EmotionParams {
     double min_strength = 0.0;
     double max_distance_m = std::numeric_limits<double>::infinity();
     std::string behavior;   // dominance_start
+    double rearm_s = 0.0;   // dominance_start: only after this long without dominating
+                            // (a one-frame perception dropout is no new encounter)
     std::string drive;      // drive_above / drive_below
     double level = 0.0;     // drive_above: drive >= level; drive_below: drive <= level
     double after_s = 0.0;   // the condition must have held this long

@@ -175,6 +175,31 @@ GTEST_TEST(EmotionEngine, JoyIsSetWhenFollowFaceStartsToDominate) {
   EXPECT_EQ(rig.gains[3], 1.0);
 }
 
+GTEST_TEST(EmotionEngine, DominanceStartRearmsAfterAGap) {
+  std::string yaml = kOneDrive;
+  yaml.replace(yaml.find("set_to: 1.0"), 11, "rearm_s: 0.2, set_to: 0.9");
+  Rig rig(yaml);
+  rig.influence[1] = 1.0;
+  rig.Step();
+  EXPECT_EQ(rig.dut.emotion(0), 0.9);  // the first start always counts
+  rig.influence[3] = 1.0;               // Smile shows: decay on
+  rig.Step(5);
+  const double decayed = 0.9 - 5 * 0.1 * kDt;
+  EXPECT_NEAR(rig.dut.emotion(0), decayed, kTol);
+  // a dropout of 3 ticks: 4 ticks (0.16 s) from the last dominating tick to the next
+  rig.influence[1] = 0.0;
+  rig.Step(3);
+  rig.influence[1] = 1.0;
+  rig.Step();  // gap 4 ticks = 0.16 s < 0.2 s: no new encounter
+  EXPECT_NEAR(rig.dut.emotion(0), decayed - 4 * 0.1 * kDt, kTol);
+  rig.influence[1] = 0.0;
+  rig.Step(4);
+  rig.influence[1] = 1.0;
+  rig.Step();  // gap 5 ticks = 0.2 s: joy set again
+  EXPECT_EQ(rig.dut.emotion(0), 0.9);
+  EXPECT_NEAR(rig.dut.state().dominance_gap_s[1], 5 * kDt, 1e-9);
+}
+
 GTEST_TEST(EmotionEngine, PerceptStimuliWithHoldTimeAndDistance) {
   Rig rig(R"(
 emotions:

@@ -112,6 +112,11 @@ int First(const std::vector<Sample>& trace, int from, P pred) {
 
 class Figure6 : public testing::TestWithParam<Scene> {};
 
+std::string SessionName(const testing::TestParamInfo<Scene>& param) {
+  static const char* const kNames[] = {"PaperLike", "SlowFromTheRight", "QuickAndClose"};
+  return kNames[param.index];
+}
+
 // paper §6 / SPEC §6: the event order t1 < t2 < t3 < t4 < t5 in the closed loop
 TEST_P(Figure6, EventsHappenInOrder) {
   const std::vector<Sample> trace = RunSession(GetParam(), 60.0);
@@ -166,7 +171,8 @@ TEST_P(Figure6, EventsHappenInOrder) {
 INSTANTIATE_TEST_SUITE_P(Sessions, Figure6,
                          testing::Values(Scene{},                                 // paper-like
                                          Scene{-0.4, 0.0, 5.0, 20.0, 0.8},       // slower, right
-                                         Scene{0.1, -0.1, 1.0, 4.0, 0.95}));     // quick, close
+                                         Scene{0.1, -0.1, 1.0, 4.0, 0.95}),      // quick, close
+                         SessionName);
 
 GTEST_TEST(ModelTower, TickAllocatesNothingAndIsDeterministic) {
   auto a = ShippedTower();
