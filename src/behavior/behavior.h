@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <utility>
 
 #include "common/servo_names.h"
 #include "common/servo_types.h"
