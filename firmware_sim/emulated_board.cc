@@ -13,7 +13,9 @@ void EmulatedBoard::Reset(std::uint64_t now_us) {
 
 std::size_t EmulatedBoard::HostWrite(std::uint64_t now_us, const std::uint8_t* data,
                                      std::size_t n) {
-  return uart_.to_device.Write(now_us, data, n);
+  const std::size_t accepted = uart_.to_device.Write(now_us, data, n);
+  if (accepted < n) firmware_.ReportRxOverflow();
+  return accepted;
 }
 
 void EmulatedBoard::AdvanceTo(std::uint64_t now_us) {

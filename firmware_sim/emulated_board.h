@@ -18,7 +18,9 @@ class EmulatedBoard {
   /// Power-on at now_us; the wire is emptied.
   void Reset(std::uint64_t now_us);
 
-  /// The host sends bytes at now_us; returns how many the wire took.
+  /// The host sends bytes at now_us; returns how many the wire took. Bytes beyond the
+  /// wire's capacity (SerialLine::kCapacity in flight) are dropped and set the firmware's
+  /// RX-buffer-full error bit.
   std::size_t HostWrite(std::uint64_t now_us, const std::uint8_t* data, std::size_t n);
 
   /// Delivers every byte that has arrived by now_us (in arrival order, each at its

@@ -46,6 +46,9 @@ class ServoFirmware {
   /// One internal update at tick time now_us (public for the benchmark).
   void Tick(std::uint64_t now_us);
 
+  /// The UART in front of the firmware dropped bytes (host faster than the baud rate).
+  void ReportRxOverflow() { errors_ |= kErrSerialRxBufferFull; }
+
   /// Moves up to max bytes of pending replies into out; returns how many.
   std::size_t ReadTx(std::uint8_t* out, std::size_t max);
   std::size_t tx_pending() const { return tx_count_; }

@@ -41,3 +41,19 @@ GTEST_TEST(EmulatedBoardTest, GetPositionRoundTripTakesWireTimeBothWays) {
 
 }  // namespace
 }  // namespace mexi::fw
+
+namespace mexi::fw {
+namespace {
+
+GTEST_TEST(EmulatedBoardTest, WritingFasterThanTheWireFillsTheRxBuffer) {
+  EmulatedBoard dut(test::MexiLikeConfig(), 115200);
+  std::vector<std::uint8_t> flood(SerialLine::kCapacity + 4, 0xA2);  // Go Home, many times
+  EXPECT_EQ(dut.HostWrite(0, flood.data(), flood.size()), SerialLine::kCapacity);
+  EXPECT_EQ(dut.firmware().errors(), kErrSerialRxBufferFull);
+  // the accepted bytes still arrive, 86.8 us each
+  dut.AdvanceTo(1000000);
+  EXPECT_EQ(dut.firmware().command_count(), SerialLine::kCapacity);
+}
+
+}  // namespace
+}  // namespace mexi::fw

@@ -73,6 +73,31 @@ TEST_F(SimServoBusTest, SpeedFromVelocityAndPipelinedReadBack) {
   EXPECT_NEAR(states_.position_rad[kPan], expected, 0.002);
 }
 
+TEST_F(SimServoBusTest, EndToEndWithinOneFramePlusWireTime) {
+  // a 25 Hz loop (read, decide, write); at t = 0.2 s the host decides on a new target
+  for (double t = 0.0; t < 0.2; t += 0.04) {
+    dut_.Read(t, &states_);
+    dut_.Write(t, cmd_);
+  }
+  const double decided = 0.2;
+  dut_.Read(decided, &states_);  // 30 query bytes go first
+  cmd_.target_rad[kPan] = 0.1;
+  dut_.Write(decided, cmd_);     // then 33 target bytes
+  const double wire_s = (30 + 33) * 10.0 / 115200.0;
+  double moved_at = -1.0;
+  for (double t = decided; t < decided + 0.1; t += 0.0005) {
+    dut_.Advance(t);
+    if (dut_.pulse_us(kPan) != 1500.0) {
+      moved_at = t;
+      break;
+    }
+  }
+  ASSERT_GT(moved_at, 0.0);
+  // the pulse changes with the first 20 ms frame after the command landed
+  EXPECT_LE(moved_at - decided, 0.020 + wire_s + 0.001);
+  EXPECT_DOUBLE_EQ(dut_.pulse_us(kPan), 1550.0);
+}
+
 TEST_F(SimServoBusTest, LedLevelsTravelAsSevenBits) {
   cmd_.led_level = {0, 255, 128, 64, 1, 2, 200, 255};
   ASSERT_EQ(dut_.Write(0.0, cmd_), BusStatus::kOk);
