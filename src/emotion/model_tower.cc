@@ -4,7 +4,25 @@ namespace mexi {
 
 ModelTower::ModelTower(const BehaviorSystemConfig& behaviors, EmotionParams emotions,
                        const BehaviorFactory& factory)
-    : behaviors_(behaviors, factory), emotions_(std::move(emotions), behaviors_) {}
+    : behaviors_(behaviors, factory), emotions_(std::move(emotions), behaviors_) {
+  for (std::size_t b = 0; b < behaviors_.size(); ++b) {
+    for (const char* field : {"vote", "gain", "weight", "influence"}) {
+      signal_names_.push_back("behavior." + behaviors_.name(b) + "." + field);
+    }
+  }
+  for (const auto& name : emotions_.signal_names()) signal_names_.push_back(name);
+}
+
+void ModelTower::ReadSignals(std::span<double> values) const {
+  std::size_t k = 0;
+  for (std::size_t b = 0; b < behaviors_.size(); ++b) {
+    values[k++] = behaviors_.max_vote()[b];
+    values[k++] = behaviors_.gain(b);
+    values[k++] = behaviors_.max_weight()[b];
+    values[k++] = behaviors_.influence()[b];
+  }
+  emotions_.ReadSignals(values.subspan(k));
+}
 
 std::unique_ptr<ModelTower> ModelTower::FromFiles(const std::string& behavior_yaml,
                                                   const std::string& emotion_yaml) {

@@ -31,10 +31,17 @@ class ModelTower {
   const EmotionEngine& emotions() const { return emotions_; }
   const ServoCommands& commands() const { return behaviors_.commands(); }
 
+  /// Trace columns (SPEC §8): "behavior.<Name>.vote|gain|weight|influence" per behaviour in
+  /// listing order, then the Emotion Engine's "emotion.<name>" and "drive.<name>".
+  const std::vector<std::string>& signal_names() const { return signal_names_; }
+  /// Fills `values` (size of signal_names()) after a Tick. No allocation.
+  void ReadSignals(std::span<double> values) const;
+
  private:
   BehaviorSystem behaviors_;
   EmotionEngine emotions_;
   BehaviorInput input_;
+  std::vector<std::string> signal_names_;
 };
 
 }  // namespace mexi

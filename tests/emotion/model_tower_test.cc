@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <new>
 
 // counts heap allocations while armed (the no-allocation-per-tick test); gcc cannot see
@@ -203,10 +204,171 @@ GTEST_TEST(ModelTower, TickAllocatesNothingAndIsDeterministic) {
 
 GTEST_TEST(ModelTower, TraceSignalsAreReadable) {
   auto tower = ShippedTower();
-  std::vector<double> values(tower->emotions().signal_names().size(), -1.0);
-  tower->emotions().ReadSignals(values);
-  EXPECT_EQ(values.back(), 0.0);
-  EXPECT_EQ(tower->behaviors().max_vote().size(), tower->behaviors().size());
+  const auto& names = tower->signal_names();
+  ASSERT_EQ(names.size(), 4 * tower->behaviors().size() + 7);
+  EXPECT_EQ(names[0], "behavior.LookAround.vote");
+  EXPECT_EQ(names[7], "behavior.FollowFace.influence");
+  EXPECT_EQ(names.back(), "drive.exploration");
+  PerceptFrame frame;
+  frame.percepts.push_back({.type = PerceptType::kFace, .strength = 0.7});
+  tower->Tick(kDt, kDt, frame, ServoStates{});
+  std::vector<double> values(names.size(), -1.0);
+  tower->ReadSignals(values);
+  EXPECT_EQ(values[0], 0.5);  // LookAround vote
+  EXPECT_EQ(values[1], 1.0);  // gain
+  EXPECT_EQ(values[4], 0.7);  // FollowFace vote
+  EXPECT_EQ(values[6], 0.7);  // weight
+  EXPECT_EQ(values[7], 1.0);  // influence
+  EXPECT_EQ(values[names.size() - 7], 1.0);  // emotion.joy: FollowFace started to dominate
+}
+
+// a synthetic world: actors at fixed directions from the neck base, seen by the eye camera
+// within +-half_fov_rad of its axis; sounds are always heard
+struct Actor {
+  PerceptType type = PerceptType::kFace;
+  double azimuth_rad = 0.0;
+  double elevation_rad = 0.0;
+  double distance_m = std::numeric_limits<double>::quiet_NaN();
+  double from_s = 0.0;
+  double until_s = 1e9;
+  double strength = 0.0;
+};
+
+struct World {
+  std::vector<Actor> actors;
+  double half_fov_rad = 0.6;
+
+  void Perceive(double t_s, const ServoStates& states, PerceptFrame* frame) const {
+    frame->t_s = t_s;
+    frame->percepts.clear();
+    const double eye_pan = states.position_rad[Index(Servo::kEyeLeftPan)];
+    for (const Actor& a : actors) {
+      if (t_s < a.from_s || t_s >= a.until_s) continue;
+      Percept p;
+      p.type = a.type;
+      p.strength = a.strength;
+      p.azimuth_rad = a.azimuth_rad - states.position_rad[Index(Servo::kNeckPan)];
+      p.elevation_rad = a.elevation_rad - states.position_rad[Index(Servo::kNeckTilt)];
+      p.distance_m = a.distance_m;
+      if (a.type != PerceptType::kNoise && std::abs(p.azimuth_rad - eye_pan) > half_fov_rad) continue;
+      frame->percepts.push_back(p);
+    }
+  }
+};
+
+// runs the shipped tower in `world` and calls probe(t_s, tower, frame) after every tick
+template <class Probe>
+void RunWorld(const World& world, double duration_s, Probe probe) {
+  auto tower = ShippedTower();
+  ServoStates states;
+  PerceptFrame frame;
+  const int ticks = static_cast<int>(std::lround(duration_s / kDt));
+  for (int k = 1; k <= ticks; ++k) {
+    const double t_s = k * kDt;
+    world.Perceive(t_s, states, &frame);
+    Scene::MoveServos(tower->Tick(t_s, kDt, frame, states), &states);
+    probe(t_s, *tower, frame);
+  }
+}
+
+constexpr double kNever = -1.0;
+
+void Mark(double* at, bool condition, double t_s) {
+  if (*at == kNever && condition) *at = t_s;
+}
+
+GTEST_TEST(ClosedLoop, TheToySatisfiesThePlayingDriveWithJoy) {
+  World world;
+  world.actors.push_back({.type = PerceptType::kToy, .azimuth_rad = 0.2, .from_s = 3.0,
+                          .strength = 0.7});
+  double t_follow = kNever, t_joy = kNever, t_sated = kNever;
+  RunWorld(world, 30.0, [&](double t_s, const ModelTower& m, const PerceptFrame&) {
+    const auto& bs = m.behaviors();
+    const std::size_t toy = *bs.Find("FollowToy");
+    Mark(&t_follow, bs.influence()[toy] == 1.0, t_s);
+    Mark(&t_joy, m.emotions().Strength("joy") == 1.0 && bs.gain(*bs.Find("Smile")) == 1.0, t_s);
+    Mark(&t_sated, m.emotions().Strength("playing") < 0.0, t_s);
+  });
+  std::printf("follow toy %.2f  playing sated %.2f s\n", t_follow, t_sated);
+  EXPECT_GE(t_follow, 3.0);
+  EXPECT_EQ(t_joy, t_follow);
+  EXPECT_GT(t_sated, t_follow);
+  EXPECT_LT(t_sated, 10.0);
+}
+
+GTEST_TEST(ClosedLoop, TuxCausesDisgustAndMexiTurnsAway) {
+  World world;
+  world.actors.push_back({.type = PerceptType::kTux, .azimuth_rad = 0.1, .from_s = 1.0,
+                          .strength = 0.6});
+  double t_disgust = kNever, t_avoid = kNever, t_gone = kNever, t_relief = kNever;
+  std::uint8_t disgusted_led = 0;
+  RunWorld(world, 40.0, [&](double t_s, const ModelTower& m, const PerceptFrame& frame) {
+    const auto& bs = m.behaviors();
+    const double disgust = m.emotions().Strength("disgust");
+    Mark(&t_disgust, disgust >= 0.5 && bs.gain(*bs.Find("AvoidTux")) == 1.0 &&
+                         bs.gain(*bs.Find("LookDisgusted")) == 1.0, t_s);
+    if (t_disgust != kNever) {
+      Mark(&t_avoid, bs.accumulator().top(Index(Servo::kNeckPan)) ==
+                         static_cast<int>(*bs.Find("AvoidTux")), t_s);
+      if (t_avoid != kNever && disgusted_led == 0) disgusted_led = m.commands().led_level[7];
+    }
+    if (t_avoid != kNever) Mark(&t_gone, frame.Strongest(PerceptType::kTux) == nullptr, t_s);
+    if (t_gone != kNever) Mark(&t_relief, disgust < 0.5, t_s);
+  });
+  ASSERT_NE(t_disgust, kNever);
+  EXPECT_GT(t_disgust, 1.5);  // after_s 0.5, then 0.5 per second
+  EXPECT_GT(t_avoid, 0.0);
+  EXPECT_GT(t_gone, t_avoid);
+  EXPECT_GT(t_relief, t_gone);
+  EXPECT_EQ(disgusted_led, 255);  // LookDisgusted's right outer block
+  std::printf("disgust %.2f  avoid %.2f  gone %.2f  relief %.2f s\n", t_disgust, t_avoid, t_gone,
+              t_relief);
+}
+
+GTEST_TEST(ClosedLoop, NobodyForALongTimeMakesMexiSadAndAFaceCheersItUp) {
+  World world;
+  world.actors.push_back({.type = PerceptType::kFace, .azimuth_rad = 0.0, .from_s = 50.0,
+                          .strength = 0.8});
+  world.half_fov_rad = 3.2;
+  double t_sad = kNever, t_shown = kNever, peak = 0.0, after_face = 1.0;
+  RunWorld(world, 56.0, [&](double t_s, const ModelTower& m, const PerceptFrame&) {
+    const auto& bs = m.behaviors();
+    const double sadness = m.emotions().Strength("sadness");
+    if (t_s < 30.0) {
+      ASSERT_EQ(sadness, 0.0) << t_s;
+    }
+    Mark(&t_sad, sadness >= 0.6 && bs.gain(*bs.Find("LookSad")) == 1.0, t_s);
+    Mark(&t_shown, m.commands().target_rad[Index(Servo::kEarLeftTilt)] == 0.7, t_s);
+    if (t_s < 50.0) peak = std::max(peak, sadness);
+    if (t_s > 55.0) after_face = std::min(after_face, sadness);
+  });
+  std::printf("sad %.2f  peak %.3f  after the face %.3f\n", t_sad, peak, after_face);
+  EXPECT_GT(t_sad, 40.0);
+  EXPECT_LT(t_sad, 50.0);
+  EXPECT_EQ(t_shown, t_sad + kDt);  // the drooping ears from the next tick
+  EXPECT_LT(after_face, peak - 0.2);  // joy inhibits sadness
+}
+
+GTEST_TEST(ClosedLoop, AFaceTooCloseForTooLongMakesMexiAngry) {
+  World world;
+  world.actors.push_back({.type = PerceptType::kFace, .azimuth_rad = 0.0, .distance_m = 0.25,
+                          .from_s = 1.0, .strength = 0.97});
+  world.half_fov_rad = 3.2;
+  double t_angry = kNever;
+  bool angry_brows = false;
+  RunWorld(world, 40.0, [&](double t_s, const ModelTower& m, const PerceptFrame&) {
+    const auto& bs = m.behaviors();
+    if (t_s < 4.0) {
+      ASSERT_EQ(m.emotions().Strength("anger"), 0.0) << t_s;
+    }
+    Mark(&t_angry, m.emotions().Strength("anger") >= 0.6 &&
+                       bs.gain(*bs.Find("LookAngry")) == 1.0, t_s);
+    angry_brows = angry_brows || m.commands().led_level == bs.output(*bs.Find("LookAngry")).led_level;
+  });
+  std::printf("angry %.2f s\n", t_angry);
+  EXPECT_GT(t_angry, 4.0);
+  EXPECT_LT(t_angry, 40.0);
+  EXPECT_TRUE(angry_brows);
 }
 
 }  // namespace
