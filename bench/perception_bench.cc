@@ -21,8 +21,8 @@ cv::Mat EyeFrame(int shift_px) {
   cv::RNG rng(1);
   rng.fill(img, cv::RNG::UNIFORM, cv::Scalar(70, 90, 80), cv::Scalar(110, 130, 120));
   cv::GaussianBlur(img, img, cv::Size(5, 5), 0);
-  cv::circle(img, cv::Point(60 + shift_px, 150), 10, cv::Scalar(255, 40, 0), cv::FILLED);
-  cv::circle(img, cv::Point(60 + shift_px, 170), 10, cv::Scalar(0, 220, 30), cv::FILLED);
+  cv::circle(img, cv::Point(60 + shift_px, 150), 10, cv::Scalar(50, 190, 25), cv::FILLED);
+  cv::circle(img, cv::Point(60 + shift_px, 170), 10, cv::Scalar(205, 25, 205), cv::FILLED);
   cv::ellipse(img, cv::Point(250 + shift_px, 160), cv::Size(21, 35), 0, 0, 360,
               cv::Scalar(20, 20, 20), cv::FILLED);
   cv::ellipse(img, cv::Point(250 + shift_px, 167), cv::Size(14, 21), 0, 0, 360,

@@ -16,16 +16,16 @@ color_classes:
     min: [40, 0.55, 0.45]
     max: [70, 1.0, 1.0]
     draw_bgr: [0, 255, 255]
-  - name: toy_a               # the toy's first ball: blue
-    space: hsv
-    min: [200, 0.45, 0.2]
-    max: [250, 1.0, 1.0]
-    draw_bgr: [255, 0, 0]
-  - name: toy_b               # the toy's second ball: green
+  - name: toy_a               # the toy's first ball: green (the scene's default, 0.1 0.75 0.2)
     space: hsv
     min: [90, 0.45, 0.2]
     max: [150, 1.0, 1.0]
     draw_bgr: [0, 200, 0]
+  - name: toy_b               # the toy's second ball: magenta (the scene's default, 0.8 0.1 0.8)
+    space: hsv
+    min: [270, 0.45, 0.2]
+    max: [330, 1.0, 1.0]
+    draw_bgr: [255, 0, 255]
   - name: skin                # Chai & Ngan YCrCb box with a luminance gate, AND normalised rg
     rules:
       - {space: ycrcb, min: [50, 133, 77], max: [240, 173, 127]}
@@ -59,6 +59,8 @@ face:
     min_fill: 0.40      # area / bbox area
     slack: 0.25         # the cut-out: bbox grown by this fraction on each side
     upsample_to_px: 48  # narrower skin regions are scaled up to this width before the search
+    min_window_inside: 0.8 # share of the template window inside the skin bbox: keeps the
+                        # window off the chin/neck, where a bright smile over a dark post fits
   template:
     ratio_threshold: 1.1
     accept_score: 0.8   # weighted fraction of satisfied relations

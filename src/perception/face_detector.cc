@@ -61,7 +61,13 @@ void FaceDetector::Detect(const cv::Mat& bgr, const std::vector<Region>& regions
     const double min_width =
         std::max(config_.ratio_template.min_window_fraction * r.width_px() * k,
                  config_.ratio_template.min_cell_px * kTemplateCols);
-    c.match = template_.Search(cv::Rect(0, 0, search->cols, search->rows), min_width);
+    // the region's bbox in cut-out (scaled) pixels
+    const cv::Rect inside(static_cast<int>(std::lround((r.x_min - c.search_roi.x) * k)),
+                          static_cast<int>(std::lround((r.y_min - c.search_roi.y) * k)),
+                          static_cast<int>(std::lround(r.width_px() * k)),
+                          static_cast<int>(std::lround(r.height_px() * k)));
+    c.match = template_.Search(cv::Rect(0, 0, search->cols, search->rows), min_width, &inside,
+                               cc.min_window_inside);
     c.match.x_px = c.match.x_px / k + c.search_roi.x;
     c.match.y_px = c.match.y_px / k + c.search_roi.y;
     c.match.cell_px /= k;

@@ -58,8 +58,8 @@ PerceptionConfig DefaultPerceptionConfig() {
   // order = priority: toy and tux colours first, so yellow/orange never becomes skin
   c.color_classes = {
       {"tux_yellow", {{"hsv", {40, 0.55, 0.45}, {70, 1.0, 1.0}}}, {0, 255, 255}},
-      {"toy_a", {{"hsv", {200, 0.45, 0.2}, {250, 1.0, 1.0}}}, {255, 0, 0}},
-      {"toy_b", {{"hsv", {90, 0.45, 0.2}, {150, 1.0, 1.0}}}, {0, 200, 0}},
+      {"toy_a", {{"hsv", {90, 0.45, 0.2}, {150, 1.0, 1.0}}}, {0, 200, 0}},
+      {"toy_b", {{"hsv", {270, 0.45, 0.2}, {330, 1.0, 1.0}}}, {255, 0, 255}},
       {"skin",
        {{"ycrcb", {50, 133, 77}, {240, 173, 127}}, {"rg", {0.36, 0.28, 90}, {0.465, 0.363, 765}}},
        {180, 105, 255}},
@@ -212,7 +212,7 @@ void ReadFace(const Reader& r, const YAML::Node& n, FaceConfig* f) {
     r.RequireMap(c, "face.candidate");
     r.CheckKeys(c, "face.candidate",
                 {"min_area_px", "min_width_px", "max_axis_ratio", "min_fill", "slack",
-                 "upsample_to_px"});
+                 "upsample_to_px", "min_window_inside"});
     auto& k = f->candidate;
     r.Get(c, "min_area_px", &k.min_area_px);
     r.Get(c, "min_width_px", &k.min_width_px);
@@ -220,6 +220,9 @@ void ReadFace(const Reader& r, const YAML::Node& n, FaceConfig* f) {
     r.Get(c, "min_fill", &k.min_fill);
     r.Get(c, "slack", &k.slack);
     r.Get(c, "upsample_to_px", &k.upsample_to_px);
+    r.Get(c, "min_window_inside", &k.min_window_inside);
+    r.Check(k.min_window_inside >= 0 && k.min_window_inside <= 1, c["min_window_inside"],
+            "min_window_inside must be in [0, 1]");
     r.Check(k.upsample_to_px >= 0 && k.upsample_to_px <= 512, c["upsample_to_px"],
             "upsample_to_px must be in [0, 512]");
     r.Check(k.max_axis_ratio >= 1.0, c, "max_axis_ratio must be >= 1");

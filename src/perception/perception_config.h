@@ -53,6 +53,7 @@ struct FaceCandidateConfig {
   double min_fill = 0.40;        // area / bbox area
   double slack = 0.25;           // cut-out = bbox grown by this fraction on each side
   int upsample_to_px = 48;       // smaller skin regions are scaled up to this width first
+  double min_window_inside = 0.8;   // window area share inside the skin bbox (a face is skin)
 };
 
 /// A relation of the ratio template: mean(bright) > ratio_threshold * mean(dark).

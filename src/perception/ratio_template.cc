@@ -111,7 +111,8 @@ TemplateMatch RatioTemplate::Evaluate(double x_px, double y_px, double cell_px) 
                     MakeOffsets(cell_px), cell_px);
 }
 
-TemplateMatch RatioTemplate::Search(const cv::Rect& roi_in, double min_width_px) const {
+TemplateMatch RatioTemplate::Search(const cv::Rect& roi_in, double min_width_px,
+                                    const cv::Rect* within, double min_inside) const {
   TemplateMatch best;
   if (integral_.empty()) return best;
   const cv::Rect roi = roi_in & cv::Rect(0, 0, integral_.cols - 1, integral_.rows - 1);
@@ -133,7 +134,12 @@ TemplateMatch RatioTemplate::Search(const cv::Rect& roi_in, double min_width_px)
     const int y_end = roi.y + roi.height - h;
     for (double yf = roi.y; yf <= y_end + 1e-9; yf += dp) {
       for (double xf = roi.x; xf <= x_end + 1e-9; xf += dp) {
-        const TemplateMatch m = EvaluateAt(static_cast<int>(xf), static_cast<int>(yf), o, cell);
+        const int x = static_cast<int>(xf), y = static_cast<int>(yf);
+        if (within != nullptr &&
+            (cv::Rect(x, y, w, h) & *within).area() < min_inside * w * h) {
+          continue;
+        }
+        const TemplateMatch m = EvaluateAt(x, y, o, cell);
         // higher score wins; at equal score the stronger contrast
         if (!best.valid || m.score > best.score + 1e-12 ||
             (m.score > best.score - 1e-12 && m.margin > best.margin)) {

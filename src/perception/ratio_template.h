@@ -53,8 +53,10 @@ class RatioTemplate {
   TemplateMatch Evaluate(double x_px, double y_px, double cell_px) const;
 
   /// Best window inside `roi` (in image pixels) with widths from min_width_px up to what
-  /// fits; scales grow by scale_step, positions step width / position_steps.
-  TemplateMatch Search(const cv::Rect& roi, double min_width_px) const;
+  /// fits; scales grow by scale_step, positions step width / position_steps. With `within`
+  /// set, only windows that have at least `min_inside` of their area inside it count.
+  TemplateMatch Search(const cv::Rect& roi, double min_width_px,
+                       const cv::Rect* within = nullptr, double min_inside = 0.0) const;
 
   const RatioTemplateConfig& config() const { return config_; }
   double total_weight() const { return total_weight_; }

@@ -7,4 +7,5 @@ mexi_add_test(perception_test
     sound_test.cc
     perception_config_test.cc
     perception_test.cc
-  DEPS mexi_perception)
+  DEPS mexi_perception
+  LABELS perception)

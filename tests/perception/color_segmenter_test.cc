@@ -69,7 +69,7 @@ TEST_F(SegmenterTest, DrawnEllipsesGiveAreaCentroidAndAxes) {
         const double u = dx * std::cos(th) + dy * std::sin(th);
         const double v = -dx * std::sin(th) + dy * std::cos(th);
         if (u * u / (k.a * k.a) + v * v / (k.b * k.b) <= 1.0) {
-          img.at<cv::Vec3b>(y, x) = cv::Vec3b(255, 40, 0);
+          img.at<cv::Vec3b>(y, x) = cv::Vec3b(50, 190, 25);
         }
       }
     }
@@ -131,21 +131,21 @@ TEST_F(SegmenterTest, UShapesMergeIntoOneRegion) {
 
 TEST_F(SegmenterTest, DiagonalTouchDependsOnConnectivity) {
   cv::Mat img = Blank(20, 20);
-  img.at<cv::Vec3b>(5, 5) = cv::Vec3b(255, 40, 0);
-  img.at<cv::Vec3b>(6, 6) = cv::Vec3b(255, 40, 0);
-  img.at<cv::Vec3b>(7, 5) = cv::Vec3b(255, 40, 0);
+  img.at<cv::Vec3b>(5, 5) = cv::Vec3b(50, 190, 25);
+  img.at<cv::Vec3b>(6, 6) = cv::Vec3b(50, 190, 25);
+  img.at<cv::Vec3b>(7, 5) = cv::Vec3b(50, 190, 25);
   EXPECT_EQ(Segment(img, 8).size(), 1u);
   EXPECT_EQ(Segment(img, 4).size(), 3u);
 }
 
 TEST_F(SegmenterTest, SinglePixelsAndImageBorders) {
   cv::Mat img = Blank(16, 12);
-  const cv::Vec3b blue(255, 40, 0), green(0, 220, 30);
-  img.at<cv::Vec3b>(0, 0) = blue;     // top-left corner
-  img.at<cv::Vec3b>(11, 15) = blue;   // bottom-right corner
-  img.at<cv::Vec3b>(5, 15) = green;   // right border
-  img.at<cv::Vec3b>(5, 0) = green;    // left border, same row: not joined across the wrap
-  img.at<cv::Vec3b>(6, 0) = blue;     // below, other class: not joined
+  const cv::Vec3b a(50, 190, 25), b(205, 25, 205);
+  img.at<cv::Vec3b>(0, 0) = a;     // top-left corner
+  img.at<cv::Vec3b>(11, 15) = a;   // bottom-right corner
+  img.at<cv::Vec3b>(5, 15) = b;   // right border
+  img.at<cv::Vec3b>(5, 0) = b;    // left border, same row: not joined across the wrap
+  img.at<cv::Vec3b>(6, 0) = a;     // below, other class: not joined
   const auto regions = Segment(img, 8);
   ASSERT_EQ(regions.size(), 5u);
   for (const Region& g : regions) {

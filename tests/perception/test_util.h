@@ -9,8 +9,8 @@
 namespace mexi::test {
 
 // BGR colours that fall well inside the default classes
-inline const cv::Scalar kToyA(255, 40, 0);        // blue
-inline const cv::Scalar kToyB(0, 220, 30);        // green
+inline const cv::Scalar kToyA(50, 190, 25);       // green, the scene's first toy ball
+inline const cv::Scalar kToyB(205, 25, 205);      // magenta, the second
 inline const cv::Scalar kSkin(120, 160, 220);     // a light skin tone
 inline const cv::Scalar kBlack(20, 20, 20);
 inline const cv::Scalar kWhite(245, 245, 245);
