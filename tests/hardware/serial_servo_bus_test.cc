@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "hardware/pty_firmware_server.h"
+#include "hardware/sim_servo_bus.h"
 #include "hardware/test_calibration.h"
 
 namespace mexi {
@@ -87,6 +88,42 @@ GTEST_TEST(SerialServoBusTest, MovesAServoOverAPtyAndReadsItBack) {
   EXPECT_EQ(pty.server().position_qus(0), 6400);
   EXPECT_NEAR(states.position_rad[Index(Servo::kEarLeftTilt)], 0.0, 1e-12);
   EXPECT_TRUE(dut.connected());
+}
+
+GTEST_TEST(SerialServoBusTest, SameTrajectoryAsTheSimBackend) {
+  // the same 25 Hz command sequence over the pty (real time) and in-process (the same
+  // time stamps): reported positions agree within about one 20 ms frame of motion
+  ServedPty pty;
+  ServoBusOptions options;
+  options.port = pty.server().slave_path();
+  SerialServoBus serial(test::MexiCalibration(), options);
+  SimServoBus sim(test::MexiCalibration(), options);
+  ASSERT_EQ(serial.Configure(), BusStatus::kOk);
+  ASSERT_EQ(sim.Configure(), BusStatus::kOk);
+  const auto start = std::chrono::steady_clock::now();
+  serial.Activate(Now(start));
+  sim.Activate(Now(start));
+  ServoCommands cmd;
+  cmd.target_rad[kPan] = 0.4;
+  cmd.velocity_rad_s[kPan] = 1.0;
+  ServoStates from_serial;
+  ServoStates from_sim;
+  double worst = 0.0;
+  for (int tick = 0; tick < 20; ++tick) {
+    const double t = Now(start);
+    serial.Read(t, &from_serial);
+    sim.Read(t, &from_sim);
+    serial.Write(t, cmd);
+    sim.Write(t, cmd);
+    worst = std::max(worst, std::abs(from_serial.position_rad[kPan] - from_sim.position_rad[kPan]));
+    std::this_thread::sleep_until(start + std::chrono::milliseconds(40 * (tick + 1)));
+  }
+  // by 0.8 s both have moved well along (1 rad/s, from about 9 ms on)
+  EXPECT_GT(from_sim.position_rad[kPan], 0.3);
+  EXPECT_GT(from_serial.position_rad[kPan], 0.3);
+  // 1 rad/s x (20 ms frame + 10 ms scheduling slack on a loaded machine)
+  RecordProperty("worst_difference_rad", std::to_string(worst));
+  EXPECT_LT(worst, 0.03);
 }
 
 GTEST_TEST(SerialServoBusTest, MissingDeviceFailsConfigure) {
