@@ -104,8 +104,11 @@ ParseResult CommandParser::Feed(std::uint8_t byte) {
     case State::kData:
       if (is_command) {
         // a new command interrupted an unfinished packet: too few data bytes
-        ParseResult r = byte == kPololuStart ? ParseResult{} : StartCommand(byte);
-        if (byte == kPololuStart) state_ = State::kPololuDevice;
+        if (byte == kPololuStart) {
+          state_ = State::kPololuDevice;
+          return ParseResult{false, kErrSerialProtocol};
+        }
+        ParseResult r = StartCommand(byte);
         r.error_bits |= kErrSerialProtocol;
         return r;
       }

@@ -66,8 +66,6 @@ class Reader {
     return *index;
   }
 
-  const std::string& file() const { return file_; }
-
  private:
   std::string file_;
 };

@@ -3,7 +3,6 @@
 // need nothing from src/.
 
 #include <cstdint>
-#include <initializer_list>
 
 #include "firmware_sim/firmware_config.h"
 #include "firmware_sim/protocol.h"
@@ -22,6 +21,5 @@ inline FirmwareConfig MexiLikeConfig() {
   c.home_speed = 10;
   return c;
 }
-
 
 }  // namespace mexi::fw::test
