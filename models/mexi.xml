@@ -36,11 +36,11 @@
   </default>
 
   <asset>
-    <texture name="floor" type="2d" builtin="checker" rgb1="0.55 0.5 0.45" rgb2="0.45 0.4 0.36"
+    <texture name="floor" type="2d" builtin="checker" rgb1="0.42 0.44 0.47" rgb2="0.33 0.35 0.38"
              width="256" height="256"/>
     <material name="floor" texture="floor" texrepeat="8 8" texuniform="false" reflectance="0"/>
     <material name="wall" rgba="0.78 0.8 0.82 1"/>
-    <material name="wood" rgba="0.45 0.3 0.18 1"/>
+    <material name="wood" rgba="0.3 0.32 0.36 1"/>
     <material name="skin" rgba="0.35 0.62 0.85 1" specular="0.2" shininess="0.3"/>
     <material name="ear_in" rgba="0.95 0.55 0.6 1"/>
     <material name="metal" rgba="0.3 0.3 0.32 1" specular="0.5"/>

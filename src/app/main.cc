@@ -21,7 +21,7 @@ constexpr int kExitBadInput = 2;
 
 int Run(const std::string& scenario_path, const std::string& config_path, const mexi::RunOptions& options) {
   const mexi::Scenario scenario = mexi::LoadScenario(scenario_path);
-  const mexi::RunConfig config = config_path.empty() ? mexi::RunConfig{} : mexi::LoadRunConfig(config_path);
+  const mexi::RunConfig config = config_path.empty() ? mexi::DefaultRunConfig() : mexi::LoadRunConfig(config_path);
   const mexi::RunResult r = mexi::RunScenario(scenario, config, options);
   for (const auto& e : r.expectations) {
     std::printf("  %s  %-6s %s: %s\n", e.passed ? "ok  " : "FAIL", e.kind.c_str(), e.name.c_str(), e.detail.c_str());
@@ -52,6 +52,11 @@ int main(int argc, char** argv) {
   run->add_option("--model", options.model_path, "head model (default models/mexi.xml)");
   run->add_option("--data", options.data_dir, "folder of the extracted photographs (default data/)");
   run->add_flag("--quiet", quiet, "no progress bar");
+  run->add_option("--backend", options.bus.backend, "servo backend: sim (firmware emulated), serial, mock")
+      ->check(CLI::IsMember({"sim", "serial", "mock"}));
+  run->add_option("--port", options.bus.port, "serial device, e.g. /dev/ttyACM0 or a pty from 'mexi firmware --pty'");
+  run->add_option("--baud", options.bus.baud, "serial baud rate (also the emulated wire's)")->check(CLI::Range(1200, 4000000));
+  run->add_flag("--realtime", options.realtime, "pace the loop to the wall clock (implied by --backend serial)");
 
   try {
     app.parse(argc, argv);
@@ -64,6 +69,8 @@ int main(int argc, char** argv) {
     if (run->parsed()) {
       if (*seed_opt) options.seed = seed;
       options.progress = !quiet;
+      // a real device lives in real time: the simulation must not run ahead of it
+      if (options.bus.backend == "serial") options.realtime = true;
       return Run(scenario_path, config_path, options);
     }
   } catch (const mexi::InputError& e) {

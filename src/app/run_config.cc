@@ -1,6 +1,8 @@
 #include "app/run_config.h"
 
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 
 #include "common/yaml_fields.h"
 
@@ -8,10 +10,41 @@ namespace mexi {
 
 namespace y = mexi::yaml;
 
+namespace {
+std::string UnderRoot(const std::string& p) {
+  return std::filesystem::path(p).is_absolute() ? p : (std::filesystem::path(ProjectRoot()) / p).string();
+}
+void MakeAbsolute(RunConfig* c) {
+  for (std::string* p : {&c->servo_config, &c->perception_config, &c->behavior_config, &c->emotion_config}) {
+    *p = UnderRoot(*p);
+  }
+}
+}  // namespace
+
+std::string ProjectRoot() {
+  if (const char* root = std::getenv("MEXI_ROOT"); root != nullptr && *root != '\0') return root;
+  return MEXI_SOURCE_DIR;
+}
+
+RunConfig DefaultRunConfig() {
+  RunConfig c;
+  MakeAbsolute(&c);
+  return c;
+}
+
 RunConfig LoadRunConfig(const std::string& path) {
   const YAML::Node root = y::LoadFile(path);
-  y::CheckKeys(path, root, "run config", {"tick_rate_hz", "pwm_frame_s", "render", "video_camera"});
+  y::CheckKeys(path, root, "run config", {"tick_rate_hz", "pwm_frame_s", "render", "video_camera", "servo_config",
+                                          "perception_config", "behavior_config", "emotion_config"});
   RunConfig c;
+  const auto file = [&](const char* key, std::string* v) {
+    if (auto n = y::Field(root, key); n.IsDefined()) *v = y::String(path, n, key);
+  };
+  file("servo_config", &c.servo_config);
+  file("perception_config", &c.perception_config);
+  file("behavior_config", &c.behavior_config);
+  file("emotion_config", &c.emotion_config);
+  MakeAbsolute(&c);
   if (auto n = y::Field(root, "tick_rate_hz"); n.IsDefined()) c.tick_rate_hz = y::NumberIn(path, n, "tick_rate_hz", 1, 1000);
   if (auto n = y::Field(root, "pwm_frame_s"); n.IsDefined()) c.pwm_frame_s = y::NumberIn(path, n, "pwm_frame_s", 0.002, 0.1);
   if (auto n = y::Field(root, "video_camera"); n.IsDefined()) c.video_camera = y::String(path, n, "video_camera");

@@ -13,9 +13,20 @@ struct RunConfig {
   RenderSettings render;           // eye and outside-camera sizes, render quality
   std::string video_camera = "three_quarter";  // the model camera that films the head
   double progress_after_s = 3.0;   // show a progress bar on a terminal for longer runs
+  // the towers' parameters (relative paths: to the project root)
+  std::string servo_config = "config/servos.yaml";
+  std::string perception_config = "config/perception.yaml";
+  std::string behavior_config = "config/behavior.yaml";
+  std::string emotion_config = "config/emotion.yaml";
 };
 
-/// Loads a run config. @throws InputError (file, line, what) on bad input.
+/// The project root (models/, config/, data/): $MEXI_ROOT, else the source tree it was built from.
+std::string ProjectRoot();
+
+/// The defaults, with the config paths made absolute under the project root.
+RunConfig DefaultRunConfig();
+
+/// Loads a run config; paths in it are relative to the project root. @throws InputError (file, line, what) on bad input.
 RunConfig LoadRunConfig(const std::string& path);
 
 }  // namespace mexi

@@ -6,77 +6,24 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <numbers>
+#include <opencv2/imgproc.hpp>
+#include <thread>
 
+#include "app/closed_loop.h"
 #include "app/plot.h"
 #include "app/trace.h"
 #include "app/video_recorder.h"
 #include "common/input_error.h"
-#include "sim/ground_truth.h"
-#include "sim/mujoco_world.h"
-#include "sim/renderer.h"
-#include "sim/scene_builder.h"
 
 namespace mexi {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-std::string ProjectRoot() {
-  if (const char* root = std::getenv("MEXI_ROOT"); root != nullptr && *root != '\0') return root;
-  return MEXI_SOURCE_DIR;
-}
-
 namespace {
-
-double Ms(Clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); }
-
-// the servo script's commands at time t: each servo holds its latest scripted target
-class ServoScript {
- public:
-  explicit ServoScript(const std::vector<ServoKeyframe>& keys) : keys_(keys) {}
-  void Advance(double t_s, ServoCommands* cmd) {
-    while (next_ < keys_.size() && keys_[next_].t_s <= t_s + 1e-9) {
-      const ServoKeyframe& k = keys_[next_++];
-      for (std::size_t s = 0; s < kServoCount; ++s) {
-        if (!k.target_rad[s]) continue;
-        cmd->target_rad[s] = *k.target_rad[s];
-        cmd->velocity_rad_s[s] = k.velocity_rad_s;
-      }
-      if (k.led_level) cmd->led_level = *k.led_level;
-    }
-  }
-
- private:
-  const std::vector<ServoKeyframe>& keys_;
-  std::size_t next_ = 0;
-};
-
-// stand-in for the Action Control until the firmware drives the servos: ramps each servo's
-// set point towards its target at the commanded speed, once per PWM frame
-class DirectServoDriver {
- public:
-  void Frame(const ServoCommands& cmd, double frame_s, MujocoWorld* world) {
-    for (std::size_t s = 0; s < kServoCount; ++s) {
-      const double v = cmd.velocity_rad_s[s];
-      const double target = cmd.target_rad[s];
-      if (v <= 0) { set_point_[s] = target; }
-      else {
-        const double step = v * frame_s;
-        set_point_[s] += std::clamp(target - set_point_[s], -step, step);
-      }
-      world->SetServoTarget(s, set_point_[s]);
-    }
-    world->SetLedLevels(cmd.led_level);
-  }
-
- private:
-  std::array<double, kServoCount> set_point_{};
-};
 
 class ProgressBar {
  public:
@@ -95,9 +42,146 @@ class ProgressBar {
   int total_;
 };
 
-struct TruthColumns {
-  int visible, distance, azimuth, left_visible, left_u, left_v, right_visible, right_u, right_v;
+constexpr PerceptType kPerceptTypes[] = {PerceptType::kFace, PerceptType::kToy, PerceptType::kTux, PerceptType::kNoise};
+
+// the trace's columns (SPEC §8) and how each tick fills them
+class TraceLayout {
+ public:
+  TraceLayout(const ClosedLoop& loop, Trace* trace) : trace_(*trace) {
+    t_ = trace->AddColumn("t");
+    for (PerceptType type : kPerceptTypes) {
+      percept_.push_back({trace->AddColumn(fmt::format("percept.{}.strength", Name(type))),
+                          trace->AddColumn(fmt::format("percept.{}.distance", Name(type))),
+                          trace->AddColumn(fmt::format("percept.{}.azimuth", Name(type)))});
+    }
+    for (const auto& a : loop.scene().actors) {
+      const auto c = [&](const char* what) { return trace->AddColumn(fmt::format("truth.{}.{}", a.name, what)); };
+      truth_.push_back({c("visible"), c("distance"), c("azimuth"), c("left_visible"), c("left_u"), c("left_v"),
+                        c("right_visible"), c("right_u"), c("right_v")});
+    }
+    const BehaviorSystem& b = loop.tower().behaviors();
+    for (std::size_t i = 0; i < b.size(); ++i) {
+      const auto c = [&](const char* what) { return trace->AddColumn(fmt::format("behavior.{}.{}", b.name(i), what)); };
+      behavior_.push_back({c("vote"), c("gain"), c("weight"), c("influence")});
+    }
+    for (const auto& name : loop.tower().emotions().signal_names()) signal_.push_back(trace->AddColumn(name));
+    signal_values_.resize(signal_.size());
+    for (std::size_t s = 0; s < kServoCount; ++s) {
+      servo_.push_back({trace->AddColumn(fmt::format("servo.{}.target", kServoNames[s])),
+                        trace->AddColumn(fmt::format("servo.{}.position", kServoNames[s])),
+                        trace->AddColumn(fmt::format("servo.{}.pulse_us", kServoNames[s]))});
+    }
+    for (std::size_t i = 0; i < kLedBlockCount; ++i) {
+      led_[i] = trace->AddColumn(fmt::format("led.brow_{}_{}.level", i < kBrowBlocks ? "left" : "right", i % kBrowBlocks));
+    }
+    bus_ok_ = trace->AddColumn("bus.ok");
+  }
+
+  void Fill(const ClosedLoop& loop, double t) {
+    trace_.Set(t_, t);
+    for (std::size_t i = 0; i < std::size(kPerceptTypes); ++i) {
+      const Percept* p = loop.percepts().Strongest(kPerceptTypes[i]);
+      trace_.Set(percept_[i][0], p ? p->strength : 0.0);
+      if (p) {
+        trace_.Set(percept_[i][1], p->distance_m);
+        trace_.Set(percept_[i][2], p->azimuth_rad);
+      }
+    }
+    for (std::size_t i = 0; i < truth_.size(); ++i) {
+      const ActorTruth& a = loop.truth()[i];
+      const auto& c = truth_[i];
+      const double values[] = {a.visible() ? 1.0 : 0.0, a.distance_m, a.azimuth_rad, a.eye[0].visible ? 1.0 : 0.0,
+                               a.eye[0].u_px, a.eye[0].v_px, a.eye[1].visible ? 1.0 : 0.0, a.eye[1].u_px, a.eye[1].v_px};
+      for (std::size_t k = 0; k < c.size(); ++k) trace_.Set(c[k], values[k]);
+    }
+    const BehaviorSystem& b = loop.tower().behaviors();
+    for (std::size_t i = 0; i < behavior_.size(); ++i) {
+      trace_.Set(behavior_[i][0], b.max_vote()[i]);
+      trace_.Set(behavior_[i][1], b.gain(i));
+      trace_.Set(behavior_[i][2], b.max_weight()[i]);
+      trace_.Set(behavior_[i][3], b.influence()[i]);
+    }
+    loop.tower().emotions().ReadSignals(signal_values_);
+    for (std::size_t i = 0; i < signal_.size(); ++i) trace_.Set(signal_[i], signal_values_[i]);
+    for (std::size_t s = 0; s < kServoCount; ++s) {
+      trace_.Set(servo_[s][0], loop.commands().target_rad[s]);
+      trace_.Set(servo_[s][1], loop.positions()[s]);
+      trace_.Set(servo_[s][2], loop.pulses_us()[s]);
+    }
+    for (std::size_t i = 0; i < kLedBlockCount; ++i) trace_.Set(led_[i], loop.commands().led_level[i]);
+    trace_.Set(bus_ok_, loop.bus_status() == BusStatus::kOk ? 1 : 0);
+    trace_.CommitRow();
+  }
+
+ private:
+  Trace& trace_;
+  int t_, bus_ok_;
+  std::vector<std::array<int, 3>> percept_;
+  std::vector<std::array<int, 9>> truth_;
+  std::vector<std::array<int, 4>> behavior_;
+  std::vector<int> signal_;
+  std::vector<double> signal_values_;
+  std::vector<std::array<int, 3>> servo_;
+  std::array<int, kLedBlockCount> led_{};
 };
+
+// the live panel of the video: emotions, drives and the behaviours' gains and influences
+void DrawStatePanel(const ClosedLoop& loop, int width, cv::Mat* panel) {
+  panel->create(150, width, CV_8UC3);
+  panel->setTo(cv::Scalar(35, 35, 35));
+  const auto text = [&](const std::string& s, int x, int y) {
+    cv::putText(*panel, s, {x, y}, cv::FONT_HERSHEY_SIMPLEX, 0.42, {230, 230, 230}, 1, cv::LINE_AA);
+  };
+  // a bar for v in [lo, 1], zero marked
+  const auto bar = [&](int x, int y, double v, double lo, const cv::Scalar& color) {
+    const int w = 110, h = 10;
+    cv::rectangle(*panel, {x, y - h}, {x + w, y}, {80, 80, 80}, cv::FILLED);
+    const int zero = x + static_cast<int>(w * (0 - lo) / (1 - lo));
+    const int end = x + static_cast<int>(w * (std::clamp(v, lo, 1.0) - lo) / (1 - lo));
+    cv::rectangle(*panel, {std::min(zero, end), y - h}, {std::max(zero, end), y}, color, cv::FILLED);
+    if (lo < 0) cv::line(*panel, {zero, y - h - 2}, {zero, y + 2}, {200, 200, 200});
+  };
+  const EmotionEngine& e = loop.tower().emotions();
+  text("emotions", 10, 18);
+  for (std::size_t i = 0; i < e.emotion_count(); ++i) {
+    const int y = 38 + 22 * static_cast<int>(i);
+    text(e.emotion_name(i), 10, y);
+    bar(80, y, e.emotion(i), 0.0, {60, 200, 240});
+  }
+  text("drives", 215, 18);
+  for (std::size_t i = 0; i < e.drive_count(); ++i) {
+    const int y = 38 + 22 * static_cast<int>(i);
+    text(e.drive_name(i), 215, y);
+    bar(320, y, e.drive(i), -1.0, {240, 160, 60});
+  }
+  text("behaviours: gain | influence", 455, 18);
+  const BehaviorSystem& b = loop.tower().behaviors();
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    const int col = static_cast<int>(i) / 5, row = static_cast<int>(i) % 5;
+    const int x = 455 + 250 * col, y = 38 + 22 * row;
+    text(b.name(i), x, y);
+    bar(x + 105, y, b.gain(i), 0.0, {120, 200, 120});
+    cv::rectangle(*panel, {x + 105, y + 1}, {x + 105 + static_cast<int>(110 * b.influence()[i]), y + 4}, {230, 120, 230},
+                  cv::FILLED);
+  }
+}
+
+std::vector<PlotPanel> Figure6Panels() {
+  // the paper's Figure 6: face strength, the two weights, FollowFace's gain and influence,
+  // the communication drive, joy and Smile's gain
+  return {
+      {"face percept strength", {{"percept.face.strength", "face strength", {40, 40, 200}}}, 0, 1},
+      {"weights", {{"behavior.FollowFace.weight", "FollowFace weight", {200, 80, 30}},
+                   {"behavior.LookAround.weight", "LookAround weight", {30, 150, 30}}}, 0, 1},
+      {"FollowFace", {{"behavior.FollowFace.gain", "FollowFace gain", {200, 80, 30}},
+                      {"behavior.FollowFace.influence", "FollowFace influence", {160, 30, 160}}}, 0, 1},
+      {"communication drive", {{"drive.communication", "communication", {20, 120, 220}}}, -1, 1},
+      {"joy", {{"emotion.joy", "joy", {0, 170, 240}}, {"behavior.Smile.gain", "Smile gain", {120, 60, 20}}}, 0, 1},
+      {"other emotions", {{"emotion.sadness", "sadness", {160, 60, 20}}, {"emotion.anger", "anger", {30, 30, 200}},
+                          {"emotion.disgust", "disgust", {40, 140, 40}}}, 0, 1},
+      {"neck (rad)", {{"servo.neck_pan.position", "pan", {200, 80, 30}}, {"servo.neck_tilt.position", "tilt", {30, 150, 30}}}, 0, 0},
+  };
+}
 
 }  // namespace
 
@@ -112,128 +196,63 @@ RunResult RunScenario(const Scenario& scenario, const RunConfig& config, const R
   if (access(result.out_dir.c_str(), W_OK) != 0) throw InputError(result.out_dir, 0, "the output folder is not writable");
   const fs::path out(result.out_dir);
 
-  // the world: the head model plus the scenario's actors
-  SceneBuildOptions scene_options{options.model_path.empty() ? ProjectRoot() + "/models/mexi.xml" : options.model_path,
-                                  options.data_dir.empty() ? ProjectRoot() + "/data" : options.data_dir,
-                                  result.out_dir};
-  const BuiltScene scene = BuildScene(scenario, scene_options);
-  MujocoWorld world(LoadModel(scene.xml_path));
-  OffscreenRenderer renderer(world.model(), config.render);
-  result.gl_renderer = renderer.gl_renderer();
-  const int view_camera = world.camera_id(config.video_camera);
+  ClosedLoop loop(scenario, config, options.bus,
+                  options.model_path.empty() ? ProjectRoot() + "/models/mexi.xml" : options.model_path,
+                  options.data_dir.empty() ? ProjectRoot() + "/data" : options.data_dir, result.out_dir);
+  result.gl_renderer = loop.renderer().gl_renderer();
+  const int view_camera = loop.world().camera_id(config.video_camera);
   if (view_camera < 0) throw InputError("run config", 0, fmt::format("no camera '{}' in the model", config.video_camera));
-  std::vector<int> mocap;
-  for (const auto& a : scene.actors) mocap.push_back(world.MocapIndex(a.body));
-  CameraModel camera{config.render.eye_width_px, config.render.eye_height_px,
-                     world.model()->cam_fovy[world.eye_camera_id(0)] * std::numbers::pi / 180.0};
 
-  // the trace's columns (SPEC §8)
   Trace trace;
-  const int col_t = trace.AddColumn("t");
-  std::vector<TruthColumns> truth_cols;
-  for (const auto& a : scene.actors) {
-    const auto c = [&](const char* what) { return trace.AddColumn(fmt::format("truth.{}.{}", a.name, what)); };
-    truth_cols.push_back({c("visible"), c("distance"), c("azimuth"), c("left_visible"), c("left_u"), c("left_v"),
-                          c("right_visible"), c("right_u"), c("right_v")});
-  }
-  std::array<int, kServoCount> col_target{}, col_position{};
-  for (std::size_t s = 0; s < kServoCount; ++s) {
-    col_target[s] = trace.AddColumn(fmt::format("servo.{}.target", kServoNames[s]));
-    col_position[s] = trace.AddColumn(fmt::format("servo.{}.position", kServoNames[s]));
-  }
-  std::array<int, kLedBlockCount> col_led{};
-  for (std::size_t i = 0; i < kLedBlockCount; ++i) {
-    col_led[i] = trace.AddColumn(fmt::format("led.brow_{}_{}.level", i < kBrowBlocks ? "left" : "right", i % kBrowBlocks));
-  }
+  TraceLayout layout(loop, &trace);
   CheckExpectationSignals(scenario, trace);
   trace.OpenFile((out / "trace.csv").string());
 
   std::optional<VideoRecorder> video;
-  cv::Mat view, frame, left, right;
+  cv::Mat view, frame, left, right, panel;
+  const cv::Size view_size(config.render.view_width_px, config.render.view_height_px);
+  const cv::Size eye_size(config.render.eye_width_px, config.render.eye_height_px);
   if (options.record) {
-    video.emplace((out / "video.mp4").string(),
-                  ComposedFrameSize({config.render.view_width_px, config.render.view_height_px},
-                                    {config.render.eye_width_px, config.render.eye_height_px}),
-                  config.tick_rate_hz);
+    const cv::Size top = ComposedFrameSize(view_size, eye_size);
+    video.emplace((out / "video.mp4").string(), cv::Size(top.width, top.height + 150), config.tick_rate_hz);
   }
 
-  const double tick_s = 1.0 / config.tick_rate_hz;
   const int ticks = static_cast<int>(std::lround(scenario.duration_s * config.tick_rate_hz));
-  const int frames_per_tick = static_cast<int>(std::lround(tick_s / config.pwm_frame_s));
-  const int steps_per_frame = std::max(1, static_cast<int>(std::lround(config.pwm_frame_s / world.timestep_s())));
-  ServoScript script(scenario.servo_script);
-  DirectServoDriver driver;
-  ServoCommands commands;
-  std::vector<ActorTruth> truth;
   ProgressBar progress(options.progress && scenario.duration_s >= config.progress_after_s, ticks);
-  Clock::duration render_time{}, physics_time{}, control_time{}, record_time{};
+  Clock::duration record_time{};
   const auto wall_start = Clock::now();
-
   for (int k = 0; k < ticks; ++k) {
-    const double t = k * tick_s;
-    // scene script: every actor where its path puts it; faces turn towards the head
-    for (std::size_t i = 0; i < scene.actors.size(); ++i) {
-      const ActorSpec& spec = scenario.actors[i];
-      const Eigen::Vector3d pos = PositionAt(spec, t);
-      const double yaw = YawAt(spec, t).value_or(std::atan2(-pos.y(), -pos.x()));
-      world.SetMocapPose(mocap[i], pos, yaw);
-    }
-    world.Forward();
-
-    // sense: what the eyes see now, and the truth about it
-    auto c0 = Clock::now();
-    renderer.RenderEyes(world.data(), world.eye_camera_id(0), world.eye_camera_id(1), &left, &right);
-    ComputeGroundTruth(world, scene.actors, camera, &truth);
-    auto c1 = Clock::now();
-    render_time += c1 - c0;
-
-    // decide: scripted servo targets (perception, behaviour and emotion plug in here)
-    script.Advance(t, &commands);
-    auto c2 = Clock::now();
-    control_time += c2 - c1;
-
-    // record the state at t, as the eyes saw it
-    trace.Set(col_t, t);
-    for (std::size_t i = 0; i < truth.size(); ++i) {
-      const ActorTruth& a = truth[i];
-      const TruthColumns& c = truth_cols[i];
-      trace.Set(c.visible, a.visible() ? 1 : 0);
-      trace.Set(c.distance, a.distance_m);
-      trace.Set(c.azimuth, a.azimuth_rad);
-      trace.Set(c.left_visible, a.eye[0].visible ? 1 : 0);
-      trace.Set(c.left_u, a.eye[0].u_px);
-      trace.Set(c.left_v, a.eye[0].v_px);
-      trace.Set(c.right_visible, a.eye[1].visible ? 1 : 0);
-      trace.Set(c.right_u, a.eye[1].u_px);
-      trace.Set(c.right_v, a.eye[1].v_px);
-    }
-    for (std::size_t s = 0; s < kServoCount; ++s) {
-      trace.Set(col_target[s], commands.target_rad[s]);
-      trace.Set(col_position[s], world.ServoPosition(s));
-    }
-    for (std::size_t i = 0; i < kLedBlockCount; ++i) trace.Set(col_led[i], world.led_levels()[i]);
-    trace.CommitRow();
+    const double t = k * loop.tick_s();
+    loop.Tick(k);
+    const auto r0 = Clock::now();
+    layout.Fill(loop, t);
     if (video) {
-      renderer.RenderView(world.data(), view_camera, &view);
-      ComposeFrame(view, left, right, fmt::format("MEXI twin  {}  t = {:6.2f} s", scenario.name, t), &frame);
+      // what MEXI saw, with what it made of it drawn on
+      loop.left_eye().copyTo(left);
+      loop.right_eye().copyTo(right);
+      DrawOverlay(left, loop.perception().left());
+      DrawOverlay(right, loop.perception().right());
+      // the outside view shows the head at the tick's start, like the eyes
+      loop.renderer().RenderView(loop.world().data(), view_camera, &view);
+      cv::Mat top;
+      ComposeFrame(view, left, right, fmt::format("MEXI twin  {}  t = {:6.2f} s", scenario.name, t), &top);
+      DrawStatePanel(loop, top.cols, &panel);
+      cv::vconcat(top, panel, frame);
       video->Write(frame);
     }
-    auto c3 = Clock::now();
-    record_time += c3 - c2;
-
-    // act: the servos follow, PWM frame by PWM frame
-    for (int f = 0; f < frames_per_tick; ++f) {
-      driver.Frame(commands, config.pwm_frame_s, &world);
-      world.Step(steps_per_frame);
-    }
-    physics_time += Clock::now() - c3;
-    progress.Update(k + 1, t + tick_s);
+    record_time += Clock::now() - r0;
+    progress.Update(k + 1, t + loop.tick_s());
+    if (options.realtime) std::this_thread::sleep_until(wall_start + std::chrono::duration_cast<Clock::duration>(
+                                                                          std::chrono::duration<double>((k + 1) * loop.tick_s())));
   }
 
   result.ticks = ticks;
   result.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
-  const double n = std::max(1, ticks);
-  result.stage = {Ms(render_time) / n, Ms(physics_time) / n, Ms(control_time) / n, Ms(record_time) / n};
+  const double per_tick_ms = 1000.0 / std::max(1, ticks);
+  const LoopTimes& lt = loop.times();
+  result.stage = {lt.render_s * per_tick_ms, lt.perception_s * per_tick_ms, lt.model_s * per_tick_ms,
+                  lt.firmware_s * per_tick_ms, lt.physics_s * per_tick_ms,
+                  std::chrono::duration<double>(record_time).count() * per_tick_ms};
   trace.Close();
   if (video) {
     result.video_frames = video->frames();
@@ -241,24 +260,9 @@ RunResult RunScenario(const Scenario& scenario, const RunConfig& config, const R
   }
   result.mujoco_warnings = MujocoWarningCount();
 
-  // expectations, plot, summary
   result.expectations = EvaluateExpectations(scenario, trace);
   for (const auto& e : result.expectations) result.passed = result.passed && e.passed;
-
-  std::vector<PlotPanel> panels = {
-      {"neck (rad)", {{"servo.neck_pan.position", "pan", {200, 80, 30}}, {"servo.neck_tilt.position", "tilt", {30, 150, 30}},
-                      {"servo.neck_draw.position", "draw", {30, 30, 200}}}, 0, 0},
-      {"eyes (rad)", {{"servo.eye_left_pan.position", "left pan", {200, 80, 30}}, {"servo.eye_left_tilt.position", "left tilt", {30, 150, 30}}}, 0, 0},
-      {"ears (rad)", {{"servo.ear_left_tilt.position", "left tilt", {200, 80, 30}}, {"servo.ear_right_tilt.position", "right tilt", {30, 150, 30}}}, 0, 0},
-      {"mouth (rad)", {{"servo.mouth_upper_left.position", "upper left", {200, 80, 30}}, {"servo.mouth_lower_left.position", "lower left", {30, 150, 30}}}, 0, 0},
-  };
-  PlotPanel truth_panel{"actors: distance to the head (m)", {}, 0, 0};
-  const cv::Scalar palette[] = {{180, 60, 60}, {60, 140, 60}, {60, 60, 180}, {160, 120, 20}, {120, 30, 150}};
-  for (std::size_t i = 0; i < scene.actors.size(); ++i) {
-    truth_panel.series.push_back({fmt::format("truth.{}.distance", scene.actors[i].name), scene.actors[i].name, palette[i % 5]});
-  }
-  if (!truth_panel.series.empty()) panels.insert(panels.begin(), truth_panel);
-  WritePlot(trace, panels, fmt::format("MEXI twin - {} (seed {})", scenario.name, options.seed.value_or(scenario.seed)),
+  WritePlot(trace, Figure6Panels(), fmt::format("MEXI twin - {} (seed {})", scenario.name, options.seed.value_or(scenario.seed)),
             (out / "state.png").string());
 
   nlohmann::json summary;
@@ -269,10 +273,13 @@ RunResult RunScenario(const Scenario& scenario, const RunConfig& config, const R
   summary["ticks"] = ticks;
   summary["ended"] = "completed";
   summary["passed"] = result.passed;
+  summary["backend"] = std::string(loop.bus().backend());
+  summary["commands_from"] = loop.command_source() == CommandSource::kScript ? "servo_script" : "model_tower";
   summary["wall_s"] = result.wall_s;
   summary["realtime_factor"] = result.wall_s > 0 ? scenario.duration_s / result.wall_s : 0.0;
-  summary["stage_ms"] = {{"render", result.stage.render_ms}, {"physics", result.stage.physics_ms},
-                         {"control", result.stage.control_ms}, {"record", result.stage.record_ms}};
+  summary["stage_ms"] = {{"render", result.stage.render_ms},         {"perception", result.stage.perception_ms},
+                         {"behavior_emotion", result.stage.behavior_emotion_ms}, {"firmware", result.stage.firmware_ms},
+                         {"physics", result.stage.physics_ms},       {"record", result.stage.record_ms}};
   summary["renderer"] = result.gl_renderer;
   summary["mujoco_warnings"] = result.mujoco_warnings;
   summary["outputs"] = {{"trace", "trace.csv"}, {"plot", "state.png"}, {"scene", "scene.xml"}};

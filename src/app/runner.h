@@ -1,16 +1,14 @@
 #pragma once
-// The loop owner (SPEC §1): one periodic loop at the tick rate in simulated time. Each tick:
-//   scene script -> world -> off-screen render of both eyes -> (perception, behaviour, emotion)
-//   -> servo commands -> servos, physics stepped PWM frame by PWM frame -> trace row.
-// Components never read the clock; the wall clock is read here only to report timings.
+// Runs a scenario: the closed loop tick by tick in simulated time, recording the trace, the
+// video and the plot, then judging the expectations (SPEC §8).
 
-#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "app/expectations.h"
 #include "app/run_config.h"
+#include "hardware/servo_bus.h"
 #include "scenario/scenario.h"
 
 namespace mexi {
@@ -19,13 +17,17 @@ struct RunOptions {
   std::string out_dir;          // empty: out/<scenario name>
   bool record = false;          // write video.mp4
   std::optional<std::uint64_t> seed;  // overrides the scenario's
-  std::string model_path;       // models/mexi.xml
-  std::string data_dir;         // photographs extracted by setup
+  std::string model_path;       // empty: models/mexi.xml
+  std::string data_dir;         // empty: data/ (photographs extracted by setup)
   bool progress = true;         // progress bar when stderr is a terminal
+  bool realtime = false;        // pace ticks to the wall clock (hardware backends, viewers)
+  ServoBusOptions bus;          // --backend sim|serial|mock and its settings
 };
 
 struct StageTimes {
-  double render_ms = 0, physics_ms = 0, control_ms = 0, record_ms = 0;  // per tick, mean
+  // mean milliseconds per tick
+  double render_ms = 0, perception_ms = 0, behavior_emotion_ms = 0, firmware_ms = 0, physics_ms = 0,
+         record_ms = 0;
 };
 
 struct RunResult {
@@ -43,8 +45,5 @@ struct RunResult {
 /// Runs a scenario headless and writes trace.csv, summary.json, state.png (and video.mp4).
 /// @throws InputError on bad input (exit 2 at the CLI).
 RunResult RunScenario(const Scenario& scenario, const RunConfig& config, const RunOptions& options);
-
-/// The project root (models/, config/, data/): $MEXI_ROOT, else the source tree it was built from.
-std::string ProjectRoot();
 
 }  // namespace mexi

@@ -55,8 +55,8 @@ void ComposeFrame(const cv::Mat& view, const cv::Mat& left_eye, const cv::Mat& r
     cv::putText(*out, text, at, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
   };
   label(caption, {10, 22});
-  label("left eye", {view.cols + 8, 18});
-  label("right eye", {view.cols + 8, left_eye.rows + 18});
+  label("left eye", {view.cols + 8, left_eye.rows - 8});
+  label("right eye", {view.cols + 8, left_eye.rows + right_eye.rows - 8});
 }
 
 }  // namespace mexi

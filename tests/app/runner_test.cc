@@ -46,7 +46,7 @@ RunResult RunInto(const std::string& dir, bool record) {
   options.out_dir = dir;
   options.record = record;
   options.progress = false;
-  return RunScenario(ParseScenario(kScenario, "short_walk.yaml"), RunConfig{}, options);
+  return RunScenario(ParseScenario(kScenario, "short_walk.yaml"), DefaultRunConfig(), options);
 }
 
 TEST(RunnerTest, WritesTraceSummaryPlotAndVideo) {

@@ -1,0 +1,105 @@
+#pragma once
+// The closed loop of one run (SPEC §1), owned by one object that calls every tower in a fixed
+// order with the simulated time:
+//   scene script -> MuJoCo world -> render both eyes -> Perception -> percepts
+//   -> Behavior System + Emotion Engine (ModelTower) -> servo commands
+//   -> servo bus (sim: Maestro bytes over an emulated UART to the firmware) -> PWM frames
+//   -> MuJoCo servos, physics stepped in between.
+// No component reads the clock; the loop owner passes t to each.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/run_config.h"
+#include "emotion/model_tower.h"
+#include "hardware/servo_bus.h"
+#include "hardware/servo_calibration.h"
+#include "perception/perception.h"
+#include "scenario/scenario.h"
+#include "sim/ground_truth.h"
+#include "sim/mujoco_world.h"
+#include "sim/renderer.h"
+#include "sim/scene_builder.h"
+
+namespace mexi {
+
+class SimServoBus;
+
+/// Where the commands come from: the model tower, or the scenario's servo script.
+enum class CommandSource { kModelTower, kScript };
+
+struct LoopTimes {
+  double render_s = 0, perception_s = 0, model_s = 0, firmware_s = 0, physics_s = 0;
+};
+
+class ClosedLoop {
+ public:
+  /// Builds the scene into out_dir and wires every tower. @throws InputError on bad input.
+  ClosedLoop(const Scenario& scenario, const RunConfig& config, const ServoBusOptions& bus_options,
+             const std::string& model_path, const std::string& data_dir, const std::string& out_dir);
+  ~ClosedLoop();
+
+  /// Tick k: sense, decide and act for [k * tick, (k + 1) * tick). Afterwards the accessors show
+  /// the state at the tick's start (what the eyes saw and what was decided on it).
+  void Tick(int k);
+
+  double tick_s() const { return tick_s_; }
+  CommandSource command_source() const { return source_; }
+
+  // what the loop saw and decided in the last tick
+  const cv::Mat& left_eye() const { return left_; }
+  const cv::Mat& right_eye() const { return right_; }
+  const PerceptFrame& percepts() const { return percepts_; }
+  const std::vector<ActorTruth>& truth() const { return truth_; }
+  const ServoCommands& commands() const { return commands_; }
+  const ServoStates& states() const { return states_; }       // as the bus reported them
+  const std::array<double, kServoCount>& positions() const { return positions_; }  // joint angles at t
+  const std::array<double, kServoCount>& pulses_us() const { return pulses_us_; }    // PWM at t
+  BusStatus bus_status() const { return bus_status_; }
+
+  const BuiltScene& scene() const { return scene_; }
+  MujocoWorld& world() { return *world_; }
+  OffscreenRenderer& renderer() { return *renderer_; }
+  const Perception& perception() const { return *perception_; }
+  const ModelTower& tower() const { return *tower_; }
+  const ServoBus& bus() const { return *bus_; }
+  const LoopTimes& times() const { return times_; }
+
+ private:
+  void PlaceActors(double t_s);
+  void Hear(double t_s);
+  void ApplyPwmFrame();
+
+  const Scenario& scenario_;
+  RunConfig config_;
+  double tick_s_;
+  int steps_per_tick_;
+  CommandSource source_;
+  BuiltScene scene_;
+  std::unique_ptr<MujocoWorld> world_;
+  std::unique_ptr<OffscreenRenderer> renderer_;
+  std::unique_ptr<Perception> perception_;
+  std::unique_ptr<ModelTower> tower_;
+  ServoCalibration calibration_;
+  std::unique_ptr<ServoBus> bus_;
+  SimServoBus* sim_bus_ = nullptr;  // the bus when it is the sim backend
+  std::uint32_t last_frame_ = ~0u;
+  std::vector<int> mocap_;
+  CameraModel camera_;
+  int head_body_ = -1;
+
+  std::size_t next_script_ = 0;
+  SoundInput sound_;
+  cv::Mat left_, right_;
+  PerceptFrame percepts_;
+  std::vector<ActorTruth> truth_;
+  ServoCommands commands_;
+  ServoStates states_;
+  std::array<double, kServoCount> positions_{}, pulses_us_{};
+  BusStatus bus_status_ = BusStatus::kOk;
+  LoopTimes times_;
+};
+
+}  // namespace mexi
