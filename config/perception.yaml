@@ -36,10 +36,10 @@ color_classes:
     min: [0, 0.0, 0.0]
     max: [360, 1.0, 0.18]
     draw_bgr: [90, 90, 90]
-  - name: tux_white
+  - name: tux_white           # the rendered belly is 165..205 grey; the grey walls ~145 (V 0.57)
     space: hsv
-    min: [0, 0.0, 0.85]
-    max: [360, 0.12, 1.0]
+    min: [0, 0.0, 0.64]
+    max: [360, 0.15, 1.0]
     draw_bgr: [255, 255, 255]
 
 segmentation:
@@ -51,12 +51,16 @@ face:
   width_m: 0.15         # real face width, cheek to cheek (the twin's face pictures)
   window_fraction: 0.62 # template window width / face width, measured on the astronaut crop
   max_faces: 4          # per eye
+  max_distance_m: 3.0   # farther matches are not reported
   strength: {near_m: 0.5, far_m: 3.0}   # 1 at <= near_m, linear to 0 at far_m
   candidate:            # shape checks on a skin region before the template looks
     min_area_px: 40
     min_width_px: 10
     max_axis_ratio: 2.2 # ellipse semi-major / semi-minor
-    min_fill: 0.40      # area / bbox area
+    min_fill: 0.50      # area / bbox area; face boards 0.77-0.93, astronaut photo 0.55,
+                        # brown floor patches 0.40-0.68
+    min_aspect: 0.8     # bbox height / width; face boards 1.0-1.25, floor patches mostly < 0.8
+    max_aspect: 2.0
     slack: 0.25         # the cut-out: bbox grown by this fraction on each side
     upsample_to_px: 48  # narrower skin regions are scaled up to this width before the search
     min_window_inside: 0.8 # share of the template window inside the skin bbox: keeps the
@@ -67,6 +71,7 @@ face:
     scale_step: 1.1
     min_cell_px: 1.0    # window 14 x 16 cells
     min_window_fraction: 0.4   # window width >= this * skin bbox width
+    max_window_fraction: 0.85  # and <= this (faces: 0.48-0.64; a full-width window fits an outline)
     position_steps: 12  # position step = window width / 12
     group_weights: [1, 2, 3, 4]   # weight of groups 1..4
     relations:          # [bright, dark, group]: mean(bright) > ratio_threshold * mean(dark)

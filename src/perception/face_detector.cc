@@ -12,7 +12,9 @@ FaceDetector::FaceDetector(const FaceConfig& config)
 bool FaceDetector::ShapeOk(const Region& r) const {
   const auto& c = config_.candidate;
   if (r.semi_minor_px <= 0) return false;
-  return r.semi_major_px / r.semi_minor_px <= c.max_axis_ratio && r.fill() >= c.min_fill;
+  const double aspect = static_cast<double>(r.height_px()) / r.width_px();
+  return r.semi_major_px / r.semi_minor_px <= c.max_axis_ratio && r.fill() >= c.min_fill &&
+         aspect >= c.min_aspect && aspect <= c.max_aspect;
 }
 
 TemplateMatch FaceDetector::SearchGrey(const cv::Mat& grey, const cv::Rect& roi,
@@ -66,16 +68,16 @@ void FaceDetector::Detect(const cv::Mat& bgr, const std::vector<Region>& regions
                           static_cast<int>(std::lround((r.y_min - c.search_roi.y) * k)),
                           static_cast<int>(std::lround(r.width_px() * k)),
                           static_cast<int>(std::lround(r.height_px() * k)));
+    const double max_width = config_.ratio_template.max_window_fraction * r.width_px() * k;
     c.match = template_.Search(cv::Rect(0, 0, search->cols, search->rows), min_width, &inside,
-                               cc.min_window_inside);
+                               cc.min_window_inside, std::max(max_width, min_width));
     c.match.x_px = c.match.x_px / k + c.search_roi.x;
     c.match.y_px = c.match.y_px / k + c.search_roi.y;
     c.match.cell_px /= k;
-    c.verdict = c.match.accepted ? CandidateVerdict::kFace : CandidateVerdict::kRejected;
-    if (c.match.valid) {
-      c.distance_m = DistanceM(c.match.width_px(), focal_px);
-      c.strength = c.match.accepted ? config_.strength.Strength(c.distance_m) : 0.0;
-    }
+    if (c.match.valid) c.distance_m = DistanceM(c.match.width_px(), focal_px);
+    const bool face = c.match.accepted && c.distance_m <= config_.max_distance_m;
+    c.verdict = face ? CandidateVerdict::kFace : CandidateVerdict::kRejected;
+    c.strength = face ? config_.strength.Strength(c.distance_m) : 0.0;
     candidates->push_back(c);
   }
 

@@ -64,7 +64,7 @@ PerceptionConfig DefaultPerceptionConfig() {
        {{"ycrcb", {50, 133, 77}, {240, 173, 127}}, {"rg", {0.36, 0.28, 90}, {0.465, 0.363, 765}}},
        {180, 105, 255}},
       {"tux_black", {{"hsv", {0, 0, 0}, {360, 1.0, 0.18}}}, {90, 90, 90}},
-      {"tux_white", {{"hsv", {0, 0, 0.85}, {360, 0.12, 1.0}}}, {255, 255, 255}},
+      {"tux_white", {{"hsv", {0, 0, 0.64}, {360, 0.15, 1.0}}}, {255, 255, 255}},
   };
   c.face.ratio_template.relations = DefaultTemplateRelations();
   return c;
@@ -199,7 +199,9 @@ void ReadColorClasses(const Reader& r, const YAML::Node& n, PerceptionConfig* c)
 void ReadFace(const Reader& r, const YAML::Node& n, FaceConfig* f) {
   r.RequireMap(n, "face");
   r.CheckKeys(n, "face", {"candidate", "template", "width_m", "window_fraction", "strength",
-                          "max_faces"});
+                          "max_faces", "max_distance_m"});
+  r.Get(n, "max_distance_m", &f->max_distance_m);
+  r.Check(f->max_distance_m > 0, n["max_distance_m"], "max_distance_m must be > 0");
   r.Get(n, "width_m", &f->width_m);
   r.Check(f->width_m > 0, n["width_m"], "face width_m must be > 0");
   r.Get(n, "window_fraction", &f->window_fraction);
@@ -211,7 +213,8 @@ void ReadFace(const Reader& r, const YAML::Node& n, FaceConfig* f) {
   if (const YAML::Node c = n["candidate"]; c.IsDefined()) {
     r.RequireMap(c, "face.candidate");
     r.CheckKeys(c, "face.candidate",
-                {"min_area_px", "min_width_px", "max_axis_ratio", "min_fill", "slack",
+                {"min_area_px", "min_width_px", "max_axis_ratio", "min_fill", "min_aspect",
+                 "max_aspect", "slack",
                  "upsample_to_px", "min_window_inside"});
     auto& k = f->candidate;
     r.Get(c, "min_area_px", &k.min_area_px);
@@ -219,6 +222,10 @@ void ReadFace(const Reader& r, const YAML::Node& n, FaceConfig* f) {
     r.Get(c, "max_axis_ratio", &k.max_axis_ratio);
     r.Get(c, "min_fill", &k.min_fill);
     r.Get(c, "slack", &k.slack);
+    r.Get(c, "min_aspect", &k.min_aspect);
+    r.Get(c, "max_aspect", &k.max_aspect);
+    r.Check(k.min_aspect > 0 && k.max_aspect >= k.min_aspect, c,
+            "face candidate aspect needs 0 < min_aspect <= max_aspect");
     r.Get(c, "upsample_to_px", &k.upsample_to_px);
     r.Get(c, "min_window_inside", &k.min_window_inside);
     r.Check(k.min_window_inside >= 0 && k.min_window_inside <= 1, c["min_window_inside"],
@@ -233,7 +240,7 @@ void ReadFace(const Reader& r, const YAML::Node& n, FaceConfig* f) {
     r.RequireMap(t, "face.template");
     r.CheckKeys(t, "face.template",
                 {"ratio_threshold", "accept_score", "scale_step", "min_cell_px",
-                 "min_window_fraction", "position_steps", "group_weights", "relations"});
+                 "min_window_fraction", "max_window_fraction", "position_steps", "group_weights", "relations"});
     auto& k = f->ratio_template;
     r.Get(t, "ratio_threshold", &k.ratio_threshold);
     r.Check(k.ratio_threshold >= 1.0, t["ratio_threshold"], "ratio_threshold must be >= 1");
@@ -246,6 +253,9 @@ void ReadFace(const Reader& r, const YAML::Node& n, FaceConfig* f) {
     r.Get(t, "min_cell_px", &k.min_cell_px);
     r.Check(k.min_cell_px >= 0.5, t["min_cell_px"], "min_cell_px must be >= 0.5");
     r.Get(t, "min_window_fraction", &k.min_window_fraction);
+    r.Get(t, "max_window_fraction", &k.max_window_fraction);
+    r.Check(k.min_window_fraction >= 0 && k.max_window_fraction >= k.min_window_fraction, t,
+            "window fractions need 0 <= min_window_fraction <= max_window_fraction");
     r.Get(t, "position_steps", &k.position_steps);
     r.Check(k.position_steps >= 1, t["position_steps"], "position_steps must be >= 1");
     r.GetArray(t, "group_weights", &k.group_weights);

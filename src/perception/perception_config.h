@@ -50,7 +50,9 @@ struct FaceCandidateConfig {
   int min_area_px = 40;
   int min_width_px = 10;
   double max_axis_ratio = 2.2;   // semi-major / semi-minor
-  double min_fill = 0.40;        // area / bbox area
+  double min_fill = 0.50;        // area / bbox area
+  double min_aspect = 0.8;       // bbox height / width: faces are about as tall as wide or taller
+  double max_aspect = 2.0;
   double slack = 0.25;           // cut-out = bbox grown by this fraction on each side
   int upsample_to_px = 48;       // smaller skin regions are scaled up to this width first
   double min_window_inside = 0.8;   // window area share inside the skin bbox (a face is skin)
@@ -69,6 +71,7 @@ struct RatioTemplateConfig {
   double scale_step = 1.1;     // window growth per scale
   double min_cell_px = 1.0;    // smallest template cell (window 14 x 16 cells)
   double min_window_fraction = 0.4;  // window width >= this * candidate bbox width
+  double max_window_fraction = 0.85; // and <= this: a window the blob's full width fits its outline
   int position_steps = 12;     // position step = window width / position_steps (>= 1 px)
   std::array<double, 4> group_weights{1, 2, 3, 4};
   std::vector<TemplateRelation> relations;  // empty = the 23 default relations
@@ -88,6 +91,7 @@ struct FaceConfig {
   double window_fraction = 0.62;  // template window width / face width (measured)
   StrengthMapping strength{0.5, 3.0};
   int max_faces = 4;      // per eye, strongest kept
+  double max_distance_m = 3.0;  // farther matches are not reported (strength 0 there anyway)
 };
 
 struct ToyConfig {

@@ -112,14 +112,16 @@ TemplateMatch RatioTemplate::Evaluate(double x_px, double y_px, double cell_px) 
 }
 
 TemplateMatch RatioTemplate::Search(const cv::Rect& roi_in, double min_width_px,
-                                    const cv::Rect* within, double min_inside) const {
+                                    const cv::Rect* within, double min_inside,
+                                    double max_width_px) const {
   TemplateMatch best;
   if (integral_.empty()) return best;
   const cv::Rect roi = roi_in & cv::Rect(0, 0, integral_.cols - 1, integral_.rows - 1);
   if (roi.width <= 0 || roi.height <= 0) return best;
 
-  const double max_cell = std::min(static_cast<double>(roi.width) / kTemplateCols,
-                                   static_cast<double>(roi.height) / kTemplateRows);
+  const double max_cell = std::min({static_cast<double>(roi.width) / kTemplateCols,
+                                    static_cast<double>(roi.height) / kTemplateRows,
+                                    max_width_px / kTemplateCols});
   double cell = std::max(config_.min_cell_px, min_width_px / kTemplateCols);
   if (cell > max_cell) cell = max_cell;  // at least the largest window that fits
   const double step = std::max(1.01, config_.scale_step);

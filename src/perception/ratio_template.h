@@ -56,7 +56,8 @@ class RatioTemplate {
   /// fits; scales grow by scale_step, positions step width / position_steps. With `within`
   /// set, only windows that have at least `min_inside` of their area inside it count.
   TemplateMatch Search(const cv::Rect& roi, double min_width_px,
-                       const cv::Rect* within = nullptr, double min_inside = 0.0) const;
+                       const cv::Rect* within = nullptr, double min_inside = 0.0,
+                       double max_width_px = 1e9) const;
 
   const RatioTemplateConfig& config() const { return config_; }
   double total_weight() const { return total_weight_; }
