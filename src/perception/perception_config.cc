@@ -378,7 +378,12 @@ PerceptionConfig ParsePerceptionConfig(const std::string& yaml_text, const std::
     throw InputError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, e.msg);
   }
   PerceptionConfig c = DefaultPerceptionConfig();
-  Parse(Reader(file), root, &c);
+  try {
+    Parse(Reader(file), root, &c);
+  } catch (const YAML::Exception& e) {
+    // e.g. a key that is not a scalar
+    throw InputError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, e.msg);
+  }
   ValidatePerceptionConfig(c, file);
   return c;
 }

@@ -76,8 +76,10 @@ TEST(PerceptionConfigTest, BadValuesNameTheLine) {
   EXPECT_EQ(ErrorLine("sound:\n  head_shadow: 1.5\n"), 2);
   EXPECT_EQ(ErrorLine("toy:\n  ball_diameter_m: -1\n"), 2);
   EXPECT_EQ(ErrorLine("face:\n  strength: {near_m: 3, far_m: 1}\n"), 2);
-  // a parse error
+  // a parse error, a key that is no scalar, a section that is no mapping
   EXPECT_EQ(ErrorLine("camera:\n  fovy_deg: [60\n"), 3);
+  EXPECT_GE(ErrorLine("camera:\n  [a, b]: 1\n"), 0);
+  EXPECT_EQ(ErrorLine("toy: 3\n"), 1);
   // colour classes
   const std::string skin_etc =
       "  - {name: toy_a, space: hsv, min: [200, 0.4, 0.2], max: [250, 1, 1]}\n"
