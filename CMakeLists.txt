@@ -11,18 +11,29 @@ endif()
 
 option(MEXI_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MEXI_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
+option(MEXI_SKIP_INCOMPLETE_TESTS "Skip test targets whose sources are missing (developer builds only)" OFF)
+option(MEXI_FUZZ "Build only the libFuzzer targets and what they need (clang; preset fuzz)" OFF)
 
 include(cmake/mexi_deps.cmake)
 include(cmake/mexi_helpers.cmake)
 
 # firmware first: it depends on nothing in src/
 add_subdirectory(firmware_sim)
-add_subdirectory(src)
-
-if(MEXI_BUILD_TESTS)
+if(MEXI_FUZZ)
+  # the fuzz build (docs/reliability.md): only the loaders and the firmware, no MuJoCo or GL
+  foreach(dir common scenario hardware)
+    add_subdirectory(src/${dir})
+  endforeach()
   enable_testing()
-  add_subdirectory(tests)
-endif()
-if(MEXI_BUILD_BENCH)
-  add_subdirectory(bench)
+  add_subdirectory(tests/fuzz)
+else()
+  add_subdirectory(src)
+
+  if(MEXI_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+  endif()
+  if(MEXI_BUILD_BENCH)
+    add_subdirectory(bench)
+  endif()
 endif()

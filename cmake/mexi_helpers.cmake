@@ -10,14 +10,28 @@ function(mexi_add_library name)
   target_link_libraries(${name} PUBLIC ${ARG_DEPS} PRIVATE mexi_warnings)
 endfunction()
 
-# mexi_add_test(NAME SOURCES... DEPS ...): one gtest executable per component
+# mexi_add_test(NAME SOURCES... DEPS ... [LABELS ...] [RUN_SERIAL]): one gtest executable per
+# component; RUN_SERIAL for real-time tests that must not share the machine with others
 function(mexi_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "RUN_SERIAL" "" "SOURCES;DEPS;LABELS" ${ARGN})
+  # developer builds beside colleagues' half-written test folders can skip them (never in CI)
+  if(MEXI_SKIP_INCOMPLETE_TESTS)
+    foreach(src ${ARG_SOURCES})
+      if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${src})
+        message(WARNING "skipping ${name}: ${src} does not exist yet")
+        return()
+      endif()
+    endforeach()
+  endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main GTest::gmock mexi_warnings)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE MEXI_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                               MEXI_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                       PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
+  set(run_serial FALSE)
+  if(ARG_RUN_SERIAL)
+    set(run_serial TRUE)
+  endif()
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS "${ARG_LABELS}" RUN_SERIAL ${run_serial})
 endfunction()

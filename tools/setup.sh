@@ -14,7 +14,10 @@ packages=(
   libeigen3-dev libglfw3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   ffmpeg                                            # H.264 through OpenCV's FFmpeg backend, ffprobe
-  python3-skimage python3-numpy                     # the astronaut photograph and the LFW face crops
+  python3-skimage python3-numpy python3-pil         # the astronaut photograph and the LFW face crops
+  libespeak-ng-dev libsndfile1-dev                  # speech synthesis, WAV files
+  xvfb xauth                                        # the live viewer's test (a virtual X display)
+  clang libclang-rt-14-dev                          # libFuzzer targets, sanitizers
 )
 missing=()
 for p in "${packages[@]}"; do

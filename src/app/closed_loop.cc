@@ -33,6 +33,7 @@ ClosedLoop::ClosedLoop(const Scenario& scenario, const RunConfig& config, const 
   world_ = std::make_unique<MujocoWorld>(LoadModel(scene_.xml_path));
   renderer_ = std::make_unique<OffscreenRenderer>(world_->model(), config.render);
   steps_per_tick_ = static_cast<int>(std::lround(tick_s_ / world_->timestep_s()));
+  frames_per_tick_ = static_cast<int>(std::lround(tick_s_ / config.pwm_frame_s));
   for (const auto& a : scene_.actors) mocap_.push_back(world_->MocapIndex(a.body));
   head_body_ = mj_name2id(world_->model(), mjOBJ_BODY, "head");
 
@@ -134,29 +135,36 @@ void ClosedLoop::Tick(int k) {
   }
   const auto c3 = Clock::now();
 
-  // act: the commands go on the wire at t; physics follows the firmware's PWM frames
+  // act: the commands go on the wire at t; physics follows the servos PWM frame by PWM frame
   bus_status_ = bus_->Write(t, commands_);
-  if (sim_bus_ == nullptr) {
-    // mock and serial: no PWM frames here; the MuJoCo servos follow what the bus reports
-    bus_->Read(t, &states_);
-    for (std::size_t s = 0; s < kServoCount; ++s) world_->SetServoTarget(s, states_.position_rad[s]);
-    world_->SetLedLevels(commands_.led_level);
-  }
   double firmware_s = Seconds(c3, Clock::now()), physics_s = 0;
+  const int steps_per_frame = steps_per_tick_ / frames_per_tick_;
   for (int i = 0; i < steps_per_tick_; ++i) {
+    const double t_step = t + i * world_->timestep_s();
     const auto f0 = Clock::now();
     if (sim_bus_ != nullptr) {
-      sim_bus_->Advance(t + i * world_->timestep_s());
+      // the firmware in-process: its 20 ms frames set the servos' set points
+      sim_bus_->Advance(t_step);
       ApplyPwmFrame();
+    } else if (i % steps_per_frame == 0) {
+      // mock and serial: the servos follow what the bus reports, once a PWM frame; on a real
+      // line that is the firmware's ramp as Get Position reads it back
+      if (pacer_) pacer_(t_step);
+      const BusStatus read = bus_->Read(t_step, &states_);
+      if (read != BusStatus::kOk) bus_status_ = read;
+      for (std::size_t s = 0; s < kServoCount; ++s) world_->SetServoTarget(s, states_.position_rad[s]);
+      world_->SetLedLevels(commands_.led_level);
     }
     const auto f1 = Clock::now();
     world_->Step(1);
     firmware_s += Seconds(f0, f1);
     physics_s += Seconds(f1, Clock::now());
   }
-  const auto f2 = Clock::now();
-  if (sim_bus_ != nullptr) bus_->Read(t + tick_s_, &states_);
-  firmware_s += Seconds(f2, Clock::now());
+  if (sim_bus_ != nullptr) {
+    const auto f2 = Clock::now();
+    bus_->Read(t + tick_s_, &states_);
+    firmware_s += Seconds(f2, Clock::now());
+  }
 
   times_.render_s += Seconds(c0, c1);
   times_.perception_s += Seconds(c1, c2);

@@ -7,6 +7,7 @@
 //   -> MuJoCo servos, physics stepped in between.
 // No component reads the clock; the loop owner passes t to each.
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -45,6 +46,10 @@ class ClosedLoop {
   /// the state at the tick's start (what the eyes saw and what was decided on it).
   void Tick(int k);
 
+  /// Real-time runs: called with a simulated time the loop must not run ahead of (the wall
+  /// clock's owner sleeps until then). Headless runs have none and go as fast as they can.
+  void set_pacer(std::function<void(double t_s)> pacer) { pacer_ = std::move(pacer); }
+
   double tick_s() const { return tick_s_; }
   CommandSource command_source() const { return source_; }
 
@@ -76,6 +81,8 @@ class ClosedLoop {
   RunConfig config_;
   double tick_s_;
   int steps_per_tick_;
+  int frames_per_tick_;
+  std::function<void(double)> pacer_;
   CommandSource source_;
   BuiltScene scene_;
   std::unique_ptr<MujocoWorld> world_;

@@ -218,9 +218,14 @@ RunResult RunScenario(const Scenario& scenario, const RunConfig& config, const R
   }
 
   const int ticks = static_cast<int>(std::lround(scenario.duration_s * config.tick_rate_hz));
+  const auto wall_start = Clock::now();
+  // real time: the simulated time t must not run ahead of the wall clock
+  const auto wait_until = [wall_start](double t_s) {
+    std::this_thread::sleep_until(wall_start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(t_s)));
+  };
+  if (options.realtime) loop.set_pacer(wait_until);
   ProgressBar progress(options.progress && scenario.duration_s >= config.progress_after_s, ticks);
   Clock::duration record_time{};
-  const auto wall_start = Clock::now();
   for (int k = 0; k < ticks; ++k) {
     const double t = k * loop.tick_s();
     loop.Tick(k);
@@ -242,8 +247,7 @@ RunResult RunScenario(const Scenario& scenario, const RunConfig& config, const R
     }
     record_time += Clock::now() - r0;
     progress.Update(k + 1, t + loop.tick_s());
-    if (options.realtime) std::this_thread::sleep_until(wall_start + std::chrono::duration_cast<Clock::duration>(
-                                                                          std::chrono::duration<double>((k + 1) * loop.tick_s())));
+    if (options.realtime) wait_until((k + 1) * loop.tick_s());
   }
 
   result.ticks = ticks;

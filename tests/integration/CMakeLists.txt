@@ -7,3 +7,12 @@ foreach(scenario ${MEXI_SCENARIOS})
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(scenario.${name} PROPERTIES LABELS "scenario" TIMEOUT 600)
 endforeach()
+
+# the whole loop over a real serial line: `mexi firmware --pty` in its own process
+# (real time: it runs alone, so that other tests' load does not add latency on the line)
+mexi_add_test(integration_test
+  SOURCES serial_e2e_test.cc
+  DEPS mexi_app
+  LABELS integration
+  RUN_SERIAL)
+add_dependencies(integration_test mexi)

@@ -1,0 +1,75 @@
+#pragma once
+// Batch runs (docs/batch.md): scenarios x seeds expanded into runs, every I-th of N kept for a
+// cluster's job array, each run a child process of the same `mexi` binary (`mexi run ... --quiet`),
+// at most `jobs` at a time, and one summary table from the children's exit codes and summary.json.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace mexi {
+
+/// Keep runs whose index k (in expansion order) has k % count == index.
+struct Shard {
+  int index = 0;
+  int count = 1;
+};
+
+/// Parses "I/N" (0 <= I < N). @throws InputError naming `--shard` and what is wrong.
+Shard ParseShard(const std::string& text);
+
+struct BatchRun {
+  std::string scenario_file;
+  std::string scenario_name;
+  std::uint64_t seed = 0;
+  double duration_s = 0;  // simulated seconds, from the scenario
+  std::string out_dir;    // <out>/<scenario name>_s<seed>
+};
+
+struct BatchPlan {
+  std::vector<std::string> scenario_files;
+  std::vector<std::uint64_t> seeds;  // empty: each scenario's own seed
+  Shard shard;
+  std::string out_dir = "out/batch";
+};
+
+/// Loads every scenario (so bad files fail before anything runs), expands scenario x seed in
+/// that order and keeps the shard's runs. @throws InputError for a bad scenario file or two runs
+/// that would share an output folder.
+std::vector<BatchRun> ExpandRuns(const BatchPlan& plan);
+
+enum class RunOutcome { kOk, kFailed, kBadInput, kCrashed, kError };
+
+struct BatchResult {
+  BatchRun run;
+  RunOutcome outcome = RunOutcome::kError;
+  int exit_code = -1;        // when it exited
+  int signal = 0;            // when it was killed by a signal
+  double wall_s = 0;         // the child process, start to exit (includes loading the model)
+  std::optional<double> simulated_s;  // from summary.json (ticks / 25 Hz is not assumed)
+  int expectations_passed = 0;
+  int expectations_total = 0;
+  bool has_summary = false;
+};
+
+struct BatchOptions {
+  std::string mexi_binary = "/proc/self/exe";
+  int jobs = 1;                         // children at a time
+  std::vector<std::string> extra_args;  // passed to every `mexi run` (e.g. --config FILE)
+};
+
+/// Runs every run as a child process, at most options.jobs at a time; results in run order.
+/// A child's stdout and stderr go to <run out_dir>/run.log.
+std::vector<BatchResult> RunBatch(const std::vector<BatchRun>& runs, const BatchOptions& options);
+
+/// ok / FAIL / bad input / crashed (SIGSEGV) / exit N.
+std::string OutcomeText(const BatchResult& result);
+
+/// The summary table, one row per run plus a totals line.
+std::string FormatBatchTable(const std::vector<BatchResult>& results, double batch_wall_s);
+
+/// 0 all ok, 2 if any run had bad input, else 1 if any failed or crashed.
+int BatchExitCode(const std::vector<BatchResult>& results);
+
+}  // namespace mexi

@@ -1,0 +1,97 @@
+// mexi batch SCENARIO... [--seeds N | --seed S...] [--jobs N] [--shard I/N] [--out DIR]
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <thread>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "app/batch.h"
+#include "app/commands/command.h"
+
+namespace mexi::cli {
+
+namespace {
+struct BatchArgs {
+  BatchPlan plan;
+  int seed_count = 0;
+  std::vector<std::uint64_t> seeds;
+  int jobs = 0;
+  std::string shard = "0/1";
+  std::string config;
+  bool record = false;
+};
+
+void WriteBatchJson(const BatchArgs& a, const std::vector<BatchResult>& results, double wall_s) {
+  nlohmann::json j;
+  j["shard"] = {{"index", a.plan.shard.index}, {"count", a.plan.shard.count}};
+  j["wall_s"] = wall_s;
+  auto& runs = j["runs"] = nlohmann::json::array();
+  for (const auto& r : results) {
+    nlohmann::json row = {{"scenario", r.run.scenario_name}, {"file", r.run.scenario_file}, {"seed", r.run.seed},
+                          {"out", r.run.out_dir},           {"result", OutcomeText(r)},   {"wall_s", r.wall_s},
+                          {"expectations_passed", r.expectations_passed},
+                          {"expectations_total", r.expectations_total}};
+    if (r.exit_code >= 0) row["exit_code"] = r.exit_code;
+    if (r.signal != 0) row["signal"] = r.signal;
+    if (r.simulated_s) row["simulated_s"] = *r.simulated_s;
+    runs.push_back(row);
+  }
+  // one file per shard: the shards of a job array share the output folder
+  const std::string name = a.plan.shard.count == 1
+                               ? std::string("batch.json")
+                               : fmt::format("batch_shard{}of{}.json", a.plan.shard.index, a.plan.shard.count);
+  const auto path = std::filesystem::path(a.plan.out_dir) / name;
+  std::ofstream(path.string() + ".part") << j.dump(2) << "\n";
+  std::error_code ec;
+  std::filesystem::rename(path.string() + ".part", path, ec);
+}
+
+int Batch(BatchArgs& a) {
+  a.plan.shard = ParseShard(a.shard);
+  for (int s = 1; s <= a.seed_count; ++s) a.plan.seeds.push_back(static_cast<std::uint64_t>(s));
+  if (!a.seeds.empty()) a.plan.seeds = a.seeds;
+  const std::vector<BatchRun> runs = ExpandRuns(a.plan);
+
+  BatchOptions options;
+  options.jobs = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (!a.config.empty()) options.extra_args = {"--config", a.config};
+  if (a.record) options.extra_args.push_back("--record");
+  std::fprintf(stderr, "mexi batch: %zu runs (shard %d/%d), %d at a time, outputs in %s\n", runs.size(),
+               a.plan.shard.index, a.plan.shard.count, options.jobs, a.plan.out_dir.c_str());
+
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<BatchResult> results = RunBatch(runs, options);
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  std::fputs(FormatBatchTable(results, wall_s).c_str(), stdout);
+  for (const auto& r : results) {
+    if (r.outcome != RunOutcome::kOk) std::printf("  %s: see %s/run.log\n", OutcomeText(r).c_str(), r.run.out_dir.c_str());
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(a.plan.out_dir, ec);
+  WriteBatchJson(a, results, wall_s);
+  return BatchExitCode(results);
+}
+}  // namespace
+
+Command AddBatchCommand(CLI::App& mexi) {
+  auto args = std::make_shared<BatchArgs>();
+  auto* batch = mexi.add_subcommand("batch", "run scenarios x seeds as parallel processes and print one summary table");
+  batch->add_option("scenarios", args->plan.scenario_files, "scenario files (YAML)")->required();
+  auto* seeds = batch->add_option("--seeds", args->seed_count, "run seeds 1..N of every scenario (default: its own seed)")
+                    ->check(CLI::Range(1, 1000000));
+  batch->add_option("--seed", args->seeds, "these seeds of every scenario (repeatable)")->excludes(seeds);
+  batch->add_option("--jobs,-j", args->jobs, "runs at a time (default: the number of cores)")->check(CLI::Range(1, 4096));
+  batch->add_option("--shard", args->shard, "keep every N-th run starting at I (0-based), for job arrays: I/N");
+  batch->add_option("--out", args->plan.out_dir, "output folder; run k goes to DIR/<scenario>_s<seed> (default out/batch)");
+  batch->add_option("--config", args->config, "run settings passed to every run (YAML)");
+  batch->add_flag("--record", args->record, "every run also writes video.mp4");
+  return {batch, [args] { return Batch(*args); }};
+}
+
+}  // namespace mexi::cli

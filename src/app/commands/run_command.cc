@@ -1,0 +1,59 @@
+// mexi run SCENARIO [--out DIR] [--record] [--seed N] [--config FILE] [--backend ...]
+
+#include <memory>
+
+#include "app/commands/command.h"
+#include "app/run_config.h"
+#include "app/runner.h"
+#include "scenario/scenario.h"
+
+namespace mexi::cli {
+
+namespace {
+struct RunArgs {
+  std::string scenario, config;
+  RunOptions options;
+  std::uint64_t seed = 0;
+  bool quiet = false;
+  CLI::Option* seed_opt = nullptr;
+};
+
+int Run(RunArgs& a) {
+  if (*a.seed_opt) a.options.seed = a.seed;
+  a.options.progress = !a.quiet;
+  // a real device lives in real time: the simulation must not run ahead of it
+  if (a.options.bus.backend == "serial") a.options.realtime = true;
+  const Scenario scenario = LoadScenario(a.scenario);
+  const RunConfig config = a.config.empty() ? DefaultRunConfig() : LoadRunConfig(a.config);
+  const RunResult r = RunScenario(scenario, config, a.options);
+  for (const auto& e : r.expectations) {
+    std::printf("  %s  %-6s %s: %s\n", e.passed ? "ok  " : "FAIL", e.kind.c_str(), e.name.c_str(), e.detail.c_str());
+  }
+  std::printf("%s: %d ticks, %.1f s simulated in %.1f s wall (%.1fx real time); outputs in %s\n",
+              scenario.name.c_str(), r.ticks, scenario.duration_s, r.wall_s,
+              r.wall_s > 0 ? scenario.duration_s / r.wall_s : 0.0, r.out_dir.c_str());
+  return r.passed ? kExitOk : kExitFailed;
+}
+}  // namespace
+
+Command AddRunCommand(CLI::App& mexi) {
+  auto args = std::make_shared<RunArgs>();
+  auto* run = mexi.add_subcommand("run", "run a scenario headless and write trace.csv, summary.json, state.png");
+  run->add_option("scenario", args->scenario, "scenario file (YAML, docs/scenario-format.md)")->required();
+  run->add_option("--out", args->options.out_dir, "output folder (default out/<scenario name>)");
+  run->add_flag("--record", args->options.record, "also write video.mp4");
+  args->seed_opt = run->add_option("--seed", args->seed, "seed, overriding the scenario's");
+  run->add_option("--config", args->config, "run settings (YAML, config/run.yaml)");
+  run->add_option("--model", args->options.model_path, "head model (default models/mexi.xml)");
+  run->add_option("--data", args->options.data_dir, "folder of the extracted photographs (default data/)");
+  run->add_flag("--quiet", args->quiet, "no progress bar");
+  run->add_option("--backend", args->options.bus.backend, "servo backend: sim (firmware emulated), serial, mock")
+      ->check(CLI::IsMember({"sim", "serial", "mock"}));
+  run->add_option("--port", args->options.bus.port, "serial device, e.g. /dev/ttyACM0 or a pty from 'mexi firmware --pty'");
+  run->add_option("--baud", args->options.bus.baud, "serial baud rate (also the emulated wire's)")
+      ->check(CLI::Range(1200, 4000000));
+  run->add_flag("--realtime", args->options.realtime, "pace the loop to the wall clock (implied by --backend serial)");
+  return {run, [args] { return Run(*args); }};
+}
+
+}  // namespace mexi::cli

@@ -1,0 +1,140 @@
+// End to end over a pseudo terminal: `mexi firmware --pty` runs the firmware as its own process
+// and `mexi run --backend serial` drives it over a real serial line; the servos reach their
+// targets, and the trajectories match the in-process sim backend's within one PWM frame.
+
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kMexi = std::string(MEXI_BINARY_DIR) + "/mexi";
+
+// the firmware process; killed when the test ends
+class FirmwareProcess {
+ public:
+  FirmwareProcess() {
+    int out[2];
+    if (pipe(out) != 0) return;
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_adddup2(&actions, out[1], STDOUT_FILENO);
+    posix_spawn_file_actions_addclose(&actions, out[0]);
+    const char* argv[] = {kMexi.c_str(), "firmware", "--pty", "--timeout-ms", "2000", nullptr};
+    if (posix_spawn(&pid_, kMexi.c_str(), &actions, nullptr, const_cast<char**>(argv), environ) != 0) pid_ = -1;
+    posix_spawn_file_actions_destroy(&actions);
+    close(out[1]);
+    // the first line is "pty: <path>"
+    std::string line;
+    char c;
+    while (read(out[0], &c, 1) == 1 && c != '\n') line += c;
+    close(out[0]);
+    if (line.rfind("pty: ", 0) == 0) path_ = line.substr(5);
+  }
+  ~FirmwareProcess() {
+    if (pid_ > 0) {
+      kill(pid_, SIGTERM);
+      int status = 0;
+      waitpid(pid_, &status, 0);
+    }
+  }
+  const std::string& path() const { return path_; }
+
+ private:
+  pid_t pid_ = -1;
+  std::string path_;
+};
+
+int RunMexi(const std::string& args) {
+  const int status = std::system((kMexi + " " + args + " > /dev/null 2>&1").c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// columns of a trace by name
+std::map<std::string, std::vector<double>> ReadTrace(const fs::path& path) {
+  std::ifstream in(path);
+  std::string header, line;
+  std::getline(in, header);
+  std::vector<std::string> names;
+  std::stringstream hs(header);
+  for (std::string n; std::getline(hs, n, ',');) names.push_back(n);
+  std::map<std::string, std::vector<double>> cols;
+  while (std::getline(in, line)) {
+    std::stringstream ls(line);
+    std::string cell;
+    for (std::size_t i = 0; i < names.size() && std::getline(ls, cell, ','); ++i) {
+      cols[names[i]].push_back(cell.empty() ? NAN : std::stod(cell));
+    }
+  }
+  return cols;
+}
+
+constexpr char kScenario[] = R"(
+duration: 2.4
+servo_script:
+  - {t: 0.2, targets: {neck_pan: 0.6, ear_left_tilt: 0.6, mouth_upper_left: 0.4}, velocity: 2.0}
+  - {t: 1.2, targets: {neck_pan: -0.3, eye_left_pan: 0.4}, velocity: 3.0}
+expect:
+  - {event: "servo.neck_pan.position > 0.55", name: turned}
+  - {event: "servo.neck_pan.position < -0.25", name: back, after: turned}
+)";
+
+TEST(SerialEndToEndTest, ScenarioOverAPseudoTerminalMatchesTheSimBackend) {
+  const fs::path dir = fs::temp_directory_path() / "mexi_serial_e2e";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "scenario.yaml") << kScenario;
+
+  FirmwareProcess firmware;
+  ASSERT_FALSE(firmware.path().empty()) << "mexi firmware --pty printed no 'pty: <path>' line";
+  ASSERT_TRUE(fs::exists(firmware.path()));
+  const std::string scenario = (dir / "scenario.yaml").string();
+  ASSERT_EQ(RunMexi("run " + scenario + " --quiet --backend serial --port " + firmware.path() + " --out " +
+                (dir / "serial").string()),
+            0);
+  ASSERT_EQ(RunMexi("run " + scenario + " --quiet --backend sim --out " + (dir / "sim").string()), 0);
+
+  const auto serial = ReadTrace(dir / "serial" / "trace.csv");
+  const auto sim = ReadTrace(dir / "sim" / "trace.csv");
+  ASSERT_EQ(serial.at("t").size(), 60u);
+  ASSERT_EQ(sim.at("t").size(), 60u);
+  // the servos reached their targets over the wire
+  EXPECT_NEAR(serial.at("servo.ear_left_tilt.position").back(), 0.6, 0.03);
+  EXPECT_NEAR(serial.at("servo.eye_left_pan.position").back(), 0.4, 0.03);
+  EXPECT_NEAR(serial.at("servo.neck_pan.position").back(), -0.3, 0.03);
+  for (const char* servo : {"neck_pan", "ear_left_tilt", "mouth_upper_left", "eye_left_pan"}) {
+    const auto& a = serial.at(std::string("servo.") + servo + ".position");
+    const auto& b = sim.at(std::string("servo.") + servo + ".position");
+    // one PWM frame (20 ms) of timing: compare each serial sample with the sim trajectory
+    // shifted by up to half a tick either way (linear interpolation between ticks)
+    double worst = 0;
+    for (std::size_t i = 1; i + 1 < a.size(); ++i) {
+      double best = 1e9;
+      for (double shift : {-0.5, -0.25, 0.0, 0.25, 0.5}) {
+        const std::size_t j = shift < 0 ? i - 1 : i + 1;
+        const double v = b[i] + std::abs(shift) * (b[j] - b[i]);
+        best = std::min(best, std::abs(a[i] - v));
+      }
+      worst = std::max(worst, best);
+    }
+    EXPECT_LT(worst, 0.04) << servo << ": serial and sim trajectories differ by more than one PWM frame";
+  }
+}
+
+}  // namespace
