@@ -1,0 +1,3 @@
+a: &x [1, 2]
+duration: *x
+actors: *x

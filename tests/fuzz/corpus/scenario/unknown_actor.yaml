@@ -1,0 +1,5 @@
+duration: 1
+actors:
+  - name: a
+    type: robot
+    path: []

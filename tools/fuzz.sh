@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Fuzzing (docs/reliability.md): configures the clang preset `fuzz` in build-fuzz, builds the
+# libFuzzer targets and runs each on its seed corpus for MEXI_FUZZ_SECONDS (default 60).
+#   tools/fuzz.sh                      # all targets, 60 s each
+#   MEXI_FUZZ_SECONDS=600 tools/fuzz.sh -R firmware   # extra ctest arguments pass through
+# A crash leaves its input in build-fuzz/tests/fuzz/artifacts/<target>/; copy it to
+# tests/fuzz/regressions/<target>/ so the default build replays it (ctest -L regression).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${MEXI_FUZZ_SECONDS:-60}
+jobs=${MEXI_JOBS:-$(nproc)}
+start=$(date +%s)
+cmake --preset fuzz -DMEXI_FUZZ_SECONDS="$seconds" >/dev/null
+cmake --build build-fuzz -j"$jobs"
+echo "fuzz: built in $(( $(date +%s) - start )) s"
+# one target at a time: each uses a core, and its figures stay comparable
+ctest --test-dir build-fuzz -L fuzz --output-on-failure "$@"
+echo "fuzz: done in $(( $(date +%s) - start )) s"
