@@ -14,5 +14,10 @@ cmake --preset fuzz -DMEXI_FUZZ_SECONDS="$seconds" >/dev/null
 cmake --build build-fuzz -j"$jobs"
 echo "fuzz: built in $(( $(date +%s) - start )) s"
 # one target at a time: each uses a core, and its figures stay comparable
-ctest --test-dir build-fuzz -L fuzz --output-on-failure "$@"
-echo "fuzz: done in $(( $(date +%s) - start )) s"
+# the figures (runs, execs/s, corpus) of each target, and everything about a failure
+rc=0
+ctest --test-dir build-fuzz -L fuzz -V "$@" >build-fuzz/fuzz.log 2>&1 || rc=$?
+grep -E "^[0-9]+: (Done|stat::number|stat::average|stat::new|corpus:|#.*DONE)|Test +#|tests passed|FAILED|deadly|what\(\)|SUMMARY" build-fuzz/fuzz.log || true
+[ "$rc" -eq 0 ] || echo "fuzz: a target failed; its log: build-fuzz/fuzz.log, crash inputs: build-fuzz/tests/fuzz/artifacts/"
+echo "fuzz: done in $(( $(date +%s) - start )) s, exit $rc"
+exit $rc

@@ -105,8 +105,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // the host reads replies now and then, not always
     if (data[i] & 1) firmware.ReadTx(replies.data(), replies.size());
   }
-  // let the ramps and the watchdog play out: 2 s in 20 ms steps
-  for (int k = 0; k < 100; ++k) {
+  // let the ramps and the watchdog play out: 1 s in 20 ms steps (the watchdog fires at 0.5 s)
+  for (int k = 0; k < 50; ++k) {
     now_us += 20000;
     firmware.AdvanceTo(now_us);
     CheckInvariants(firmware, config);

@@ -5,7 +5,7 @@
 set -eu
 fuzzer=$1 seconds=$2 corpus=$3 regressions=$4 artifacts=$5 dict=${6:-}
 work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+trap 'rm -rf "$work" "$work.log"' EXIT
 cp -r "$corpus/." "$work/"
 mkdir -p "$artifacts"
 set -- -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
@@ -16,5 +16,9 @@ seeds=""
 echo "$fuzzer $* $work $seeds"
 # shellcheck disable=SC2086
 rc=0
-"$fuzzer" "$@" "$work" $seeds || rc=$?
+"$fuzzer" "$@" "$work" $seeds >"$work.log" 2>&1 || rc=$?
+# the whole log on failure (the crash and its input), else only the figures
+if [ "$rc" -ne 0 ]; then tail -n 80 "$work.log"; else grep -E '^(Done|stat::)|DONE' "$work.log" || true; fi
+echo "corpus: $(ls "$work" | wc -l) inputs after the run; exit $rc"
+rm -f "$work.log"
 exit $rc
