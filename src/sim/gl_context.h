@@ -1,8 +1,14 @@
 #pragma once
-// A headless OpenGL context for MuJoCo's renderer. OSMesa (software, no display, no GPU) is the
-// default; the loader never links libEGL, since glad in libmujoco 2.2.2 would pick EGL over
-// OSMesa and fail (notes/mujoco-2.2.2.md §1).
+// An OpenGL context for MuJoCo's renderer. OSMesa (software, no display, no GPU) is the default;
+// EGL (surfaceless or a GPU device) is optional; the viewer brings its own GLX window context.
+//
+// MuJoCo 2.2.2's glad resolves GL functions through dlopen(NULL), trying eglGetProcAddress,
+// then OSMesaGetProcAddress, then glXGetProcAddressARB (notes/mujoco-2.2.2.md §1). One process
+// must therefore hold only one GL platform library: nothing here is linked, each backend
+// dlopens its library (RTLD_GLOBAL, so glad finds it) when it is first used, and a process that
+// claimed one platform refuses the others with a clear error instead of rendering garbage.
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -12,11 +18,28 @@ class GlContext {
  public:
   virtual ~GlContext() = default;
   virtual void MakeCurrent() = 0;
-  virtual std::string backend() const = 0;  // "osmesa"
+  virtual std::string backend() const = 0;  // "osmesa", "egl" or "glfw"
 };
 
-/// One context per process, made current on creation. @throws std::runtime_error.
+/// Software context through libOSMesa.so.8 (loaded at first use); made current on creation.
+/// @throws std::runtime_error when OSMesa is missing, or another GL platform is in use.
 std::unique_ptr<GlContext> MakeOsMesaContext();
+
+/// Headless context through libEGL.so.1 (loaded at first use): a GPU device when the driver
+/// offers EGL_EXT_platform_device, else Mesa's surfaceless platform; no surface
+/// (EGL_NO_SURFACE), MuJoCo renders into its own framebuffer. Made current on creation.
+/// @throws std::runtime_error when EGL is missing or fails, or another GL platform is in use.
+std::unique_ptr<GlContext> MakeEglContext();
+
+/// A non-owning handle on a context owned elsewhere (the viewer's window): MakeCurrent calls
+/// `make_current`. Lets OffscreenRenderer share the viewer's context.
+std::unique_ptr<GlContext> WrapGlContext(std::string backend, std::function<void()> make_current);
+
+/// Records that this process uses GL platform `platform` ("osmesa", "egl", "glx").
+/// @throws std::runtime_error when another platform was claimed before.
+void ClaimGlPlatform(const std::string& platform);
+/// The platform claimed so far, or "" when none.
+std::string ClaimedGlPlatform();
 
 /// The GL_RENDERER and GL_VERSION strings of the current context.
 std::string CurrentGlRenderer();

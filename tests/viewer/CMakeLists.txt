@@ -1,0 +1,10 @@
+# the viewer test starts its own Xvfb (and skips without one); the GL context tests need a
+# process each, since a process keeps the first GL platform it loads
+mexi_add_test(viewer_test
+  SOURCES viewer_test.cc
+  DEPS mexi_viewer mexi_sim
+  LABELS viewer)
+mexi_add_test(gl_context_test
+  SOURCES gl_context_test.cc
+  DEPS mexi_sim
+  LABELS viewer)
