@@ -8,3 +8,7 @@ mexi_add_test(gl_context_test
   SOURCES gl_context_test.cc
   DEPS mexi_sim
   LABELS viewer)
+mexi_add_test(egl_context_test
+  SOURCES egl_context_test.cc
+  DEPS mexi_sim
+  LABELS viewer)

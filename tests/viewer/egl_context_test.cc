@@ -1,0 +1,41 @@
+// The EGL backend in a process of its own: surfaceless Mesa (CPU) or a GPU device. Skips where
+// EGL cannot make a context; never loads OSMesa.
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "render_check.h"
+#include "sim/gl_context.h"
+
+namespace mexi {
+namespace {
+
+bool Loaded(const std::string& library) {
+  std::ifstream maps("/proc/self/maps");
+  std::stringstream text;
+  text << maps.rdbuf();
+  return text.str().find(library) != std::string::npos;
+}
+
+TEST(EglContextTest, RendersMujocoWithoutOsMesa) {
+  std::unique_ptr<GlContext> gl;
+  try {
+    gl = MakeEglContext();
+  } catch (const std::runtime_error& e) {
+    GTEST_SKIP() << e.what();
+  }
+  EXPECT_EQ(gl->backend(), "egl");
+  const std::string renderer = CurrentGlRenderer();
+  EXPECT_NE(renderer.find("OpenGL"), std::string::npos) << renderer;
+  std::cout << "EGL renderer: " << renderer << "\n";
+  const auto px = testing::RenderRedSphereCentre();
+  EXPECT_GT(px[0], 100) << "the red sphere is in the middle";
+  EXPECT_LT(px[2], 80);
+  EXPECT_FALSE(Loaded("libOSMesa"));
+  EXPECT_THROW(MakeOsMesaContext(), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace mexi
