@@ -60,7 +60,7 @@ stimuli:
   - {emotion: joy,     on: dominance_start, behavior: FollowFace, rearm_s: 2.0, set_to: 1.0}
   - {emotion: joy,     on: dominance_start, behavior: FollowToy,  rearm_s: 2.0, set_to: 1.0}
   - {emotion: disgust, on: percept, percept: tux,  min_strength: 0.2,  after_s: 0.5,  rate_per_s: 0.5}
-  - {emotion: anger,   on: percept, percept: face, min_strength: 0.95, after_s: 3.0,  rate_per_s: 0.3}
+  - {emotion: anger,   on: percept, percept: face, min_strength: 0.95, after_s: 2.0,  rate_per_s: 0.6}
   - {emotion: sadness, on: percept_absent, percept: face, min_strength: 0.05, after_s: 30.0, rate_per_s: 0.04}
 
 interdependencies:

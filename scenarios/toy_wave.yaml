@@ -26,3 +26,6 @@ expect:
   - {event: "servo.neck_pan.position < -0.15", name: head_right, after: head_left}
   - {order: [toy_seen, head_left, head_right]}
   - {range: truth.toy.distance, min: 0.5, max: 0.75}
+  # the toy satisfies the playing drive, and MEXI is joyful about it
+  - {event: "drive.playing < 0", name: play_satisfied, after: follows_toy}
+  - {event: "emotion.joy >= 0.9", name: joy_of_play, within: [0, 3]}

@@ -20,3 +20,7 @@ expect:
   - {event: "truth.tux.visible < 1", name: tux_leaves, after: tux_passes_centre}
   - {order: [tux_enters, tux_passes_centre, tux_leaves]}
   - {range: truth.orange.distance, min: 0.8, max: 1.0}
+  # MEXI dislikes Tux: disgust rises, and AvoidTux turns the head away
+  - {event: "percept.tux.strength > 0.2", name: tux_perceived}
+  - {event: "emotion.disgust >= 0.5", name: disgusted, after: tux_perceived}
+  - {event: "behavior.AvoidTux.influence >= 1", name: avoids_tux, after: disgusted}

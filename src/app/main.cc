@@ -13,7 +13,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   spdlog::set_pattern("%^%l%$: %v");
   using namespace mexi::cli;
-  const std::vector<Command> commands = {AddRunCommand(app), AddFirmwareCommand(app), AddBatchCommand(app)};
+  const std::vector<Command> commands = {AddRunCommand(app), AddFirmwareCommand(app), AddBatchCommand(app),
+                                         AddPerceiveCommand(app), AddEvalPerceptionCommand(app)};
 
   try {
     app.parse(argc, argv);

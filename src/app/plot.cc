@@ -10,7 +10,7 @@
 namespace mexi {
 
 namespace {
-constexpr int kWidth = 1200, kPanelHeight = 150, kLeft = 70, kRight = 230, kTop = 40, kGap = 28;
+constexpr int kWidth = 1200, kPanelHeight = 150, kLeft = 70, kRight = 230, kTop = 60, kGap = 28;
 
 void Text(cv::Mat& img, const std::string& s, cv::Point at, double scale = 0.45, cv::Scalar c = {30, 30, 30}) {
   cv::putText(img, s, at, cv::FONT_HERSHEY_SIMPLEX, scale, c, 1, cv::LINE_AA);

@@ -13,7 +13,8 @@ void CheckKeys(const std::string& file, const YAML::Node& map, std::string_view 
                std::initializer_list<std::string_view> allowed) {
   if (!map.IsMap()) Fail(file, map, fmt::format("{}: expected a mapping (key: value)", where));
   for (const auto& kv : map) {
-    const auto key = kv.first.as<std::string>();
+    if (!kv.first.IsScalar()) Fail(file, kv.first, fmt::format("{}: a key must be a plain name", where));
+    const auto key = kv.first.Scalar();
     bool ok = false;
     for (auto a : allowed) ok = ok || a == key;
     if (!ok) {

@@ -141,7 +141,8 @@ ServoKeyframe ParseServoKeyframe(const std::string& file, const YAML::Node& node
   if (auto targets = y::Field(node, "targets"); targets.IsDefined()) {
     if (!targets.IsMap()) y::Fail(file, targets, "targets: expected a mapping servo_name: angle_rad");
     for (const auto& kv : targets) {
-      const auto name = kv.first.as<std::string>();
+      if (!kv.first.IsScalar()) y::Fail(file, kv.first, "targets: a servo name must be a plain name");
+      const auto name = kv.first.Scalar();
       const auto index = ServoIndex(name);
       if (!index) y::Fail(file, kv.first, fmt::format("unknown servo '{}' (names: docs/model.md)", name));
       k.target_rad[*index] = y::NumberIn(file, kv.second, name, -3.2, 3.2);

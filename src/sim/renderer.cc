@@ -5,8 +5,8 @@
 
 namespace mexi {
 
-OffscreenRenderer::OffscreenRenderer(mjModel* model, const RenderSettings& settings)
-    : model_(model), settings_(settings), gl_(MakeOsMesaContext()) {
+OffscreenRenderer::OffscreenRenderer(mjModel* model, const RenderSettings& settings, std::unique_ptr<GlContext> gl)
+    : model_(model), settings_(settings), gl_(gl ? std::move(gl) : MakeOsMesaContext()) {
   if (settings.eye_width_px < 16 || settings.eye_height_px < 16 || settings.eye_width_px > 4096 ||
       settings.eye_height_px > 4096) {
     throw std::runtime_error("eye image size must be between 16 and 4096 pixels");

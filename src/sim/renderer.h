@@ -26,7 +26,8 @@ class OffscreenRenderer {
  public:
   /// Sizes the model's off-screen buffer and creates MuJoCo's GL resources.
   /// @throws std::runtime_error when the GL context or the framebuffer cannot be made.
-  OffscreenRenderer(mjModel* model, const RenderSettings& settings);
+  /// `gl`: a context that is already current (a viewer's window); none: a headless OSMesa one.
+  OffscreenRenderer(mjModel* model, const RenderSettings& settings, std::unique_ptr<GlContext> gl = nullptr);
   ~OffscreenRenderer();
   OffscreenRenderer(const OffscreenRenderer&) = delete;
   OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;

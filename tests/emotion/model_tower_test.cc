@@ -358,7 +358,8 @@ GTEST_TEST(ClosedLoop, AFaceTooCloseForTooLongMakesMexiAngry) {
   bool angry_brows = false;
   RunWorld(world, 40.0, [&](double t_s, const ModelTower& m, const PerceptFrame&) {
     const auto& bs = m.behaviors();
-    if (t_s < 4.0) {
+    // config/emotion.yaml: anger starts after the face has been this close for after_s = 2 s
+    if (t_s < 3.0) {
       ASSERT_EQ(m.emotions().Strength("anger"), 0.0) << t_s;
     }
     Mark(&t_angry, m.emotions().Strength("anger") >= 0.6 &&
@@ -366,7 +367,7 @@ GTEST_TEST(ClosedLoop, AFaceTooCloseForTooLongMakesMexiAngry) {
     angry_brows = angry_brows || m.commands().led_level == bs.output(*bs.Find("LookAngry")).led_level;
   });
   std::printf("angry %.2f s\n", t_angry);
-  EXPECT_GT(t_angry, 4.0);
+  EXPECT_GT(t_angry, 3.0);
   EXPECT_LT(t_angry, 40.0);
   EXPECT_TRUE(angry_brows);
 }

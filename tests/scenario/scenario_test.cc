@@ -158,7 +158,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"unknown after", "duration: 1\nexpect:\n  - {event: 'a > 1', after: nothing}\n", 3, "not an event"},
         BadCase{"unknown order", "duration: 1\nexpect:\n  - {event: 'a > 1', name: e1}\n  - {order: [e1, e2]}\n", 4,
                 "'e2' is not an event"},
-        BadCase{"kind", "duration: 1\nexpect:\n  - {between: 1}\n", 3, "needs one of"}),
+        BadCase{"kind", "duration: 1\nexpect:\n  - {between: 1}\n", 3, "needs one of"},
+        BadCase{"map as key", "duration: 1\n{a: 1}: 2\n", 2, "a key must be a plain name"},
+        BadCase{"servo map key", "duration: 1\nservo_script:\n  - {t: 0, targets: {[x]: 1}}\n", 3,
+                "a servo name must be a plain name"}),
     [](const auto& test) {
       std::string n = test.param.what;
       for (auto& ch : n) ch = std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';

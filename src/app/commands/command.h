@@ -21,6 +21,8 @@ struct Command {
 
 Command AddRunCommand(CLI::App& mexi);
 Command AddFirmwareCommand(CLI::App& mexi);
+Command AddPerceiveCommand(CLI::App& mexi);
+Command AddEvalPerceptionCommand(CLI::App& mexi);
 Command AddBatchCommand(CLI::App& mexi);
 
 }  // namespace mexi::cli

@@ -1,0 +1,111 @@
+// mexi perceive IMAGE_OR_VIDEO [--out DIR]: the perception pipeline on a photograph, a video
+// file or a camera device (what hardware mode sees); writes the annotated input and
+// percepts.json (one entry per frame).
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "app/commands/command.h"
+#include "app/run_config.h"
+#include "app/video_recorder.h"
+#include "common/input_error.h"
+#include "perception/perception.h"
+
+namespace mexi::cli {
+
+namespace {
+namespace fs = std::filesystem;
+
+struct PerceiveArgs {
+  std::string input, out_dir = "out/perceive", config;
+  double fovy_deg = 60.0;
+  int max_frames = 0;
+};
+
+bool IsImageFile(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".bmp" || ext == ".ppm" || ext == ".tif" ||
+         ext == ".tiff" || ext == ".webp";
+}
+
+nlohmann::json FrameJson(int index, double t_s, const EyeResult& r) {
+  nlohmann::json percepts = nlohmann::json::array();
+  for (const auto& p : r.percepts) {
+    nlohmann::json pj = {{"type", std::string(Name(p.type))},
+                         {"strength", p.strength},
+                         {"box", {p.box_x, p.box_y, p.box_w, p.box_h}},
+                         {"azimuth_rad", p.azimuth_rad},
+                         {"elevation_rad", p.elevation_rad}};
+    pj["distance_m"] = std::isnan(p.distance_m) ? nlohmann::json(nullptr) : nlohmann::json(p.distance_m);
+    percepts.push_back(pj);
+  }
+  return {{"frame", index}, {"t", t_s}, {"percepts", percepts}};
+}
+
+int Perceive(const PerceiveArgs& a) {
+  const PerceptionConfig config = LoadPerceptionConfig(a.config.empty() ? DefaultRunConfig().perception_config : a.config);
+  fs::create_directories(a.out_dir);
+  nlohmann::json frames = nlohmann::json::array();
+  const fs::path out(a.out_dir);
+
+  if (IsImageFile(a.input)) {
+    cv::Mat image = cv::imread(a.input, cv::IMREAD_COLOR);
+    if (image.empty()) throw InputError(a.input, 0, "cannot read the image (missing, unreadable or not an image)");
+    Perception perception(config, CameraIntrinsics{image.cols, image.rows, a.fovy_deg});
+    EyeResult result;
+    perception.ProcessEye(image, Eye::kLeft, &result);
+    frames.push_back(FrameJson(0, 0.0, result));
+    DrawOverlay(image, result);
+    const std::string annotated = (out / (fs::path(a.input).stem().string() + "_annotated.png")).string();
+    if (!cv::imwrite(annotated, image)) throw InputError(annotated, 0, "cannot write the annotated image");
+  } else {
+    // a video file, or a camera: a number or a device path
+    cv::VideoCapture capture;
+    const bool is_index = !a.input.empty() && std::all_of(a.input.begin(), a.input.end(), ::isdigit);
+    if (is_index) capture.open(std::stoi(a.input)); else capture.open(a.input);
+    if (!capture.isOpened()) throw InputError(a.input, 0, "cannot open the video or camera");
+    double fps = capture.get(cv::CAP_PROP_FPS);
+    if (!(fps > 0 && fps < 1000)) fps = 25.0;
+    cv::Mat frame;
+    if (!capture.read(frame) || frame.empty()) throw InputError(a.input, 0, "the video has no frames it can decode");
+    Perception perception(config, CameraIntrinsics{frame.cols, frame.rows, a.fovy_deg});
+    cv::Size size(frame.cols + (frame.cols & 1), frame.rows + (frame.rows & 1));
+    VideoRecorder video((out / "annotated.mp4").string(), size, fps);
+    EyeResult result;
+    cv::Mat even;
+    for (int i = 0; !frame.empty() && (a.max_frames == 0 || i < a.max_frames); ++i) {
+      perception.ProcessEye(frame, Eye::kLeft, &result);
+      frames.push_back(FrameJson(i, i / fps, result));
+      DrawOverlay(frame, result);
+      cv::copyMakeBorder(frame, even, 0, size.height - frame.rows, 0, size.width - frame.cols, cv::BORDER_REPLICATE);
+      video.Write(even);
+      if (!capture.read(frame)) break;
+    }
+    video.Close();
+  }
+  std::ofstream(out / "percepts.json") << frames.dump(1) << "\n";
+  std::printf("%zu frame(s); percepts.json and the annotated input in %s\n", frames.size(), a.out_dir.c_str());
+  return kExitOk;
+}
+}  // namespace
+
+Command AddPerceiveCommand(CLI::App& mexi) {
+  auto args = std::make_shared<PerceiveArgs>();
+  auto* c = mexi.add_subcommand("perceive", "run the perception pipeline on a photograph, a video or a camera");
+  c->add_option("input", args->input, "image file, video file, camera device path or index")->required();
+  c->add_option("--out", args->out_dir, "output folder (default out/perceive)");
+  c->add_option("--config", args->config, "perception config (default config/perception.yaml)");
+  c->add_option("--fovy", args->fovy_deg, "the camera's vertical field of view in degrees (for distances)")
+      ->check(CLI::Range(5.0, 170.0));
+  c->add_option("--max-frames", args->max_frames, "stop after this many frames (0 = all)")->check(CLI::NonNegativeNumber);
+  return {c, [args] { return Perceive(*args); }};
+}
+
+}  // namespace mexi::cli
