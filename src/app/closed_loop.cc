@@ -97,11 +97,22 @@ void ClosedLoop::ApplyPwmFrame() {
   world_->SetLedLevels(sim_bus_->led_levels());
 }
 
-void ClosedLoop::Tick(int k) {
+void ClosedLoop::Tick(int k, TickMode mode) {
   const double t = k * tick_s_;
   const auto c0 = Clock::now();
   PlaceActors(t);
   world_->Forward();
+  if (mode != TickMode::kFull) {
+    // the floors of `mexi bench`: the scene with rendering, or the scene alone
+    if (mode == TickMode::kRenderOnly) {
+      renderer_->RenderEyes(world_->data(), world_->eye_camera_id(0), world_->eye_camera_id(1), &left_, &right_);
+    }
+    const auto c1 = Clock::now();
+    world_->Step(steps_per_tick_);
+    times_.render_s += Seconds(c0, c1);
+    times_.physics_s += Seconds(c1, Clock::now());
+    return;
+  }
   for (std::size_t s = 0; s < kServoCount; ++s) {
     positions_[s] = world_->ServoPosition(s);
     pulses_us_[s] = sim_bus_ ? sim_bus_->pulse_us(s) : calibration_.PulseUsFromAngle(s, states_.position_rad[s]);

@@ -31,6 +31,10 @@ class SimServoBus;
 /// Where the commands come from: the model tower, or the scenario's servo script.
 enum class CommandSource { kModelTower, kScript };
 
+/// What a tick does: everything, or (for `mexi bench`) only the scene, rendering and physics,
+/// or only the scene and physics.
+enum class TickMode { kFull, kRenderOnly, kPhysicsOnly };
+
 struct LoopTimes {
   double render_s = 0, perception_s = 0, model_s = 0, firmware_s = 0, physics_s = 0;
 };
@@ -44,7 +48,7 @@ class ClosedLoop {
 
   /// Tick k: sense, decide and act for [k * tick, (k + 1) * tick). Afterwards the accessors show
   /// the state at the tick's start (what the eyes saw and what was decided on it).
-  void Tick(int k);
+  void Tick(int k, TickMode mode = TickMode::kFull);
 
   /// Real-time runs: called with a simulated time the loop must not run ahead of (the wall
   /// clock's owner sleeps until then). Headless runs have none and go as fast as they can.

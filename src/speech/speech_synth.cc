@@ -163,7 +163,8 @@ Utterance SpeechSynth::Synthesize(const std::string& text, const VoiceSettings& 
   Utterance u;
   u.sample_rate_hz = sample_rate_hz_;
   u.pcm.resize(count);
-  std::memcpy(u.pcm.data(), bytes.data() + kHeader, count * sizeof(int16_t));
+  // empty text is silence: no samples, and memcpy must not see a null destination
+  if (count > 0) std::memcpy(u.pcm.data(), bytes.data() + kHeader, count * sizeof(int16_t));
   return u;
 }
 

@@ -24,5 +24,6 @@ Command AddFirmwareCommand(CLI::App& mexi);
 Command AddPerceiveCommand(CLI::App& mexi);
 Command AddEvalPerceptionCommand(CLI::App& mexi);
 Command AddBatchCommand(CLI::App& mexi);
+Command AddBenchCommand(CLI::App& mexi);
 
 }  // namespace mexi::cli
