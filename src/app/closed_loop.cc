@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "common/input_error.h"
+#include "app/speech_director.h"
 #include "hardware/sim_servo_bus.h"
 
 namespace mexi {
@@ -51,6 +52,10 @@ ClosedLoop::ClosedLoop(const Scenario& scenario, const RunConfig& config, const 
   }
   perception_ = std::make_unique<Perception>(perception_config, intrinsics);
   tower_ = ModelTower::FromFiles(config.behavior_config, config.emotion_config);
+  // scripted runs show poses as scripted; the model tower's runs speak
+  if (config.speech && source_ == CommandSource::kModelTower) {
+    speech_ = std::make_unique<SpeechDirector>(config.speech_config, scenario.duration_s, *tower_);
+  }
 
   // the Action Control: the firmware behind a wire, or a real device, or a mirror
   bus_ = MakeServoBus(calibration_, bus_options);
@@ -133,6 +138,7 @@ void ClosedLoop::Tick(int k, TickMode mode) {
   const ServoCommands& decided = tower_->Tick(t, k == 0 ? 0.0 : tick_s_, percepts_, states_);
   if (source_ == CommandSource::kModelTower) {
     commands_ = decided;
+    if (speech_) speech_->Tick(t, percepts_, *tower_, &commands_);
   } else {
     while (next_script_ < scenario_.servo_script.size() && scenario_.servo_script[next_script_].t_s <= t + 1e-9) {
       const ServoKeyframe& key = scenario_.servo_script[next_script_++];

@@ -27,6 +27,7 @@
 namespace mexi {
 
 class SimServoBus;
+class SpeechDirector;
 
 /// Where the commands come from: the model tower, or the scenario's servo script.
 enum class CommandSource { kModelTower, kScript };
@@ -74,6 +75,7 @@ class ClosedLoop {
   const Perception& perception() const { return *perception_; }
   const ModelTower& tower() const { return *tower_; }
   const ServoBus& bus() const { return *bus_; }
+  const SpeechDirector* speech() const { return speech_.get(); }  // null when speech is off
   const LoopTimes& times() const { return times_; }
 
  private:
@@ -96,6 +98,7 @@ class ClosedLoop {
   ServoCalibration calibration_;
   std::unique_ptr<ServoBus> bus_;
   SimServoBus* sim_bus_ = nullptr;  // the bus when it is the sim backend
+  std::unique_ptr<SpeechDirector> speech_;
   std::uint32_t last_frame_ = ~0u;
   std::vector<int> mocap_;
   CameraModel camera_;

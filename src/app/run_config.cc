@@ -15,7 +15,8 @@ std::string UnderRoot(const std::string& p) {
   return std::filesystem::path(p).is_absolute() ? p : (std::filesystem::path(ProjectRoot()) / p).string();
 }
 void MakeAbsolute(RunConfig* c) {
-  for (std::string* p : {&c->servo_config, &c->perception_config, &c->behavior_config, &c->emotion_config}) {
+  for (std::string* p : {&c->servo_config, &c->perception_config, &c->behavior_config, &c->emotion_config,
+                         &c->speech_config}) {
     *p = UnderRoot(*p);
   }
 }
@@ -35,7 +36,8 @@ RunConfig DefaultRunConfig() {
 RunConfig LoadRunConfig(const std::string& path) {
   const YAML::Node root = y::LoadFile(path);
   y::CheckKeys(path, root, "run config", {"tick_rate_hz", "pwm_frame_s", "render", "video_camera", "servo_config",
-                                          "perception_config", "behavior_config", "emotion_config"});
+                                          "perception_config", "behavior_config", "emotion_config",
+                                          "speech_config", "speech"});
   RunConfig c;
   const auto file = [&](const char* key, std::string* v) {
     if (auto n = y::Field(root, key); n.IsDefined()) *v = y::String(path, n, key);
@@ -44,6 +46,8 @@ RunConfig LoadRunConfig(const std::string& path) {
   file("perception_config", &c.perception_config);
   file("behavior_config", &c.behavior_config);
   file("emotion_config", &c.emotion_config);
+  file("speech_config", &c.speech_config);
+  if (auto n = y::Field(root, "speech"); n.IsDefined()) c.speech = y::Bool(path, n, "speech");
   MakeAbsolute(&c);
   if (auto n = y::Field(root, "tick_rate_hz"); n.IsDefined()) c.tick_rate_hz = y::NumberIn(path, n, "tick_rate_hz", 1, 1000);
   if (auto n = y::Field(root, "pwm_frame_s"); n.IsDefined()) c.pwm_frame_s = y::NumberIn(path, n, "pwm_frame_s", 0.002, 0.1);

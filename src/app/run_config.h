@@ -18,6 +18,8 @@ struct RunConfig {
   std::string perception_config = "config/perception.yaml";
   std::string behavior_config = "config/behavior.yaml";
   std::string emotion_config = "config/emotion.yaml";
+  std::string speech_config = "config/speech.yaml";
+  bool speech = true;              // MEXI speaks (espeak-ng); the mouth moves with the audio
 };
 
 /// The project root (models/, config/, data/): $MEXI_ROOT, else the source tree it was built from.

@@ -14,6 +14,7 @@
 
 #include "app/closed_loop.h"
 #include "app/plot.h"
+#include "app/speech_director.h"
 #include "app/trace.h"
 #include "app/video_recorder.h"
 #include "common/input_error.h"
@@ -75,6 +76,8 @@ class TraceLayout {
       led_[i] = trace->AddColumn(fmt::format("led.brow_{}_{}.level", i < kBrowBlocks ? "left" : "right", i % kBrowBlocks));
     }
     bus_ok_ = trace->AddColumn("bus.ok");
+    speech_opening_ = trace->AddColumn("speech.opening");
+    speech_speaking_ = trace->AddColumn("speech.speaking");
   }
 
   void Fill(const ClosedLoop& loop, double t) {
@@ -110,12 +113,16 @@ class TraceLayout {
     }
     for (std::size_t i = 0; i < kLedBlockCount; ++i) trace_.Set(led_[i], loop.commands().led_level[i]);
     trace_.Set(bus_ok_, loop.bus_status() == BusStatus::kOk ? 1 : 0);
+    if (const SpeechDirector* speech = loop.speech()) {
+      trace_.Set(speech_opening_, speech->opening());
+      trace_.Set(speech_speaking_, speech->speaker().IsSpeaking(t) ? 1 : 0);
+    }
     trace_.CommitRow();
   }
 
  private:
   Trace& trace_;
-  int t_, bus_ok_;
+  int t_, bus_ok_, speech_opening_, speech_speaking_;
   std::vector<std::array<int, 3>> percept_;
   std::vector<std::array<int, 9>> truth_;
   std::vector<std::array<int, 4>> behavior_;
@@ -262,6 +269,26 @@ RunResult RunScenario(const Scenario& scenario, const RunConfig& config, const R
     result.video_frames = video->frames();
     video->Close();
   }
+  // what MEXI said: beside the trace, and as the video's sound track
+  nlohmann::json said = nlohmann::json::array();
+  if (const SpeechDirector* speech = loop.speech()) {
+    const std::string wav = (out / "speech.wav").string();
+    speech->speaker().track().WriteWav(wav);
+    for (const auto& s : speech->speaker().said()) {
+      said.push_back({{"t", s.t_s}, {"trigger", s.trigger}, {"emotion", s.emotion}, {"text", s.text},
+                      {"duration_s", s.duration_s}});
+    }
+    if (video) {
+      const std::string with_sound = (out / "video.sound.mp4").string();
+      const ToolStatus mux = MuxAudio((out / "video.mp4").string(), wav, with_sound, (out / "mux.log").string());
+      if (mux.ok) {
+        fs::rename(with_sound, out / "video.mp4", ec);
+        fs::remove(out / "mux.log", ec);
+      } else {
+        spdlog::warn("the video has no sound: {}", mux.message);
+      }
+    }
+  }
   result.mujoco_warnings = MujocoWarningCount();
 
   result.expectations = EvaluateExpectations(scenario, trace);
@@ -287,6 +314,8 @@ RunResult RunScenario(const Scenario& scenario, const RunConfig& config, const R
   summary["renderer"] = result.gl_renderer;
   summary["mujoco_warnings"] = result.mujoco_warnings;
   summary["outputs"] = {{"trace", "trace.csv"}, {"plot", "state.png"}, {"scene", "scene.xml"}};
+  if (loop.speech()) summary["outputs"]["speech"] = "speech.wav";
+  summary["said"] = said;
   if (video) summary["outputs"]["video"] = "video.mp4", summary["video_frames"] = result.video_frames;
   auto& expectations = summary["expectations"] = nlohmann::json::array();
   for (const auto& e : result.expectations) {

@@ -98,3 +98,56 @@ TEST(RunnerTest, SameScenarioSameTraceBitForBit) {
 
 }  // namespace
 }  // namespace mexi
+
+namespace mexi {
+namespace {
+
+TEST(RunnerTest, MexiGreetsAFaceAndTheMouthMovesWithTheAudio) {
+  // a face right in front from the start: FollowFace dominates, MEXI greets it
+  const fs::path dir = fs::temp_directory_path() / "mexi_run_speech";
+  fs::remove_all(dir);
+  RunOptions options;
+  options.out_dir = dir.string();
+  options.record = true;
+  options.progress = false;
+  const Scenario s = ParseScenario(R"(
+duration: 3
+actors:
+  - {name: visitor, type: face, texture: "drawn:bob", path: [{t: 0, pos: [0.8, 0.0, 0.47]}]}
+)", "greeting.yaml");
+  const RunResult r = RunScenario(s, DefaultRunConfig(), options);
+  const auto summary = nlohmann::json::parse(ReadAll(dir / "summary.json"));
+  ASSERT_GE(summary["said"].size(), 1u);
+  EXPECT_EQ(summary["said"][0]["trigger"], "greet_face");
+  EXPECT_TRUE(fs::exists(dir / "speech.wav"));
+  EXPECT_GT(fs::file_size(dir / "speech.wav"), 3 * 22050u) << "3 s of 16-bit mono audio";
+  // the mouth opened while MEXI spoke
+  std::ifstream trace(dir / "trace.csv");
+  std::string header, line;
+  std::getline(trace, header);
+  int col = 0, opening_col = -1;
+  for (std::size_t p = 0, q; (q = header.find(',', p)) != std::string::npos || p < header.size(); p = q + 1, ++col) {
+    if (header.substr(p, (q == std::string::npos ? header.size() : q) - p) == "speech.opening") opening_col = col;
+    if (q == std::string::npos) break;
+  }
+  ASSERT_GE(opening_col, 0);
+  double max_opening = 0;
+  while (std::getline(trace, line)) {
+    std::size_t p = 0;
+    for (int c = 0; c < opening_col; ++c) p = line.find(',', p) + 1;
+    const std::string cell = line.substr(p, line.find(',', p) - p);
+    if (!cell.empty()) max_opening = std::max(max_opening, std::stod(cell));
+  }
+  EXPECT_GT(max_opening, 0.3);
+  // the video carries the sound
+  FILE* probe = popen(("ffprobe -v error -show_entries stream=codec_type -of csv " + (dir / "video.mp4").string()).c_str(), "r");
+  std::string streams;
+  char buf[256];
+  while (fgets(buf, sizeof buf, probe) != nullptr) streams += buf;
+  pclose(probe);
+  EXPECT_NE(streams.find("audio"), std::string::npos) << streams;
+  EXPECT_EQ(r.video_frames, 75);
+}
+
+}  // namespace
+}  // namespace mexi

@@ -15,6 +15,7 @@ struct RunArgs {
   RunOptions options;
   std::uint64_t seed = 0;
   bool quiet = false;
+  bool no_speech = false;
   CLI::Option* seed_opt = nullptr;
 };
 
@@ -24,7 +25,8 @@ int Run(RunArgs& a) {
   // a real device lives in real time: the simulation must not run ahead of it
   if (a.options.bus.backend == "serial") a.options.realtime = true;
   const Scenario scenario = LoadScenario(a.scenario);
-  const RunConfig config = a.config.empty() ? DefaultRunConfig() : LoadRunConfig(a.config);
+  RunConfig config = a.config.empty() ? DefaultRunConfig() : LoadRunConfig(a.config);
+  if (a.no_speech) config.speech = false;
   const RunResult r = RunScenario(scenario, config, a.options);
   for (const auto& e : r.expectations) {
     std::printf("  %s  %-6s %s: %s\n", e.passed ? "ok  " : "FAIL", e.kind.c_str(), e.name.c_str(), e.detail.c_str());
@@ -47,6 +49,7 @@ Command AddRunCommand(CLI::App& mexi) {
   run->add_option("--model", args->options.model_path, "head model (default models/mexi.xml)");
   run->add_option("--data", args->options.data_dir, "folder of the extracted photographs (default data/)");
   run->add_flag("--quiet", args->quiet, "no progress bar");
+  run->add_flag("--no-speech", args->no_speech, "MEXI stays silent (no espeak-ng)");
   run->add_option("--backend", args->options.bus.backend, "servo backend: sim (firmware emulated), serial, mock")
       ->check(CLI::IsMember({"sim", "serial", "mock"}));
   run->add_option("--port", args->options.bus.port, "serial device, e.g. /dev/ttyACM0 or a pty from 'mexi firmware --pty'");
