@@ -50,6 +50,10 @@ segmentation:
 face:
   width_m: 0.15         # real face width, cheek to cheek (the twin's face pictures)
   window_fraction: 0.62 # template window width / face width, measured on the astronaut crop
+  distance_from: skin   # skin: the skin region's width gives the distance; window: the template's
+  skin_fraction: 0.98   # skin region width / face width, measured on rendered faces (astronaut,
+                        # LFW and drawn faces 0.88-1.0); the window's share varies 0.45-0.68
+  off_axis_correction: true  # size-based depth -> range along the ray, for faces facing the eye
   max_faces: 4          # per eye
   max_distance_m: 3.0   # farther matches are not reported
   strength: {near_m: 0.5, far_m: 3.0}   # 1 at <= near_m, linear to 0 at far_m
@@ -65,6 +69,8 @@ face:
     upsample_to_px: 48  # narrower skin regions are scaled up to this width before the search
     min_window_inside: 0.8 # share of the template window inside the skin bbox: keeps the
                         # window off the chin/neck, where a bright smile over a dark post fits
+    border_margin_px: 1 # a region whose bbox comes this close to the image edge is no candidate:
+                        # a face cut by the edge (its centre may lie outside) matched falsely
   template:
     ratio_threshold: 1.1
     accept_score: 0.8   # weighted fraction of satisfied relations
@@ -73,6 +79,8 @@ face:
     min_window_fraction: 0.4   # window width >= this * skin bbox width
     max_window_fraction: 0.85  # and <= this (faces: 0.48-0.64; a full-width window fits an outline)
     position_steps: 12  # position step = window width / 12
+    refine_top: 3       # the 3 best coarse windows are refined: every 1 px within half a grid
+                        # step, at half scale steps (0 = coarse grid only)
     group_weights: [1, 2, 3, 4]   # weight of groups 1..4
     relations:          # [bright, dark, group]: mean(bright) > ratio_threshold * mean(dark)
       - [L_forehead, L_eye, 4]

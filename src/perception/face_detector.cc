@@ -1,6 +1,7 @@
 #include "perception/face_detector.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include <opencv2/imgproc.hpp>
 
@@ -15,6 +16,13 @@ bool FaceDetector::ShapeOk(const Region& r) const {
   const double aspect = static_cast<double>(r.height_px()) / r.width_px();
   return r.semi_major_px / r.semi_minor_px <= c.max_axis_ratio && r.fill() >= c.min_fill &&
          aspect >= c.min_aspect && aspect <= c.max_aspect;
+}
+
+double FaceDetector::OffAxisRange(double depth_m, double u_px, double v_px, const cv::Size& size,
+                                  double focal_px) {
+  const double tx = (u_px - 0.5 * (size.width - 1)) / focal_px;
+  const double ty = (v_px - 0.5 * (size.height - 1)) / focal_px;
+  return depth_m * (1 + tx * tx) * std::sqrt(1 + ty * ty);
 }
 
 TemplateMatch FaceDetector::SearchGrey(const cv::Mat& grey, const cv::Rect& roi,
@@ -41,6 +49,15 @@ void FaceDetector::Detect(const cv::Mat& bgr, const std::vector<Region>& regions
     }
     if (!ShapeOk(r)) {
       c.verdict = CandidateVerdict::kBadShape;
+      candidates->push_back(c);
+      continue;
+    }
+    // a region cut by the image edge is part of a face at best: its shape, template match and
+    // width say little, and the face's centre may lie outside the image
+    const int m = cc.border_margin_px;
+    if (m > 0 && (r.x_min < m || r.y_min < m || r.x_max > bgr.cols - 1 - m ||
+                  r.y_max > bgr.rows - 1 - m)) {
+      c.verdict = CandidateVerdict::kAtBorder;
       candidates->push_back(c);
       continue;
     }
@@ -74,7 +91,16 @@ void FaceDetector::Detect(const cv::Mat& bgr, const std::vector<Region>& regions
     c.match.x_px = c.match.x_px / k + c.search_roi.x;
     c.match.y_px = c.match.y_px / k + c.search_roi.y;
     c.match.cell_px /= k;
-    if (c.match.valid) c.distance_m = DistanceM(c.match.width_px(), focal_px);
+    if (c.match.valid) {
+      // the skin region spans the face board; the window spans a share that depends on the
+      // face's proportions (astronaut 0.62, LFW crops 0.5, drawn faces 0.5-0.7)
+      c.distance_m = config_.distance_from == "skin" ? DistanceFromSkinM(r.width_px(), focal_px)
+                                                     : DistanceM(c.match.width_px(), focal_px);
+      if (config_.off_axis_correction) {
+        c.distance_m = OffAxisRange(c.distance_m, c.match.x_px + 0.5 * c.match.width_px(),
+                                    c.match.y_px + 0.5 * c.match.height_px(), bgr.size(), focal_px);
+      }
+    }
     const bool face = c.match.accepted && c.distance_m <= config_.max_distance_m;
     c.verdict = face ? CandidateVerdict::kFace : CandidateVerdict::kRejected;
     c.strength = face ? config_.strength.Strength(c.distance_m) : 0.0;

@@ -13,7 +13,7 @@
 namespace mexi {
 
 /// Why a skin region is or is not a face.
-enum class CandidateVerdict { kTooSmall, kBadShape, kRejected, kFace, kDuplicate };
+enum class CandidateVerdict { kTooSmall, kBadShape, kRejected, kFace, kDuplicate, kAtBorder };
 
 /// A skin region looked at as a face candidate.
 struct FaceCandidate {
@@ -43,6 +43,16 @@ class FaceDetector {
   double DistanceM(double width_px, double focal_px) const {
     return focal_px * config_.width_m * config_.window_fraction / width_px;
   }
+
+  /// Distance of a face whose skin region is `skin_width_px` wide (skin_fraction of width_m).
+  double DistanceFromSkinM(double skin_width_px, double focal_px) const {
+    return focal_px * config_.width_m * config_.skin_fraction / skin_width_px;
+  }
+
+  /// Size-based depth of a face centred at (u, v) -> range along its ray, for a face turned
+  /// towards the eye: its width shrinks by cos^2 of the horizontal angle and cos of the vertical.
+  static double OffAxisRange(double depth_m, double u_px, double v_px, const cv::Size& size,
+                             double focal_px);
 
   /// Shape checks only.
   bool ShapeOk(const Region& r) const;

@@ -30,7 +30,8 @@ void DrawOverlay(cv::Mat& bgr, const EyeResult& r) {
   char text[64];
   for (const FaceCandidate& c : r.face_candidates) {
     if (c.verdict == CandidateVerdict::kTooSmall) continue;
-    const bool shape_rejected = c.verdict == CandidateVerdict::kBadShape;
+    const bool shape_rejected =
+        c.verdict == CandidateVerdict::kBadShape || c.verdict == CandidateVerdict::kAtBorder;
     cv::rectangle(bgr, c.region_box,
                   shape_rejected ? cv::Scalar(160, 160, 160) : cv::Scalar(0, 140, 255), thin);
     if (!c.match.valid) continue;

@@ -199,7 +199,15 @@ void ReadColorClasses(const Reader& r, const YAML::Node& n, PerceptionConfig* c)
 void ReadFace(const Reader& r, const YAML::Node& n, FaceConfig* f) {
   r.RequireMap(n, "face");
   r.CheckKeys(n, "face", {"candidate", "template", "width_m", "window_fraction", "strength",
-                          "max_faces", "max_distance_m"});
+                          "max_faces", "max_distance_m", "distance_from", "skin_fraction",
+                          "off_axis_correction"});
+  r.Get(n, "distance_from", &f->distance_from);
+  r.Check(f->distance_from == "skin" || f->distance_from == "window", n["distance_from"],
+          "distance_from must be 'skin' or 'window'");
+  r.Get(n, "skin_fraction", &f->skin_fraction);
+  r.Check(f->skin_fraction > 0 && f->skin_fraction <= 2, n["skin_fraction"],
+          "skin_fraction must be in (0, 2]");
+  r.Get(n, "off_axis_correction", &f->off_axis_correction);
   r.Get(n, "max_distance_m", &f->max_distance_m);
   r.Check(f->max_distance_m > 0, n["max_distance_m"], "max_distance_m must be > 0");
   r.Get(n, "width_m", &f->width_m);
@@ -215,7 +223,9 @@ void ReadFace(const Reader& r, const YAML::Node& n, FaceConfig* f) {
     r.CheckKeys(c, "face.candidate",
                 {"min_area_px", "min_width_px", "max_axis_ratio", "min_fill", "min_aspect",
                  "max_aspect", "slack",
-                 "upsample_to_px", "min_window_inside"});
+                 "upsample_to_px", "min_window_inside", "border_margin_px"});
+    r.Get(c, "border_margin_px", &f->candidate.border_margin_px);
+    r.Check(f->candidate.border_margin_px >= 0, c["border_margin_px"], "border_margin_px must be >= 0");
     auto& k = f->candidate;
     r.Get(c, "min_area_px", &k.min_area_px);
     r.Get(c, "min_width_px", &k.min_width_px);
@@ -240,7 +250,11 @@ void ReadFace(const Reader& r, const YAML::Node& n, FaceConfig* f) {
     r.RequireMap(t, "face.template");
     r.CheckKeys(t, "face.template",
                 {"ratio_threshold", "accept_score", "scale_step", "min_cell_px",
-                 "min_window_fraction", "max_window_fraction", "position_steps", "group_weights", "relations"});
+                 "min_window_fraction", "max_window_fraction", "position_steps", "refine_top", "group_weights",
+                 "relations"});
+    r.Get(t, "refine_top", &f->ratio_template.refine_top);
+    r.Check(f->ratio_template.refine_top >= 0 && f->ratio_template.refine_top <= 16, t["refine_top"],
+            "refine_top must be in [0, 16]");
     auto& k = f->ratio_template;
     r.Get(t, "ratio_threshold", &k.ratio_threshold);
     r.Check(k.ratio_threshold >= 1.0, t["ratio_threshold"], "ratio_threshold must be >= 1");

@@ -56,6 +56,8 @@ struct FaceCandidateConfig {
   double slack = 0.25;           // cut-out = bbox grown by this fraction on each side
   int upsample_to_px = 48;       // smaller skin regions are scaled up to this width first
   double min_window_inside = 0.8;   // window area share inside the skin bbox (a face is skin)
+  int border_margin_px = 1;      // a region whose bbox comes this close to the image edge is cut
+                                 // by it: no candidate (0 = border regions are candidates)
 };
 
 /// A relation of the ratio template: mean(bright) > ratio_threshold * mean(dark).
@@ -73,6 +75,7 @@ struct RatioTemplateConfig {
   double min_window_fraction = 0.4;  // window width >= this * candidate bbox width
   double max_window_fraction = 0.85; // and <= this: a window the blob's full width fits its outline
   int position_steps = 12;     // position step = window width / position_steps (>= 1 px)
+  int refine_top = 3;          // the best coarse windows refined at 1 px and half scale steps (0 = off)
   std::array<double, 4> group_weights{1, 2, 3, 4};
   std::vector<TemplateRelation> relations;  // empty = the 23 default relations
 };
@@ -89,6 +92,9 @@ struct FaceConfig {
   RatioTemplateConfig ratio_template;
   double width_m = 0.15;  // real face width (cheek to cheek; the twin's face pictures)
   double window_fraction = 0.62;  // template window width / face width (measured)
+  std::string distance_from = "skin";  // "skin": the skin region's width; "window": the template window
+  double skin_fraction = 0.98;    // skin region width / face width (measured on rendered faces)
+  bool off_axis_correction = true;  // size-based depth -> range along the ray (faces facing the eye)
   StrengthMapping strength{0.5, 3.0};
   int max_faces = 4;      // per eye, strongest kept
   double max_distance_m = 3.0;  // farther matches are not reported (strength 0 there anyway)

@@ -124,10 +124,26 @@ TemplateMatch RatioTemplate::Search(const cv::Rect& roi_in, double min_width_px,
                                     max_width_px / kTemplateCols});
   double cell = std::max(config_.min_cell_px, min_width_px / kTemplateCols);
   if (cell > max_cell) cell = max_cell;  // at least the largest window that fits
+  const double min_cell = cell;
   const double step = std::max(1.01, config_.scale_step);
   const int steps = std::max(1, config_.position_steps);
 
-  for (; cell <= max_cell + 1e-9; cell *= step) {
+  // higher score wins; at equal score the stronger contrast
+  auto better = [](const TemplateMatch& m, const TemplateMatch& b) {
+    return !b.valid || m.score > b.score + 1e-12 ||
+           (m.score > b.score - 1e-12 && m.margin > b.margin + 1e-9);
+  };
+  auto fits = [&](int x, int y, int w, int h) {
+    return x >= roi.x && y >= roi.y && x + w <= roi.x + roi.width && y + h <= roi.y + roi.height &&
+           (within == nullptr || (cv::Rect(x, y, w, h) & *within).area() >= min_inside * w * h);
+  };
+  // the coarse grid keeps its refine_top best windows (best first)
+  const int top_n = std::max(1, config_.refine_top);
+  std::vector<TemplateMatch> top;
+  top.reserve(top_n + 1);
+  // scales grow by `step`; the largest window that fits is always among them
+  for (bool last = false; !last; cell = std::min(cell * step, max_cell)) {
+    last = cell >= max_cell - 1e-9;
     const Offsets o = MakeOffsets(cell);
     const int w = static_cast<int>(std::lround(cell * kTemplateCols));
     const int h = static_cast<int>(std::lround(cell * kTemplateRows));
@@ -142,10 +158,35 @@ TemplateMatch RatioTemplate::Search(const cv::Rect& roi_in, double min_width_px,
           continue;
         }
         const TemplateMatch m = EvaluateAt(x, y, o, cell);
-        // higher score wins; at equal score the stronger contrast
-        if (!best.valid || m.score > best.score + 1e-12 ||
-            (m.score > best.score - 1e-12 && m.margin > best.margin)) {
-          best = m;
+        if (static_cast<int>(top.size()) == top_n && !better(m, top.back())) continue;
+        auto at = std::find_if(top.begin(), top.end(), [&](const TemplateMatch& t) { return better(m, t); });
+        top.insert(at, m);
+        if (static_cast<int>(top.size()) > top_n) top.pop_back();
+      }
+    }
+  }
+  if (top.empty()) return best;
+  best = top.front();
+  if (config_.refine_top <= 0) return best;
+
+  // refinement: around each, every 1 px within half a grid step, at half scale steps
+  const double half = std::sqrt(step);
+  for (const TemplateMatch& c : top) {
+    const int r = static_cast<int>(std::ceil(0.5 * std::max(1.0, c.cell_px * kTemplateCols / steps)));
+    for (double s : {1.0 / half, 1.0, half}) {
+      const double rc = c.cell_px * s;
+      if (rc < min_cell - 1e-9 || rc > max_cell + 1e-9) continue;
+      const Offsets o = MakeOffsets(rc);
+      const int w = static_cast<int>(std::lround(rc * kTemplateCols));
+      const int h = static_cast<int>(std::lround(rc * kTemplateRows));
+      // keep the window's centre where the coarse one had it
+      const int cx = static_cast<int>(std::lround(c.x_px + 0.5 * (c.width_px() - rc * kTemplateCols)));
+      const int cy = static_cast<int>(std::lround(c.y_px + 0.5 * (c.height_px() - rc * kTemplateRows)));
+      for (int y = cy - r; y <= cy + r; ++y) {
+        for (int x = cx - r; x <= cx + r; ++x) {
+          if (!fits(x, y, w, h)) continue;
+          const TemplateMatch m = EvaluateAt(x, y, o, rc);
+          if (better(m, best)) best = m;
         }
       }
     }
