@@ -9,6 +9,9 @@
 #include <fstream>
 #include <string>
 
+#include <iterator>
+#include <nlohmann/json.hpp>
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -79,6 +82,58 @@ TEST(CliTest, BadRunConfigExitsTwo) {
   const Result r = Mexi("run " + scenario + " --config " + config);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find(config + ":2:"), std::string::npos) << r.output;
+}
+
+}  // namespace
+
+namespace {
+
+TEST(CliTest, PerceiveFindsTheAstronautsFaceAndWritesPercepts) {
+  // the whole photograph as Debian's python3-skimage ships it (512 x 512, the face and the suit)
+  const std::string photo = "/usr/lib/python3/dist-packages/skimage/data/astronaut.png";
+  if (!fs::exists(photo)) GTEST_SKIP() << "python3-skimage is not installed (tools/setup.sh installs it)";
+  const fs::path out = fs::temp_directory_path() / "cli_perceive";
+  fs::remove_all(out);
+  const Result r = Mexi("perceive " + photo + " --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream in(out / "percepts.json");
+  const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(json.find("\"type\": \"face\""), std::string::npos) << json.substr(0, 400);
+  EXPECT_TRUE(fs::exists(out / "astronaut_annotated.png"));
+}
+
+TEST(CliTest, PerceiveUnreadableInputExitsTwo) {
+  const auto garbage = Write("cli_garbage.png", "this is not a PNG");
+  Result r = Mexi("perceive " + garbage + " --out " + (fs::temp_directory_path() / "cli_perceive_bad").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find(garbage + ": cannot read the image"), std::string::npos) << r.output;
+  r = Mexi("perceive /nonexistent/video.mp4 --out " + (fs::temp_directory_path() / "cli_perceive_bad").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("/nonexistent/video.mp4: cannot open the video"), std::string::npos) << r.output;
+}
+
+TEST(CliTest, EvalPerceptionMeetsFloorsOnAShortWalk) {
+  // the astronaut walks from 2 m to 0.7 m: floors below the targets, so that the test
+  // guards against regressions without tracking tuning (docs/perception.md has the figures)
+  const auto path = Write("cli_eval.yaml", R"(
+duration: 6
+actors:
+  - name: visitor
+    type: face
+    texture: "photo:astronaut"
+    path:
+      - {t: 0, pos: [2.0, 0.1, 0.47]}
+      - {t: 6, pos: [0.7, 0.0, 0.47]}
+)");
+  const Result r = Mexi("eval-perception " + path + " --json --out " + (fs::temp_directory_path() / "cli_eval").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output.substr(r.output.find('{')));
+  EXPECT_EQ(j["frames"], 150);
+  EXPECT_GT(j["face"]["expected"].get<int>(), 200) << "both eyes see the face in most frames";
+  EXPECT_GE(j["face"]["recall"].get<double>(), 0.8);
+  EXPECT_GE(j["face"]["precision"].get<double>(), 0.95);
+  EXPECT_LE(j["face"]["distance_rel_error"].get<double>(), 0.25);
+  EXPECT_GT(j["haar_ms_per_frame"].get<double>(), j["ms_per_frame"].get<double>()) << "ours is faster than Haar";
 }
 
 }  // namespace
