@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
+#include <opencv2/imgproc.hpp>
 #include <cmath>
 #include <numbers>
 
@@ -24,7 +26,8 @@ Eigen::Vector3d BodyPosition(const mjData* d, int body) { return Eigen::Map<cons
 }  // namespace
 
 ClosedLoop::ClosedLoop(const Scenario& scenario, const RunConfig& config, const ServoBusOptions& bus_options,
-                       const std::string& model_path, const std::string& data_dir, const std::string& out_dir)
+                       const std::string& model_path, const std::string& data_dir, const std::string& out_dir,
+                       const std::string& camera)
     : scenario_(scenario),
       config_(config),
       tick_s_(1.0 / config.tick_rate_hz),
@@ -66,6 +69,13 @@ ClosedLoop::ClosedLoop(const Scenario& scenario, const RunConfig& config, const 
   }
   bus_->Activate(0.0);
   bus_->Read(0.0, &states_);
+  if (!camera.empty()) {
+    // a real camera (a device number, a device path or a video file) instead of rendered eyes
+    camera_capture_ = std::make_unique<cv::VideoCapture>();
+    const bool index = std::all_of(camera.begin(), camera.end(), [](char c) { return c >= '0' && c <= '9'; });
+    if (index) camera_capture_->open(std::stoi(camera)); else camera_capture_->open(camera);
+    if (!camera_capture_->isOpened()) throw InputError(camera, 0, "cannot open the camera or video");
+  }
   sound_.sources.resize(scenario.sounds.size());
   percepts_.percepts.reserve(16);
 }
@@ -124,7 +134,19 @@ void ClosedLoop::Tick(int k, TickMode mode) {
   }
 
   // sense: both eyes, the truth about them, the microphones
-  renderer_->RenderEyes(world_->data(), world_->eye_camera_id(0), world_->eye_camera_id(1), &left_, &right_);
+  if (camera_capture_) {
+    // hardware mode: the real camera's frame, at the eye's size, for both eyes
+    if (camera_capture_->read(camera_frame_) && !camera_frame_.empty()) {
+      cv::resize(camera_frame_, camera_eye_, cv::Size(config_.render.eye_width_px, config_.render.eye_height_px));
+    } else {
+      camera_ended_ = true;
+      if (camera_eye_.empty()) camera_eye_ = cv::Mat::zeros(config_.render.eye_height_px, config_.render.eye_width_px, CV_8UC3);
+    }
+    left_ = camera_eye_;
+    right_ = camera_eye_;
+  } else {
+    renderer_->RenderEyes(world_->data(), world_->eye_camera_id(0), world_->eye_camera_id(1), &left_, &right_);
+  }
   ComputeGroundTruth(*world_, scene_.actors, camera_, &truth_);
   Hear(t);
   const auto c1 = Clock::now();

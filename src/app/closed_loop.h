@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include <opencv2/videoio.hpp>
+
 #include "app/run_config.h"
 #include "emotion/model_tower.h"
 #include "hardware/servo_bus.h"
@@ -43,8 +45,11 @@ struct LoopTimes {
 class ClosedLoop {
  public:
   /// Builds the scene into out_dir and wires every tower. @throws InputError on bad input.
+  /// `camera`: a video file or camera device whose frames replace the rendered eyes (hardware
+  /// mode: both eyes see the one real camera); empty: the eyes are rendered.
   ClosedLoop(const Scenario& scenario, const RunConfig& config, const ServoBusOptions& bus_options,
-             const std::string& model_path, const std::string& data_dir, const std::string& out_dir);
+             const std::string& model_path, const std::string& data_dir, const std::string& out_dir,
+             const std::string& camera = "");
   ~ClosedLoop();
 
   /// Tick k: sense, decide and act for [k * tick, (k + 1) * tick). Afterwards the accessors show
@@ -68,6 +73,7 @@ class ClosedLoop {
   const std::array<double, kServoCount>& positions() const { return positions_; }  // joint angles at t
   const std::array<double, kServoCount>& pulses_us() const { return pulses_us_; }    // PWM at t
   BusStatus bus_status() const { return bus_status_; }
+  bool camera_ended() const { return camera_ended_; }  // a camera file ran out of frames
 
   const BuiltScene& scene() const { return scene_; }
   MujocoWorld& world() { return *world_; }
@@ -99,6 +105,9 @@ class ClosedLoop {
   std::unique_ptr<ServoBus> bus_;
   SimServoBus* sim_bus_ = nullptr;  // the bus when it is the sim backend
   std::unique_ptr<SpeechDirector> speech_;
+  std::unique_ptr<cv::VideoCapture> camera_capture_;
+  cv::Mat camera_frame_, camera_eye_;
+  bool camera_ended_ = false;
   std::uint32_t last_frame_ = ~0u;
   std::vector<int> mocap_;
   CameraModel camera_;

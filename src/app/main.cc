@@ -14,7 +14,8 @@ int main(int argc, char** argv) {
   spdlog::set_pattern("%^%l%$: %v");
   using namespace mexi::cli;
   const std::vector<Command> commands = {AddRunCommand(app), AddFirmwareCommand(app), AddBatchCommand(app),
-                                         AddPerceiveCommand(app), AddEvalPerceptionCommand(app), AddBenchCommand(app)};
+                                         AddPerceiveCommand(app), AddEvalPerceptionCommand(app), AddBenchCommand(app),
+                                         AddLiveCommand(app)};
 
   try {
     app.parse(argc, argv);

@@ -205,7 +205,7 @@ RunResult RunScenario(const Scenario& scenario, const RunConfig& config, const R
 
   ClosedLoop loop(scenario, config, options.bus,
                   options.model_path.empty() ? ProjectRoot() + "/models/mexi.xml" : options.model_path,
-                  options.data_dir.empty() ? ProjectRoot() + "/data" : options.data_dir, result.out_dir);
+                  options.data_dir.empty() ? ProjectRoot() + "/data" : options.data_dir, result.out_dir, options.camera);
   result.gl_renderer = loop.renderer().gl_renderer();
   const int view_camera = loop.world().camera_id(config.video_camera);
   if (view_camera < 0) throw InputError("run config", 0, fmt::format("no camera '{}' in the model", config.video_camera));
@@ -233,9 +233,11 @@ RunResult RunScenario(const Scenario& scenario, const RunConfig& config, const R
   if (options.realtime) loop.set_pacer(wait_until);
   ProgressBar progress(options.progress && scenario.duration_s >= config.progress_after_s, ticks);
   Clock::duration record_time{};
-  for (int k = 0; k < ticks; ++k) {
+  int k = 0;
+  for (; k < ticks; ++k) {
     const double t = k * loop.tick_s();
     loop.Tick(k);
+    if (loop.camera_ended()) break;  // a camera file ran out: the run ends with its last frame
     const auto r0 = Clock::now();
     layout.Fill(loop, t);
     if (video) {
@@ -257,9 +259,9 @@ RunResult RunScenario(const Scenario& scenario, const RunConfig& config, const R
     if (options.realtime) wait_until((k + 1) * loop.tick_s());
   }
 
-  result.ticks = ticks;
+  result.ticks = k;
   result.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
-  const double per_tick_ms = 1000.0 / std::max(1, ticks);
+  const double per_tick_ms = 1000.0 / std::max(1, result.ticks);
   const LoopTimes& lt = loop.times();
   result.stage = {lt.render_s * per_tick_ms, lt.perception_s * per_tick_ms, lt.model_s * per_tick_ms,
                   lt.firmware_s * per_tick_ms, lt.physics_s * per_tick_ms,
@@ -301,8 +303,9 @@ RunResult RunScenario(const Scenario& scenario, const RunConfig& config, const R
   summary["file"] = scenario.file;
   summary["seed"] = options.seed.value_or(scenario.seed);
   summary["duration_s"] = scenario.duration_s;
-  summary["ticks"] = ticks;
-  summary["ended"] = "completed";
+  summary["ticks"] = result.ticks;
+  summary["ended"] = result.ticks < ticks ? "camera ended" : "completed";
+  if (!options.camera.empty()) summary["camera"] = options.camera;
   summary["passed"] = result.passed;
   summary["backend"] = std::string(loop.bus().backend());
   summary["commands_from"] = loop.command_source() == CommandSource::kScript ? "servo_script" : "model_tower";

@@ -22,6 +22,7 @@ struct RunOptions {
   bool progress = true;         // progress bar when stderr is a terminal
   bool realtime = false;        // pace ticks to the wall clock (hardware backends, viewers)
   ServoBusOptions bus;          // --backend sim|serial|mock and its settings
+  std::string camera;           // mexi live: frames from a camera or video file replace the rendered eyes
 };
 
 struct StageTimes {

@@ -18,6 +18,10 @@
 #include <sstream>
 #include <string>
 #include <vector>
+#include <iterator>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
 
 extern char** environ;
 
@@ -135,6 +139,41 @@ TEST(SerialEndToEndTest, ScenarioOverAPseudoTerminalMatchesTheSimBackend) {
     }
     EXPECT_LT(worst, 0.04) << servo << ": serial and sim trajectories differ by more than one PWM frame";
   }
+}
+
+}  // namespace
+
+namespace {
+
+TEST(LiveTest, HardwareModeRunsOnAVideoCameraOverAPseudoTerminal) {
+  // mexi live: a video file stands in for the camera, the firmware on a pty for the board
+  const std::string photo = "/usr/lib/python3/dist-packages/skimage/data/astronaut.png";
+  if (!fs::exists(photo)) GTEST_SKIP() << "python3-skimage is not installed";
+  const fs::path dir = fs::temp_directory_path() / "mexi_live_e2e";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string video = (dir / "camera.mp4").string();
+  {
+    cv::Mat frame = cv::imread(photo);
+    cv::resize(frame, frame, cv::Size(320, 320));
+    cv::VideoWriter writer(video, cv::CAP_FFMPEG, cv::VideoWriter::fourcc('a', 'v', 'c', '1'), 25, frame.size());
+    ASSERT_TRUE(writer.isOpened());
+    for (int i = 0; i < 40; ++i) writer.write(frame);
+  }
+  FirmwareProcess firmware;
+  ASSERT_FALSE(firmware.path().empty());
+  ASSERT_EQ(RunMexi("live --port " + firmware.path() + " --camera " + video + " --out " + (dir / "out").string()), 0);
+  const auto trace = ReadTrace(dir / "out" / "trace.csv");
+  ASSERT_EQ(trace.at("t").size(), 40u) << "one tick per camera frame until the video ends";
+  EXPECT_GT(*std::max_element(trace.at("percept.face.strength").begin(), trace.at("percept.face.strength").end()), 0.3)
+      << "the real pipeline found the face in the camera's frames";
+  EXPECT_EQ(trace.at("bus.ok").back(), 1.0);
+  // the head moved over the serial line: FollowFace turned the neck
+  EXPECT_GT(std::abs(trace.at("servo.neck_pan.position").back()), 0.05);
+  EXPECT_TRUE(fs::exists(dir / "out" / "state.png"));
+  std::ifstream summary(dir / "out" / "summary.json");
+  const std::string text((std::istreambuf_iterator<char>(summary)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("\"ended\": \"camera ended\""), std::string::npos) << text.substr(0, 300);
 }
 
 }  // namespace

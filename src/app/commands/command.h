@@ -25,5 +25,6 @@ Command AddPerceiveCommand(CLI::App& mexi);
 Command AddEvalPerceptionCommand(CLI::App& mexi);
 Command AddBatchCommand(CLI::App& mexi);
 Command AddBenchCommand(CLI::App& mexi);
+Command AddLiveCommand(CLI::App& mexi);
 
 }  // namespace mexi::cli

@@ -1,0 +1,56 @@
+// mexi live --backend serial --port DEV --camera DEV_OR_FILE: hardware mode. The same loop in
+// real time on a real camera's frames (both eyes see it; no scene, no ground truth), the
+// commands over a real serial line; the same trace, plot and video outputs as `mexi run`.
+
+#include <memory>
+
+#include "app/commands/command.h"
+#include "app/run_config.h"
+#include "app/runner.h"
+#include "scenario/scenario.h"
+
+namespace mexi::cli {
+
+namespace {
+struct LiveArgs {
+  RunOptions options;
+  std::string config;
+  double seconds = 3600.0;
+  bool no_speech = false;
+};
+
+int Live(LiveArgs& a) {
+  Scenario scenario;
+  scenario.name = "live";
+  scenario.file = a.options.camera;
+  scenario.duration_s = a.seconds;
+  a.options.realtime = true;  // the camera and the servos live in real time
+  a.options.progress = false;
+  RunConfig config = a.config.empty() ? DefaultRunConfig() : LoadRunConfig(a.config);
+  if (a.no_speech) config.speech = false;
+  const RunResult r = RunScenario(scenario, config, a.options);
+  std::printf("live: %d ticks (%.1f s) on %s; outputs in %s\n", r.ticks, r.ticks / config.tick_rate_hz,
+              a.options.camera.c_str(), r.out_dir.c_str());
+  return kExitOk;
+}
+}  // namespace
+
+Command AddLiveCommand(CLI::App& mexi) {
+  auto args = std::make_shared<LiveArgs>();
+  args->options.bus.backend = "serial";
+  auto* c = mexi.add_subcommand("live", "hardware mode: a real camera and a real servo controller, in real time");
+  c->add_option("--camera", args->options.camera, "camera device (index or /dev/videoN) or a video file")->required();
+  c->add_option("--backend", args->options.bus.backend, "servo backend: serial (default), sim, mock")
+      ->check(CLI::IsMember({"sim", "serial", "mock"}));
+  c->add_option("--port", args->options.bus.port, "serial device (default /dev/ttyACM0)");
+  c->add_option("--baud", args->options.bus.baud, "serial baud rate")->check(CLI::Range(1200, 4000000));
+  c->add_option("--seconds", args->seconds, "stop after this long (a video file stops at its end)")
+      ->check(CLI::Range(0.04, 86400.0));
+  c->add_option("--out", args->options.out_dir, "output folder (default out/live)");
+  c->add_flag("--record", args->options.record, "also write video.mp4");
+  c->add_option("--config", args->config, "run settings (YAML)");
+  c->add_flag("--no-speech", args->no_speech, "MEXI stays silent");
+  return {c, [args] { return Live(*args); }};
+}
+
+}  // namespace mexi::cli
