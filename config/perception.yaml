@@ -66,7 +66,7 @@ face:
     min_aspect: 0.8     # bbox height / width; face boards 1.0-1.25, floor patches mostly < 0.8
     max_aspect: 2.0
     slack: 0.25         # the cut-out: bbox grown by this fraction on each side
-    upsample_to_px: 48  # narrower skin regions are scaled up to this width before the search
+    upsample_to_px: 64  # narrower skin regions are scaled up to this width before the search
     min_window_inside: 0.8 # share of the template window inside the skin bbox: keeps the
                         # window off the chin/neck, where a bright smile over a dark post fits
     border_margin_px: 1 # a region whose bbox comes this close to the image edge is no candidate:

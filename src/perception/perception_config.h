@@ -54,7 +54,7 @@ struct FaceCandidateConfig {
   double min_aspect = 0.8;       // bbox height / width: faces are about as tall as wide or taller
   double max_aspect = 2.0;
   double slack = 0.25;           // cut-out = bbox grown by this fraction on each side
-  int upsample_to_px = 48;       // smaller skin regions are scaled up to this width first
+  int upsample_to_px = 64;       // smaller skin regions are scaled up to this width first
   double min_window_inside = 0.8;   // window area share inside the skin bbox (a face is skin)
   int border_margin_px = 1;      // a region whose bbox comes this close to the image edge is cut
                                  // by it: no candidate (0 = border regions are candidates)
