@@ -8,6 +8,15 @@ foreach(scenario ${MEXI_SCENARIOS})
   set_tests_properties(scenario.${name} PROPERTIES LABELS "scenario" TIMEOUT 600)
 endforeach()
 
+# the closed loop works with the mock backend too (commands mirrored into states)
+foreach(name example_session toy_wave)
+  add_test(NAME scenario.${name}.mock
+           COMMAND mexi run ${PROJECT_SOURCE_DIR}/scenarios/${name}.yaml --backend mock --quiet
+                   --out ${PROJECT_BINARY_DIR}/scenario_runs/${name}_mock
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(scenario.${name}.mock PROPERTIES LABELS "scenario" TIMEOUT 600)
+endforeach()
+
 # the whole loop over a real serial line: `mexi firmware --pty` in its own process
 # (real time: it runs alone, so that other tests' load does not add latency on the line)
 mexi_add_test(integration_test
