@@ -1,5 +1,6 @@
 #include "perception/face_detector.h"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -73,6 +74,50 @@ TEST(FaceDetectorTest, DistanceFromWindowWidthByPinhole) {
   EXPECT_EQ(config.strength.Strength(0.3), 1.0);
   EXPECT_EQ(config.strength.Strength(3.5), 0.0);
   EXPECT_NEAR(config.strength.Strength(1.75), 0.5, 1e-12);
+}
+
+TEST(FaceDetectorTest, OffAxisRangeUndoesTheForeshortening) {
+  const cv::Size size(320, 240);
+  const double f = 207.8, cx = 159.5, cy = 119.5;
+  // on the axis depth and range agree
+  EXPECT_NEAR(FaceDetector::OffAxisRange(1.0, cx, cy, size, f), 1.0, 1e-12);
+  // 20 deg to the side: a face turned to the eye looks cos^2 narrower
+  const double t = std::tan(20 * M_PI / 180);
+  const double c2 = 1 / (1 + t * t);
+  EXPECT_NEAR(FaceDetector::OffAxisRange(c2, cx + f * t, cy, size, f), 1.0, 1e-12);
+  EXPECT_NEAR(FaceDetector::OffAxisRange(std::sqrt(c2), cx, cy - f * t, size, f), 1.0, 1e-12);
+}
+
+TEST(FaceDetectorTest, DistanceFromTheSkinWidth) {
+  FaceConfig config;
+  FaceDetector d(config);
+  const double f = 200;
+  EXPECT_NEAR(d.DistanceFromSkinM(f * 0.15 * config.skin_fraction, f), 1.0, 1e-12);
+  EXPECT_NEAR(d.DistanceFromSkinM(f * 0.15 * config.skin_fraction / 2, f), 2.0, 1e-12);
+}
+
+TEST(FaceDetectorTest, FaceCutByTheImageEdgeIsNoCandidate) {
+  const cv::Mat img = cv::imread(test::kAstronautPath, cv::IMREAD_COLOR);
+  if (img.empty()) GTEST_SKIP() << "astronaut.png missing";
+  Perception perception(DefaultPerceptionConfig());
+  cv::Mat face;
+  cv::resize(img(cv::Rect(180, 62, 90, 104)), face, cv::Size(40, 46), 0, 0, cv::INTER_AREA);
+  cv::Mat eye(240, 320, CV_8UC3, cv::Scalar(90, 110, 100));
+  // the left 12 columns of the face lie outside the image
+  face(cv::Rect(12, 0, 28, 46)).copyTo(eye(cv::Rect(0, 90, 28, 46)));
+  EyeResult r;
+  perception.ProcessEye(eye, Eye::kLeft, &r);
+  int at_border = 0;
+  for (const auto& c : r.face_candidates) at_border += c.verdict == CandidateVerdict::kAtBorder;
+  EXPECT_GE(at_border, 1);
+  for (const auto& p : r.percepts) EXPECT_NE(p.type, PerceptType::kFace);
+  // wholly inside, the same face is found
+  eye.setTo(cv::Scalar(90, 110, 100));
+  face.copyTo(eye(cv::Rect(20, 90, 40, 46)));
+  perception.ProcessEye(eye, Eye::kLeft, &r);
+  int faces = 0;
+  for (const auto& p : r.percepts) faces += p.type == PerceptType::kFace;
+  EXPECT_EQ(faces, 1);
 }
 
 TEST(FaceDetectorTest, OrangeDiscIsNoFace) {

@@ -52,6 +52,11 @@ TEST(PerceptionConfigTest, ShippedFileEqualsTheDefaults) {
   EXPECT_EQ(ft.position_steps, dt.position_steps);
   EXPECT_EQ(file.face.width_m, def.face.width_m);
   EXPECT_EQ(file.face.window_fraction, def.face.window_fraction);
+  EXPECT_EQ(file.face.distance_from, def.face.distance_from);
+  EXPECT_EQ(file.face.skin_fraction, def.face.skin_fraction);
+  EXPECT_EQ(file.face.off_axis_correction, def.face.off_axis_correction);
+  EXPECT_EQ(file.face.candidate.border_margin_px, def.face.candidate.border_margin_px);
+  EXPECT_EQ(ft.refine_top, dt.refine_top);
   EXPECT_EQ(file.face.candidate.upsample_to_px, def.face.candidate.upsample_to_px);
   EXPECT_EQ(file.face.strength.far_m, def.face.strength.far_m);
   EXPECT_EQ(file.toy.ball_diameter_m, def.toy.ball_diameter_m);
@@ -76,6 +81,10 @@ TEST(PerceptionConfigTest, BadValuesNameTheLine) {
   EXPECT_EQ(ErrorLine("sound:\n  head_shadow: 1.5\n"), 2);
   EXPECT_EQ(ErrorLine("toy:\n  ball_diameter_m: -1\n"), 2);
   EXPECT_EQ(ErrorLine("face:\n  strength: {near_m: 3, far_m: 1}\n"), 2);
+  EXPECT_EQ(ErrorLine("face:\n  distance_from: stereo\n"), 2);
+  EXPECT_EQ(ErrorLine("face:\n  skin_fraction: 0\n"), 2);
+  EXPECT_EQ(ErrorLine("face:\n  candidate:\n    border_margin_px: -1\n"), 3);
+  EXPECT_EQ(ErrorLine("face:\n  template:\n    refine_top: 99\n"), 3);
   // a parse error, a key that is no scalar, a section that is no mapping
   EXPECT_EQ(ErrorLine("camera:\n  fovy_deg: [60\n"), 3);
   EXPECT_GE(ErrorLine("camera:\n  [a, b]: 1\n"), 0);
