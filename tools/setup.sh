@@ -11,6 +11,7 @@ packages=(
   libmujoco-dev libmujoco-samples libqhull-dev     # MuJoCo 2.2.2 (its CMake config needs qhull's headers)
   libosmesa6-dev                                    # headless software OpenGL
   libopencv-dev opencv-data                         # images, video, Haar cascades (the peer detector)
+  opencv-doc                                        # messi5.jpg: a real photo with a crowd (perception test)
   libeigen3-dev libglfw3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   ffmpeg                                            # H.264 through OpenCV's FFmpeg backend, ffprobe

@@ -137,3 +137,33 @@ actors:
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CliTest, PerceiveFindsMessiButNotTheCrowd) {
+  // opencv-doc's messi5.jpg: Haar also reports a face in the crowd; ours must report only his
+  const std::string photo = "/usr/share/doc/opencv-doc/examples/data/messi5.jpg";
+  if (!fs::exists(photo)) GTEST_SKIP() << "opencv-doc is not installed (tools/setup.sh installs it)";
+  const fs::path out = fs::temp_directory_path() / "cli_messi";
+  fs::remove_all(out);
+  const Result r = Mexi("perceive " + photo + " --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream in(out / "percepts.json");
+  const auto frames = nlohmann::json::parse(in);
+  ASSERT_EQ(frames.size(), 1u);
+  int faces = 0;
+  for (const auto& p : frames[0]["percepts"]) {
+    if (p["type"] != "face") continue;
+    ++faces;
+    // the face's centre lies in Haar's box of his face (226, 94, 37, 37)
+    const double cx = p["box"][0].get<double>() + 0.5 * p["box"][2].get<double>();
+    const double cy = p["box"][1].get<double>() + 0.5 * p["box"][3].get<double>();
+    EXPECT_GE(cx, 226);
+    EXPECT_LE(cx, 263);
+    EXPECT_GE(cy, 94);
+    EXPECT_LE(cy, 131);
+  }
+  EXPECT_EQ(faces, 1);
+}
+
+}  // namespace
