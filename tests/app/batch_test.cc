@@ -15,6 +15,8 @@
 #include <sstream>
 #include <string>
 
+#include "test_utils/run_mexi.h"
+
 #include "common/input_error.h"
 
 namespace mexi {
@@ -22,21 +24,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int exit_code = -1;
-  std::string output;
-};
-
-Result Mexi(const std::string& args) {
-  const std::string cmd = std::string(MEXI_BINARY_DIR) + "/mexi " + args + " 2>&1";
-  Result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  std::array<char, 512> buf{};
-  while (fgets(buf.data(), buf.size(), p) != nullptr) r.output += buf.data();
-  const int status = pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using Result = mexi::testing::MexiResult;
+inline Result Mexi(const std::string& args) { return mexi::testing::RunMexi(args); }
 
 fs::path TempDir(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / ("mexi_batch_test_" + std::to_string(getpid())) / name;

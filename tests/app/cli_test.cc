@@ -9,6 +9,8 @@
 #include <fstream>
 #include <string>
 
+#include "test_utils/run_mexi.h"
+
 #include <iterator>
 #include <nlohmann/json.hpp>
 
@@ -16,21 +18,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int exit_code = -1;
-  std::string output;
-};
-
-Result Mexi(const std::string& args) {
-  const std::string cmd = std::string(MEXI_BINARY_DIR) + "/mexi " + args + " 2>&1";
-  Result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  std::array<char, 512> buf{};
-  while (fgets(buf.data(), buf.size(), p) != nullptr) r.output += buf.data();
-  const int status = pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using Result = mexi::testing::MexiResult;
+inline Result Mexi(const std::string& args) { return mexi::testing::RunMexi(args); }
 
 std::string Write(const std::string& name, const std::string& text) {
   const fs::path p = fs::temp_directory_path() / name;
