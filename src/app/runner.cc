@@ -319,7 +319,10 @@ RunResult RunScenario(const Scenario& scenario, const RunConfig& config, const R
   summary["outputs"] = {{"trace", "trace.csv"}, {"plot", "state.png"}, {"scene", "scene.xml"}};
   if (loop.speech()) summary["outputs"]["speech"] = "speech.wav";
   summary["said"] = said;
-  if (video) summary["outputs"]["video"] = "video.mp4", summary["video_frames"] = result.video_frames;
+  if (video) {
+    summary["outputs"]["video"] = "video.mp4";
+    summary["video_frames"] = result.video_frames;
+  }
   auto& expectations = summary["expectations"] = nlohmann::json::array();
   for (const auto& e : result.expectations) {
     nlohmann::json j = {{"name", e.name}, {"kind", e.kind}, {"passed", e.passed}, {"detail", e.detail}};
