@@ -67,7 +67,7 @@
     <geom name="pedestal" type="cylinder" pos="0 0 0.225" size="0.04 0.025" material="metal"/>
 
     <!-- cameras that film the head for videos and the gallery -->
-    <camera name="front" pos="0.75 0 0.47" xyaxes="0 1 0 -0.05 0 1" fovy="32"/>
+    <camera name="front" pos="0.95 0 0.52" xyaxes="0 1 0 -0.12 0 1" fovy="34"/>
     <camera name="three_quarter" pos="0.7 0.45 0.62" xyaxes="-0.54 0.84 0 -0.2 -0.13 0.97" fovy="36"/>
 
     <body name="neck_base" pos="0 0 0.25">

@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
   using namespace mexi::cli;
   const std::vector<Command> commands = {AddRunCommand(app), AddFirmwareCommand(app), AddBatchCommand(app),
                                          AddPerceiveCommand(app), AddEvalPerceptionCommand(app), AddBenchCommand(app),
-                                         AddLiveCommand(app)};
+                                         AddLiveCommand(app), AddGalleryCommand(app)};
 
   try {
     app.parse(argc, argv);

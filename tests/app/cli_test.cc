@@ -13,6 +13,9 @@
 
 #include <iterator>
 #include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <vector>
 
 namespace {
 
@@ -153,6 +156,36 @@ TEST(CliTest, PerceiveFindsMessiButNotTheCrowd) {
     EXPECT_LE(cy, 131);
   }
   EXPECT_EQ(faces, 1);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(CliTest, GalleryRendersFiveDistinctExpressions) {
+  const fs::path out = fs::temp_directory_path() / "cli_gallery";
+  fs::remove_all(out);
+  const Result r = Mexi("gallery --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const char* emotions[] = {"neutral", "joy", "sadness", "anger", "disgust"};
+  std::vector<cv::Mat> faces;
+  for (const char* e : emotions) {
+    cv::Mat img = cv::imread((out / (std::string(e) + ".png")).string());
+    ASSERT_FALSE(img.empty()) << e;
+    // the head's face: the middle of the front view
+    faces.push_back(img(cv::Rect(img.cols / 4, img.rows / 6, img.cols / 2, img.rows / 2)).clone());
+  }
+  for (std::size_t a = 0; a < faces.size(); ++a) {
+    for (std::size_t b = a + 1; b < faces.size(); ++b) {
+      cv::Mat diff;
+      cv::absdiff(faces[a], faces[b], diff);
+      EXPECT_GT(cv::mean(diff)[0] + cv::mean(diff)[1] + cv::mean(diff)[2], 3.0)
+          << emotions[a] << " and " << emotions[b] << " look the same";
+    }
+  }
+  const cv::Mat sheet = cv::imread((out / "contact_sheet.png").string());
+  EXPECT_EQ(sheet.cols, 5 * 320);
+  EXPECT_TRUE(fs::exists(out / "gallery.mp4"));
 }
 
 }  // namespace

@@ -26,5 +26,6 @@ Command AddEvalPerceptionCommand(CLI::App& mexi);
 Command AddBatchCommand(CLI::App& mexi);
 Command AddBenchCommand(CLI::App& mexi);
 Command AddLiveCommand(CLI::App& mexi);
+Command AddGalleryCommand(CLI::App& mexi);
 
 }  // namespace mexi::cli

@@ -1,0 +1,116 @@
+// mexi gallery [--out DIR]: each expression (neutral, joy, sadness, anger, disgust) as the
+// expression behaviours pose it (config/behavior.yaml), played through the firmware and the
+// servos at their real speed and filmed from the front: DIR/<emotion>.png, a contact sheet
+// like the paper's Figure 1, and gallery.mp4 walking through them.
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <memory>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "app/closed_loop.h"
+#include "app/commands/command.h"
+#include "app/run_config.h"
+#include "app/video_recorder.h"
+#include "behavior/behavior_system.h"
+#include "common/input_error.h"
+
+namespace mexi::cli {
+
+namespace {
+namespace fs = std::filesystem;
+
+struct Expression {
+  const char* emotion;
+  const char* behavior;
+};
+constexpr Expression kExpressions[] = {
+    {"neutral", "Neutral"}, {"joy", "Smile"}, {"sadness", "LookSad"}, {"anger", "LookAngry"}, {"disgust", "LookDisgusted"}};
+constexpr double kHold_s = 3.0;    // each expression is held this long
+constexpr double kSettle_s = 2.2;  // ... and photographed once the servos have arrived
+
+struct GalleryArgs {
+  std::string out_dir = "out/gallery", config;
+};
+
+// the pose one expression behaviour commands on its own (its gain 1, every other 0)
+ServoCommands PoseOf(const BehaviorSystemConfig& config, const char* behavior) {
+  BehaviorSystem system(config);
+  const auto index = system.Find(behavior);
+  if (!index) throw InputError("config/behavior.yaml", 0, fmt::format("no behaviour named {}", behavior));
+  for (std::size_t b = 0; b < system.size(); ++b) system.set_gain(b, b == *index ? 1.0 : 0.0);
+  PerceptFrame nothing;
+  system.Tick(BehaviorInput{0.0, 0.04, &nothing, {}});
+  return system.commands();
+}
+
+int Gallery(const GalleryArgs& a) {
+  RunConfig config = a.config.empty() ? DefaultRunConfig() : LoadRunConfig(a.config);
+  config.speech = false;
+  const BehaviorSystemConfig behaviors = LoadBehaviorSystemConfig(config.behavior_config);
+  // a scripted scene: no actors, one expression after the other
+  Scenario scenario;
+  scenario.name = "gallery";
+  scenario.file = "mexi gallery";
+  scenario.duration_s = kHold_s * std::size(kExpressions);
+  for (std::size_t i = 0; i < std::size(kExpressions); ++i) {
+    const ServoCommands pose = PoseOf(behaviors, kExpressions[i].behavior);
+    ServoKeyframe key;
+    key.t_s = kHold_s * i;
+    for (std::size_t s = 0; s < kServoCount; ++s) key.target_rad[s] = pose.target_rad[s];
+    key.velocity_rad_s = 1.5;  // the expressions change at a calm, visible pace
+    key.led_level = pose.led_level;
+    scenario.servo_script.push_back(key);
+  }
+  fs::create_directories(a.out_dir);
+  const fs::path out(a.out_dir);
+  ClosedLoop loop(scenario, config, ServoBusOptions{}, ProjectRoot() + "/models/mexi.xml", ProjectRoot() + "/data",
+                  a.out_dir);
+  const int front = loop.world().camera_id("front");
+  if (front < 0) throw InputError("models/mexi.xml", 0, "the model has no camera named 'front'");
+  VideoRecorder video((out / "gallery.mp4").string(),
+                      {config.render.view_width_px, config.render.view_height_px}, config.tick_rate_hz);
+  std::vector<cv::Mat> stills;
+  cv::Mat view;
+  const int ticks = static_cast<int>(std::lround(scenario.duration_s * config.tick_rate_hz));
+  for (int k = 0; k < ticks; ++k) {
+    loop.Tick(k);
+    loop.renderer().RenderView(loop.world().data(), front, &view);
+    const double t = k * loop.tick_s();
+    const std::size_t i = std::min(std::size(kExpressions) - 1, static_cast<std::size_t>(t / kHold_s));
+    video.Write(view);
+    if (stills.size() == i && t - i * kHold_s >= kSettle_s) {
+      stills.push_back(view.clone());
+      const std::string file = (out / fmt::format("{}.png", kExpressions[i].emotion)).string();
+      if (!cv::imwrite(file, view)) throw InputError(file, 0, "cannot write the picture");
+    }
+  }
+  video.Close();
+  // the contact sheet: the expressions side by side, captioned, like the paper's Figure 1
+  std::vector<cv::Mat> tiles;
+  for (std::size_t i = 0; i < stills.size(); ++i) {
+    cv::Mat tile;
+    cv::resize(stills[i], tile, {320, 240});
+    cv::putText(tile, kExpressions[i].emotion, {10, 228}, cv::FONT_HERSHEY_SIMPLEX, 0.8, {0, 0, 0}, 3, cv::LINE_AA);
+    cv::putText(tile, kExpressions[i].emotion, {10, 228}, cv::FONT_HERSHEY_SIMPLEX, 0.8, {255, 255, 255}, 1, cv::LINE_AA);
+    tiles.push_back(tile);
+  }
+  cv::Mat sheet;
+  cv::hconcat(tiles, sheet);
+  cv::imwrite((out / "contact_sheet.png").string(), sheet);
+  std::printf("gallery: %zu expressions, contact_sheet.png and gallery.mp4 in %s\n", stills.size(), a.out_dir.c_str());
+  return kExitOk;
+}
+}  // namespace
+
+Command AddGalleryCommand(CLI::App& mexi) {
+  auto args = std::make_shared<GalleryArgs>();
+  auto* c = mexi.add_subcommand("gallery", "render each expression from the front, a contact sheet and a video");
+  c->add_option("--out", args->out_dir, "output folder (default out/gallery)");
+  c->add_option("--config", args->config, "run settings (YAML)");
+  return {c, [args] { return Gallery(*args); }};
+}
+
+}  // namespace mexi::cli
