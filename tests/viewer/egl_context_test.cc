@@ -7,17 +7,13 @@
 #include <sstream>
 
 #include "render_check.h"
+#include "loaded_libraries.h"
 #include "sim/gl_context.h"
 
 namespace mexi {
 namespace {
 
-bool Loaded(const std::string& library) {
-  std::ifstream maps("/proc/self/maps");
-  std::stringstream text;
-  text << maps.rdbuf();
-  return text.str().find(library) != std::string::npos;
-}
+using testing::Loaded;
 
 TEST(EglContextTest, RendersMujocoWithoutOsMesa) {
   std::unique_ptr<GlContext> gl;

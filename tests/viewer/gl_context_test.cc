@@ -8,17 +8,13 @@
 #include <fstream>
 #include <sstream>
 
+#include "loaded_libraries.h"
 #include "render_check.h"
 
 namespace mexi {
 namespace {
 
-bool Loaded(const std::string& library) {
-  std::ifstream maps("/proc/self/maps");
-  std::stringstream text;
-  text << maps.rdbuf();
-  return text.str().find(library) != std::string::npos;
-}
+using testing::Loaded;
 
 TEST(GlContextTest, OsMesaIsLoadedOnDemandAndRendersMujoco) {
   EXPECT_FALSE(Loaded("libOSMesa")) << "libOSMesa is linked: drop it from mexi_sim's DEPS";

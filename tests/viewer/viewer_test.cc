@@ -14,6 +14,7 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
+#include "loaded_libraries.h"
 #include "sim/gl_context.h"
 #include "sim/mujoco_world.h"
 #include "xvfb.h"
@@ -21,12 +22,7 @@
 namespace mexi {
 namespace {
 
-bool Loaded(const std::string& library) {
-  std::ifstream maps("/proc/self/maps");
-  std::stringstream text;
-  text << maps.rdbuf();
-  return text.str().find(library) != std::string::npos;
-}
+using testing::Loaded;
 
 class ViewerTest : public ::testing::Test {
  protected:
