@@ -158,9 +158,15 @@ void ClosedLoop::Tick(int k, TickMode mode) {
 
   // decide: the model tower sees this tick's percepts and the servos as the bus reports them
   const ServoCommands& decided = tower_->Tick(t, k == 0 ? 0.0 : tick_s_, percepts_, states_);
+  double speech_s = 0;
   if (source_ == CommandSource::kModelTower) {
     commands_ = decided;
-    if (speech_) speech_->Tick(t, percepts_, *tower_, &commands_);
+    // timed apart: synthesising an utterance is not the model tower's cost
+    if (speech_) {
+      const auto s0 = Clock::now();
+      speech_->Tick(t, percepts_, *tower_, &commands_);
+      speech_s = Seconds(s0, Clock::now());
+    }
   } else {
     while (next_script_ < scenario_.servo_script.size() && scenario_.servo_script[next_script_].t_s <= t + 1e-9) {
       const ServoKeyframe& key = scenario_.servo_script[next_script_++];
@@ -207,7 +213,8 @@ void ClosedLoop::Tick(int k, TickMode mode) {
 
   times_.render_s += Seconds(c0, c1);
   times_.perception_s += Seconds(c1, c2);
-  times_.model_s += Seconds(c2, c3);
+  times_.model_s += Seconds(c2, c3) - speech_s;
+  times_.speech_s += speech_s;
   times_.firmware_s += firmware_s;
   times_.physics_s += physics_s;
 }

@@ -39,7 +39,7 @@ enum class CommandSource { kModelTower, kScript };
 enum class TickMode { kFull, kRenderOnly, kPhysicsOnly };
 
 struct LoopTimes {
-  double render_s = 0, perception_s = 0, model_s = 0, firmware_s = 0, physics_s = 0;
+  double render_s = 0, perception_s = 0, model_s = 0, speech_s = 0, firmware_s = 0, physics_s = 0;
 };
 
 class ClosedLoop {

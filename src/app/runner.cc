@@ -264,7 +264,7 @@ RunResult RunScenario(const Scenario& scenario, const RunConfig& config, const R
   const double per_tick_ms = 1000.0 / std::max(1, result.ticks);
   const LoopTimes& lt = loop.times();
   result.stage = {lt.render_s * per_tick_ms, lt.perception_s * per_tick_ms, lt.model_s * per_tick_ms,
-                  lt.firmware_s * per_tick_ms, lt.physics_s * per_tick_ms,
+                  lt.speech_s * per_tick_ms, lt.firmware_s * per_tick_ms, lt.physics_s * per_tick_ms,
                   std::chrono::duration<double>(record_time).count() * per_tick_ms};
   trace.Close();
   if (video) {
@@ -312,7 +312,8 @@ RunResult RunScenario(const Scenario& scenario, const RunConfig& config, const R
   summary["wall_s"] = result.wall_s;
   summary["realtime_factor"] = result.wall_s > 0 ? scenario.duration_s / result.wall_s : 0.0;
   summary["stage_ms"] = {{"render", result.stage.render_ms},         {"perception", result.stage.perception_ms},
-                         {"behavior_emotion", result.stage.behavior_emotion_ms}, {"firmware", result.stage.firmware_ms},
+                         {"behavior_emotion", result.stage.behavior_emotion_ms}, {"speech", result.stage.speech_ms},
+                         {"firmware", result.stage.firmware_ms},
                          {"physics", result.stage.physics_ms},       {"record", result.stage.record_ms}};
   summary["renderer"] = result.gl_renderer;
   summary["mujoco_warnings"] = result.mujoco_warnings;

@@ -27,7 +27,7 @@ struct RunOptions {
 
 struct StageTimes {
   // mean milliseconds per tick
-  double render_ms = 0, perception_ms = 0, behavior_emotion_ms = 0, firmware_ms = 0, physics_ms = 0,
+  double render_ms = 0, perception_ms = 0, behavior_emotion_ms = 0, speech_ms = 0, firmware_ms = 0, physics_ms = 0,
          record_ms = 0;
 };
 

@@ -87,6 +87,7 @@ int Bench(const BenchArgs& a) {
   j["stage_ms"] = {{"render", full.ms(full.times.render_s)},
                    {"perception", full.ms(full.times.perception_s)},
                    {"behavior_emotion", full.ms(full.times.model_s)},
+                   {"speech", full.ms(full.times.speech_s)},
                    {"firmware", full.ms(full.times.firmware_s)},
                    {"physics", full.ms(full.times.physics_s)}};
   j["perception_ms"] = full.ms(full.times.perception_s);
