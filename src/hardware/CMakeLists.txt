@@ -1,5 +1,7 @@
 mexi_add_library(mexi_hardware
-  SOURCES maestro_protocol.cc
+  SOURCES faulty_link.cc
+          link_faults.cc
+          maestro_protocol.cc
           maestro_session.cc
           mock_servo_bus.cc
           pty_firmware_server.cc

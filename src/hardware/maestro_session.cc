@@ -1,6 +1,7 @@
 #include "hardware/maestro_session.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 namespace mexi {
@@ -59,6 +60,17 @@ void MaestroSession::EncodeQueries(MaestroEncoder* out) const {
   for (std::size_t s = 0; s < kServoCount; ++s) {
     out->GetPosition(static_cast<std::uint8_t>(calibration_.servo(s).channel));
   }
+}
+
+bool MaestroSession::RepliesPlausible(std::span<const std::uint8_t> replies) const {
+  if (replies.size() != expected_reply_bytes()) return false;
+  for (std::size_t s = 0; s < kServoCount; ++s) {
+    const std::uint16_t qus = DecodeReply16(replies[2 * s], replies[2 * s + 1]);
+    const ServoChannelCalibration& c = calibration_.servo(s);
+    // the firmware's limits in qus, rounded as ToFirmwareConfig rounds them
+    if (qus != 0 && (qus < std::lround(c.min_us * 4.0) || qus > std::lround(c.max_us * 4.0))) return false;
+  }
+  return true;
 }
 
 void MaestroSession::DecodeReplies(std::span<const std::uint8_t> replies,

@@ -22,6 +22,10 @@ class MaestroSession {
   /// Appends one Get Position per servo (SPEC order); expected_reply_bytes() come back.
   void EncodeQueries(MaestroEncoder* out) const;
   static constexpr std::size_t expected_reply_bytes() { return 2 * kServoCount; }
+  /// Whether replies are exactly expected_reply_bytes() and every position is 0 (off) or
+  /// inside its servo's calibrated range, as the firmware (which clamps) always reports:
+  /// lost, extra or shifted bytes almost always fail this.
+  bool RepliesPlausible(std::span<const std::uint8_t> replies) const;
   /// Decodes expected_reply_bytes() reply bytes into positions and pulse widths.
   void DecodeReplies(std::span<const std::uint8_t> replies, ServoStates* states) const;
   /// Forget what the device has: the next Write sends every speed and LED level.

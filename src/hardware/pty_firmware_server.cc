@@ -10,6 +10,7 @@
 #include <cstring>
 #include <stdexcept>
 #include <thread>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -62,9 +63,29 @@ std::uint16_t PtyFirmwareServer::position_qus(std::size_t channel) const {
   return board_.firmware().position_qus(channel);
 }
 
+std::uint16_t PtyFirmwareServer::target_qus(std::size_t channel) const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return board_.firmware().target_qus(channel);
+}
+
 std::uint32_t PtyFirmwareServer::command_count() const {
   const std::lock_guard<std::mutex> lock(mutex_);
   return board_.firmware().command_count();
+}
+
+std::uint16_t PtyFirmwareServer::errors() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return board_.firmware().errors();
+}
+
+bool PtyFirmwareServer::watchdog_tripped() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return board_.firmware().watchdog_tripped();
+}
+
+void PtyFirmwareServer::SetFrameObserver(std::function<void(const fw::PwmFrame&)> observer) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  observer_ = std::move(observer);
 }
 
 void PtyFirmwareServer::Run(const std::atomic<bool>& stop) {
@@ -74,9 +95,12 @@ void PtyFirmwareServer::Run(const std::atomic<bool>& stop) {
     return static_cast<std::uint64_t>(
         std::chrono::duration_cast<std::chrono::microseconds>(Clock::now() - start).count());
   };
+  std::uint32_t observed_frame = 0;
   {
     const std::lock_guard<std::mutex> lock(mutex_);
     board_.Reset(0);
+    if (observer_) observer_(board_.firmware().pwm_frame());
+    observed_frame = board_.firmware().pwm_frame().index;
   }
   std::uint8_t in[256];
   std::uint8_t out[256];
@@ -93,6 +117,15 @@ void PtyFirmwareServer::Run(const std::atomic<bool>& stop) {
       }
       if (n < 0 && errno == EINTR) continue;
       break;  // EAGAIN: nothing more; EIO: no client right now
+    }
+    // frame by frame, so that an observer sees every frame even when this thread ran late
+    for (std::uint64_t frame_us = (board_.firmware().now_us() / fw::kPwmPeriodUs + 1) * fw::kPwmPeriodUs;
+         frame_us <= t; frame_us += fw::kPwmPeriodUs) {
+      board_.AdvanceTo(frame_us);
+      if (observer_ && board_.firmware().pwm_frame().index != observed_frame) {
+        observer_(board_.firmware().pwm_frame());
+      }
+      observed_frame = board_.firmware().pwm_frame().index;
     }
     board_.AdvanceTo(t);
     for (std::size_t n; (n = board_.HostRead(t, out, sizeof(out))) > 0;) {

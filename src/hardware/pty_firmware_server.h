@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cstdint>
 #include <cstdio>
+#include <functional>
 #include <mutex>
 #include <string>
 
@@ -37,14 +38,24 @@ class PtyFirmwareServer {
   /// Serves the protocol until stop becomes true (checked every poll period).
   void Run(const std::atomic<bool>& stop);
 
+  /// Called with every 50 Hz PWM frame, in order, none skipped however late the server
+  /// thread runs (it advances the firmware frame by frame); on the server thread, under
+  /// its lock, so keep it short. Thread-safe.
+  void SetFrameObserver(std::function<void(const fw::PwmFrame&)> observer);
+
   /// Thread-safe snapshots of the firmware, for tests and status output.
   std::uint16_t position_qus(std::size_t channel) const;
+  std::uint16_t target_qus(std::size_t channel) const;
   std::uint32_t command_count() const;
+  /// Error bits without clearing them (a host's Get Errors clears them).
+  std::uint16_t errors() const;
+  bool watchdog_tripped() const;
 
  private:
   PtyServerOptions options_;
   mutable std::mutex mutex_;
   fw::EmulatedBoard board_;
+  std::function<void(const fw::PwmFrame&)> observer_;
   int master_fd_{-1};
   int slave_fd_{-1};  // kept open so the master never sees a hang-up between clients
   std::string slave_path_;

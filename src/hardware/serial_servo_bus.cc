@@ -1,5 +1,7 @@
 #include "hardware/serial_servo_bus.h"
 
+#include <algorithm>
+
 #include <spdlog/spdlog.h>
 
 namespace mexi {
@@ -23,12 +25,54 @@ BusStatus SerialServoBus::OnConfigure() {
   return BusStatus::kOk;
 }
 
-void SerialServoBus::Lost(const char* what) {
-  spdlog::warn("serial servo bus: {} lost ({}); retrying every {} s", options_.port, what,
-               options_.reconnect_period_s);
+double SerialServoBus::WireSeconds(std::size_t n) const {
+  return static_cast<double>(n) * 10.0 / std::max(options_.baud, 1);
+}
+
+double SerialServoBus::backlog_s(double t_s) const { return std::max(0.0, line_free_t_s_ - t_s); }
+
+void SerialServoBus::Sent(double t_s, std::size_t n) {
+  line_free_t_s_ = std::max(line_free_t_s_, t_s) + WireSeconds(n);
+}
+
+BusStatus SerialServoBus::Note(double t_s, BusStatus status) {
+  if (status != BusStatus::kOk) {
+    last_bad_t_s_ = t_s;
+    if (!in_outage_) {
+      in_outage_ = true;
+      outage_start_t_s_ = t_s;
+      ++counters_.outages;
+      counters_at_outage_ = counters_;
+      // a lost device has its own line (Lost); every other outage begins here
+      if (status == BusStatus::kBusy) {
+        spdlog::warn("serial servo bus: {}: line busy at t = {:.3f} s: more bytes than {} baud carries; "
+                     "sending only the newest targets",
+                     options_.port, t_s, options_.baud);
+      } else if (status != BusStatus::kDisconnected) {
+        spdlog::warn("serial servo bus: {}: {} at t = {:.3f} s", options_.port, ToString(status), t_s);
+      }
+    }
+  } else if (in_outage_ && t_s - last_bad_t_s_ >= kRecoveredAfterS) {
+    in_outage_ = false;
+    const SerialLinkCounters& c = counters_;
+    const SerialLinkCounters& a = counters_at_outage_;
+    spdlog::info("serial servo bus: {}: ok again; trouble from t = {:.3f} s to {:.3f} s: {} reconnects, "
+                 "{} writes and {} query batches skipped (line busy), {} reply timeouts, {} bad replies",
+                 options_.port, outage_start_t_s_, last_bad_t_s_, c.reconnects - a.reconnects,
+                 c.writes_skipped - a.writes_skipped, c.queries_skipped - a.queries_skipped,
+                 c.reply_timeouts - a.reply_timeouts, c.bad_replies - a.bad_replies);
+  }
+  return status;
+}
+
+void SerialServoBus::Lost(double t_s, const char* what) {
+  spdlog::warn("serial servo bus: {} lost ({}) at t = {:.3f} s; retrying every {} s", options_.port,
+               what, t_s, options_.reconnect_period_s);
   port_.Close();
   rx_.clear();
   queries_pending_ = false;
+  line_free_t_s_ = t_s;
+  last_attempt_t_s_ = t_s;
 }
 
 bool SerialServoBus::EnsureConnected(double t_s) {
@@ -36,41 +80,57 @@ bool SerialServoBus::EnsureConnected(double t_s) {
   if (t_s - last_attempt_t_s_ < options_.reconnect_period_s) return false;
   last_attempt_t_s_ = t_s;
   if (!port_.Open(options_.port, options_.baud).empty()) return false;
-  ++reconnect_count_;
-  spdlog::info("serial servo bus: {} is back", options_.port);
+  ++counters_.reconnects;
+  spdlog::info("serial servo bus: {} is back at t = {:.3f} s", options_.port, t_s);
   session_.Invalidate();
+  line_free_t_s_ = t_s;
   return true;
 }
 
 BusStatus SerialServoBus::OnWrite(double t_s, const ServoCommands& commands) {
   reported_.led_level = commands.led_level;  // no read-back for LEDs
-  if (!EnsureConnected(t_s)) return BusStatus::kDisconnected;
+  if (!EnsureConnected(t_s)) return Note(t_s, BusStatus::kDisconnected);
+  if (backlog_s(t_s) > options_.max_backlog_s) {
+    // the next Write carries newer targets; queueing these would only delay those
+    ++counters_.writes_skipped;
+    return Note(t_s, BusStatus::kBusy);
+  }
   encoder_.Clear();
   session_.EncodeCommands(commands, &encoder_);
-  switch (port_.Write(encoder_.bytes(), options_.io_timeout_s)) {
-    case SerialPort::Result::kOk: return BusStatus::kOk;
-    case SerialPort::Result::kTimeout: session_.Invalidate(); return BusStatus::kTimeout;
-    case SerialPort::Result::kGone: Lost("write"); return BusStatus::kDisconnected;
-    case SerialPort::Result::kError: session_.Invalidate(); return BusStatus::kIoError;
+  const SerialPort::Result r = port_.Write(encoder_.bytes(), options_.io_timeout_s);
+  Sent(t_s, encoder_.size());  // a partial write still took its wire time
+  switch (r) {
+    case SerialPort::Result::kOk: return Note(t_s, BusStatus::kOk);
+    case SerialPort::Result::kTimeout: session_.Invalidate(); return Note(t_s, BusStatus::kTimeout);
+    case SerialPort::Result::kGone: Lost(t_s, "write"); return Note(t_s, BusStatus::kDisconnected);
+    case SerialPort::Result::kError: session_.Invalidate(); return Note(t_s, BusStatus::kIoError);
   }
-  return BusStatus::kIoError;
+  return Note(t_s, BusStatus::kIoError);
 }
 
 BusStatus SerialServoBus::OnRead(double t_s, ServoStates* states) {
   *states = reported_;
-  if (!EnsureConnected(t_s)) return BusStatus::kDisconnected;
-  if (port_.ReadAvailable(&rx_, 0.0) == SerialPort::Result::kGone) {
-    Lost("read");
-    return BusStatus::kDisconnected;
+  if (!EnsureConnected(t_s)) return Note(t_s, BusStatus::kDisconnected);
+  const SerialPort::Result got = port_.ReadAvailable(&rx_, 0.0);
+  if (got == SerialPort::Result::kGone) {
+    Lost(t_s, "read");
+    return Note(t_s, BusStatus::kDisconnected);
   }
-  BusStatus status = BusStatus::kOk;
+  BusStatus status = got == SerialPort::Result::kError ? BusStatus::kIoError : BusStatus::kOk;
   if (queries_pending_) {
     if (rx_.size() >= MaestroSession::expected_reply_bytes()) {
-      session_.DecodeReplies(rx_, &reported_);
+      if (session_.RepliesPlausible(rx_)) {
+        session_.DecodeReplies(rx_, &reported_);
+      } else {
+        // lost, extra or late bytes: better the last good positions than shifted ones
+        ++counters_.bad_replies;
+        status = BusStatus::kBadReply;
+      }
       rx_.clear();
       queries_pending_ = false;
-    } else if (t_s - queries_sent_t_s_ > options_.io_timeout_s) {
+    } else if (t_s > replies_due_t_s_) {
       // lost or partial replies: drop them and ask again
+      ++counters_.reply_timeouts;
       status = BusStatus::kTimeout;
       rx_.clear();
       queries_pending_ = false;
@@ -79,20 +139,31 @@ BusStatus SerialServoBus::OnRead(double t_s, ServoStates* states) {
     rx_.clear();  // bytes nobody asked for
   }
   if (!queries_pending_) {
-    encoder_.Clear();
-    session_.EncodeQueries(&encoder_);
-    const SerialPort::Result r = port_.Write(encoder_.bytes(), options_.io_timeout_s);
-    if (r == SerialPort::Result::kGone) {
-      Lost("write");
-      return BusStatus::kDisconnected;
-    }
-    if (r == SerialPort::Result::kOk) {
-      queries_pending_ = true;
-      queries_sent_t_s_ = t_s;
+    if (backlog_s(t_s) > options_.max_backlog_s) {
+      // the positions are asked for on a later call, when the line has room
+      ++counters_.queries_skipped;
+      if (status == BusStatus::kOk) status = BusStatus::kBusy;
+    } else {
+      encoder_.Clear();
+      session_.EncodeQueries(&encoder_);
+      const SerialPort::Result r = port_.Write(encoder_.bytes(), options_.io_timeout_s);
+      Sent(t_s, encoder_.size());
+      if (r == SerialPort::Result::kGone) {
+        Lost(t_s, "write");
+        return Note(t_s, BusStatus::kDisconnected);
+      }
+      if (r == SerialPort::Result::kOk) {
+        queries_pending_ = true;
+        // the answers need the wire both ways; io_timeout_s is what the link may add
+        replies_due_t_s_ =
+            line_free_t_s_ + WireSeconds(MaestroSession::expected_reply_bytes()) + options_.io_timeout_s;
+      } else if (status == BusStatus::kOk) {
+        status = r == SerialPort::Result::kTimeout ? BusStatus::kTimeout : BusStatus::kIoError;
+      }
     }
   }
   *states = reported_;
-  return status;
+  return Note(t_s, status);
 }
 
 }  // namespace mexi

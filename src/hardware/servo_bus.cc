@@ -17,6 +17,8 @@ const char* ToString(BusStatus status) {
     case BusStatus::kIoError: return "i/o error";
     case BusStatus::kTimeout: return "timeout";
     case BusStatus::kDisconnected: return "disconnected";
+    case BusStatus::kBusy: return "line busy";
+    case BusStatus::kBadReply: return "bad reply";
   }
   return "unknown";
 }

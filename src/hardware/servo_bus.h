@@ -28,6 +28,10 @@ enum class BusStatus : std::uint8_t {
   kIoError,        // the device refused bytes
   kTimeout,        // replies did not come in time; the states are the last good ones
   kDisconnected,   // the device went away; the bus retries on later calls
+  kBusy,           // the line is still busy with earlier bytes: this call's bytes were not sent
+                   // (a Write's targets are stale by the next Write, which sends them all anew)
+  kBadReply,       // replies came garbled (a wrong count, or a position outside its servo's
+                   // range); the states are the last good ones
 };
 const char* ToString(BusStatus status);
 
@@ -40,6 +44,8 @@ struct ServoBusOptions {
   int baud{115200};                    // serial, and the emulated wire of sim
   double io_timeout_s{0.05};           // serial: how long replies may take
   double reconnect_period_s{1.0};      // serial: how often to retry a lost device
+  double max_backlog_s{0.04};          // serial: bytes not yet on the wire (at baud) beyond this
+                                       // make Write and the queries wait for a later call
   bool send_leds{true};                // false for a stock Maestro (it does not know 0xC0)
   bool use_multiple_targets{true};     // false for a Micro Maestro 6 (no 0x9F)
   FirmwareOptions firmware{};          // sim: the emulated firmware's watchdog and home speed

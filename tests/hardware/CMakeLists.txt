@@ -1,7 +1,9 @@
 mexi_add_test(hardware_test
-  SOURCES maestro_protocol_test.cc
+  SOURCES link_faults_test.cc
+          maestro_protocol_test.cc
           maestro_session_test.cc
           mock_servo_bus_test.cc
+          serial_faults_test.cc
           serial_servo_bus_test.cc
           servo_bus_test.cc
           servo_calibration_test.cc

@@ -1,17 +1,28 @@
 #include "hardware/serial_servo_bus.h"
 
+#include <fcntl.h>
+#include <poll.h>
+#include <stdlib.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <sstream>
+#include <stdexcept>
 #include <thread>
+#include <vector>
 
 #include <gtest/gtest.h>
+#include <spdlog/sinks/ostream_sink.h>
+#include <spdlog/spdlog.h>
 
+#include "hardware/maestro_protocol.h"
 #include "hardware/pty_firmware_server.h"
+#include "hardware/serial_port.h"
 #include "hardware/sim_servo_bus.h"
 #include "hardware/test_calibration.h"
 
@@ -178,6 +189,244 @@ GTEST_TEST(SerialServoBusTest, ReconnectsWhenTheDeviceComesBack) {
   EXPECT_EQ(dut.reconnect_count(), 1);
   EXPECT_EQ(second.server().position_qus(0), 5800);
   std::filesystem::remove(link);
+}
+
+// a device the test plays itself: a raw pty under a stable name; the test reads what the
+// host sent and writes the answers
+class FakeDevice {
+ public:
+  explicit FakeDevice(const std::filesystem::path& name) : name_(name) {
+    master_ = ::posix_openpt(O_RDWR | O_NOCTTY);
+    if (master_ < 0 || ::grantpt(master_) != 0 || ::unlockpt(master_) != 0) throw std::runtime_error("no pty");
+    const std::string slave_path = ::ptsname(master_);
+    slave_ = ::open(slave_path.c_str(), O_RDWR | O_NOCTTY);
+    if (slave_ < 0 || !SerialPort::MakeRaw(slave_, 0).empty()) throw std::runtime_error("no raw pty");
+    ::fcntl(master_, F_SETFL, ::fcntl(master_, F_GETFL) | O_NONBLOCK);
+    std::filesystem::remove(name_);
+    std::filesystem::create_symlink(slave_path, name_);
+  }
+  ~FakeDevice() {
+    std::filesystem::remove(name_);
+    ::close(slave_);
+    ::close(master_);
+  }
+
+  // what the host sent: at least min_bytes if they come within 100 ms
+  std::vector<std::uint8_t> Take(std::size_t min_bytes = 0) {
+    std::vector<std::uint8_t> out;
+    const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(100);
+    std::uint8_t buf[512];
+    for (;;) {
+      for (ssize_t n; (n = ::read(master_, buf, sizeof(buf))) > 0;) out.insert(out.end(), buf, buf + n);
+      if (out.size() >= min_bytes || std::chrono::steady_clock::now() > end) return out;
+      pollfd p{master_, POLLIN, 0};
+      ::poll(&p, 1, 5);
+    }
+  }
+  // sends bytes and gives the pty a moment to hand them over
+  void Send(const std::vector<std::uint8_t>& bytes) {
+    ASSERT_EQ(::write(master_, bytes.data(), bytes.size()), static_cast<ssize_t>(bytes.size()));
+    std::this_thread::sleep_for(std::chrono::milliseconds(3));
+  }
+  // answers every Get Position the host sent with pulse_us for every channel; returns what
+  // the host sent
+  std::vector<std::uint8_t> AnswerQueries(double pulse_us = 1500.0) {
+    const std::vector<std::uint8_t> got = Take();
+    std::vector<std::uint8_t> replies;
+    for (std::size_t i = 0; i + 1 < got.size(); ++i) {
+      if (got[i] != fw::kCmdGetPosition) continue;
+      const auto qus = static_cast<std::uint16_t>(pulse_us * 4);
+      replies.push_back(static_cast<std::uint8_t>(qus & 0xFF));
+      replies.push_back(static_cast<std::uint8_t>(qus >> 8));
+    }
+    if (!replies.empty()) Send(replies);
+    return got;
+  }
+
+ private:
+  std::filesystem::path name_;
+  int master_{-1};
+  int slave_{-1};
+};
+
+std::filesystem::path DeviceName(const char* what) {
+  return std::filesystem::temp_directory_path() / (std::string("mexi_") + what + "_" + std::to_string(::getpid()));
+}
+
+// replies to the 15 Get Position queries, every servo at pulse_us
+std::vector<std::uint8_t> Replies(double pulse_us) {
+  std::vector<std::uint8_t> r;
+  const auto qus = static_cast<std::uint16_t>(pulse_us * 4);
+  for (std::size_t s = 0; s < kServoCount; ++s) {
+    r.push_back(static_cast<std::uint8_t>(qus & 0xFF));
+    r.push_back(static_cast<std::uint8_t>(qus >> 8));
+  }
+  return r;
+}
+
+GTEST_TEST(SerialServoBusTest, ASlowLineGetsOnlyTheNewestTargetsAndNoCallWaits) {
+  // a 9600 baud line (960 bytes a second) and the loop's 25 Hz of commands plus 50 Hz of
+  // position queries (about 2300 bytes a second): the bus sends what the line carries
+  FakeDevice device(DeviceName("slow"));
+  ServoBusOptions options;
+  options.port = DeviceName("slow").string();
+  options.baud = 9600;
+  SerialServoBus dut(test::MexiCalibration(), options);
+  ASSERT_EQ(dut.Configure(), BusStatus::kOk);
+  ASSERT_EQ(dut.Activate(0.0), BusStatus::kOk);
+  ServoCommands cmd;
+  ServoStates states;
+  std::vector<std::uint8_t> sent;
+  int busy = 0;
+  double worst_call_s = 0.0;
+  double worst_backlog_s = 0.0;
+  std::uint16_t last_sent_target_qus = 0;
+  const double duration_s = 2.0;
+  for (int k = 0; k < 50; ++k) {
+    const double t = 0.04 * k;
+    cmd.target_rad[kPan] = 0.01 * k;
+    const auto c0 = std::chrono::steady_clock::now();
+    const BusStatus w = dut.Write(t, cmd);
+    dut.Read(t, &states);
+    dut.Read(t + 0.02, &states);
+    worst_call_s = std::max(worst_call_s, Now(c0));
+    worst_backlog_s = std::max(worst_backlog_s, dut.backlog_s(t));
+    if (w == BusStatus::kBusy) ++busy;
+    if (w == BusStatus::kOk) last_sent_target_qus = test::MexiCalibration().TargetQusFromAngle(kPan, cmd.target_rad[kPan]);
+    ASSERT_TRUE(w == BusStatus::kOk || w == BusStatus::kBusy) << ToString(w);
+    const std::vector<std::uint8_t> got = device.AnswerQueries();
+    sent.insert(sent.end(), got.begin(), got.end());
+  }
+  const std::vector<std::uint8_t> rest = device.Take();
+  sent.insert(sent.end(), rest.begin(), rest.end());
+
+  EXPECT_GT(busy, 5) << "the line cannot carry every Write";
+  EXPECT_EQ(dut.counters().writes_skipped, busy);
+  EXPECT_GT(dut.counters().queries_skipped, 0);
+  // never more than the line carries, plus the allowed backlog and the first Write (104 bytes)
+  EXPECT_LE(sent.size(), static_cast<std::size_t>((duration_s + options.max_backlog_s) * 960 + 104));
+  EXPECT_LE(worst_backlog_s, options.max_backlog_s + 104 * 10.0 / 9600 + 1e-9);
+  EXPECT_LT(worst_call_s, 0.005) << "a busy line makes no call wait";
+  // the last targets on the wire are the newest the bus accepted
+  auto last = sent.end();
+  for (auto it = sent.begin(); it != sent.end(); ++it) {
+    if (*it == fw::kCmdSetMultipleTargets) last = it;
+  }
+  ASSERT_NE(last, sent.end());
+  ASSERT_GE(sent.end() - last, 5);
+  EXPECT_EQ(fw::Join7(last[3], last[4]), last_sent_target_qus);
+  std::printf("9600 baud: %d of 50 Writes skipped, %zu bytes sent in %.1f s (%.0f B/s), worst call %.2f ms\n", busy,
+              sent.size(), duration_s, sent.size() / duration_s, worst_call_s * 1e3);
+  EXPECT_GT(states.pulse_us[kPan], 0.0) << "positions still come back";
+}
+
+GTEST_TEST(SerialServoBusTest, LateOrGarbledRepliesAreDroppedNotDecoded) {
+  FakeDevice device(DeviceName("garbled"));
+  ServoBusOptions options;
+  options.port = DeviceName("garbled").string();
+  SerialServoBus dut(test::MexiCalibration(), options);
+  ASSERT_EQ(dut.Configure(), BusStatus::kOk);
+  ServoStates states;
+  ASSERT_EQ(dut.Read(0.0, &states), BusStatus::kOk);  // sends the first queries
+  ASSERT_EQ(device.Take(30).size(), 30u);
+
+  // one reply byte lost: waited for until the wire time plus io_timeout_s, then dropped
+  std::vector<std::uint8_t> replies = Replies(1600.0);
+  replies.pop_back();
+  device.Send(replies);
+  EXPECT_EQ(dut.Read(0.02, &states), BusStatus::kOk) << "not due yet";
+  EXPECT_EQ(dut.Read(0.06, &states), BusStatus::kTimeout);
+  EXPECT_DOUBLE_EQ(states.pulse_us[kPan], 1500.0) << "the last good position";
+  EXPECT_EQ(dut.counters().reply_timeouts, 1);
+  ASSERT_EQ(device.Take(30).size(), 30u) << "asked again";
+
+  // a stray byte in front: every position would be shifted by a byte
+  replies = Replies(1600.0);
+  replies.insert(replies.begin(), 0x17);
+  device.Send(replies);
+  EXPECT_EQ(dut.Read(0.08, &states), BusStatus::kBadReply);
+  EXPECT_DOUBLE_EQ(states.pulse_us[kPan], 1500.0);
+  ASSERT_EQ(device.Take(30).size(), 30u);
+
+  // the right count but a position no servo can have (low and high byte swapped)
+  replies = Replies(1600.0);
+  std::swap(replies[0], replies[1]);
+  device.Send(replies);
+  EXPECT_EQ(dut.Read(0.10, &states), BusStatus::kBadReply);
+  EXPECT_EQ(dut.counters().bad_replies, 2);
+  ASSERT_EQ(device.Take(30).size(), 30u);
+
+  device.Send(Replies(1600.0));
+  EXPECT_EQ(dut.Read(0.12, &states), BusStatus::kOk);
+  EXPECT_DOUBLE_EQ(states.pulse_us[kPan], 1600.0);
+  EXPECT_NEAR(states.position_rad[kPan], 0.2, 1e-12);
+}
+
+GTEST_TEST(SerialServoBusTest, TheReplyDeadlineAllowsForTheWireTime) {
+  // replies 70 ms after the queries: too late at 115200 baud (5 ms of wire + 50 ms), in time
+  // at 9600 (62 ms of wire + 50 ms)
+  for (const int baud : {115200, 9600}) {
+    FakeDevice device(DeviceName("deadline"));
+    ServoBusOptions options;
+    options.port = DeviceName("deadline").string();
+    options.baud = baud;
+    SerialServoBus dut(test::MexiCalibration(), options);
+    ASSERT_EQ(dut.Configure(), BusStatus::kOk);
+    ServoStates states;
+    ASSERT_EQ(dut.Read(0.0, &states), BusStatus::kOk);
+    ASSERT_EQ(device.Take(30).size(), 30u);
+    EXPECT_EQ(dut.Read(0.07, &states), baud == 9600 ? BusStatus::kOk : BusStatus::kTimeout) << baud;
+  }
+}
+
+GTEST_TEST(SerialServoBusTest, AnOutageIsLoggedOnceNotPerTick) {
+  std::ostringstream log;
+  const auto previous = spdlog::default_logger();
+  spdlog::set_default_logger(
+      std::make_shared<spdlog::logger>("capture", std::make_shared<spdlog::sinks::ostream_sink_st>(log)));
+  const auto name = DeviceName("outage");
+  auto device = std::make_unique<FakeDevice>(name);
+  ServoBusOptions options;
+  options.port = name.string();
+  options.reconnect_period_s = 0.1;
+  SerialServoBus dut(test::MexiCalibration(), options);
+  ASSERT_EQ(dut.Configure(), BusStatus::kOk);
+  ASSERT_EQ(dut.Activate(0.0), BusStatus::kOk);
+  ServoCommands cmd;
+  ServoStates states;
+  double t = 0.0;
+  // 25 Hz ticks: a Write and a Read, the device answering; returns how many calls were kOk
+  const auto ticks = [&](int n, bool answer) {
+    int ok = 0;
+    for (int k = 0; k < n; ++k, t += 0.04) {
+      ok += dut.Write(t, cmd) == BusStatus::kOk;
+      ok += dut.Read(t, &states) == BusStatus::kOk;
+      if (answer && device) device->AnswerQueries();
+    }
+    return ok;
+  };
+  EXPECT_EQ(ticks(10, true), 20);
+  device.reset();  // unplugged for 1 s: 50 calls see no device
+  EXPECT_EQ(ticks(25, false), 0);
+  EXPECT_TRUE(dut.in_outage());
+  device = std::make_unique<FakeDevice>(name);
+  const int ok_after = ticks(25, true);
+  spdlog::set_default_logger(previous);
+
+  EXPECT_GE(ok_after, 45) << "back within a reconnect period";
+  EXPECT_FALSE(dut.in_outage());
+  EXPECT_EQ(dut.counters().outages, 1);
+  EXPECT_EQ(dut.reconnect_count(), 1);
+  const std::string text = log.str();
+  const auto count = [&](const std::string& what) {
+    std::size_t n = 0;
+    for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+    return n;
+  };
+  EXPECT_EQ(count("lost"), 1u) << text;
+  EXPECT_EQ(count("is back"), 1u) << text;
+  EXPECT_EQ(count("ok again"), 1u) << text;
+  EXPECT_EQ(count("[warning]"), 1u) << text;
 }
 
 }  // namespace
