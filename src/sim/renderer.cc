@@ -1,9 +1,33 @@
 #include "sim/renderer.h"
 
+#include <algorithm>
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
+#include <vector>
 
 namespace mexi {
+
+namespace {
+
+// radius of a sphere about a scene geom's centre that holds all of it; < 0 when unknown
+// (planes, height fields, decorations): such geoms are always drawn
+float BoundingRadius(const mjModel* m, const mjvGeom& g) {
+  const float* s = g.size;
+  switch (g.type) {
+    case mjGEOM_SPHERE: return s[0];
+    case mjGEOM_ELLIPSOID: return std::max({s[0], s[1], s[2]});
+    case mjGEOM_CAPSULE: return s[0] + s[2];
+    case mjGEOM_CYLINDER: return std::hypot(s[0], s[2]);
+    case mjGEOM_BOX: return std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
+    case mjGEOM_MESH:
+      return g.objtype == mjOBJ_GEOM && g.objid >= 0 && g.objid < m->ngeom ? static_cast<float>(m->geom_rbound[g.objid])
+                                                                            : -1.0f;
+    default: return -1.0f;
+  }
+}
+
+}  // namespace
 
 OffscreenRenderer::OffscreenRenderer(mjModel* model, const RenderSettings& settings, std::unique_ptr<GlContext> gl)
     : model_(model), settings_(settings), gl_(gl ? std::move(gl) : MakeOsMesaContext()) {
@@ -15,6 +39,14 @@ OffscreenRenderer::OffscreenRenderer(mjModel* model, const RenderSettings& setti
   model->vis.global.offwidth = std::max(2 * settings.eye_width_px, settings.view_width_px);
   model->vis.global.offheight = std::max(settings.eye_height_px, settings.view_height_px);
   model->vis.quality.offsamples = settings.multisamples;
+  // planes' display lists are built in mjr_makeContext from the third size (the grid spacing,
+  // used for nothing but drawing): coarser for the build, then the model's value again
+  std::vector<std::pair<int, mjtNum>> plane_spacing;
+  for (int g = 0; g < model->ngeom; ++g) {
+    if (model->geom_type[g] != mjGEOM_PLANE || model->geom_size[3 * g + 2] >= settings.plane_grid_m) continue;
+    plane_spacing.emplace_back(g, model->geom_size[3 * g + 2]);
+    model->geom_size[3 * g + 2] = settings.plane_grid_m;
+  }
 
   mjv_defaultScene(&scene_);
   mjv_defaultOption(&option_);
@@ -22,6 +54,7 @@ OffscreenRenderer::OffscreenRenderer(mjModel* model, const RenderSettings& setti
   mjr_defaultContext(&context_);
   mjv_makeScene(model, &scene_, 2000);
   mjr_makeContext(model, &context_, mjFONTSCALE_100);
+  for (const auto& [g, spacing] : plane_spacing) model->geom_size[3 * g + 2] = spacing;
   // under OSMesa the user buffer counts as a window: select the FBO explicitly
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
   if (context_.currentBuffer != mjFB_OFFSCREEN) throw std::runtime_error("MuJoCo: off-screen buffer unavailable");
@@ -39,7 +72,46 @@ OffscreenRenderer::~OffscreenRenderer() {
 void OffscreenRenderer::Render(const mjData* data, int camera_id, const mjrRect& viewport) {
   camera_.fixedcamid = camera_id;
   mjv_updateScene(model_, const_cast<mjData*>(data), &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
+  if (settings_.frustum_culling && !settings_.shadows && !settings_.reflections && !scene_.enabletransform) {
+    CullOutsideView(viewport);
+  }
   mjr_render(viewport, &scene_, &context_);
+}
+
+void OffscreenRenderer::CullOutsideView(const mjrRect& viewport) {
+  // the view volume as mjr_render sets it up: glFrustum(centre -/+ half width, bottom, top,
+  // near, far) with the half width from the viewport's aspect, looking along `forward`
+  const mjvGLCamera& c = scene_.camera[0];
+  const float* f = c.forward;
+  const float* u = c.up;
+  const float r[3] = {f[1] * u[2] - f[2] * u[1], f[2] * u[0] - f[0] * u[2], f[0] * u[1] - f[1] * u[0]};
+  const float near = c.frustum_near, far = c.frustum_far;
+  const float half_width =
+      0.5f * (c.frustum_top - c.frustum_bottom) * static_cast<float>(viewport.width) / static_cast<float>(viewport.height);
+  const float left = c.frustum_center - half_width, right = c.frustum_center + half_width;
+  const float bottom = c.frustum_bottom, top = c.frustum_top;
+  // distance of a point (along an image axis `a`, depth z) outside the side plane through the
+  // eye and the frustum edge at `edge` (on the near plane); `sign` +1 for right/top, -1 for left/bottom
+  const auto outside = [near](float a, float z, float edge, float sign) {
+    return sign * (a * near - edge * z) / std::sqrt(near * near + edge * edge);
+  };
+  int kept = 0;
+  for (int i = 0; i < scene_.ngeom; ++i) {
+    const mjvGeom& g = scene_.geoms[i];
+    const float radius = BoundingRadius(model_, g);
+    bool visible = true;
+    if (radius >= 0) {
+      const float margin = 1.01f * radius + 1e-4f;
+      const float d[3] = {g.pos[0] - c.pos[0], g.pos[1] - c.pos[1], g.pos[2] - c.pos[2]};
+      const float x = d[0] * r[0] + d[1] * r[1] + d[2] * r[2];
+      const float y = d[0] * u[0] + d[1] * u[1] + d[2] * u[2];
+      const float z = d[0] * f[0] + d[1] * f[1] + d[2] * f[2];
+      visible = z > near - margin && z < far + margin && outside(x, z, right, 1) < margin &&
+                outside(x, z, left, -1) < margin && outside(y, z, top, 1) < margin && outside(y, z, bottom, -1) < margin;
+    }
+    if (visible) scene_.geoms[kept++] = g;
+  }
+  scene_.ngeom = kept;
 }
 
 void OffscreenRenderer::ReadBack(const mjrRect& rect, cv::Mat* bgr) {

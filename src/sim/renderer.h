@@ -20,6 +20,16 @@ struct RenderSettings {
   bool shadows = false;      // about 2.3x slower in software (notes/mujoco-2.2.2.md §3)
   bool reflections = false;
   int multisamples = 0;      // MSAA costs about 1.8x and the eyes do not need it
+  // Geoms whose bounding sphere lies outside a camera's view are not sent to GL. The image is
+  // the same pixel for pixel; without it every geom of the head is transformed and lit for
+  // each eye although the eye cameras see almost none of them. Off with shadows or reflections
+  // (a geom out of view can cast a shadow or a reflection into it).
+  bool frustum_culling = true;
+  // Planes (the floor) are drawn as a grid of quads with per-vertex lighting; MuJoCo makes
+  // the quads 2 x the plane's third size (0.1 m in models/mexi.xml: 62 x 62 quads, most of
+  // the vertex work of a frame). The grid spacing is raised to at least this (0: the model's).
+  // 0.5 m changes pixel values by at most 7 of 255 in the lighting gradient.
+  double plane_grid_m = 0.5;
 };
 
 class OffscreenRenderer {
@@ -42,9 +52,12 @@ class OffscreenRenderer {
 
   const RenderSettings& settings() const { return settings_; }
   const std::string& gl_renderer() const { return gl_renderer_; }
+  /// Geoms sent to GL by the last render (after frustum culling).
+  int geoms_drawn() const { return scene_.ngeom; }
 
  private:
   void Render(const mjData* data, int camera_id, const mjrRect& viewport);
+  void CullOutsideView(const mjrRect& viewport);
   void ReadBack(const mjrRect& rect, cv::Mat* bgr);
 
   const mjModel* model_;

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <numbers>
+#include <vector>
 #include <opencv2/imgproc.hpp>
 
 #include "sim/ground_truth.h"
@@ -156,6 +157,85 @@ TEST(RendererTest, LedLevelsChangeTheRenderedBrows) {
   // the front camera looks at the head: the head's left brow is on the image's right half
   EXPECT_GT(left.x, off.cols / 2 - 40);
   EXPECT_LT(both.y, off.rows / 2) << "the brows are in the upper half of the face view";
+}
+
+// both eyes and the outside view, in three poses of the eyes
+std::vector<cv::Mat> RenderPoses(testing::SceneFixture& f, const RenderSettings& settings, int* geoms_drawn) {
+  OffscreenRenderer renderer(f.world->model(), settings);
+  std::vector<cv::Mat> images;
+  *geoms_drawn = 0;
+  for (const double pan : {0.0, 0.45, -0.45}) {
+    f.world->SetServoTarget(Index(Servo::kEyeLeftPan), pan);
+    f.world->SetServoTarget(Index(Servo::kEyeRightPan), -pan);
+    f.world->Step(400);
+    cv::Mat left, right, view;
+    renderer.RenderEyes(f.world->data(), f.world->eye_camera_id(0), f.world->eye_camera_id(1), &left, &right);
+    *geoms_drawn += renderer.geoms_drawn();
+    images.push_back(left.clone());
+    images.push_back(right.clone());
+    renderer.RenderView(f.world->data(), f.world->camera_id("three_quarter"), &view);
+    images.push_back(view.clone());
+  }
+  return images;
+}
+
+constexpr char kCrowd[] = R"(
+duration: 1
+actors:
+  - {name: visitor, type: face, texture: "drawn:alice", path: [{t: 0, pos: [0.9, 0.0, 0.5]}]}
+  - {name: edge, type: face, texture: "drawn:bob", path: [{t: 0, pos: [0.7, 0.42, 0.5]}]}
+  - {name: tux, type: tux, path: [{t: 0, pos: [1.6, -0.6, 0.42]}]}
+  - {name: toy, type: toy, path: [{t: 0, pos: [0.5, -0.3, 0.3]}]}
+  - {name: aside, type: ball, path: [{t: 0, pos: [0.2, 1.2, 0.46]}]}
+  - {name: behind, type: ball, path: [{t: 0, pos: [-1.0, 0.0, 0.46]}]}
+)";
+
+TEST(RendererTest, FrustumCullingLeavesEveryPixelAsItWas) {
+  RenderSettings culled, all;
+  all.frustum_culling = false;
+  int drawn_culled = 0, drawn_all = 0;
+  std::vector<cv::Mat> a, b;
+  {
+    testing::SceneFixture f(kCrowd, "render_cull_on");
+    a = RenderPoses(f, culled, &drawn_culled);
+  }
+  {
+    testing::SceneFixture f(kCrowd, "render_cull_off");
+    b = RenderPoses(f, all, &drawn_all);
+  }
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    cv::Mat diff;
+    cv::absdiff(a[i], b[i], diff);
+    EXPECT_EQ(cv::countNonZero(diff.reshape(1)), 0) << "image " << i << " (eye, eye, view per pose)";
+  }
+  // the eyes see few of the head's own geoms: most are not drawn
+  EXPECT_LT(drawn_culled, drawn_all / 2) << drawn_culled << " of " << drawn_all;
+}
+
+TEST(RendererTest, CoarserFloorGridKeepsTheLook) {
+  RenderSettings coarse, model_grid;
+  model_grid.plane_grid_m = 0;
+  int drawn = 0;
+  std::vector<cv::Mat> a, b;
+  {
+    testing::SceneFixture f(kCrowd, "render_grid_coarse");
+    a = RenderPoses(f, coarse, &drawn);
+  }
+  {
+    testing::SceneFixture f(kCrowd, "render_grid_model");
+    b = RenderPoses(f, model_grid, &drawn);
+  }
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    cv::Mat diff;
+    cv::absdiff(a[i], b[i], diff);
+    double max_diff = 0;
+    cv::minMaxLoc(diff.reshape(1), nullptr, &max_diff);
+    // only the floor's lighting gradient, interpolated over coarser quads
+    EXPECT_LE(max_diff, 12) << "image " << i;
+    EXPECT_LT(cv::mean(diff)[0] + cv::mean(diff)[1] + cv::mean(diff)[2], 3.0) << "image " << i;
+  }
 }
 
 TEST(GroundTruthTest, AnActorBehindAnotherIsNotVisible) {

@@ -1,13 +1,20 @@
-// mexi bench [--json] [--seconds S]: the standard scene (the example session's) headless, three
-// ways in one run: the complete loop, rendering and physics only, physics only; the per-tick
-// cost of every stage; our perception beside Haar on the same frames. docs/performance.md.
+// mexi bench [--json] [--seconds S] [--scenario F] [--config F] [--render KEY=VALUE]...
+//            [--passes full,render,physics] [--no-haar]:
+// the standard scene (the example session's) headless, three ways in one run: the complete
+// loop, rendering and physics only, physics only; the per-tick cost of every stage; our
+// perception beside Haar on the same frames; peak memory; the load average before and after
+// (the machine is shared: figures are comparable only within one run). docs/performance.md.
 
 #include <sys/resource.h>
 
 #include <chrono>
+#include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
 
 #include "app/closed_loop.h"
 #include "app/commands/command.h"
@@ -23,9 +30,59 @@ using Clock = std::chrono::steady_clock;
 
 struct BenchArgs {
   bool json = false;
+  bool no_haar = false;
   double seconds = 20.0;
   std::string scenario, config;
+  std::vector<std::string> render;  // KEY=VALUE overrides of the config's render section
+  std::vector<std::string> passes = {"physics", "render", "full"};
 };
+
+double LoadAverage1() {
+  double load[1] = {0};
+  return getloadavg(load, 1) == 1 ? load[0] : -1.0;
+}
+
+std::string Now() {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M", std::localtime(&t));
+  return buf;
+}
+
+// `mexi bench --render frustum_culling=false`: one render setting changed for this run, so that
+// two settings can be compared on one machine state without editing a config file
+void ApplyRenderOverride(const std::string& kv, RenderSettings* r) {
+  const auto eq = kv.find('=');
+  if (eq == std::string::npos) throw InputError("--render", 0, "expected KEY=VALUE, got '" + kv + "'");
+  const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
+  const auto as_bool = [&] {
+    if (value == "true" || value == "1") return true;
+    if (value == "false" || value == "0") return false;
+    throw InputError("--render", 0, key + ": expected true or false, got '" + value + "'");
+  };
+  const auto as_number = [&] {
+    std::istringstream in(value);
+    double v = 0;
+    if (!(in >> v) || !in.eof()) throw InputError("--render", 0, key + ": expected a number, got '" + value + "'");
+    return v;
+  };
+  if (key == "eye_width_px") r->eye_width_px = static_cast<int>(as_number());
+  else if (key == "eye_height_px") r->eye_height_px = static_cast<int>(as_number());
+  else if (key == "multisamples") r->multisamples = static_cast<int>(as_number());
+  else if (key == "shadows") r->shadows = as_bool();
+  else if (key == "reflections") r->reflections = as_bool();
+  else if (key == "frustum_culling") r->frustum_culling = as_bool();
+  else if (key == "plane_grid_m") r->plane_grid_m = as_number();
+  else {
+    throw InputError("--render", 0, "unknown render setting '" + key + "' (eye_width_px, eye_height_px, multisamples, "
+                                    "shadows, reflections, frustum_culling, plane_grid_m)");
+  }
+}
+
+nlohmann::json RenderJson(const RenderSettings& r) {
+  return {{"eye_px", {r.eye_width_px, r.eye_height_px}}, {"multisamples", r.multisamples}, {"shadows", r.shadows},
+          {"reflections", r.reflections}, {"frustum_culling", r.frustum_culling}, {"plane_grid_m", r.plane_grid_m}};
+}
 
 struct Pass {
   double wall_s = 0;
@@ -63,23 +120,43 @@ int Bench(const BenchArgs& a) {
   const std::string path = a.scenario.empty() ? ProjectRoot() + "/scenarios/example_session.yaml" : a.scenario;
   Scenario scenario = LoadScenario(path);
   scenario.expectations.clear();
-  const RunConfig config = a.config.empty() ? DefaultRunConfig() : LoadRunConfig(a.config);
+  RunConfig config = a.config.empty() ? DefaultRunConfig() : LoadRunConfig(a.config);
+  for (const auto& kv : a.render) ApplyRenderOverride(kv, &config.render);
+  const std::set<std::string> passes(a.passes.begin(), a.passes.end());
+  for (const auto& p : passes) {
+    if (p != "full" && p != "render" && p != "physics") {
+      throw InputError("--passes", 0, "unknown pass '" + p + "' (full, render, physics)");
+    }
+  }
   const int ticks = static_cast<int>(std::lround(std::min(a.seconds, scenario.duration_s) * config.tick_rate_hz));
   const std::string out = (std::filesystem::temp_directory_path() / "mexi_bench").string();
   HaarFaceDetector haar;
-  if (!haar.loaded()) throw InputError(kDefaultHaarCascadePath, 0, "cannot load the Haar cascade (Debian's opencv-data)");
+  if (!a.no_haar && !haar.loaded()) {
+    throw InputError(kDefaultHaarCascadePath, 0, "cannot load the Haar cascade (Debian's opencv-data)");
+  }
   std::string renderer;
   const double tick_s = 1.0 / config.tick_rate_hz;
-  const Pass physics = RunPass(scenario, config, out, TickMode::kPhysicsOnly, ticks, nullptr, &renderer);
-  const Pass render = RunPass(scenario, config, out, TickMode::kRenderOnly, ticks, nullptr, &renderer);
-  const Pass full = RunPass(scenario, config, out, TickMode::kFull, ticks, &haar, &renderer);
+  const double load_before = LoadAverage1();
+  const std::string date = Now();
+  Pass physics, render, full;
+  if (passes.count("physics")) physics = RunPass(scenario, config, out, TickMode::kPhysicsOnly, ticks, nullptr, &renderer);
+  if (passes.count("render")) render = RunPass(scenario, config, out, TickMode::kRenderOnly, ticks, nullptr, &renderer);
+  if (passes.count("full")) {
+    full = RunPass(scenario, config, out, TickMode::kFull, ticks, a.no_haar ? nullptr : &haar, &renderer);
+  }
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
 
   nlohmann::json j;
   j["scenario"] = scenario.name;
+  j["actors"] = scenario.actors.size();
   j["simulated_s"] = ticks * tick_s;
   j["eye_px"] = {config.render.eye_width_px, config.render.eye_height_px};
+  j["render_settings"] = RenderJson(config.render);
+  const char* lp_threads = std::getenv("LP_NUM_THREADS");
+  j["lp_num_threads"] = lp_threads ? nlohmann::json(lp_threads) : nlohmann::json(nullptr);
+  j["date"] = date;
+  j["load_average_1min"] = {load_before, LoadAverage1()};  // before and after the passes
   j["rtf_full"] = full.rtf(tick_s);
   j["rtf_render_only"] = render.rtf(tick_s);
   j["rtf_physics_only"] = physics.rtf(tick_s);
@@ -92,7 +169,8 @@ int Bench(const BenchArgs& a) {
                    {"physics", full.ms(full.times.physics_s)}};
   j["perception_ms"] = full.ms(full.times.perception_s);
   j["haar_ms"] = full.ms(full.haar_s);
-  j["perception_speedup_vs_haar"] = full.times.perception_s > 0 ? full.haar_s / full.times.perception_s : 0.0;
+  j["perception_speedup_vs_haar"] =
+      full.times.perception_s > 0 && full.haar_s > 0 ? full.haar_s / full.times.perception_s : 0.0;
   j["behavior_emotion_us"] = 1000.0 * full.ms(full.times.model_s);
   j["peak_rss_mb"] = usage.ru_maxrss / 1024.0;
   j["renderer"] = renderer;
@@ -100,14 +178,18 @@ int Bench(const BenchArgs& a) {
     std::printf("%s\n", j.dump(2).c_str());
     return kExitOk;
   }
-  std::printf("mexi bench: %s, %.0f s simulated, eyes %dx%d, %s\n", scenario.name.c_str(), ticks * tick_s,
-              config.render.eye_width_px, config.render.eye_height_px, renderer.c_str());
+  std::printf("mexi bench: %s (%zu actors), %.0f s simulated, eyes %dx%d, %s\n", scenario.name.c_str(),
+              scenario.actors.size(), ticks * tick_s, config.render.eye_width_px, config.render.eye_height_px,
+              renderer.c_str());
+  std::printf("  %s, load average %.2f before, %.2f after%s%s\n", date.c_str(), load_before,
+              j["load_average_1min"][1].get<double>(), lp_threads ? ", LP_NUM_THREADS=" : "", lp_threads ? lp_threads : "");
   std::printf("  real-time factor   full loop %6.2f   render only %6.2f   physics only %7.1f   (full/render %.2f)\n",
               full.rtf(tick_s), render.rtf(tick_s), physics.rtf(tick_s), j["full_over_render_only"].get<double>());
-  std::printf("  ms per tick        render %.3f   perception %.3f   behaviour+emotion %.4f   firmware %.3f   physics %.3f\n",
+  std::printf("  ms per tick        render %.3f   perception %.3f   behaviour+emotion %.4f   speech %.3f   firmware %.3f"
+              "   physics %.3f\n",
               j["stage_ms"]["render"].get<double>(), j["stage_ms"]["perception"].get<double>(),
-              j["stage_ms"]["behavior_emotion"].get<double>(), j["stage_ms"]["firmware"].get<double>(),
-              j["stage_ms"]["physics"].get<double>());
+              j["stage_ms"]["behavior_emotion"].get<double>(), j["stage_ms"]["speech"].get<double>(),
+              j["stage_ms"]["firmware"].get<double>(), j["stage_ms"]["physics"].get<double>());
   std::printf("  perception (both eyes) %.3f ms   Haar (one eye) %.3f ms   (%.1fx)\n", j["perception_ms"].get<double>(),
               j["haar_ms"].get<double>(), j["perception_speedup_vs_haar"].get<double>());
   std::printf("  peak memory %.0f MB\n", j["peak_rss_mb"].get<double>());
@@ -122,6 +204,10 @@ Command AddBenchCommand(CLI::App& mexi) {
   c->add_option("--seconds", args->seconds, "simulated seconds per pass (default 20)")->check(CLI::Range(0.2, 3600.0));
   c->add_option("--scenario", args->scenario, "another scene (default scenarios/example_session.yaml)");
   c->add_option("--config", args->config, "run settings, e.g. another eye resolution");
+  c->add_option("--render", args->render,
+                "KEY=VALUE: change one render setting for this run (repeatable), e.g. frustum_culling=false");
+  c->add_option("--passes", args->passes, "which passes: full, render, physics (default all three)")->delimiter(',');
+  c->add_flag("--no-haar", args->no_haar, "skip the Haar comparison (long runs)");
   return {c, [args] { return Bench(*args); }};
 }
 
