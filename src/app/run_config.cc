@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <utility>
 
 #include "common/yaml_fields.h"
 
@@ -39,33 +40,27 @@ RunConfig LoadRunConfig(const std::string& path) {
                                           "perception_config", "behavior_config", "emotion_config",
                                           "speech_config", "speech"});
   RunConfig c;
-  const auto file = [&](const char* key, std::string* v) {
-    if (auto n = y::Field(root, key); n.IsDefined()) *v = y::String(path, n, key);
-  };
-  file("servo_config", &c.servo_config);
-  file("perception_config", &c.perception_config);
-  file("behavior_config", &c.behavior_config);
-  file("emotion_config", &c.emotion_config);
-  file("speech_config", &c.speech_config);
-  if (auto n = y::Field(root, "speech"); n.IsDefined()) c.speech = y::Bool(path, n, "speech");
+  for (auto [key, value] : {std::pair{"servo_config", &c.servo_config}, {"perception_config", &c.perception_config},
+                            {"behavior_config", &c.behavior_config}, {"emotion_config", &c.emotion_config},
+                            {"speech_config", &c.speech_config}}) {
+    y::Get(path, root, key, value);
+  }
+  y::Get(path, root, "speech", &c.speech);
   MakeAbsolute(&c);
-  if (auto n = y::Field(root, "tick_rate_hz"); n.IsDefined()) c.tick_rate_hz = y::NumberIn(path, n, "tick_rate_hz", 1, 1000);
-  if (auto n = y::Field(root, "pwm_frame_s"); n.IsDefined()) c.pwm_frame_s = y::NumberIn(path, n, "pwm_frame_s", 0.002, 0.1);
-  if (auto n = y::Field(root, "video_camera"); n.IsDefined()) c.video_camera = y::String(path, n, "video_camera");
+  y::Get(path, root, "tick_rate_hz", &c.tick_rate_hz, 1, 1000);
+  y::Get(path, root, "pwm_frame_s", &c.pwm_frame_s, 0.002, 0.1);
+  y::Get(path, root, "video_camera", &c.video_camera);
   if (auto r = y::Field(root, "render"); r.IsDefined()) {
     y::CheckKeys(path, r, "render", {"eye_width_px", "eye_height_px", "view_width_px", "view_height_px", "shadows",
                                      "reflections", "multisamples"});
     auto& s = c.render;
-    const auto size = [&](const char* key, int* v) {
-      if (auto n = y::Field(r, key); n.IsDefined()) *v = static_cast<int>(y::Integer(path, n, key, 16, 4096));
-    };
-    size("eye_width_px", &s.eye_width_px);
-    size("eye_height_px", &s.eye_height_px);
-    size("view_width_px", &s.view_width_px);
-    size("view_height_px", &s.view_height_px);
-    if (auto n = y::Field(r, "shadows"); n.IsDefined()) s.shadows = y::Bool(path, n, "shadows");
-    if (auto n = y::Field(r, "reflections"); n.IsDefined()) s.reflections = y::Bool(path, n, "reflections");
-    if (auto n = y::Field(r, "multisamples"); n.IsDefined()) s.multisamples = static_cast<int>(y::Integer(path, n, "multisamples", 0, 16));
+    for (auto [key, value] : {std::pair{"eye_width_px", &s.eye_width_px}, {"eye_height_px", &s.eye_height_px},
+                              {"view_width_px", &s.view_width_px}, {"view_height_px", &s.view_height_px}}) {
+      y::Get(path, r, key, value, 16, 4096);
+    }
+    y::Get(path, r, "shadows", &s.shadows);
+    y::Get(path, r, "reflections", &s.reflections);
+    y::Get(path, r, "multisamples", &s.multisamples, 0, 16);
   }
   // the PWM frames must tile a tick, so that every tick sees the same number of them
   const double frames = 1.0 / (c.tick_rate_hz * c.pwm_frame_s);

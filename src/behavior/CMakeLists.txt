@@ -3,7 +3,6 @@ mexi_add_library(mexi_behavior
     accumulator.cc
     behavior_factory.cc
     behavior_system.cc
-    yaml_config.cc
     behaviors/avoid_tux.cc
     behaviors/expression_behavior.cc
     behaviors/follow_face.cc

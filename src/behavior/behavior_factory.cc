@@ -24,8 +24,7 @@ std::unique_ptr<Behavior> BehaviorFactory::Create(const BehaviorSpec& spec) cons
   if (it == creators_.end()) {
     std::string known;
     for (const auto& [name, creator] : creators_) known += (known.empty() ? "" : ", ") + name;
-    FailAt(spec.source, spec.node,
-           fmt::format("unknown behaviour type '{}' (known: {})", spec.type, known));
+    yaml::Fail(spec.file, spec.node, fmt::format("unknown behaviour type '{}' (known: {})", spec.type, known));
   }
   return it->second(spec);
 }
@@ -46,57 +45,34 @@ BehaviorFactory MakeDefaultBehaviorFactory() {
 }
 
 void CheckBehaviorKeys(const BehaviorSpec& spec, std::initializer_list<std::string_view> own) {
-  if (!spec.node.IsMap()) FailAt(spec.source, spec.node, "a behaviour entry must be a map");
-  for (const auto& kv : spec.node) {
-    const std::string key = kv.first.as<std::string>();
-    bool known = false;
-    for (std::string_view k : BehaviorSpec::kCommonKeys) known = known || k == key;
-    for (std::string_view k : own) known = known || k == key;
-    if (!known) {
-      FailAt(spec.source, kv.first,
-             fmt::format("unknown key '{}' for behaviour {} (type {})", key, spec.name, spec.type));
-    }
-  }
+  yaml::CheckKeys(spec.file, spec.node, fmt::format("behaviour {} (type {})", spec.name, spec.type),
+                  BehaviorSpec::kCommonKeys, std::span<const std::string_view>(own.begin(), own.size()));
 }
 
 VoteMode ReadVoteMode(const BehaviorSpec& spec, const char* key, VoteMode fallback) {
-  const YAML::Node node = spec.node[key];
-  if (!node) return fallback;
-  if (!node.IsScalar()) FailAt(spec.source, node, fmt::format("'{}' must be a string", key));
-  const std::string text = node.as<std::string>();
+  std::string text;
+  if (!yaml::Get(spec.file, spec.node, key, &text)) return fallback;
   if (text == "cooperative") return VoteMode::kCooperative;
   if (text == "competitive") return VoteMode::kCompetitive;
-  FailAt(spec.source, node,
-         fmt::format("'{}' must be cooperative or competitive, not '{}'", key, text));
+  yaml::Fail(spec.file, spec.node[key], fmt::format("{}: '{}' is neither cooperative nor competitive", key, text));
 }
 
-std::size_t ReadServo(const YamlSource& src, const YAML::Node& node) {
-  if (!node.IsScalar()) FailAt(src, node, "a servo name must be a string");
-  const std::string name = node.as<std::string>();
+std::size_t ReadServo(const std::string& file, const YAML::Node& node) {
+  const std::string name = yaml::String(file, node, "a servo name");
   const auto index = ServoIndex(name);
-  if (!index) FailAt(src, node, fmt::format("unknown servo '{}'", name));
+  if (!index) yaml::Fail(file, node, fmt::format("unknown servo '{}'", name));
   return *index;
 }
 
 LedLevels ReadLedLevels(const BehaviorSpec& spec, const char* key) {
   LedLevels levels{};
-  const YAML::Node node = spec.node[key];
-  if (!node) return levels;
+  const YAML::Node node = yaml::Field(spec.node, key);
+  if (!node.IsDefined()) return levels;
   if (!node.IsSequence() || node.size() != kLedBlockCount) {
-    FailAt(spec.source, node,
-           fmt::format("'{}' must list {} LED levels (left brow inner..outer, then right)", key,
-                       kLedBlockCount));
+    yaml::Fail(spec.file, node, fmt::format("{}: expected {} LED levels 0..255 (left brow inner..outer, then right)",
+                                            key, kLedBlockCount));
   }
-  for (std::size_t i = 0; i < kLedBlockCount; ++i) {
-    int level = -1;
-    try {
-      level = node[i].as<int>();
-    } catch (const YAML::Exception&) {
-    }
-    if (level < 0 || level > 255) FailAt(spec.source, node[i], "an LED level must be 0..255");
-    levels[i] = static_cast<std::uint8_t>(level);
-  }
-  return levels;
+  return yaml::Vector<LedLevels>(spec.file, node, key, kLedBlockCount, 0, 255);
 }
 
 }  // namespace mexi

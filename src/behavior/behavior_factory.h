@@ -13,7 +13,7 @@
 #include <string_view>
 
 #include "behavior/behavior.h"
-#include "behavior/yaml_config.h"
+#include "common/yaml_fields.h"
 
 namespace mexi {
 
@@ -22,8 +22,8 @@ struct BehaviorSpec {
   std::string name;     // instance name (trace, Emotion Engine)
   std::string type;     // registered class; defaults to name
   double gain = 1.0;    // initial gain g[b]
-  YAML::Node node;      // the whole entry; the behaviour reads its own keys
-  YamlSource source;
+  YAML::Node node;      // the whole entry; the behaviour reads its own keys (common/yaml_fields.h)
+  std::string file;     // the config file, for errors
 
   /// Keys every entry may carry besides the behaviour's own.
   static constexpr std::string_view kCommonKeys[] = {"name", "type", "gain"};
@@ -56,14 +56,14 @@ BehaviorFactory MakeDefaultBehaviorFactory();
 
 // helpers for behaviour constructors
 
-/// Throws unless every key of spec.node is a common key or in `own`.
+/// Throws unless spec.node is a map and every key is a common key or in `own`.
 void CheckBehaviorKeys(const BehaviorSpec& spec, std::initializer_list<std::string_view> own);
 
 /// Reads spec.node[key] as "cooperative" | "competitive", or `fallback`.
 VoteMode ReadVoteMode(const BehaviorSpec& spec, const char* key, VoteMode fallback);
 
 /// Resolves a servo name (SPEC §2) at `node`.
-std::size_t ReadServo(const YamlSource& src, const YAML::Node& node);
+std::size_t ReadServo(const std::string& file, const YAML::Node& node);
 
 /// Reads spec.node[key] as kLedBlockCount levels in 0..255, or all zero when absent.
 LedLevels ReadLedLevels(const BehaviorSpec& spec, const char* key);

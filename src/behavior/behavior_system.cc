@@ -8,25 +8,22 @@
 
 namespace mexi {
 
-BehaviorSystemConfig ParseBehaviorSystemConfig(const YAML::Node& root, const YamlSource& source) {
-  if (!root || !root.IsMap()) throw InputError(source.file, 0, "expected a map with 'behaviors'");
-  CheckMapKeys(source, root, "behavior config", {"behaviors"});
-  const YAML::Node list = root["behaviors"];
-  if (!list || !list.IsSequence() || list.size() == 0) {
-    FailAt(source, list ? list : root, "'behaviors' must be a non-empty list");
-  }
+BehaviorSystemConfig ParseBehaviorSystemConfig(const YAML::Node& root, const std::string& file) {
+  yaml::CheckKeys(file, root, "behavior config", {"behaviors"});
+  const YAML::Node list = yaml::List(file, yaml::Require(file, root, "behaviors", "behavior config"), "behaviors", 1);
   BehaviorSystemConfig config;
   for (const auto& entry : list) {
-    if (!entry.IsMap()) FailAt(source, entry, "a behaviour entry must be a map");
+    if (!entry.IsMap()) yaml::Fail(file, entry, "behaviors: an entry must be a mapping (key: value)");
     BehaviorSpec spec;
-    spec.source = source;
+    spec.file = file;
     spec.node = static_cast<const YAML::Node&>(entry);
-    spec.name = ReadRequiredString(source, entry, "name");
-    spec.type = ReadString(source, entry, "type", spec.name);
-    spec.gain = ReadDouble(source, entry, "gain", 1.0, 0.0, 1.0);
+    spec.name = yaml::String(file, yaml::Require(file, entry, "name", "a behaviour"), "name");
+    spec.type = spec.name;
+    yaml::Get(file, entry, "type", &spec.type);
+    yaml::Get(file, entry, "gain", &spec.gain, 0.0, 1.0);
     for (const auto& other : config.behaviors) {
       if (other.name == spec.name) {
-        FailAt(source, entry["name"], fmt::format("behaviour '{}' is listed twice", spec.name));
+        yaml::Fail(file, entry["name"], fmt::format("behaviour '{}' is listed twice", spec.name));
       }
     }
     config.behaviors.push_back(std::move(spec));
@@ -35,14 +32,14 @@ BehaviorSystemConfig ParseBehaviorSystemConfig(const YAML::Node& root, const Yam
 }
 
 BehaviorSystemConfig LoadBehaviorSystemConfig(const std::string& path) {
-  return ParseBehaviorSystemConfig(LoadYamlFile(path), YamlSource{path});
+  return ParseBehaviorSystemConfig(yaml::LoadFile(path), path);
 }
 
 BehaviorSystem::BehaviorSystem(const BehaviorSystemConfig& config, const BehaviorFactory& factory)
     : outputs_(config.behaviors.size()), accumulator_(config.behaviors.size()) {
   for (const BehaviorSpec& spec : config.behaviors) {
     if (!factory.Has(spec.type)) {
-      FailAt(spec.source, spec.node, fmt::format("unknown behaviour type '{}'", spec.type));
+      yaml::Fail(spec.file, spec.node, fmt::format("unknown behaviour type '{}'", spec.type));
     }
     behaviors_.push_back(factory.Create(spec));
     gains_.push_back(spec.gain);

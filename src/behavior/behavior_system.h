@@ -21,7 +21,7 @@ struct BehaviorSystemConfig {
 };
 
 /// Parses the root of a behavior.yaml document. @throws InputError with the line.
-BehaviorSystemConfig ParseBehaviorSystemConfig(const YAML::Node& root, const YamlSource& source);
+BehaviorSystemConfig ParseBehaviorSystemConfig(const YAML::Node& root, const std::string& file);
 /// Loads and parses a behavior.yaml file. @throws InputError.
 BehaviorSystemConfig LoadBehaviorSystemConfig(const std::string& path);
 

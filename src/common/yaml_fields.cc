@@ -2,43 +2,79 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <limits>
 #include <sstream>
 
 namespace mexi::yaml {
 
+int LineOf(const YAML::Node& node) {
+  if (!node.IsDefined()) return 0;
+  return node.Mark().line >= 0 ? node.Mark().line + 1 : 0;
+}
+
+void Fail(const std::string& file, const YAML::Node& node, const std::string& what) {
+  throw InputError(file, LineOf(node), what);
+}
+
 void CheckKeys(const std::string& file, const YAML::Node& map, std::string_view where,
-               std::initializer_list<std::string_view> allowed) {
+               std::span<const std::string_view> allowed, std::span<const std::string_view> more) {
   if (!map.IsMap()) Fail(file, map, fmt::format("{}: expected a mapping (key: value)", where));
   for (const auto& kv : map) {
     if (!kv.first.IsScalar()) Fail(file, kv.first, fmt::format("{}: a key must be a plain name", where));
-    const auto key = kv.first.Scalar();
+    const std::string& key = kv.first.Scalar();
     bool ok = false;
     for (auto a : allowed) ok = ok || a == key;
+    for (auto a : more) ok = ok || a == key;
     if (!ok) {
       std::string list;
       for (auto a : allowed) list += fmt::format("{}{}", list.empty() ? "" : ", ", a);
+      for (auto a : more) list += fmt::format("{}{}", list.empty() ? "" : ", ", a);
       Fail(file, kv.first, fmt::format("{}: unknown field '{}' (expected one of: {})", where, key, list));
     }
   }
 }
 
+void CheckKeys(const std::string& file, const YAML::Node& map, std::string_view where,
+               std::initializer_list<std::string_view> allowed) {
+  CheckKeys(file, map, where, std::span<const std::string_view>(allowed.begin(), allowed.size()));
+}
+
+YAML::Node Field(const YAML::Node& map, std::string_view key) {
+  if (!map.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+  return map[std::string(key)];
+}
+
 YAML::Node Require(const std::string& file, const YAML::Node& map, std::string_view key,
                    std::string_view where) {
+  if (!map.IsMap()) Fail(file, map, fmt::format("{}: expected a mapping (key: value)", where));
   YAML::Node n = map[std::string(key)];
   if (!n.IsDefined() || n.IsNull()) Fail(file, map, fmt::format("{}: missing field '{}'", where, key));
   return n;
 }
 
+YAML::Node List(const std::string& file, const YAML::Node& node, std::string_view what,
+                std::size_t min_size) {
+  if (!node.IsSequence() || node.size() < min_size) {
+    Fail(file, node, min_size == 0 ? fmt::format("{}: expected a list", what)
+                     : min_size == 1 ? fmt::format("{}: expected a non-empty list", what)
+                                     : fmt::format("{}: expected a list of at least {} entries", what, min_size));
+  }
+  return node;
+}
+
 double Number(const std::string& file, const YAML::Node& node, std::string_view what) {
   if (!node.IsScalar()) Fail(file, node, fmt::format("{}: expected a number", what));
   double v = 0.0;
-  try {
-    v = node.as<double>();
-  } catch (const YAML::Exception&) {
-    Fail(file, node, fmt::format("{}: '{}' is not a number", what, node.Scalar()));
+  if (!YAML::convert<double>::decode(node, v)) {
+    // a number too large for a double (1e400), or C's nan and inf: numbers, not finite ones
+    const std::string& s = node.Scalar();
+    char* end = nullptr;
+    const double d = std::strtod(s.c_str(), &end);
+    const bool non_finite = !s.empty() && end == s.c_str() + s.size() && !std::isfinite(d);
+    Fail(file, node, fmt::format("{}: '{}' is not a {}number", what, s, non_finite ? "finite " : ""));
   }
   if (!std::isfinite(v)) Fail(file, node, fmt::format("{}: '{}' is not a finite number", what, node.Scalar()));
   return v;
@@ -55,9 +91,7 @@ long long Integer(const std::string& file, const YAML::Node& node, std::string_v
                   long long lo, long long hi) {
   if (!node.IsScalar()) Fail(file, node, fmt::format("{}: expected an integer", what));
   long long v = 0;
-  try {
-    v = node.as<long long>();
-  } catch (const YAML::Exception&) {
+  if (!YAML::convert<long long>::decode(node, v)) {
     Fail(file, node, fmt::format("{}: '{}' is not an integer", what, node.Scalar()));
   }
   if (v < lo || v > hi) Fail(file, node, fmt::format("{}: {} is outside [{}, {}]", what, v, lo, hi));
@@ -71,11 +105,51 @@ std::string String(const std::string& file, const YAML::Node& node, std::string_
 
 bool Bool(const std::string& file, const YAML::Node& node, std::string_view what) {
   if (!node.IsScalar()) Fail(file, node, fmt::format("{}: expected true or false", what));
-  try {
-    return node.as<bool>();
-  } catch (const YAML::Exception&) {
+  bool v = false;
+  if (!YAML::convert<bool>::decode(node, v)) {
     Fail(file, node, fmt::format("{}: '{}' is not true or false", what, node.Scalar()));
   }
+  return v;
+}
+
+std::vector<std::string> Strings(const std::string& file, const YAML::Node& node, std::string_view what) {
+  if (!node.IsSequence()) Fail(file, node, fmt::format("{}: expected a list of names", what));
+  std::vector<std::string> names;
+  for (const auto& n : node) {
+    if (!n.IsScalar()) Fail(file, n, fmt::format("{}: expected a list of names", what));
+    names.push_back(n.Scalar());
+  }
+  return names;
+}
+
+bool Get(const std::string& file, const YAML::Node& map, std::string_view key, double* value, double lo,
+         double hi) {
+  const YAML::Node n = Field(map, key);
+  if (!n.IsDefined()) return false;
+  *value = NumberIn(file, n, key, lo, hi);
+  return true;
+}
+
+bool Get(const std::string& file, const YAML::Node& map, std::string_view key, int* value, long long lo,
+         long long hi) {
+  const YAML::Node n = Field(map, key);
+  if (!n.IsDefined()) return false;
+  *value = static_cast<int>(Integer(file, n, key, lo, hi));
+  return true;
+}
+
+bool Get(const std::string& file, const YAML::Node& map, std::string_view key, bool* value) {
+  const YAML::Node n = Field(map, key);
+  if (!n.IsDefined()) return false;
+  *value = Bool(file, n, key);
+  return true;
+}
+
+bool Get(const std::string& file, const YAML::Node& map, std::string_view key, std::string* value) {
+  const YAML::Node n = Field(map, key);
+  if (!n.IsDefined()) return false;
+  *value = String(file, n, key);
+  return true;
 }
 
 YAML::Node LoadText(const std::string& text, const std::string& file) {

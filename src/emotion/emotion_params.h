@@ -9,7 +9,6 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "behavior/yaml_config.h"
 #include "perception/percept.h"
 
 namespace mexi {
@@ -97,7 +96,7 @@ struct EmotionParams {
 };
 
 /// Parses the root of an emotion.yaml document. @throws InputError with the line.
-EmotionParams ParseEmotionParams(const YAML::Node& root, const YamlSource& source);
+EmotionParams ParseEmotionParams(const YAML::Node& root, const std::string& file);
 /// Loads and parses an emotion.yaml file. @throws InputError.
 EmotionParams LoadEmotionParams(const std::string& path);
 

@@ -2,145 +2,92 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
+#include <limits>
 #include <optional>
 #include <set>
-#include <sstream>
 
 #include <fmt/format.h>
-#include <yaml-cpp/yaml.h>
 
-#include "common/input_error.h"
+#include "common/yaml_fields.h"
 
 namespace mexi {
 
 namespace {
 
+namespace y = mexi::yaml;
+
 // Maestro targets are 14-bit qus: 0.25 .. 4095.75 us; 0 means "off"
 constexpr double kMaxPulseUs = 4095.0;
 
-int Line(const YAML::Node& node) { return node.Mark().line >= 0 ? node.Mark().line + 1 : 0; }
-
-class Reader {
- public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
-
-  [[noreturn]] void Fail(const YAML::Node& node, const std::string& what) const {
-    throw InputError(file_, Line(node), what);
-  }
-
-  YAML::Node Required(const YAML::Node& map, const char* key) const {
-    const YAML::Node v = map[key];
-    if (!v) Fail(map, fmt::format("missing '{}'", key));
-    return v;
-  }
-
-  double Number(const YAML::Node& map, const char* key) const {
-    const YAML::Node v = Required(map, key);
-    double out = 0.0;
-    if (!v.IsScalar() || !YAML::convert<double>::decode(v, out) || !std::isfinite(out)) {
-      Fail(v, fmt::format("'{}' must be a number", key));
-    }
-    return out;
-  }
-
-  int Integer(const YAML::Node& map, const char* key) const {
-    const YAML::Node v = Required(map, key);
-    int out = 0;
-    if (!v.IsScalar() || !YAML::convert<int>::decode(v, out)) {
-      Fail(v, fmt::format("'{}' must be an integer", key));
-    }
-    return out;
-  }
-
-  std::string String(const YAML::Node& map, const char* key) const {
-    const YAML::Node v = Required(map, key);
-    if (!v.IsScalar()) Fail(v, fmt::format("'{}' must be a string", key));
-    return v.Scalar();
-  }
-
-  std::size_t ServoName(const YAML::Node& map, const char* key) const {
-    const std::string name = String(map, key);
-    const std::optional<std::size_t> index = ServoIndex(name);
-    if (!index) Fail(map[key], fmt::format("unknown servo '{}'", name));
-    return *index;
-  }
-
- private:
-  std::string file_;
-};
+std::size_t ServoName(const std::string& file, const YAML::Node& map, const char* key, std::string_view where) {
+  const YAML::Node n = y::Require(file, map, key, where);
+  const std::string name = y::String(file, n, key);
+  const std::optional<std::size_t> index = ServoIndex(name);
+  if (!index) y::Fail(file, n, fmt::format("unknown servo '{}'", name));
+  return *index;
+}
 
 }  // namespace
 
 ServoCalibration ServoCalibration::LoadFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, 0, "cannot open the servo calibration file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return LoadString(text.str(), path);
+  return LoadString(y::ReadTextFile(path), path);
 }
 
 ServoCalibration ServoCalibration::LoadString(const std::string& yaml, const std::string& file) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml);
-  } catch (const YAML::Exception& e) {
-    throw InputError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, e.msg);
-  }
-  const Reader r(file);
-  if (!root.IsMap()) r.Fail(root, "expected a map with 'rad_per_us' and 'servos'");
+  const YAML::Node root = y::LoadText(yaml, file);
+  y::CheckKeys(file, root, "servo calibration", {"rad_per_us", "servos", "coupled_limits"});
+  const auto number = [&](const YAML::Node& map, const char* key, std::string_view where, double lo, double hi) {
+    return y::NumberIn(file, y::Require(file, map, key, where), key, lo, hi);
+  };
 
   ServoCalibration cal;
-  cal.rad_per_us_ = r.Number(root, "rad_per_us");
-  if (cal.rad_per_us_ <= 0.0) r.Fail(root["rad_per_us"], "'rad_per_us' must be positive");
+  cal.rad_per_us_ = number(root, "rad_per_us", "servo calibration", 1e-6, 1.0);
 
-  const YAML::Node servos = r.Required(root, "servos");
-  if (!servos.IsSequence()) r.Fail(servos, "'servos' must be a list");
+  const YAML::Node servos = y::List(file, y::Require(file, root, "servos", "servo calibration"), "servos");
   std::array<bool, kServoCount> seen{};
   std::set<int> channels;
   for (const YAML::Node& s : servos) {
-    if (!s.IsMap()) r.Fail(s, "each servo must be a map");
-    const std::size_t index = r.ServoName(s, "name");
-    if (seen[index]) r.Fail(s, fmt::format("servo '{}' is listed twice", kServoNames[index]));
+    y::CheckKeys(file, s, "servo", {"name", "channel", "min_us", "max_us", "home_us", "direction"});
+    const std::size_t index = ServoName(file, s, "name", "servo");
+    if (seen[index]) y::Fail(file, s, fmt::format("servo '{}' is listed twice", kServoNames[index]));
     seen[index] = true;
     ServoChannelCalibration c;
     c.name = std::string(kServoNames[index]);
-    c.channel = r.Integer(s, "channel");
-    if (c.channel < 0 || c.channel >= static_cast<int>(fw::kMaxChannels)) {
-      r.Fail(s["channel"], fmt::format("channel {} is not 0..{}", c.channel, fw::kMaxChannels - 1));
-    }
+    const std::string where = "servo " + c.name;
+    c.channel = static_cast<int>(
+        y::Integer(file, y::Require(file, s, "channel", where), "channel", 0, fw::kMaxChannels - 1));
     if (!channels.insert(c.channel).second) {
-      r.Fail(s["channel"], fmt::format("channel {} is used twice", c.channel));
+      y::Fail(file, s["channel"], fmt::format("channel {} is used twice", c.channel));
     }
-    c.min_us = r.Number(s, "min_us");
-    c.max_us = r.Number(s, "max_us");
-    c.home_us = r.Number(s, "home_us");
-    if (!(c.min_us >= 1.0 && c.min_us <= c.home_us && c.home_us <= c.max_us &&
-          c.max_us <= kMaxPulseUs)) {
-      r.Fail(s, fmt::format("servo '{}' needs 1 <= min_us <= home_us <= max_us <= {}", c.name,
-                            kMaxPulseUs));
+    c.min_us = number(s, "min_us", where, 1.0, kMaxPulseUs);
+    c.max_us = number(s, "max_us", where, 1.0, kMaxPulseUs);
+    c.home_us = number(s, "home_us", where, 1.0, kMaxPulseUs);
+    if (!(c.min_us <= c.home_us && c.home_us <= c.max_us)) {
+      y::Fail(file, s, fmt::format("servo '{}' needs 1 <= min_us <= home_us <= max_us <= {}", c.name, kMaxPulseUs));
     }
-    c.direction = r.Integer(s, "direction");
-    if (c.direction != 1 && c.direction != -1) r.Fail(s["direction"], "'direction' must be 1 or -1");
+    const long long direction = y::Integer(file, y::Require(file, s, "direction", where), "direction",
+                                           std::numeric_limits<long long>::min(),
+                                           std::numeric_limits<long long>::max());
+    if (direction != 1 && direction != -1) y::Fail(file, s["direction"], "'direction' must be 1 or -1");
+    c.direction = static_cast<int>(direction);
     cal.servos_[index] = c;
   }
   for (std::size_t i = 0; i < kServoCount; ++i) {
-    if (!seen[i]) r.Fail(servos, fmt::format("servo '{}' is missing", kServoNames[i]));
+    if (!seen[i]) y::Fail(file, servos, fmt::format("servo '{}' is missing", kServoNames[i]));
   }
 
-  if (const YAML::Node limits = root["coupled_limits"]) {
-    if (!limits.IsSequence()) r.Fail(limits, "'coupled_limits' must be a list");
-    for (const YAML::Node& l : limits) {
-      if (!l.IsMap()) r.Fail(l, "each coupled limit must be a map");
+  if (const YAML::Node limits = y::Field(root, "coupled_limits"); limits.IsDefined()) {
+    for (const YAML::Node& l : y::List(file, limits, "coupled_limits")) {
+      y::CheckKeys(file, l, "coupled limit", {"upper", "lower", "max_lower_minus_upper_rad"});
       CoupledLimitCalibration c;
-      c.upper = r.ServoName(l, "upper");
-      c.lower = r.ServoName(l, "lower");
-      if (c.upper == c.lower) r.Fail(l, "a coupled limit needs two different servos");
-      c.max_lower_minus_upper_rad = r.Number(l, "max_lower_minus_upper_rad");
+      c.upper = ServoName(file, l, "upper", "coupled limit");
+      c.lower = ServoName(file, l, "lower", "coupled limit");
+      if (c.upper == c.lower) y::Fail(file, l, "a coupled limit needs two different servos");
+      c.max_lower_minus_upper_rad = number(l, "max_lower_minus_upper_rad", "coupled limit", -3.2, 3.2);
       cal.coupled_.push_back(c);
     }
     if (cal.coupled_.size() > fw::kMaxCoupledLimits) {
-      r.Fail(limits, fmt::format("at most {} coupled limits", fw::kMaxCoupledLimits));
+      y::Fail(file, limits, fmt::format("at most {} coupled limits", fw::kMaxCoupledLimits));
     }
   }
   return cal;

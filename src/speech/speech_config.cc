@@ -13,6 +13,7 @@ namespace {
 using yaml::CheckKeys;
 using yaml::Fail;
 using yaml::Field;
+using yaml::Get;
 using yaml::Integer;
 using yaml::NumberIn;
 using yaml::Require;
@@ -68,8 +69,7 @@ SpeechConfig::Utterances ReadUtterances(const std::string& file, const YAML::Nod
   if (one) {
     u.texts.push_back(String(file, one, where + ".text"));
   } else {
-    const YAML::Node list = Require(file, n, "texts", where);
-    if (!list.IsSequence() || list.size() == 0) Fail(file, list, where + ".texts: expected a non-empty list");
+    const YAML::Node list = yaml::List(file, Require(file, n, "texts", where), where + ".texts", 1);
     for (const auto& t : list) u.texts.push_back(String(file, t, where + ".texts"));
   }
   for (const auto& t : u.texts) {
@@ -83,21 +83,21 @@ SpeechConfig::Utterances ReadUtterances(const std::string& file, const YAML::Nod
 SpeechConfig Parse(const YAML::Node& root, const std::string& file) {
   CheckKeys(file, root, "speech config", {"enabled", "data_path", "language", "emotions", "mouth", "utterances"});
   SpeechConfig c;
-  if (Field(root, "enabled")) c.enabled = yaml::Bool(file, Field(root, "enabled"), "enabled");
-  if (Field(root, "data_path")) c.data_path = String(file, Field(root, "data_path"), "data_path");
-  const std::string language = Field(root, "language") ? String(file, Field(root, "language"), "language") : "en";
+  Get(file, root, "enabled", &c.enabled);
+  Get(file, root, "data_path", &c.data_path);
+  std::string language = "en";
+  Get(file, root, "language", &language);
 
   const YAML::Node emotions = Require(file, root, "emotions", "speech config");
   if (!emotions.IsMap()) Fail(file, emotions, "emotions: expected a mapping of emotion name to voice");
   for (const auto& kv : emotions) {
-    const std::string name = kv.first.as<std::string>();
+    const std::string name = String(file, kv.first, "emotions: an emotion name");
     c.emotions[name] = ReadEmotionVoice(file, kv.second, name, language);
   }
   if (!c.emotions.contains("neutral")) Fail(file, emotions, "emotions: a 'neutral' voice is required");
   if (Field(root, "mouth")) c.envelope = ReadEnvelope(file, Field(root, "mouth"));
 
-  const YAML::Node list = Require(file, root, "utterances", "speech config");
-  if (!list.IsSequence()) Fail(file, list, "utterances: expected a list");
+  const YAML::Node list = yaml::List(file, Require(file, root, "utterances", "speech config"), "utterances");
   std::set<std::string> seen;
   for (const auto& n : list) {
     SpeechConfig::Utterances u = ReadUtterances(file, n, c);

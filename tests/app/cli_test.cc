@@ -76,6 +76,48 @@ TEST(CliTest, BadRunConfigExitsTwo) {
   EXPECT_NE(r.output.find(config + ":2:"), std::string::npos) << r.output;
 }
 
+// a number that is NaN, infinite or absurd in any config file: exit 2 with the file and line
+struct BadConfigCase {
+  const char* name;
+  const char* key;   // run.yaml key that points at the broken file; "" = run.yaml itself is broken
+  const char* text;  // the broken file
+  int line;
+  const char* field;
+};
+
+class CliBadConfigNumber : public ::testing::TestWithParam<BadConfigCase> {};
+
+TEST_P(CliBadConfigNumber, ExitsTwoNamingFileLineAndField) {
+  const BadConfigCase& c = GetParam();
+  const auto scenario = Write("cli_num.yaml", "duration: 0.2\n");
+  const std::string broken = Write(std::string("cli_num_") + c.name + ".yaml", c.text);
+  const std::string config =
+      *c.key == '\0' ? broken : Write(std::string("cli_num_run_") + c.name + ".yaml", std::string(c.key) + ": " + broken + "\n");
+  const Result r = Mexi("run " + scenario + " --no-speech --config " + config + " --out " +
+                        (fs::temp_directory_path() / "cli_num").string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(broken + ":" + std::to_string(c.line) + ": " + c.field + ": "), std::string::npos)
+      << r.output;
+  EXPECT_TRUE(r.output.find("is not a finite number") != std::string::npos ||
+              r.output.find("is outside") != std::string::npos)
+      << r.output;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Configs, CliBadConfigNumber,
+    ::testing::Values(
+        BadConfigCase{"run_nan", "", "tick_rate_hz: .nan\n", 1, "tick_rate_hz"},
+        BadConfigCase{"run_inf", "", "speech: false\npwm_frame_s: .inf\n", 2, "pwm_frame_s"},
+        BadConfigCase{"run_minus_inf", "", "tick_rate_hz: -.inf\n", 1, "tick_rate_hz"},
+        BadConfigCase{"run_overflow", "", "tick_rate_hz: 1e400\n", 1, "tick_rate_hz"},
+        BadConfigCase{"run_huge", "", "pwm_frame_s: 1e308\n", 1, "pwm_frame_s"},
+        BadConfigCase{"behavior", "behavior_config",
+                      "behaviors:\n  - name: Neutral\n    gain: .nan\n    pose: {mouth_upper_left: 0.1}\n", 3, "gain"},
+        BadConfigCase{"emotion", "emotion_config", "emotions:\n  - name: joy\n    threshold: .inf\n", 3, "threshold"},
+        BadConfigCase{"perception", "perception_config", "camera:\n  fovy_deg: 1e400\n", 2, "fovy_deg"},
+        BadConfigCase{"servos", "servo_config", "rad_per_us: .nan\nservos: []\n", 1, "rad_per_us"}),
+    [](const auto& test) { return std::string(test.param.name); });
+
 }  // namespace
 
 namespace {

@@ -2,13 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include "common/bad_number_cases.h"
 #include "common/input_error.h"
+#include "common/yaml_fields.h"
 
 namespace mexi {
 namespace {
 
 BehaviorSystemConfig Parse(const std::string& text) {
-  return ParseBehaviorSystemConfig(LoadYamlText(text, "test.yaml"), YamlSource{"test.yaml"});
+  return ParseBehaviorSystemConfig(yaml::LoadText(text, "test.yaml"), "test.yaml");
 }
 
 // the line of the InputError thrown by f, or -1
@@ -45,9 +47,9 @@ GTEST_TEST(BehaviorSystem, ErrorsNameTheLine) {
   EXPECT_NE(message.find("gain"), std::string::npos) << message;
   EXPECT_EQ(ErrorLine([] {
               BehaviorSystem(Parse("behaviors:\n  - name: Neutral\n    pose: {mouth_upper_left: 0.1}\n"
-                                   "    voet: 0.3\n"));
+                               "    voet: 0.3\n"));
             }, &message), 4);
-  EXPECT_NE(message.find("unknown key 'voet'"), std::string::npos) << message;
+  EXPECT_NE(message.find("unknown field 'voet'"), std::string::npos) << message;
   EXPECT_EQ(ErrorLine([] {
               BehaviorSystem(Parse("behaviors:\n  - name: Neutral\n    pose: {mouth_middle: 0.1}\n"));
             }, &message), 3);
@@ -57,6 +59,30 @@ GTEST_TEST(BehaviorSystem, ErrorsNameTheLine) {
             }, &message), 3);
   EXPECT_EQ(ErrorLine([] { Parse("behaviours: []\n"); }, &message), 1);
 }
+
+using testing::BadField;
+
+class BadBehaviorNumber : public ::testing::TestWithParam<testing::BadNumberCase> {};
+
+TEST_P(BadBehaviorNumber, IsAnInputErrorNamingFileLineAndField) {
+  testing::ExpectBadNumberRejected([](const std::string& text) { BehaviorSystem dut(Parse(text)); }, "test.yaml",
+                                   GetParam());
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Fields, BadBehaviorNumber,
+    testing::BadNumbers({
+        BadField{"gain", "behaviors:\n  - name: Neutral\n    gain: @\n    pose: {mouth_upper_left: 0.1}\n", 3, "gain"},
+        BadField{"vote", "behaviors:\n  - name: Smile\n    pose: {mouth_upper_left: 0.1}\n    vote: @\n", 4, "vote"},
+        BadField{"pose", "behaviors:\n  - name: Smile\n    pose:\n      mouth_upper_left: @\n", 4,
+                 "pose.mouth_upper_left"},
+        BadField{"leds", "behaviors:\n  - name: Smile\n    pose: {ear_left_tilt: 0}\n    leds: [0, 0, @, 0, 0, 0, 0, 0]\n",
+                     4, "leds"},
+        BadField{"period", "behaviors:\n  - name: LookAround\n    motions:\n"
+                           "      - {servos: [neck_pan], amplitude_rad: 0.5, period_s: @}\n", 4, "period_s"},
+        BadField{"vote_scale", "behaviors:\n  - name: FollowFace\n    vote_scale: @\n", 3, "vote_scale"},
+        BadField{"away", "behaviors:\n  - name: AvoidTux\n    away_rad: @\n", 3, "away_rad"}}),
+    testing::BadNumberCaseName);
 
 GTEST_TEST(BehaviorSystem, TwoInstancesOfOneTypeAndGainClamping) {
   BehaviorSystem dut(Parse(R"(behaviors:

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "common/yaml_fields.h"
+
 namespace mexi {
 namespace {
 
@@ -21,7 +23,7 @@ const std::vector<BehaviorInfo> kBehaviors = {{"LookAround", VoteMode::kCooperat
 // the engine with scripted influences, votes and percepts
 struct Rig {
   explicit Rig(const std::string& yaml)
-      : dut(ParseEmotionParams(LoadYamlText(yaml, "t.yaml"), YamlSource{"t.yaml"}), kBehaviors) {}
+      : dut(ParseEmotionParams(yaml::LoadText(yaml, "t.yaml"), "t.yaml"), kBehaviors) {}
 
   void Step(int ticks = 1) {
     for (int k = 0; k < ticks; ++k) {

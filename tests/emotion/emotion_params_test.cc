@@ -3,14 +3,16 @@
 #include <gtest/gtest.h>
 
 #include "behavior/behavior_system.h"
+#include "common/bad_number_cases.h"
 #include "common/input_error.h"
+#include "common/yaml_fields.h"
 #include "emotion/emotion_engine.h"
 
 namespace mexi {
 namespace {
 
 EmotionParams Parse(const std::string& text) {
-  return ParseEmotionParams(LoadYamlText(text, "emo.yaml"), YamlSource{"emo.yaml"});
+  return ParseEmotionParams(yaml::LoadText(text, "emo.yaml"), "emo.yaml");
 }
 
 const std::vector<BehaviorInfo> kBehaviors = {{"LookAround", VoteMode::kCooperative},
@@ -48,7 +50,7 @@ GTEST_TEST(EmotionParams, ShippedConfigMatchesTheShippedBehaviours) {
 GTEST_TEST(EmotionParams, ParseErrorsNameTheLine) {
   std::string m;
   EXPECT_EQ(ErrorLine([] { Parse("emotions:\n  - {name: joy, treshold: 1}\n"); }, &m), 2);
-  EXPECT_NE(m.find("unknown key 'treshold'"), std::string::npos) << m;
+  EXPECT_NE(m.find("unknown field 'treshold'"), std::string::npos) << m;
   EXPECT_EQ(ErrorLine([] { Parse("emotions:\n  - name: joy\n    threshold: 2\n"); }, &m), 3);
   EXPECT_EQ(ErrorLine([] {
               Parse("emotions: []\ndrives:\n  - {name: c, priority: 1, satisfied_by: [A],\n"
@@ -64,6 +66,32 @@ GTEST_TEST(EmotionParams, ParseErrorsNameTheLine) {
             }, &m), 3);
   EXPECT_EQ(ErrorLine([] { Parse("emotions: []\ndrives: {a: 1}\n"); }, &m), 2);
 }
+
+using testing::BadField;
+
+class BadEmotionNumber : public ::testing::TestWithParam<testing::BadNumberCase> {};
+
+TEST_P(BadEmotionNumber, IsAnInputErrorNamingFileLineAndField) {
+  testing::ExpectBadNumberRejected([](const std::string& text) { Parse(text); }, "emo.yaml", GetParam());
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Fields, BadEmotionNumber,
+    testing::BadNumbers({
+        BadField{"threshold", "emotions:\n  - name: joy\n    threshold: @\n", 3, "threshold"},
+        BadField{"decay", "emotions:\n  - {name: joy, decay_per_s: @}\n", 2, "decay_per_s"},
+        BadField{"priority", "emotions: []\ndrives:\n  - name: c\n    satisfied_by: [A]\n    priority: @\n", 5,
+                 "priority"},
+        BadField{"excitation", "emotions: []\ndrives:\n  - {name: c, priority: 1, satisfied_by: [A],\n"
+                               "     excitation_per_s: @}\n", 4, "excitation_per_s"},
+        BadField{"rate", "emotions: []\nstimuli:\n  - {emotion: joy, on: percept, percept: face, rate_per_s: @}\n", 3,
+                 "rate_per_s"},
+        BadField{"max_distance", "emotions: []\nstimuli:\n  - emotion: anger\n    on: percept\n    percept: face\n"
+                                 "    max_distance_m: @\n    set_to: 1\n", 6, "max_distance_m"},
+        BadField{"link", "emotions: []\ninterdependencies:\n  - {from: joy, to: sadness, rate_per_s: @}\n", 3,
+                 "rate_per_s"},
+        BadField{"dominance", "emotions: []\ndominance:\n  cooperative_influence: @\n", 3, "cooperative_influence"}}),
+    testing::BadNumberCaseName);
 
 GTEST_TEST(EmotionParams, NamesAreResolvedAgainstTheBehaviours) {
   std::string m;

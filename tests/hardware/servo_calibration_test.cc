@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/bad_number_cases.h"
 #include "common/input_error.h"
 #include "hardware/test_calibration.h"
 
@@ -143,9 +144,9 @@ GTEST_TEST(ServoCalibrationTest, BadInputNamesTheLine) {
   ExpectInputError(
       WithLine(tilt, "  - {name: neck_tilt, channel: 1, min_us: abc, max_us: 1700, home_us: 1500, "
                      "direction: 1}"),
-      tilt, "'min_us' must be a number");
+      tilt, "min_us: 'abc' is not a number");
   ExpectInputError(WithLine(tilt, "  - {name: neck_tilt, channel: 1, min_us: 1300}"), tilt,
-                   "missing 'max_us'");
+                   "missing field 'max_us'");
   const int limit = LineOf("upper: mouth_upper_right");
   ExpectInputError(WithLine(limit, "  - {upper: mouth_upper_right, lower: mouth_upper_right, "
                                    "max_lower_minus_upper_rad: 0.15}"),
@@ -153,8 +154,38 @@ GTEST_TEST(ServoCalibrationTest, BadInputNamesTheLine) {
   // yaml syntax errors carry yaml-cpp's line
   ExpectInputError(WithLine(tilt, "  - {name: neck_tilt, channel: [1"), -tilt, "");
   ExpectInputError("rad_per_us: 0.002\nservos: []\n", 2, "servo 'neck_pan' is missing");
-  ExpectInputError("rad_per_us: -1\nservos: []\n", 1, "'rad_per_us' must be positive");
+  ExpectInputError("rad_per_us: -1\nservos: []\n", 1, "rad_per_us: -1 is outside");
 }
+
+using testing::BadField;
+
+// a line of the shipped servos.yaml replaced by BadField::yaml (found by its text up to the
+// first ',' or '@'), with a bad number in place of '@'
+class BadServoNumber : public ::testing::TestWithParam<testing::BadNumberCase> {};
+
+TEST_P(BadServoNumber, IsAnInputErrorNamingFileLineAndField) {
+  const auto& [f, value] = GetParam();
+  const std::string replacement = f.yaml;
+  const int line = LineOf(replacement.substr(0, replacement.find_first_of(",@")));
+  ASSERT_GT(line, 0) << replacement;
+  testing::ExpectBadNumberRejected(
+      [line](const std::string& text) { ServoCalibration::LoadString(WithLine(line, text), "servos.yaml"); },
+      "servos.yaml", {BadField{f.name, f.yaml, line, f.field}, value});
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Fields, BadServoNumber,
+    testing::BadNumbers({
+        BadField{"rad_per_us", "rad_per_us: @", 0, "rad_per_us"},
+        BadField{"min_us", "  - {name: neck_tilt, channel: 1, min_us: @, max_us: 1700, home_us: 1500, direction: 1}",
+                 0, "min_us"},
+        BadField{"home_us", "  - {name: neck_tilt, channel: 1, min_us: 1300, max_us: 1700, home_us: @, direction: 1}",
+                 0, "home_us"},
+        BadField{"channel", "  - {name: neck_tilt, channel: @, min_us: 1300, max_us: 1700, home_us: 1500, direction: 1}",
+                 0, "channel"},
+        BadField{"coupled", "  - {upper: mouth_upper_left,  lower: mouth_lower_left,  max_lower_minus_upper_rad: @}",
+                 0, "max_lower_minus_upper_rad"}}),
+    testing::BadNumberCaseName);
 
 GTEST_TEST(ServoCalibrationTest, MissingFileIsInputError) {
   try {

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "common/bad_number_cases.h"
 #include "common/input_error.h"
 
 namespace mexi {
@@ -167,6 +168,29 @@ INSTANTIATE_TEST_SUITE_P(
       for (auto& ch : n) ch = std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
       return n;
     });
+
+using testing::BadField;
+
+class BadScenarioNumber : public ::testing::TestWithParam<testing::BadNumberCase> {};
+
+TEST_P(BadScenarioNumber, IsAnInputErrorNamingFileLineAndField) {
+  testing::ExpectBadNumberError(ErrorOf(testing::Text(GetParam())), "bad.yaml", GetParam());
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Fields, BadScenarioNumber,
+    testing::BadNumbers({
+        BadField{"duration", "seed: 1\nduration: @\n", 2, "duration"},
+        BadField{"keyframe_t", "duration: 1\nactors:\n  - {name: a, type: ball, path: [{t: @, pos: [1, 0, 0]}]}\n", 3,
+                 "keyframe t"},
+        BadField{"pos", "duration: 1\nactors:\n  - name: a\n    type: ball\n    path:\n      - {t: 0, pos: [1, @, 0]}\n",
+                 6, "keyframe pos"},
+        BadField{"size", "duration: 1\nactors:\n  - {name: a, type: ball, size: @, path: [{t: 0, pos: [1, 0, 0]}]}\n", 3,
+                 "size"},
+        BadField{"loudness", "duration: 1\nsounds:\n  - {t: 1, pos: [1, 0, 0], loudness: @}\n", 3, "loudness"},
+        BadField{"target", "duration: 1\nservo_script:\n  - t: 0\n    targets: {neck_pan: @}\n", 4, "neck_pan"},
+        BadField{"seed", "duration: 1\nseed: @\n", 2, "seed"}}),
+    testing::BadNumberCaseName);
 
 TEST(ScenarioTest, BinaryFileIsAnInputError) {
   const std::string binary("\x7f" "ELF\x02\x01\x00\x00garbage", 14);

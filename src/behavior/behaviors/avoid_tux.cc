@@ -8,17 +8,17 @@ AvoidTux::AvoidTux(const BehaviorSpec& spec) : Behavior(spec.name) {
   CheckBehaviorKeys(spec, {"vote_scale", "min_strength", "away_rad", "eye_avert_rad",
                            "neck_pan_limit_rad", "eye_pan_limit_rad", "neck_velocity_rad_s",
                            "eye_velocity_rad_s", "mode"});
-  const YamlSource& src = spec.source;
+  const std::string& file = spec.file;
   const YAML::Node& n = spec.node;
   Params& p = params_;
-  p.vote_scale = ReadDouble(src, n, "vote_scale", p.vote_scale, 0.0, 100.0);
-  p.min_strength = ReadDouble(src, n, "min_strength", p.min_strength, 0.0, 1.0);
-  p.away_rad = ReadDouble(src, n, "away_rad", p.away_rad, 0.0, 3.2);
-  p.eye_avert_rad = ReadDouble(src, n, "eye_avert_rad", p.eye_avert_rad, 0.0, 3.2);
-  p.neck_pan_limit_rad = ReadDouble(src, n, "neck_pan_limit_rad", p.neck_pan_limit_rad, 0.0, 3.2);
-  p.eye_pan_limit_rad = ReadDouble(src, n, "eye_pan_limit_rad", p.eye_pan_limit_rad, 0.0, 3.2);
-  p.neck_velocity_rad_s = ReadDouble(src, n, "neck_velocity_rad_s", p.neck_velocity_rad_s, 0.0, 100.0);
-  p.eye_velocity_rad_s = ReadDouble(src, n, "eye_velocity_rad_s", p.eye_velocity_rad_s, 0.0, 100.0);
+  yaml::Get(file, n, "vote_scale", &p.vote_scale, 0.0, 100.0);
+  yaml::Get(file, n, "min_strength", &p.min_strength, 0.0, 1.0);
+  yaml::Get(file, n, "away_rad", &p.away_rad, 0.0, 3.2);
+  yaml::Get(file, n, "eye_avert_rad", &p.eye_avert_rad, 0.0, 3.2);
+  yaml::Get(file, n, "neck_pan_limit_rad", &p.neck_pan_limit_rad, 0.0, 3.2);
+  yaml::Get(file, n, "eye_pan_limit_rad", &p.eye_pan_limit_rad, 0.0, 3.2);
+  yaml::Get(file, n, "neck_velocity_rad_s", &p.neck_velocity_rad_s, 0.0, 100.0);
+  yaml::Get(file, n, "eye_velocity_rad_s", &p.eye_velocity_rad_s, 0.0, 100.0);
   p.mode = ReadVoteMode(spec, "mode", p.mode);
 }
 

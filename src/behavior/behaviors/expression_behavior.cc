@@ -9,13 +9,13 @@ void ReadPose(const BehaviorSpec& spec, const char* key, std::array<bool, kServo
               ExpressionParams* p) {
   const YAML::Node node = spec.node[key];
   if (!node) return;
-  if (!node.IsMap()) FailAt(spec.source, node, fmt::format("'{}' must map servo names to angles", key));
+  if (!node.IsMap()) yaml::Fail(spec.file, node, fmt::format("{}: expected a mapping servo_name: angle_rad", key));
   for (const auto& kv : node) {
-    const std::size_t s = ReadServo(spec.source, kv.first);
+    const std::size_t s = ReadServo(spec.file, kv.first);
     if (p->in_pose[s] || p->in_posture[s]) {
-      FailAt(spec.source, kv.first, fmt::format("servo '{}' appears twice in pose/posture", kServoNames[s]));
+      yaml::Fail(spec.file, kv.first, fmt::format("servo '{}' appears twice in pose/posture", kServoNames[s]));
     }
-    p->angle_rad[s] = ReadNodeDouble(spec.source, kv.second, key, -3.2, 3.2);
+    p->angle_rad[s] = yaml::NumberIn(spec.file, kv.second, fmt::format("{}.{}", key, kServoNames[s]), -3.2, 3.2);
     (*in)[s] = true;
   }
 }
@@ -24,12 +24,12 @@ void ReadPose(const BehaviorSpec& spec, const char* key, std::array<bool, kServo
 ExpressionBehavior::ExpressionBehavior(const BehaviorSpec& spec) : Behavior(spec.name) {
   CheckBehaviorKeys(spec, {"vote", "posture_vote", "led_vote", "velocity_rad_s", "mode", "pose",
                            "posture", "leds"});
-  const YamlSource& src = spec.source;
+  const std::string& file = spec.file;
   ExpressionParams& p = params_;
-  p.vote = ReadDouble(src, spec.node, "vote", p.vote, 0.0, 1.0);
-  p.posture_vote = ReadDouble(src, spec.node, "posture_vote", p.posture_vote, 0.0, 1.0);
-  p.led_vote = ReadDouble(src, spec.node, "led_vote", p.led_vote, 0.0, 1.0);
-  p.velocity_rad_s = ReadDouble(src, spec.node, "velocity_rad_s", p.velocity_rad_s, 0.0, 100.0);
+  yaml::Get(file, spec.node, "vote", &p.vote, 0.0, 1.0);
+  yaml::Get(file, spec.node, "posture_vote", &p.posture_vote, 0.0, 1.0);
+  yaml::Get(file, spec.node, "led_vote", &p.led_vote, 0.0, 1.0);
+  yaml::Get(file, spec.node, "velocity_rad_s", &p.velocity_rad_s, 0.0, 100.0);
   p.mode = ReadVoteMode(spec, "mode", p.mode);
   ReadPose(spec, "pose", &p.in_pose, &p);
   ReadPose(spec, "posture", &p.in_posture, &p);

@@ -7,25 +7,21 @@ namespace mexi {
 
 LookAround::LookAround(const BehaviorSpec& spec) : Behavior(spec.name) {
   CheckBehaviorKeys(spec, {"vote", "velocity_rad_s", "mode", "motions"});
-  const YamlSource& src = spec.source;
-  params_.vote = ReadDouble(src, spec.node, "vote", params_.vote, 0.0, 1.0);
-  params_.velocity_rad_s = ReadDouble(src, spec.node, "velocity_rad_s", params_.velocity_rad_s, 0.0, 100.0);
+  const std::string& file = spec.file;
+  yaml::Get(file, spec.node, "vote", &params_.vote, 0.0, 1.0);
+  yaml::Get(file, spec.node, "velocity_rad_s", &params_.velocity_rad_s, 0.0, 100.0);
   params_.mode = ReadVoteMode(spec, "mode", params_.mode);
-  const YAML::Node motions = spec.node["motions"];
-  if (!motions || !motions.IsSequence() || motions.size() == 0) {
-    FailAt(src, motions ? motions : spec.node, "LookAround needs a non-empty 'motions' list");
-  }
+  const YAML::Node motions = yaml::List(file, yaml::Require(file, spec.node, "motions", "LookAround"), "motions", 1);
   for (const auto& m : motions) {
-    CheckMapKeys(src, m, "a LookAround motion", {"servos", "amplitude_rad", "period_s", "phase_rad"});
+    yaml::CheckKeys(file, m, "a LookAround motion", {"servos", "amplitude_rad", "period_s", "phase_rad"});
     Motion motion;
-    const YAML::Node servos = m["servos"];
-    if (!servos || !servos.IsSequence() || servos.size() == 0) {
-      FailAt(src, m, "a motion needs a non-empty 'servos' list");
-    }
-    for (const auto& s : servos) motion.servos.push_back(ReadServo(src, s));
-    motion.amplitude_rad = ReadRequiredDouble(src, m, "amplitude_rad", 0.0, 3.2);
-    motion.period_s = ReadRequiredDouble(src, m, "period_s", 1e-3, 1e6);
-    motion.phase_rad = ReadDouble(src, m, "phase_rad", 0.0, -100.0, 100.0);
+    const YAML::Node servos = yaml::List(file, yaml::Require(file, m, "servos", "a LookAround motion"), "servos", 1);
+    for (const auto& s : servos) motion.servos.push_back(ReadServo(file, s));
+    motion.amplitude_rad = yaml::NumberIn(file, yaml::Require(file, m, "amplitude_rad", "a LookAround motion"),
+                                          "amplitude_rad", 0.0, 3.2);
+    motion.period_s = yaml::NumberIn(file, yaml::Require(file, m, "period_s", "a LookAround motion"), "period_s",
+                                     1e-3, 1e6);
+    yaml::Get(file, m, "phase_rad", &motion.phase_rad, -100.0, 100.0);
     for (std::size_t s : motion.servos) voted_[s] = true;
     params_.motions.push_back(std::move(motion));
   }

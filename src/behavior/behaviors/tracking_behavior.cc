@@ -9,21 +9,21 @@ TrackingParams ReadTrackingParams(const BehaviorSpec& spec, const TrackingParams
                            "eye_pan_gain", "eye_tilt_gain", "neck_velocity_rad_s",
                            "eye_velocity_rad_s", "neck_pan_limit_rad", "neck_tilt_limit_rad",
                            "eye_pan_limit_rad", "eye_tilt_limit_rad", "mode"});
-  const YamlSource& src = spec.source;
+  const std::string& file = spec.file;
   const YAML::Node& n = spec.node;
-  TrackingParams p;
-  p.vote_scale = ReadDouble(src, n, "vote_scale", d.vote_scale, 0.0, 100.0);
-  p.min_strength = ReadDouble(src, n, "min_strength", d.min_strength, 0.0, 1.0);
-  p.neck_pan_gain = ReadDouble(src, n, "neck_pan_gain", d.neck_pan_gain, 0.0, 10.0);
-  p.neck_tilt_gain = ReadDouble(src, n, "neck_tilt_gain", d.neck_tilt_gain, 0.0, 10.0);
-  p.eye_pan_gain = ReadDouble(src, n, "eye_pan_gain", d.eye_pan_gain, 0.0, 10.0);
-  p.eye_tilt_gain = ReadDouble(src, n, "eye_tilt_gain", d.eye_tilt_gain, 0.0, 10.0);
-  p.neck_velocity_rad_s = ReadDouble(src, n, "neck_velocity_rad_s", d.neck_velocity_rad_s, 0.0, 100.0);
-  p.eye_velocity_rad_s = ReadDouble(src, n, "eye_velocity_rad_s", d.eye_velocity_rad_s, 0.0, 100.0);
-  p.neck_pan_limit_rad = ReadDouble(src, n, "neck_pan_limit_rad", d.neck_pan_limit_rad, 0.0, 3.2);
-  p.neck_tilt_limit_rad = ReadDouble(src, n, "neck_tilt_limit_rad", d.neck_tilt_limit_rad, 0.0, 3.2);
-  p.eye_pan_limit_rad = ReadDouble(src, n, "eye_pan_limit_rad", d.eye_pan_limit_rad, 0.0, 3.2);
-  p.eye_tilt_limit_rad = ReadDouble(src, n, "eye_tilt_limit_rad", d.eye_tilt_limit_rad, 0.0, 3.2);
+  TrackingParams p = d;
+  yaml::Get(file, n, "vote_scale", &p.vote_scale, 0.0, 100.0);
+  yaml::Get(file, n, "min_strength", &p.min_strength, 0.0, 1.0);
+  yaml::Get(file, n, "neck_pan_gain", &p.neck_pan_gain, 0.0, 10.0);
+  yaml::Get(file, n, "neck_tilt_gain", &p.neck_tilt_gain, 0.0, 10.0);
+  yaml::Get(file, n, "eye_pan_gain", &p.eye_pan_gain, 0.0, 10.0);
+  yaml::Get(file, n, "eye_tilt_gain", &p.eye_tilt_gain, 0.0, 10.0);
+  yaml::Get(file, n, "neck_velocity_rad_s", &p.neck_velocity_rad_s, 0.0, 100.0);
+  yaml::Get(file, n, "eye_velocity_rad_s", &p.eye_velocity_rad_s, 0.0, 100.0);
+  yaml::Get(file, n, "neck_pan_limit_rad", &p.neck_pan_limit_rad, 0.0, 3.2);
+  yaml::Get(file, n, "neck_tilt_limit_rad", &p.neck_tilt_limit_rad, 0.0, 3.2);
+  yaml::Get(file, n, "eye_pan_limit_rad", &p.eye_pan_limit_rad, 0.0, 3.2);
+  yaml::Get(file, n, "eye_tilt_limit_rad", &p.eye_tilt_limit_rad, 0.0, 3.2);
   p.mode = ReadVoteMode(spec, "mode", d.mode);
   return p;
 }

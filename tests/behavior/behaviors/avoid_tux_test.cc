@@ -2,13 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include "common/yaml_fields.h"
+
 namespace mexi {
 namespace {
 
 GTEST_TEST(AvoidTux, TurnsToTheOtherSide) {
   BehaviorSpec spec;
-  spec.source = YamlSource{"test.yaml"};
-  spec.node = LoadYamlText("{away_rad: 0.9, eye_avert_rad: 0.3}", "test.yaml");
+  spec.file = "test.yaml";
+  spec.node = yaml::LoadText("{away_rad: 0.9, eye_avert_rad: 0.3}", "test.yaml");
   spec.name = spec.type = "AvoidTux";
   AvoidTux dut(spec);
   PerceptFrame frame;

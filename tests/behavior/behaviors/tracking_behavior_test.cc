@@ -4,13 +4,15 @@
 
 #include <gtest/gtest.h>
 
+#include "common/yaml_fields.h"
+
 namespace mexi {
 namespace {
 
 BehaviorSpec Spec(const std::string& name, const std::string& text) {
   BehaviorSpec spec;
-  spec.source = YamlSource{"test.yaml"};
-  spec.node = LoadYamlText(text, "test.yaml");
+  spec.file = "test.yaml";
+  spec.node = yaml::LoadText(text, "test.yaml");
   spec.name = spec.type = name;
   return spec;
 }

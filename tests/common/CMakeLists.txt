@@ -1,0 +1,3 @@
+mexi_add_test(common_test
+  SOURCES yaml_fields_test.cc
+  DEPS mexi_common)
