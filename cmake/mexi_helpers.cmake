@@ -10,10 +10,11 @@ function(mexi_add_library name)
   target_link_libraries(${name} PUBLIC ${ARG_DEPS} PRIVATE mexi_warnings)
 endfunction()
 
-# mexi_add_test(NAME SOURCES... DEPS ... [LABELS ...] [RUN_SERIAL]): one gtest executable per
-# component; RUN_SERIAL for real-time tests that must not share the machine with others
+# mexi_add_test(NAME SOURCES... DEPS ... [LABELS ...] [RUN_SERIAL] [TIMEOUT s]): one gtest
+# executable per component; RUN_SERIAL for real-time tests that must not share the machine with
+# others; TIMEOUT for each of its tests (seconds) where the default is too short
 function(mexi_add_test name)
-  cmake_parse_arguments(ARG "RUN_SERIAL" "" "SOURCES;DEPS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "RUN_SERIAL" "TIMEOUT" "SOURCES;DEPS;LABELS" ${ARGN})
   # developer builds beside colleagues' half-written test folders can skip them (never in CI)
   if(MEXI_SKIP_INCOMPLETE_TESTS)
     foreach(src ${ARG_SOURCES})
@@ -34,6 +35,9 @@ function(mexi_add_test name)
   endif()
   if(ARG_LABELS)
     list(APPEND properties LABELS "${ARG_LABELS}")
+  endif()
+  if(ARG_TIMEOUT)
+    list(APPEND properties TIMEOUT ${ARG_TIMEOUT})
   endif()
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
                        PROPERTIES ${properties})

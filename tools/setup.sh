@@ -17,7 +17,7 @@ packages=(
   ffmpeg                                            # H.264 through OpenCV's FFmpeg backend, ffprobe
   python3-skimage python3-numpy python3-pil         # the astronaut photograph and the LFW face crops
   libespeak-ng-dev libsndfile1-dev                  # speech synthesis, WAV files
-  xvfb xauth                                        # the live viewer's test (a virtual X display)
+  xvfb xauth xdotool                                # the live viewer's tests (a virtual X display, keys)
   clang libclang-rt-14-dev                          # libFuzzer targets, sanitizers
 )
 missing=()

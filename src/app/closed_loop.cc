@@ -27,7 +27,7 @@ Eigen::Vector3d BodyPosition(const mjData* d, int body) { return Eigen::Map<cons
 
 ClosedLoop::ClosedLoop(const Scenario& scenario, const RunConfig& config, const ServoBusOptions& bus_options,
                        const std::string& model_path, const std::string& data_dir, const std::string& out_dir,
-                       const std::string& camera)
+                       const std::string& camera, const GlContextFactory& make_gl)
     : scenario_(scenario),
       config_(config),
       tick_s_(1.0 / config.tick_rate_hz),
@@ -35,7 +35,8 @@ ClosedLoop::ClosedLoop(const Scenario& scenario, const RunConfig& config, const 
       calibration_(ServoCalibration::LoadFile(config.servo_config)) {
   scene_ = BuildScene(scenario, {model_path, data_dir, out_dir});
   world_ = std::make_unique<MujocoWorld>(LoadModel(scene_.xml_path));
-  renderer_ = std::make_unique<OffscreenRenderer>(world_->model(), config.render);
+  renderer_ = std::make_unique<OffscreenRenderer>(world_->model(), config.render,
+                                                  make_gl ? make_gl(world_->model()) : nullptr);
   steps_per_tick_ = static_cast<int>(std::lround(tick_s_ / world_->timestep_s()));
   frames_per_tick_ = static_cast<int>(std::lround(tick_s_ / config.pwm_frame_s));
   for (const auto& a : scene_.actors) mocap_.push_back(world_->MocapIndex(a.body));
@@ -105,9 +106,17 @@ void ClosedLoop::ApplyPwmFrame() {
   // each new 20 ms PWM frame sets the servos' set points; pulse 0 = no pulse, the servo holds
   if (sim_bus_ == nullptr || sim_bus_->frame_index() == last_frame_) return;
   last_frame_ = sim_bus_->frame_index();
+  ++limit_check_.frames_checked;
   for (std::size_t s = 0; s < kServoCount; ++s) {
     const double pulse = sim_bus_->pulse_us(s);
-    if (pulse > 0) world_->SetServoTarget(s, calibration_.AngleFromPulseUs(s, pulse));
+    if (pulse <= 0) continue;
+    const ServoChannelCalibration& c = calibration_.servo(s);
+    if (pulse < c.min_us || pulse > c.max_us) {
+      if (limit_check_.violations++ == 0) {
+        spdlog::error("PWM frame {}: {} pulse {:.2f} us outside [{}, {}] us", last_frame_, c.name, pulse, c.min_us, c.max_us);
+      }
+    }
+    world_->SetServoTarget(s, calibration_.AngleFromPulseUs(s, pulse));
   }
   world_->SetLedLevels(sim_bus_->led_levels());
 }

@@ -38,18 +38,30 @@ enum class CommandSource { kModelTower, kScript };
 /// or only the scene and physics.
 enum class TickMode { kFull, kRenderOnly, kPhysicsOnly };
 
+/// Every PWM frame the firmware sends is checked against the calibrated pulse range of its
+/// channel (0, no pulse, is allowed: the servo holds).
+struct LimitCheck {
+  long frames_checked = 0;
+  long violations = 0;  // pulses outside [min_us, max_us], over all frames and channels
+};
+
 struct LoopTimes {
   double render_s = 0, perception_s = 0, model_s = 0, speech_s = 0, firmware_s = 0, physics_s = 0;
 };
+
+/// Makes the GL context the eyes are rendered in, once the model is loaded (the live viewer
+/// opens its window here and shares its context); none: a headless OSMesa context.
+using GlContextFactory = std::function<std::unique_ptr<GlContext>(mjModel* model)>;
 
 class ClosedLoop {
  public:
   /// Builds the scene into out_dir and wires every tower. @throws InputError on bad input.
   /// `camera`: a video file or camera device whose frames replace the rendered eyes (hardware
   /// mode: both eyes see the one real camera); empty: the eyes are rendered.
+  /// `make_gl`: where the eyes are rendered (see GlContextFactory).
   ClosedLoop(const Scenario& scenario, const RunConfig& config, const ServoBusOptions& bus_options,
              const std::string& model_path, const std::string& data_dir, const std::string& out_dir,
-             const std::string& camera = "");
+             const std::string& camera = "", const GlContextFactory& make_gl = {});
   ~ClosedLoop();
 
   /// Tick k: sense, decide and act for [k * tick, (k + 1) * tick). Afterwards the accessors show
@@ -77,12 +89,14 @@ class ClosedLoop {
 
   const BuiltScene& scene() const { return scene_; }
   MujocoWorld& world() { return *world_; }
+  const MujocoWorld& world() const { return *world_; }
   OffscreenRenderer& renderer() { return *renderer_; }
   const Perception& perception() const { return *perception_; }
   const ModelTower& tower() const { return *tower_; }
   const ServoBus& bus() const { return *bus_; }
   const SpeechDirector* speech() const { return speech_.get(); }  // null when speech is off
   const LoopTimes& times() const { return times_; }
+  const LimitCheck& limit_check() const { return limit_check_; }  // sim backend only
 
  private:
   void PlaceActors(double t_s);
@@ -123,6 +137,7 @@ class ClosedLoop {
   std::array<double, kServoCount> positions_{}, pulses_us_{};
   BusStatus bus_status_ = BusStatus::kOk;
   LoopTimes times_;
+  LimitCheck limit_check_;
 };
 
 }  // namespace mexi

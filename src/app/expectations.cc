@@ -35,6 +35,19 @@ bool Holds(const Condition& c, double lhs, double rhs) {
 
 }  // namespace
 
+std::vector<std::string> ExpectationSignals(const Scenario& s) {
+  std::vector<std::string> names;
+  for (const auto& e : s.expectations) {
+    if (e.kind == Expectation::Kind::kEvent) {
+      names.push_back(e.condition.lhs);
+      if (e.condition.rhs_signal) names.push_back(*e.condition.rhs_signal);
+    } else if (e.kind == Expectation::Kind::kRange) {
+      names.push_back(e.signal);
+    }
+  }
+  return names;
+}
+
 void CheckExpectationSignals(const Scenario& s, const Trace& trace) {
   for (const auto& e : s.expectations) {
     if (e.kind == Expectation::Kind::kEvent) {

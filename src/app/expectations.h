@@ -18,6 +18,9 @@ struct ExpectationResult {
   std::string detail;      // what was found, in words
 };
 
+/// The trace columns the scenario's expectations read.
+std::vector<std::string> ExpectationSignals(const Scenario& scenario);
+
 /// @throws InputError (scenario file, the expectation's line) for a signal the trace lacks.
 void CheckExpectationSignals(const Scenario& scenario, const Trace& trace);
 

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -13,10 +14,13 @@
 #include <thread>
 
 #include "app/closed_loop.h"
+#include "app/live_view.h"
 #include "app/plot.h"
 #include "app/speech_director.h"
+#include "app/stop_signals.h"
 #include "app/trace.h"
 #include "app/video_recorder.h"
+#include "app/wall_clock_pacer.h"
 #include "common/input_error.h"
 
 namespace mexi {
@@ -42,6 +46,20 @@ class ProgressBar {
   bool enabled_;
   int total_;
 };
+
+// resident memory now (MB), from /proc/self/statm; 0 where there is none
+double ResidentMb() {
+  std::ifstream statm("/proc/self/statm");
+  long size_pages = 0, resident_pages = 0;
+  if (!(statm >> size_pages >> resident_pages)) return 0.0;
+  return resident_pages * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
+}
+
+double PeakResidentMb() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss / 1024.0;
+}
 
 constexpr PerceptType kPerceptTypes[] = {PerceptType::kFace, PerceptType::kToy, PerceptType::kTux, PerceptType::kNoise};
 
@@ -190,85 +208,15 @@ std::vector<PlotPanel> Figure6Panels() {
   };
 }
 
-}  // namespace
-
-RunResult RunScenario(const Scenario& scenario, const RunConfig& config, const RunOptions& options) {
-  RunResult result;
-  result.out_dir = options.out_dir.empty() ? (fs::path("out") / scenario.name).string() : options.out_dir;
+// everything a run writes after its last tick; called once, also when the loop threw
+void WriteOutputs(const Scenario& scenario, const RunOptions& options, ClosedLoop& loop, Trace& trace,
+                  std::optional<VideoRecorder>& video, int planned_ticks, const std::string& ended,
+                  int warnings_before, RunResult* result) {
+  const fs::path out(result->out_dir);
   std::error_code ec;
-  fs::create_directories(result.out_dir, ec);
-  if (ec || !fs::is_directory(result.out_dir)) {
-    throw InputError(result.out_dir, 0, "cannot create the output folder: " + ec.message());
-  }
-  if (access(result.out_dir.c_str(), W_OK) != 0) throw InputError(result.out_dir, 0, "the output folder is not writable");
-  const fs::path out(result.out_dir);
-
-  ClosedLoop loop(scenario, config, options.bus,
-                  options.model_path.empty() ? ProjectRoot() + "/models/mexi.xml" : options.model_path,
-                  options.data_dir.empty() ? ProjectRoot() + "/data" : options.data_dir, result.out_dir, options.camera);
-  result.gl_renderer = loop.renderer().gl_renderer();
-  const int view_camera = loop.world().camera_id(config.video_camera);
-  if (view_camera < 0) throw InputError("run config", 0, fmt::format("no camera '{}' in the model", config.video_camera));
-
-  Trace trace;
-  TraceLayout layout(loop, &trace);
-  CheckExpectationSignals(scenario, trace);
-  trace.OpenFile((out / "trace.csv").string());
-
-  std::optional<VideoRecorder> video;
-  cv::Mat view, frame, left, right, panel;
-  const cv::Size view_size(config.render.view_width_px, config.render.view_height_px);
-  const cv::Size eye_size(config.render.eye_width_px, config.render.eye_height_px);
-  if (options.record) {
-    const cv::Size top = ComposedFrameSize(view_size, eye_size);
-    video.emplace((out / "video.mp4").string(), cv::Size(top.width, top.height + 150), config.tick_rate_hz);
-  }
-
-  const int ticks = static_cast<int>(std::lround(scenario.duration_s * config.tick_rate_hz));
-  const auto wall_start = Clock::now();
-  // real time: the simulated time t must not run ahead of the wall clock
-  const auto wait_until = [wall_start](double t_s) {
-    std::this_thread::sleep_until(wall_start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(t_s)));
-  };
-  if (options.realtime) loop.set_pacer(wait_until);
-  ProgressBar progress(options.progress && scenario.duration_s >= config.progress_after_s, ticks);
-  Clock::duration record_time{};
-  int k = 0;
-  for (; k < ticks; ++k) {
-    const double t = k * loop.tick_s();
-    loop.Tick(k);
-    if (loop.camera_ended()) break;  // a camera file ran out: the run ends with its last frame
-    const auto r0 = Clock::now();
-    layout.Fill(loop, t);
-    if (video) {
-      // what MEXI saw, with what it made of it drawn on
-      loop.left_eye().copyTo(left);
-      loop.right_eye().copyTo(right);
-      DrawOverlay(left, loop.perception().left());
-      DrawOverlay(right, loop.perception().right());
-      // the outside view shows the head at the tick's start, like the eyes
-      loop.renderer().RenderView(loop.world().data(), view_camera, &view);
-      cv::Mat top;
-      ComposeFrame(view, left, right, fmt::format("MEXI twin  {}  t = {:6.2f} s", scenario.name, t), &top);
-      DrawStatePanel(loop, top.cols, &panel);
-      cv::vconcat(top, panel, frame);
-      video->Write(frame);
-    }
-    record_time += Clock::now() - r0;
-    progress.Update(k + 1, t + loop.tick_s());
-    if (options.realtime) wait_until((k + 1) * loop.tick_s());
-  }
-
-  result.ticks = k;
-  result.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
-  const double per_tick_ms = 1000.0 / std::max(1, result.ticks);
-  const LoopTimes& lt = loop.times();
-  result.stage = {lt.render_s * per_tick_ms, lt.perception_s * per_tick_ms, lt.model_s * per_tick_ms,
-                  lt.speech_s * per_tick_ms, lt.firmware_s * per_tick_ms, lt.physics_s * per_tick_ms,
-                  std::chrono::duration<double>(record_time).count() * per_tick_ms};
   trace.Close();
   if (video) {
-    result.video_frames = video->frames();
+    result->video_frames = video->frames();
     video->Close();
   }
   // what MEXI said: beside the trace, and as the video's sound track
@@ -291,10 +239,23 @@ RunResult RunScenario(const Scenario& scenario, const RunConfig& config, const R
       }
     }
   }
-  result.mujoco_warnings = MujocoWarningCount();
+  result->mujoco_warnings = MujocoWarningCount() - warnings_before;
+  result->ended = ended;
 
-  result.expectations = EvaluateExpectations(scenario, trace);
-  for (const auto& e : result.expectations) result.passed = result.passed && e.passed;
+  result->expectations = EvaluateExpectations(scenario, trace);
+  // every run also checks the physics and the servo limits, PWM frame by PWM frame
+  result->checks.push_back(
+      {"no MuJoCo warnings", "physics", result->mujoco_warnings == 0, std::nullopt,
+       result->mujoco_warnings == 0 ? "none" : fmt::format("{} warning(s), see the log", result->mujoco_warnings)});
+  const LimitCheck& limits = loop.limit_check();
+  if (limits.frames_checked > 0) {
+    result->checks.push_back({"servo limits", "limits", limits.violations == 0, std::nullopt,
+                              fmt::format("{} PWM frames checked, {} pulse(s) outside the calibrated range",
+                                          limits.frames_checked, limits.violations)});
+  }
+  result->passed = ended == "completed" || ended == "camera ended";
+  for (const auto& e : result->expectations) result->passed = result->passed && e.passed;
+  for (const auto& c : result->checks) result->passed = result->passed && c.passed;
   WritePlot(trace, Figure6Panels(), fmt::format("MEXI twin - {} (seed {})", scenario.name, options.seed.value_or(scenario.seed)),
             (out / "state.png").string());
 
@@ -303,36 +264,174 @@ RunResult RunScenario(const Scenario& scenario, const RunConfig& config, const R
   summary["file"] = scenario.file;
   summary["seed"] = options.seed.value_or(scenario.seed);
   summary["duration_s"] = scenario.duration_s;
-  summary["ticks"] = result.ticks;
-  summary["ended"] = result.ticks < ticks ? "camera ended" : "completed";
+  summary["ticks"] = result->ticks;
+  summary["planned_ticks"] = planned_ticks;
+  summary["simulated_s"] = result->ticks * loop.tick_s();
+  summary["ended"] = ended;
   if (!options.camera.empty()) summary["camera"] = options.camera;
-  summary["passed"] = result.passed;
+  summary["passed"] = result->passed;
   summary["backend"] = std::string(loop.bus().backend());
   summary["commands_from"] = loop.command_source() == CommandSource::kScript ? "servo_script" : "model_tower";
-  summary["wall_s"] = result.wall_s;
-  summary["realtime_factor"] = result.wall_s > 0 ? scenario.duration_s / result.wall_s : 0.0;
-  summary["stage_ms"] = {{"render", result.stage.render_ms},         {"perception", result.stage.perception_ms},
-                         {"behavior_emotion", result.stage.behavior_emotion_ms}, {"speech", result.stage.speech_ms},
-                         {"firmware", result.stage.firmware_ms},
-                         {"physics", result.stage.physics_ms},       {"record", result.stage.record_ms}};
-  summary["renderer"] = result.gl_renderer;
-  summary["mujoco_warnings"] = result.mujoco_warnings;
+  summary["wall_s"] = result->wall_s;
+  summary["realtime_factor"] = result->wall_s > 0 ? result->ticks * loop.tick_s() / result->wall_s : 0.0;
+  const StageTimes& st = result->stage;
+  summary["stage_ms"] = {{"render", st.render_ms},   {"perception", st.perception_ms},
+                         {"behavior_emotion", st.behavior_emotion_ms}, {"speech", st.speech_ms},
+                         {"firmware", st.firmware_ms}, {"physics", st.physics_ms}, {"record", st.record_ms}};
+  summary["renderer"] = result->gl_renderer;
+  summary["mujoco_warnings"] = result->mujoco_warnings;
+  summary["memory_mb"] = {{"peak", result->peak_rss_mb}, {"resident_each_minute_and_end", result->rss_mb}};
+  summary["pwm_frames_checked"] = limits.frames_checked;
+  summary["limit_violations"] = limits.violations;
+  if (options.viewer) summary["viewer_frames"] = result->viewer_frames;
   summary["outputs"] = {{"trace", "trace.csv"}, {"plot", "state.png"}, {"scene", "scene.xml"}};
   if (loop.speech()) summary["outputs"]["speech"] = "speech.wav";
   summary["said"] = said;
   if (video) {
     summary["outputs"]["video"] = "video.mp4";
-    summary["video_frames"] = result.video_frames;
+    summary["video_frames"] = result->video_frames;
   }
-  auto& expectations = summary["expectations"] = nlohmann::json::array();
-  for (const auto& e : result.expectations) {
-    nlohmann::json j = {{"name", e.name}, {"kind", e.kind}, {"passed", e.passed}, {"detail", e.detail}};
-    if (e.time_s) j["t"] = *e.time_s;
-    expectations.push_back(j);
-  }
+  const auto to_json = [](const std::vector<ExpectationResult>& results) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const auto& e : results) {
+      nlohmann::json j = {{"name", e.name}, {"kind", e.kind}, {"passed", e.passed}, {"detail", e.detail}};
+      if (e.time_s) j["t"] = *e.time_s;
+      list.push_back(j);
+    }
+    return list;
+  };
+  summary["expectations"] = to_json(result->expectations);
+  summary["checks"] = to_json(result->checks);
   const std::string summary_path = (out / "summary.json").string();
   std::ofstream(summary_path + ".part") << summary.dump(2) << "\n";
   fs::rename(summary_path + ".part", summary_path, ec);
+}
+
+}  // namespace
+
+RunResult RunScenario(const Scenario& scenario, const RunConfig& config, const RunOptions& options) {
+  RunResult result;
+  result.out_dir = options.out_dir.empty() ? (fs::path("out") / scenario.name).string() : options.out_dir;
+  std::error_code ec;
+  fs::create_directories(result.out_dir, ec);
+  if (ec || !fs::is_directory(result.out_dir)) {
+    throw InputError(result.out_dir, 0, "cannot create the output folder: " + ec.message());
+  }
+  if (access(result.out_dir.c_str(), W_OK) != 0) throw InputError(result.out_dir, 0, "the output folder is not writable");
+  const fs::path out(result.out_dir);
+
+  // Ctrl-C and SIGTERM end the run at the next tick, with every output written
+  const StopSignals stop_signals;
+  const int warnings_before = MujocoWarningCount();
+  // the viewer outlives the loop: the eyes are rendered in its window's context
+  std::unique_ptr<LiveView> live;
+  if (options.viewer) live = std::make_unique<LiveView>(*options.viewer);
+  ClosedLoop loop(scenario, config, options.bus,
+                  options.model_path.empty() ? ProjectRoot() + "/models/mexi.xml" : options.model_path,
+                  options.data_dir.empty() ? ProjectRoot() + "/data" : options.data_dir, result.out_dir, options.camera,
+                  live ? live->GlFactory() : GlContextFactory{});
+  result.gl_renderer = loop.renderer().gl_renderer();
+  const int view_camera = loop.world().camera_id(config.video_camera);
+  if (view_camera < 0) throw InputError("run config", 0, fmt::format("no camera '{}' in the model", config.video_camera));
+
+  Trace trace;
+  TraceLayout layout(loop, &trace);
+  CheckExpectationSignals(scenario, trace);
+  // in memory only what the expectations and the plot read; the file gets every column
+  std::vector<std::string> kept = ExpectationSignals(scenario);
+  kept.push_back("t");
+  for (const auto& panel : Figure6Panels()) {
+    for (const auto& series : panel.series) kept.push_back(series.column);
+  }
+  trace.KeepInMemoryOnly(kept);
+  trace.OpenFile((out / "trace.csv").string());
+
+  std::optional<VideoRecorder> video;
+  cv::Mat view, frame, left, right, panel;
+  const cv::Size view_size(config.render.view_width_px, config.render.view_height_px);
+  const cv::Size eye_size(config.render.eye_width_px, config.render.eye_height_px);
+  if (options.record) {
+    const cv::Size top = ComposedFrameSize(view_size, eye_size);
+    video.emplace((out / "video.mp4").string(), cv::Size(top.width, top.height + 150), config.tick_rate_hz);
+  }
+
+  const int ticks = static_cast<int>(std::lround(scenario.duration_s * config.tick_rate_hz));
+  const auto wall_start = Clock::now();
+  // real time: the simulated time t must not run ahead of the wall clock (the viewer's at its speed)
+  WallClockPacer pacer;
+  const WallClockPacer* clock = live ? &live->pacer() : options.realtime ? &pacer : nullptr;
+  if (clock) loop.set_pacer([clock](double t_s) { clock->WaitUntil(t_s); });
+  ProgressBar progress(options.progress && !live && scenario.duration_s >= config.progress_after_s, ticks);
+  Clock::duration record_time{};
+  std::string ended = "completed";
+  const int memory_sample_ticks = static_cast<int>(std::lround(60.0 * config.tick_rate_hz));
+  const auto finish = [&] {
+    result.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
+    const double per_tick_ms = 1000.0 / std::max(1, result.ticks);
+    const LoopTimes& lt = loop.times();
+    result.stage = {lt.render_s * per_tick_ms, lt.perception_s * per_tick_ms, lt.model_s * per_tick_ms,
+                    lt.speech_s * per_tick_ms, lt.firmware_s * per_tick_ms, lt.physics_s * per_tick_ms,
+                    std::chrono::duration<double>(record_time).count() * per_tick_ms};
+    if (live) result.viewer_frames = live->frames_shown();
+    result.rss_mb.push_back(ResidentMb());
+    result.peak_rss_mb = PeakResidentMb();
+    WriteOutputs(scenario, options, loop, trace, video, ticks, ended, warnings_before, &result);
+  };
+  try {
+    for (int k = 0; k < ticks; ++k) {
+      if (StopSignals::received() != 0) {
+        ended = fmt::format("interrupted by {}", StopSignals::received_name());
+        result.stop_signal = StopSignals::received();
+        break;
+      }
+      const double t = k * loop.tick_s();
+      if (live && !live->AwaitTick(loop, t)) {
+        ended = "viewer closed";
+        break;
+      }
+      loop.Tick(k);
+      if (loop.camera_ended()) {  // a camera file ran out: the run ends with its last frame
+        ended = "camera ended";
+        break;
+      }
+      const auto r0 = Clock::now();
+      layout.Fill(loop, t);
+      result.ticks = k + 1;
+      if (video) {
+        // what MEXI saw, with what it made of it drawn on
+        loop.left_eye().copyTo(left);
+        loop.right_eye().copyTo(right);
+        DrawOverlay(left, loop.perception().left());
+        DrawOverlay(right, loop.perception().right());
+        // the outside view shows the head at the tick's start, like the eyes
+        loop.renderer().RenderView(loop.world().data(), view_camera, &view);
+        cv::Mat top;
+        ComposeFrame(view, left, right, fmt::format("MEXI twin  {}  t = {:6.2f} s", scenario.name, t), &top);
+        DrawStatePanel(loop, top.cols, &panel);
+        cv::vconcat(top, panel, frame);
+        video->Write(frame);
+      }
+      record_time += Clock::now() - r0;
+      // memory once a simulated minute: a long run must stay flat
+      if ((k + 1) % memory_sample_ticks == 0) result.rss_mb.push_back(ResidentMb());
+      progress.Update(k + 1, t + loop.tick_s());
+      if (live && !live->Show(loop, t)) {
+        ended = "viewer closed";
+        break;
+      }
+      if (clock && !live) clock->WaitUntil((k + 1) * loop.tick_s());
+    }
+  } catch (const std::exception& e) {
+    // what was recorded up to here is kept, and the summary says what went wrong
+    ended = std::string("error: ") + e.what();
+    try {
+      finish();
+    } catch (const std::exception& nested) {
+      spdlog::error("while saving the outputs after an error: {}", nested.what());
+    }
+    throw;
+  }
+  finish();
   return result;
 }
 

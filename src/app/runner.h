@@ -10,6 +10,7 @@
 #include "app/run_config.h"
 #include "hardware/servo_bus.h"
 #include "scenario/scenario.h"
+#include "viewer/viewer.h"
 
 namespace mexi {
 
@@ -23,6 +24,7 @@ struct RunOptions {
   bool realtime = false;        // pace ticks to the wall clock (hardware backends, viewers)
   ServoBusOptions bus;          // --backend sim|serial|mock and its settings
   std::string camera;           // mexi live: frames from a camera or video file replace the rendered eyes
+  std::optional<ViewerOptions> viewer;  // --viewer: a live window, paced to the wall clock
 };
 
 struct StageTimes {
@@ -36,14 +38,20 @@ struct RunResult {
   int ticks = 0;
   double wall_s = 0;
   StageTimes stage;
-  std::vector<ExpectationResult> expectations;
-  bool passed = true;           // every expectation held
+  std::vector<ExpectationResult> expectations;  // the scenario's
+  std::vector<ExpectationResult> checks;        // every run's own: no MuJoCo warning, servo limits
+  bool passed = true;           // completed, and every expectation and check held
   int video_frames = 0;
   std::string gl_renderer;
-  int mujoco_warnings = 0;
+  int mujoco_warnings = 0;      // MuJoCo warnings during this run (each fails it)
+  std::string ended;            // completed | camera ended | viewer closed | interrupted by SIGINT|SIGTERM | error: ...
+  int stop_signal = 0;          // the signal that interrupted the run, or 0
+  int viewer_frames = 0;
+  std::vector<double> rss_mb;   // resident memory after each simulated minute, and at the end
+  double peak_rss_mb = 0;
 };
 
-/// Runs a scenario headless and writes trace.csv, summary.json, state.png (and video.mp4).
+/// Runs a scenario (headless, or in the live viewer) and writes trace.csv, summary.json, state.png (and video.mp4).
 /// @throws InputError on bad input (exit 2 at the CLI).
 RunResult RunScenario(const Scenario& scenario, const RunConfig& config, const RunOptions& options);
 

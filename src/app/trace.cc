@@ -12,11 +12,12 @@
 namespace mexi {
 
 int Trace::AddColumn(const std::string& name) {
-  if (rows() > 0 || file_ != nullptr) throw std::logic_error("Trace: columns must be declared before the first row");
+  if (rows_ > 0 || file_ != nullptr) throw std::logic_error("Trace: columns must be declared before the first row");
   if (index_.count(name)) throw std::logic_error("Trace: duplicate column " + name);
   index_[name] = static_cast<int>(names_.size());
   names_.push_back(name);
   values_.emplace_back();
+  kept_.push_back(true);
   row_.push_back(std::numeric_limits<double>::quiet_NaN());
   return static_cast<int>(names_.size()) - 1;
 }
@@ -26,10 +27,23 @@ int Trace::ColumnIndex(const std::string& name) const {
   return it == index_.end() ? -1 : it->second;
 }
 
+void Trace::KeepInMemoryOnly(const std::vector<std::string>& names) {
+  if (rows_ > 0) throw std::logic_error("Trace: choose the columns kept before the first row");
+  kept_.assign(names_.size(), false);
+  for (const auto& n : names) {
+    if (const int i = ColumnIndex(n); i >= 0) kept_[i] = true;
+  }
+}
+
+const std::vector<double>& Trace::Column(int index) const {
+  if (!kept_[index]) throw std::logic_error("Trace: column " + names_[index] + " is only in the file");
+  return values_[index];
+}
+
 const std::vector<double>& Trace::Column(const std::string& name) const {
   const int i = ColumnIndex(name);
   if (i < 0) throw std::out_of_range("Trace: no column " + name);
-  return values_[i];
+  return Column(i);
 }
 
 void Trace::OpenFile(const std::string& path) {
@@ -44,15 +58,18 @@ void Trace::OpenFile(const std::string& path) {
 void Trace::CommitRow() {
   line_.clear();
   for (std::size_t c = 0; c < row_.size(); ++c) {
-    values_[c].push_back(row_[c]);
+    if (kept_[c]) values_[c].push_back(row_[c]);
     if (c) line_ += ',';
     // shortest text that reads back to the same double: traces compare bit for bit
     if (!std::isnan(row_[c])) fmt::format_to(std::back_inserter(line_), "{}", row_[c]);
     row_[c] = std::numeric_limits<double>::quiet_NaN();
   }
+  ++rows_;
   if (file_ != nullptr) {
     line_ += '\n';
     std::fwrite(line_.data(), 1, line_.size(), file_);
+    // row by row: a run that is killed keeps every tick it finished
+    std::fflush(file_);
   }
 }
 

@@ -17,6 +17,11 @@ class Trace {
   int ColumnIndex(const std::string& name) const;  // -1 when unknown
   const std::vector<std::string>& columns() const { return names_; }
 
+  /// Keeps only these columns in memory (for expectations and plots; unknown names are
+  /// ignored); every column still goes to the file. Long runs stay flat in memory this way.
+  /// Only before the first row; by default every column is kept.
+  void KeepInMemoryOnly(const std::vector<std::string>& names);
+
   /// Opens `<path>.part` for streaming. @throws InputError when it cannot be written.
   void OpenFile(const std::string& path);
   /// The row being filled (all NaN at start).
@@ -27,14 +32,17 @@ class Trace {
   void Close();
   ~Trace();
 
-  std::size_t rows() const { return values_.empty() ? 0 : values_[0].size(); }
-  const std::vector<double>& Column(int index) const { return values_[index]; }
+  std::size_t rows() const { return rows_; }
+  /// A column's values. @throws std::logic_error for a column not kept in memory.
+  const std::vector<double>& Column(int index) const;
   const std::vector<double>& Column(const std::string& name) const;
 
  private:
   std::vector<std::string> names_;
   std::unordered_map<std::string, int> index_;
   std::vector<std::vector<double>> values_;  // column-major, for expectations and plots
+  std::vector<bool> kept_;                    // which columns values_ holds
+  std::size_t rows_ = 0;
   std::vector<double> row_;
   std::FILE* file_ = nullptr;
   std::string path_;

@@ -67,6 +67,7 @@ Viewer* Self(GLFWwindow* w) { return static_cast<Viewer*>(glfwGetWindowUserPoint
 
 Viewer::Viewer(mjModel* model, const ViewerOptions& options) : model_(model), options_(options) {
   if (model == nullptr) throw std::invalid_argument("viewer: no model");
+  controls_.speed = std::clamp(options.speed, 0.125, 4.0);
   const char* display = std::getenv("DISPLAY");
   if (display == nullptr || *display == '\0') {
     throw std::runtime_error("viewer: no X display (DISPLAY is unset); run under X or xvfb-run, or drop --viewer");

@@ -12,3 +12,9 @@ mexi_add_test(egl_context_test
   SOURCES egl_context_test.cc
   DEPS mexi_sim
   LABELS viewer)
+# `mexi run --viewer` from the command line, keys sent with xdotool
+mexi_add_test(viewer_cli_test
+  SOURCES viewer_cli_test.cc
+  DEPS nlohmann_json::nlohmann_json
+  LABELS viewer)
+add_dependencies(viewer_cli_test mexi)

@@ -1,10 +1,12 @@
-// mexi run SCENARIO [--out DIR] [--record] [--seed N] [--config FILE] [--backend ...]
+// mexi run SCENARIO [--out DIR] [--record] [--seed N] [--config FILE] [--backend ...] [--viewer]
 
+#include <cstdlib>
 #include <memory>
 
 #include "app/commands/command.h"
 #include "app/run_config.h"
 #include "app/runner.h"
+#include "common/input_error.h"
 #include "scenario/scenario.h"
 
 namespace mexi::cli {
@@ -16,6 +18,9 @@ struct RunArgs {
   std::uint64_t seed = 0;
   bool quiet = false;
   bool no_speech = false;
+  bool viewer = false;
+  ViewerOptions viewer_options;
+  double speed = 1.0;
   CLI::Option* seed_opt = nullptr;
 };
 
@@ -27,13 +32,27 @@ int Run(RunArgs& a) {
   const Scenario scenario = LoadScenario(a.scenario);
   RunConfig config = a.config.empty() ? DefaultRunConfig() : LoadRunConfig(a.config);
   if (a.no_speech) config.speech = false;
-  const RunResult r = RunScenario(scenario, config, a.options);
-  for (const auto& e : r.expectations) {
-    std::printf("  %s  %-6s %s: %s\n", e.passed ? "ok  " : "FAIL", e.kind.c_str(), e.name.c_str(), e.detail.c_str());
+  if (a.viewer) {
+    // checked before the scene is built: a headless machine gets a clear answer at once
+    const char* display = std::getenv("DISPLAY");
+    if (display == nullptr || *display == '\0') {
+      throw InputError("--viewer", 0, "no X display (DISPLAY is unset): run under X or xvfb-run, or drop --viewer");
+    }
+    a.options.viewer = a.viewer_options;
+    a.options.viewer->speed = a.speed;
   }
-  std::printf("%s: %d ticks, %.1f s simulated in %.1f s wall (%.1fx real time); outputs in %s\n",
-              scenario.name.c_str(), r.ticks, scenario.duration_s, r.wall_s,
-              r.wall_s > 0 ? scenario.duration_s / r.wall_s : 0.0, r.out_dir.c_str());
+  const RunResult r = RunScenario(scenario, config, a.options);
+  for (const auto* list : {&r.expectations, &r.checks}) {
+    for (const auto& e : *list) {
+      std::printf("  %s  %-6s %s: %s\n", e.passed ? "ok  " : "FAIL", e.kind.c_str(), e.name.c_str(), e.detail.c_str());
+    }
+  }
+  const double simulated_s = r.ticks / config.tick_rate_hz;
+  std::printf("%s: %s, %d ticks, %.1f s simulated in %.1f s wall (%.1fx real time); outputs in %s\n",
+              scenario.name.c_str(), r.ended.c_str(), r.ticks, simulated_s, r.wall_s,
+              r.wall_s > 0 ? simulated_s / r.wall_s : 0.0, r.out_dir.c_str());
+  // interrupted: the shell's convention, 128 + the signal
+  if (r.stop_signal != 0) return 128 + r.stop_signal;
   return r.passed ? kExitOk : kExitFailed;
 }
 }  // namespace
@@ -56,6 +75,11 @@ Command AddRunCommand(CLI::App& mexi) {
   run->add_option("--baud", args->options.bus.baud, "serial baud rate (also the emulated wire's)")
       ->check(CLI::Range(1200, 4000000));
   run->add_flag("--realtime", args->options.realtime, "pace the loop to the wall clock (implied by --backend serial)");
+  run->add_flag("--viewer", args->viewer,
+                "live window (needs an X display): space pause, s step, -/+ speed, c camera, o overlays, q quit");
+  run->add_option("--viewer-camera", args->viewer_options.camera, "the viewer's first camera (default three_quarter)");
+  run->add_option("--speed", args->speed, "the viewer's starting speed, simulated seconds per wall second")
+      ->check(CLI::Range(0.125, 4.0));
   return {run, [args] { return Run(*args); }};
 }
 

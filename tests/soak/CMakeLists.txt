@@ -1,0 +1,7 @@
+# one simulated hour through the whole loop; its own label, not in every CI run
+mexi_add_test(soak_test
+  SOURCES soak_test.cc
+  DEPS nlohmann_json::nlohmann_json fmt::fmt
+  LABELS soak
+  TIMEOUT 5400)
+add_dependencies(soak_test mexi)
