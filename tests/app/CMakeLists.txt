@@ -2,3 +2,10 @@ mexi_add_test(app_test
   SOURCES trace_test.cc expectations_test.cc runner_test.cc cli_test.cc batch_test.cc wall_clock_pacer_test.cc
   DEPS mexi_app opencv_videoio nlohmann_json::nlohmann_json)
 add_dependencies(app_test mexi)
+
+# how runs end: signals mid-run, MuJoCo warnings, the limit check (each runs `mexi`)
+mexi_add_test(run_endings_test
+  SOURCES run_endings_test.cc
+  DEPS nlohmann_json::nlohmann_json opencv_videoio
+  LABELS integration)
+add_dependencies(run_endings_test mexi)

@@ -25,10 +25,3 @@ mexi_add_test(integration_test
   LABELS integration
   RUN_SERIAL)
 add_dependencies(integration_test mexi)
-
-# how runs end: signals mid-run, MuJoCo warnings, the limit check (each runs `mexi`)
-mexi_add_test(run_endings_test
-  SOURCES run_endings_test.cc
-  DEPS nlohmann_json::nlohmann_json opencv_videoio
-  LABELS integration)
-add_dependencies(run_endings_test mexi)
