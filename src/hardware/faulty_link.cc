@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -112,6 +113,11 @@ std::string FaultyLink::device_error() const {
   return device_error_;
 }
 
+double FaultyLink::max_stall_s() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return max_stall_s_;
+}
+
 LinkStats FaultyLink::to_device_stats() const {
   const std::lock_guard<std::mutex> lock(mutex_);
   return to_device_.stats();
@@ -126,6 +132,7 @@ void FaultyLink::Run() {
   std::vector<std::uint8_t> bytes;
   bytes.reserve(1024);
   std::uint8_t buf[256];
+  double last_pass_s = Now();
   while (!stop_.load()) {
     int fd = -1;
     {
@@ -150,6 +157,8 @@ void FaultyLink::Run() {
 
     const std::lock_guard<std::mutex> lock(mutex_);
     const double t = Now();
+    max_stall_s_ = std::max(max_stall_s_, t - last_pass_s - options_.poll_period_ms * 1e-3);
+    last_pass_s = t;
     if (master_fd_ >= 0) {
       for (;;) {
         const ssize_t n = ::read(master_fd_, buf, sizeof(buf));

@@ -56,6 +56,9 @@ class FaultyLink {
   std::string device_error() const;
   LinkStats to_device_stats() const;
   LinkStats to_host_stats() const;
+  /// The longest the relay thread went without relaying beyond its poll period (a loaded
+  /// machine's scheduling): every byte may have been that much later still.
+  double max_stall_s() const;
 
  private:
   void Run();
@@ -76,6 +79,7 @@ class FaultyLink {
   bool plugged_{false};
   std::string error_;         // why the last plug on the relay thread failed, for Replug
   std::string device_error_;  // sticky: the first device failure
+  double max_stall_s_{0.0};
   std::atomic<bool> stop_{false};
   std::chrono::steady_clock::time_point start_;
   std::thread thread_;

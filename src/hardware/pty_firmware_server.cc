@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstring>
@@ -83,6 +84,11 @@ bool PtyFirmwareServer::watchdog_tripped() const {
   return board_.firmware().watchdog_tripped();
 }
 
+double PtyFirmwareServer::max_stall_s() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return max_stall_us_ * 1e-6;
+}
+
 void PtyFirmwareServer::SetFrameObserver(std::function<void(const fw::PwmFrame&)> observer) {
   const std::lock_guard<std::mutex> lock(mutex_);
   observer_ = std::move(observer);
@@ -104,11 +110,15 @@ void PtyFirmwareServer::Run(const std::atomic<bool>& stop) {
   }
   std::uint8_t in[256];
   std::uint8_t out[256];
+  std::uint64_t last_pass_us = now_us();
   while (!stop.load()) {
     pollfd p{master_fd_, POLLIN, 0};
     ::poll(&p, 1, options_.poll_period_ms);
     const std::lock_guard<std::mutex> lock(mutex_);
     std::uint64_t t = now_us();
+    const std::uint64_t period_us = static_cast<std::uint64_t>(options_.poll_period_ms) * 1000;
+    if (t > last_pass_us + period_us) max_stall_us_ = std::max(max_stall_us_, t - last_pass_us - period_us);
+    last_pass_us = t;
     for (;;) {
       const ssize_t n = ::read(master_fd_, in, sizeof(in));
       if (n > 0) {

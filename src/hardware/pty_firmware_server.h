@@ -50,12 +50,16 @@ class PtyFirmwareServer {
   /// Error bits without clearing them (a host's Get Errors clears them).
   std::uint16_t errors() const;
   bool watchdog_tripped() const;
+  /// The longest the server thread went without serving beyond its poll period (a loaded
+  /// machine's scheduling); bytes and replies waited that much longer.
+  double max_stall_s() const;
 
  private:
   PtyServerOptions options_;
   mutable std::mutex mutex_;
   fw::EmulatedBoard board_;
   std::function<void(const fw::PwmFrame&)> observer_;
+  std::uint64_t max_stall_us_{0};
   int master_fd_{-1};
   int slave_fd_{-1};  // kept open so the master never sees a hang-up between clients
   std::string slave_path_;

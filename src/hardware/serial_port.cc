@@ -88,6 +88,7 @@ SerialPort::Result SerialPort::Write(std::span<const std::uint8_t> bytes, double
     if (n < 0 && errno != EAGAIN && errno != EWOULDBLOCK) {
       return IsGone(errno) ? Result::kGone : Result::kError;
     }
+    ++write_waits_;
     pollfd p{fd_, POLLOUT, 0};
     const int r = ::poll(&p, 1, ToPollMs(timeout_s));
     if (r == 0) return Result::kTimeout;

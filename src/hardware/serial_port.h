@@ -25,6 +25,8 @@ class SerialPort {
 
   /// Writes all bytes, waiting at most timeout_s for room.
   Result Write(std::span<const std::uint8_t> bytes, double timeout_s);
+  /// How often Write found no room and had to wait (since construction, across reopens).
+  int write_waits() const { return write_waits_; }
   /// Appends what arrives within wait_s (0: only what is there now).
   Result ReadAvailable(std::vector<std::uint8_t>* out, double wait_s);
 
@@ -33,6 +35,7 @@ class SerialPort {
 
  private:
   int fd_{-1};
+  int write_waits_{0};
 };
 
 }  // namespace mexi

@@ -1,6 +1,7 @@
 #include "hardware/serial_servo_bus.h"
 
 #include <algorithm>
+#include <span>
 
 #include <spdlog/spdlog.h>
 
@@ -42,7 +43,7 @@ BusStatus SerialServoBus::Note(double t_s, BusStatus status) {
       in_outage_ = true;
       outage_start_t_s_ = t_s;
       ++counters_.outages;
-      counters_at_outage_ = counters_;
+      counters_at_outage_ = counters();
       // a lost device has its own line (Lost); every other outage begins here
       if (status == BusStatus::kBusy) {
         spdlog::warn("serial servo bus: {}: line busy at t = {:.3f} s: more bytes than {} baud carries; "
@@ -54,7 +55,7 @@ BusStatus SerialServoBus::Note(double t_s, BusStatus status) {
     }
   } else if (in_outage_ && t_s - last_bad_t_s_ >= kRecoveredAfterS) {
     in_outage_ = false;
-    const SerialLinkCounters& c = counters_;
+    const SerialLinkCounters c = counters();
     const SerialLinkCounters& a = counters_at_outage_;
     spdlog::info("serial servo bus: {}: ok again; trouble from t = {:.3f} s to {:.3f} s: {} reconnects, "
                  "{} writes and {} query batches skipped (line busy), {} reply timeouts, {} bad replies",
@@ -119,8 +120,10 @@ BusStatus SerialServoBus::OnRead(double t_s, ServoStates* states) {
   BusStatus status = got == SerialPort::Result::kError ? BusStatus::kIoError : BusStatus::kOk;
   if (queries_pending_) {
     if (rx_.size() >= MaestroSession::expected_reply_bytes()) {
-      if (session_.RepliesPlausible(rx_)) {
-        session_.DecodeReplies(rx_, &reported_);
+      // a batch given up on may still come, before this one: the newest answers are last
+      const auto newest = std::span<const std::uint8_t>(rx_).last(MaestroSession::expected_reply_bytes());
+      if (session_.RepliesPlausible(newest)) {
+        session_.DecodeReplies(newest, &reported_);
       } else {
         // lost, extra or late bytes: better the last good positions than shifted ones
         ++counters_.bad_replies;
@@ -153,6 +156,7 @@ BusStatus SerialServoBus::OnRead(double t_s, ServoStates* states) {
         return Note(t_s, BusStatus::kDisconnected);
       }
       if (r == SerialPort::Result::kOk) {
+        ++counters_.queries_sent;
         queries_pending_ = true;
         // the answers need the wire both ways; io_timeout_s is what the link may add
         replies_due_t_s_ =

@@ -12,8 +12,9 @@
 //   position queries send nothing and return kBusy. Only the newest targets ever go out
 //   (every Write sends all of them), so nothing queues up and no call waits on the line.
 // - Replies late, lost or garbled: a query batch that is not answered by the time the wire
-//   needs plus io_timeout_s is dropped (kTimeout) and asked again; replies of the wrong
-//   length or with a position outside its servo's range are dropped (kBadReply).
+//   needs plus io_timeout_s is dropped (kTimeout) and asked again. When more than one batch
+//   of answers has come (a late one, then the next), the newest 30 bytes count; answers with
+//   a position outside its servo's range are dropped (kBadReply).
 // Each outage (from the first call that is not kOk until calls have been kOk for
 // kRecoveredAfterS) is logged once when it begins and once when it ends, with counts.
 
@@ -32,6 +33,8 @@ struct SerialLinkCounters {
   int outages{0};             // periods of calls that were not kOk
   int reconnects{0};          // the device came back after it went away
   int writes_skipped{0};      // Writes not sent because the line was busy (kBusy)
+  int write_waits{0};         // writes that found no room in the port and had to wait
+  int queries_sent{0};        // query batches sent (15 Get Position each)
   int queries_skipped{0};     // query batches not sent because the line was busy
   int reply_timeouts{0};      // query batches not answered in time (kTimeout)
   int bad_replies{0};         // answers dropped as garbled (kBadReply)
@@ -47,7 +50,11 @@ class SerialServoBus final : public ServoBus {
 
   bool connected() const { return port_.is_open(); }
   int reconnect_count() const { return counters_.reconnects; }
-  const SerialLinkCounters& counters() const { return counters_; }
+  SerialLinkCounters counters() const {
+    SerialLinkCounters c = counters_;
+    c.write_waits = port_.write_waits();
+    return c;
+  }
   /// True from the first call that was not kOk until calls have been kOk for kRecoveredAfterS.
   bool in_outage() const { return in_outage_; }
   /// Seconds of bytes written but not yet on the wire at t_s, at the configured baud.

@@ -269,7 +269,8 @@ GTEST_TEST(SerialFaultsTest, SilenceSendsTheServosHomeSlowlyAndTheyFollowAgain) 
   for (std::size_t ch = 0; ch < config.channel_count; ++ch) {
     EXPECT_EQ(line.firmware().position_qus(ch), config.channels[ch].home_qus) << "channel " << ch;
   }
-  std::printf("watchdog fired %.3f s after the last byte; steepest step home %d qus a frame (limit %d)\n",
+  std::printf("the first frame of the watchdog's way home began %.3f s after the last Write; steepest step home "
+              "%d qus a frame (limit %d)\n",
               tripped_s - 1.0, worst_step_qus, max_step_qus);
 
   line.Replug();

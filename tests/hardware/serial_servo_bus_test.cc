@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <sys/ioctl.h>
 #include <stdlib.h>
 #include <unistd.h>
 
@@ -211,27 +212,49 @@ class FakeDevice {
     ::close(master_);
   }
 
-  // what the host sent: at least min_bytes if they come within 100 ms
-  std::vector<std::uint8_t> Take(std::size_t min_bytes = 0) {
+  // what the host sent: at least min_bytes if they come within 100 ms, then whatever follows
+  // until the line has been quiet for quiet_ms
+  std::vector<std::uint8_t> Take(std::size_t min_bytes = 0, int quiet_ms = 0) {
     std::vector<std::uint8_t> out;
-    const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(100);
+    const auto give_up = std::chrono::steady_clock::now() + std::chrono::milliseconds(100);
     std::uint8_t buf[512];
     for (;;) {
       for (ssize_t n; (n = ::read(master_, buf, sizeof(buf))) > 0;) out.insert(out.end(), buf, buf + n);
-      if (out.size() >= min_bytes || std::chrono::steady_clock::now() > end) return out;
+      const bool enough = out.size() >= min_bytes;
+      if (enough && quiet_ms == 0) return out;
+      if (!enough && std::chrono::steady_clock::now() > give_up) return out;
+      pollfd p{master_, POLLIN, 0};
+      if (::poll(&p, 1, enough ? quiet_ms : 5) == 0 && enough) return out;
+    }
+  }
+  // sends bytes; returns once they wait in the host's input queue (the slave side we hold
+  // shares it), so that the host's next Read sees them
+  void Send(const std::vector<std::uint8_t>& bytes) {
+    ASSERT_EQ(::write(master_, bytes.data(), bytes.size()), static_cast<ssize_t>(bytes.size()));
+    const auto give_up = std::chrono::steady_clock::now() + std::chrono::milliseconds(100);
+    int queued = 0;
+    while (::ioctl(slave_, FIONREAD, &queued) == 0 && queued < static_cast<int>(bytes.size()) &&
+           std::chrono::steady_clock::now() < give_up) {
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
+  }
+  // answers every Get Position the host sent with pulse_us for every channel; with
+  // wait_for_queries, first waits (up to 100 ms) for a whole batch of them; returns what the
+  // host sent
+  std::vector<std::uint8_t> AnswerQueries(bool wait_for_queries, double pulse_us = 1500.0) {
+    std::vector<std::uint8_t> got;
+    const auto give_up = std::chrono::steady_clock::now() + std::chrono::milliseconds(100);
+    for (;;) {
+      const std::vector<std::uint8_t> more = Take();
+      got.insert(got.end(), more.begin(), more.end());
+      const auto queries = std::count(got.begin(), got.end(), fw::kCmdGetPosition);
+      if (!wait_for_queries || queries >= static_cast<long>(kServoCount) ||
+          std::chrono::steady_clock::now() > give_up) {
+        break;
+      }
       pollfd p{master_, POLLIN, 0};
       ::poll(&p, 1, 5);
     }
-  }
-  // sends bytes and gives the pty a moment to hand them over
-  void Send(const std::vector<std::uint8_t>& bytes) {
-    ASSERT_EQ(::write(master_, bytes.data(), bytes.size()), static_cast<ssize_t>(bytes.size()));
-    std::this_thread::sleep_for(std::chrono::milliseconds(3));
-  }
-  // answers every Get Position the host sent with pulse_us for every channel; returns what
-  // the host sent
-  std::vector<std::uint8_t> AnswerQueries(double pulse_us = 1500.0) {
-    const std::vector<std::uint8_t> got = Take();
     std::vector<std::uint8_t> replies;
     for (std::size_t i = 0; i + 1 < got.size(); ++i) {
       if (got[i] != fw::kCmdGetPosition) continue;
@@ -294,10 +317,10 @@ GTEST_TEST(SerialServoBusTest, ASlowLineGetsOnlyTheNewestTargetsAndNoCallWaits) 
     if (w == BusStatus::kBusy) ++busy;
     if (w == BusStatus::kOk) last_sent_target_qus = test::MexiCalibration().TargetQusFromAngle(kPan, cmd.target_rad[kPan]);
     ASSERT_TRUE(w == BusStatus::kOk || w == BusStatus::kBusy) << ToString(w);
-    const std::vector<std::uint8_t> got = device.AnswerQueries();
+    const std::vector<std::uint8_t> got = device.AnswerQueries(/*wait_for_queries=*/false, 1600.0);
     sent.insert(sent.end(), got.begin(), got.end());
   }
-  const std::vector<std::uint8_t> rest = device.Take();
+  const std::vector<std::uint8_t> rest = device.Take(0, /*quiet_ms=*/20);
   sent.insert(sent.end(), rest.begin(), rest.end());
 
   EXPECT_GT(busy, 5) << "the line cannot carry every Write";
@@ -306,7 +329,7 @@ GTEST_TEST(SerialServoBusTest, ASlowLineGetsOnlyTheNewestTargetsAndNoCallWaits) 
   // never more than the line carries, plus the allowed backlog and the first Write (104 bytes)
   EXPECT_LE(sent.size(), static_cast<std::size_t>((duration_s + options.max_backlog_s) * 960 + 104));
   EXPECT_LE(worst_backlog_s, options.max_backlog_s + 104 * 10.0 / 9600 + 1e-9);
-  EXPECT_LT(worst_call_s, 0.005) << "a busy line makes no call wait";
+  EXPECT_EQ(dut.counters().write_waits, 0) << "a busy line makes no call wait";
   // the last targets on the wire are the newest the bus accepted
   auto last = sent.end();
   for (auto it = sent.begin(); it != sent.end(); ++it) {
@@ -317,7 +340,7 @@ GTEST_TEST(SerialServoBusTest, ASlowLineGetsOnlyTheNewestTargetsAndNoCallWaits) 
   EXPECT_EQ(fw::Join7(last[3], last[4]), last_sent_target_qus);
   std::printf("9600 baud: %d of 50 Writes skipped, %zu bytes sent in %.1f s (%.0f B/s), worst call %.2f ms\n", busy,
               sent.size(), duration_s, sent.size() / duration_s, worst_call_s * 1e3);
-  EXPECT_GT(states.pulse_us[kPan], 0.0) << "positions still come back";
+  EXPECT_DOUBLE_EQ(states.pulse_us[kPan], 1600.0) << "positions still come back";
 }
 
 GTEST_TEST(SerialServoBusTest, LateOrGarbledRepliesAreDroppedNotDecoded) {
@@ -340,12 +363,20 @@ GTEST_TEST(SerialServoBusTest, LateOrGarbledRepliesAreDroppedNotDecoded) {
   EXPECT_EQ(dut.counters().reply_timeouts, 1);
   ASSERT_EQ(device.Take(30).size(), 30u) << "asked again";
 
-  // a stray byte in front: every position would be shifted by a byte
-  replies = Replies(1600.0);
-  replies.insert(replies.begin(), 0x17);
+  // the lost batch's last byte comes late, then the whole new batch: the newest 30 bytes count
+  replies = Replies(1650.0);
+  replies.insert(replies.begin(), 0x19);
   device.Send(replies);
-  EXPECT_EQ(dut.Read(0.08, &states), BusStatus::kBadReply);
-  EXPECT_DOUBLE_EQ(states.pulse_us[kPan], 1500.0);
+  EXPECT_EQ(dut.Read(0.08, &states), BusStatus::kOk);
+  EXPECT_DOUBLE_EQ(states.pulse_us[kPan], 1650.0);
+  ASSERT_EQ(device.Take(30).size(), 30u);
+
+  // a stray byte among the answers: the positions before it would be shifted by a byte
+  replies = Replies(1600.0);
+  replies.insert(replies.begin() + 10, 0x17);
+  device.Send(replies);
+  EXPECT_EQ(dut.Read(0.09, &states), BusStatus::kBadReply);
+  EXPECT_DOUBLE_EQ(states.pulse_us[kPan], 1650.0) << "the last good position";
   ASSERT_EQ(device.Take(30).size(), 30u);
 
   // the right count but a position no servo can have (low and high byte swapped)
@@ -401,7 +432,7 @@ GTEST_TEST(SerialServoBusTest, AnOutageIsLoggedOnceNotPerTick) {
     for (int k = 0; k < n; ++k, t += 0.04) {
       ok += dut.Write(t, cmd) == BusStatus::kOk;
       ok += dut.Read(t, &states) == BusStatus::kOk;
-      if (answer && device) device->AnswerQueries();
+      if (answer && device && dut.connected()) device->AnswerQueries(/*wait_for_queries=*/true);
     }
     return ok;
   };

@@ -25,3 +25,11 @@ mexi_add_test(integration_test
   LABELS integration
   RUN_SERIAL)
 add_dependencies(integration_test mexi)
+
+# faults on the serial link (docs/protocol.md): the firmware on a pty behind a FaultyLink, the
+# serial bus at the loop's rhythm; real time, so alone on the machine like the test above
+mexi_add_test(serial_fault_test
+  SOURCES serial_fault_test.cc
+  DEPS mexi_hardware
+  LABELS integration
+  RUN_SERIAL)
