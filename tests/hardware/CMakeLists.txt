@@ -1,5 +1,6 @@
 mexi_add_test(hardware_test
-  SOURCES link_faults_test.cc
+  SOURCES faulty_link_test.cc
+          link_faults_test.cc
           maestro_protocol_test.cc
           maestro_session_test.cc
           mock_servo_bus_test.cc

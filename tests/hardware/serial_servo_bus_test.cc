@@ -26,6 +26,7 @@
 #include "hardware/serial_port.h"
 #include "hardware/sim_servo_bus.h"
 #include "hardware/test_calibration.h"
+#include "test_utils/fake_serial_device.h"
 
 namespace mexi {
 namespace {
@@ -192,86 +193,6 @@ GTEST_TEST(SerialServoBusTest, ReconnectsWhenTheDeviceComesBack) {
   std::filesystem::remove(link);
 }
 
-// a device the test plays itself: a raw pty under a stable name; the test reads what the
-// host sent and writes the answers
-class FakeDevice {
- public:
-  explicit FakeDevice(const std::filesystem::path& name) : name_(name) {
-    master_ = ::posix_openpt(O_RDWR | O_NOCTTY);
-    if (master_ < 0 || ::grantpt(master_) != 0 || ::unlockpt(master_) != 0) throw std::runtime_error("no pty");
-    const std::string slave_path = ::ptsname(master_);
-    slave_ = ::open(slave_path.c_str(), O_RDWR | O_NOCTTY);
-    if (slave_ < 0 || !SerialPort::MakeRaw(slave_, 0).empty()) throw std::runtime_error("no raw pty");
-    ::fcntl(master_, F_SETFL, ::fcntl(master_, F_GETFL) | O_NONBLOCK);
-    std::filesystem::remove(name_);
-    std::filesystem::create_symlink(slave_path, name_);
-  }
-  ~FakeDevice() {
-    std::filesystem::remove(name_);
-    ::close(slave_);
-    ::close(master_);
-  }
-
-  // what the host sent: at least min_bytes if they come within 100 ms, then whatever follows
-  // until the line has been quiet for quiet_ms
-  std::vector<std::uint8_t> Take(std::size_t min_bytes = 0, int quiet_ms = 0) {
-    std::vector<std::uint8_t> out;
-    const auto give_up = std::chrono::steady_clock::now() + std::chrono::milliseconds(100);
-    std::uint8_t buf[512];
-    for (;;) {
-      for (ssize_t n; (n = ::read(master_, buf, sizeof(buf))) > 0;) out.insert(out.end(), buf, buf + n);
-      const bool enough = out.size() >= min_bytes;
-      if (enough && quiet_ms == 0) return out;
-      if (!enough && std::chrono::steady_clock::now() > give_up) return out;
-      pollfd p{master_, POLLIN, 0};
-      if (::poll(&p, 1, enough ? quiet_ms : 5) == 0 && enough) return out;
-    }
-  }
-  // sends bytes; returns once they wait in the host's input queue (the slave side we hold
-  // shares it), so that the host's next Read sees them
-  void Send(const std::vector<std::uint8_t>& bytes) {
-    ASSERT_EQ(::write(master_, bytes.data(), bytes.size()), static_cast<ssize_t>(bytes.size()));
-    const auto give_up = std::chrono::steady_clock::now() + std::chrono::milliseconds(100);
-    int queued = 0;
-    while (::ioctl(slave_, FIONREAD, &queued) == 0 && queued < static_cast<int>(bytes.size()) &&
-           std::chrono::steady_clock::now() < give_up) {
-      std::this_thread::sleep_for(std::chrono::microseconds(200));
-    }
-  }
-  // answers every Get Position the host sent with pulse_us for every channel; with
-  // wait_for_queries, first waits (up to 100 ms) for a whole batch of them; returns what the
-  // host sent
-  std::vector<std::uint8_t> AnswerQueries(bool wait_for_queries, double pulse_us = 1500.0) {
-    std::vector<std::uint8_t> got;
-    const auto give_up = std::chrono::steady_clock::now() + std::chrono::milliseconds(100);
-    for (;;) {
-      const std::vector<std::uint8_t> more = Take();
-      got.insert(got.end(), more.begin(), more.end());
-      const auto queries = std::count(got.begin(), got.end(), fw::kCmdGetPosition);
-      if (!wait_for_queries || queries >= static_cast<long>(kServoCount) ||
-          std::chrono::steady_clock::now() > give_up) {
-        break;
-      }
-      pollfd p{master_, POLLIN, 0};
-      ::poll(&p, 1, 5);
-    }
-    std::vector<std::uint8_t> replies;
-    for (std::size_t i = 0; i + 1 < got.size(); ++i) {
-      if (got[i] != fw::kCmdGetPosition) continue;
-      const auto qus = static_cast<std::uint16_t>(pulse_us * 4);
-      replies.push_back(static_cast<std::uint8_t>(qus & 0xFF));
-      replies.push_back(static_cast<std::uint8_t>(qus >> 8));
-    }
-    if (!replies.empty()) Send(replies);
-    return got;
-  }
-
- private:
-  std::filesystem::path name_;
-  int master_{-1};
-  int slave_{-1};
-};
-
 std::filesystem::path DeviceName(const char* what) {
   return std::filesystem::temp_directory_path() / (std::string("mexi_") + what + "_" + std::to_string(::getpid()));
 }
@@ -290,7 +211,7 @@ std::vector<std::uint8_t> Replies(double pulse_us) {
 GTEST_TEST(SerialServoBusTest, ASlowLineGetsOnlyTheNewestTargetsAndNoCallWaits) {
   // a 9600 baud line (960 bytes a second) and the loop's 25 Hz of commands plus 50 Hz of
   // position queries (about 2300 bytes a second): the bus sends what the line carries
-  FakeDevice device(DeviceName("slow"));
+  test::FakeSerialDevice device(DeviceName("slow"));
   ServoBusOptions options;
   options.port = DeviceName("slow").string();
   options.baud = 9600;
@@ -344,7 +265,7 @@ GTEST_TEST(SerialServoBusTest, ASlowLineGetsOnlyTheNewestTargetsAndNoCallWaits) 
 }
 
 GTEST_TEST(SerialServoBusTest, LateOrGarbledRepliesAreDroppedNotDecoded) {
-  FakeDevice device(DeviceName("garbled"));
+  test::FakeSerialDevice device(DeviceName("garbled"));
   ServoBusOptions options;
   options.port = DeviceName("garbled").string();
   SerialServoBus dut(test::MexiCalibration(), options);
@@ -397,7 +318,7 @@ GTEST_TEST(SerialServoBusTest, TheReplyDeadlineAllowsForTheWireTime) {
   // replies 70 ms after the queries: too late at 115200 baud (5 ms of wire + 50 ms), in time
   // at 9600 (62 ms of wire + 50 ms)
   for (const int baud : {115200, 9600}) {
-    FakeDevice device(DeviceName("deadline"));
+    test::FakeSerialDevice device(DeviceName("deadline"));
     ServoBusOptions options;
     options.port = DeviceName("deadline").string();
     options.baud = baud;
@@ -416,7 +337,7 @@ GTEST_TEST(SerialServoBusTest, AnOutageIsLoggedOnceNotPerTick) {
   spdlog::set_default_logger(
       std::make_shared<spdlog::logger>("capture", std::make_shared<spdlog::sinks::ostream_sink_st>(log)));
   const auto name = DeviceName("outage");
-  auto device = std::make_unique<FakeDevice>(name);
+  auto device = std::make_unique<test::FakeSerialDevice>(name);
   ServoBusOptions options;
   options.port = name.string();
   options.reconnect_period_s = 0.1;
@@ -440,7 +361,7 @@ GTEST_TEST(SerialServoBusTest, AnOutageIsLoggedOnceNotPerTick) {
   device.reset();  // unplugged for 1 s: 50 calls see no device
   EXPECT_EQ(ticks(25, false), 0);
   EXPECT_TRUE(dut.in_outage());
-  device = std::make_unique<FakeDevice>(name);
+  device = std::make_unique<test::FakeSerialDevice>(name);
   const int ok_after = ticks(25, true);
   spdlog::set_default_logger(previous);
 
