@@ -211,19 +211,19 @@ class WrappedContext final : public GlContext {
   std::function<void()> make_current_;
 };
 
-// glGetString of whichever platform this process uses
 using GetStringFn = const GLubyte* (*)(GLenum);
-GetStringFn FindGetString() {
-  void* p = dlsym(RTLD_DEFAULT, "glGetString");
-  if (p == nullptr && ClaimedGlPlatform() == "egl") p = reinterpret_cast<void*>(Egl().get_proc_address("glGetString"));
-  for (const char* lib : {"libGL.so.1", "libOpenGL.so.0"}) {
-    if (p != nullptr) break;
-    if (void* h = dlopen(lib, RTLD_LAZY | RTLD_NOLOAD)) p = dlsym(h, "glGetString");
-  }
-  return reinterpret_cast<GetStringFn>(p);
-}
 
 }  // namespace
+
+void* FindGlFunction(const char* name) {
+  void* p = dlsym(RTLD_DEFAULT, name);
+  if (p == nullptr && ClaimedGlPlatform() == "egl") p = reinterpret_cast<void*>(Egl().get_proc_address(name));
+  for (const char* lib : {"libGL.so.1", "libOpenGL.so.0"}) {
+    if (p != nullptr) break;
+    if (void* h = dlopen(lib, RTLD_LAZY | RTLD_NOLOAD)) p = dlsym(h, name);
+  }
+  return p;
+}
 
 void ClaimGlPlatform(const std::string& platform) {
   std::lock_guard lock(g_platform_mutex);
@@ -254,7 +254,7 @@ std::unique_ptr<GlContext> WrapGlContext(std::string backend, std::function<void
 }
 
 std::string CurrentGlRenderer() {
-  const GetStringFn get_string = FindGetString();
+  const auto get_string = reinterpret_cast<GetStringFn>(FindGlFunction("glGetString"));
   if (get_string == nullptr) return "?, OpenGL ?";
   const auto* renderer = reinterpret_cast<const char*>(get_string(GL_RENDERER));
   const auto* version = reinterpret_cast<const char*>(get_string(GL_VERSION));

@@ -44,4 +44,9 @@ std::string ClaimedGlPlatform();
 /// The GL_RENDERER and GL_VERSION strings of the current context.
 std::string CurrentGlRenderer();
 
+/// A GL function of whichever platform this process uses (OSMesa, EGL, or a libGL/libOpenGL
+/// already loaded by a window toolkit), for the few GL calls MuJoCo does not make itself;
+/// nullptr when none is found.
+void* FindGlFunction(const char* name);
+
 }  // namespace mexi

@@ -27,6 +27,24 @@ float BoundingRadius(const mjModel* m, const mjvGeom& g) {
   }
 }
 
+// the GL calls MuJoCo does not make: set a 2D texture's minification filter
+constexpr unsigned kGlTexture2d = 0x0DE1, kGlTextureBinding2d = 0x8069, kGlTextureMinFilter = 0x2801;
+constexpr int kGlLinearMipmapNearest = 0x2701;
+struct TextureApi {
+  void (*bind)(unsigned target, unsigned texture) = nullptr;
+  void (*parameter)(unsigned target, unsigned pname, int param) = nullptr;
+  void (*get_integer)(unsigned pname, int* data) = nullptr;
+  bool ok() const { return bind && parameter && get_integer; }
+};
+
+TextureApi LoadTextureApi() {
+  TextureApi a;
+  a.bind = reinterpret_cast<decltype(a.bind)>(FindGlFunction("glBindTexture"));
+  a.parameter = reinterpret_cast<decltype(a.parameter)>(FindGlFunction("glTexParameteri"));
+  a.get_integer = reinterpret_cast<decltype(a.get_integer)>(FindGlFunction("glGetIntegerv"));
+  return a;
+}
+
 }  // namespace
 
 OffscreenRenderer::OffscreenRenderer(mjModel* model, const RenderSettings& settings, std::unique_ptr<GlContext> gl)
@@ -62,6 +80,18 @@ OffscreenRenderer::OffscreenRenderer(mjModel* model, const RenderSettings& setti
   scene_.flags[mjRND_REFLECTION] = settings.reflections ? 1 : 0;
   camera_.type = mjCAMERA_FIXED;
   gl_renderer_ = CurrentGlRenderer();
+  for (int t = 0; t < model->ntex; ++t) SetTextureFilter(t);
+}
+
+void OffscreenRenderer::SetTextureFilter(int texture_id) {
+  if (settings_.trilinear_filtering || model_->tex_type[texture_id] != mjTEXTURE_2D) return;
+  static const TextureApi gl = LoadTextureApi();
+  if (!gl.ok()) return;  // MuJoCo's trilinear filtering stays
+  int bound = 0;
+  gl.get_integer(kGlTextureBinding2d, &bound);
+  gl.bind(kGlTexture2d, context_.texture[texture_id]);
+  gl.parameter(kGlTexture2d, kGlTextureMinFilter, kGlLinearMipmapNearest);
+  gl.bind(kGlTexture2d, static_cast<unsigned>(bound));
 }
 
 OffscreenRenderer::~OffscreenRenderer() {
@@ -139,6 +169,9 @@ void OffscreenRenderer::RenderView(const mjData* data, int camera_id, cv::Mat* o
   ReadBack(rect, out);
 }
 
-void OffscreenRenderer::UploadTexture(int texture_id) { mjr_uploadTexture(model_, &context_, texture_id); }
+void OffscreenRenderer::UploadTexture(int texture_id) {
+  mjr_uploadTexture(model_, &context_, texture_id);  // sets MuJoCo's filter again
+  SetTextureFilter(texture_id);
+}
 
 }  // namespace mexi

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <numbers>
 #include <vector>
 #include <opencv2/imgproc.hpp>
@@ -213,29 +214,67 @@ TEST(RendererTest, FrustumCullingLeavesEveryPixelAsItWas) {
   EXPECT_LT(drawn_culled, drawn_all / 2) << drawn_culled << " of " << drawn_all;
 }
 
-TEST(RendererTest, CoarserFloorGridKeepsTheLook) {
-  RenderSettings coarse, model_grid;
-  model_grid.plane_grid_m = 0;
+// the same scene and poses rendered with the defaults and with `other`
+struct Comparison {
+  double max_diff = 0, mean_diff = 0;  // over all images, per channel value
+};
+Comparison CompareWithDefaults(const RenderSettings& other, const std::string& tag) {
   int drawn = 0;
   std::vector<cv::Mat> a, b;
   {
-    testing::SceneFixture f(kCrowd, "render_grid_coarse");
-    a = RenderPoses(f, coarse, &drawn);
+    testing::SceneFixture f(kCrowd, tag + "_defaults");
+    a = RenderPoses(f, RenderSettings{}, &drawn);
   }
   {
-    testing::SceneFixture f(kCrowd, "render_grid_model");
-    b = RenderPoses(f, model_grid, &drawn);
+    testing::SceneFixture f(kCrowd, tag + "_other");
+    b = RenderPoses(f, other, &drawn);
   }
-  ASSERT_EQ(a.size(), b.size());
+  Comparison c;
   for (std::size_t i = 0; i < a.size(); ++i) {
     cv::Mat diff;
     cv::absdiff(a[i], b[i], diff);
     double max_diff = 0;
     cv::minMaxLoc(diff.reshape(1), nullptr, &max_diff);
-    // only the floor's lighting gradient, interpolated over coarser quads
-    EXPECT_LE(max_diff, 12) << "image " << i;
-    EXPECT_LT(cv::mean(diff)[0] + cv::mean(diff)[1] + cv::mean(diff)[2], 3.0) << "image " << i;
+    c.max_diff = std::max(c.max_diff, max_diff);
+    const cv::Scalar m = cv::mean(diff);
+    c.mean_diff += (m[0] + m[1] + m[2]) / 3.0 / static_cast<double>(a.size());
   }
+  return c;
+}
+
+TEST(RendererTest, CoarserFloorGridKeepsTheLook) {
+  RenderSettings model_grid;
+  model_grid.plane_grid_m = 0;
+  const Comparison c = CompareWithDefaults(model_grid, "render_grid");
+  // only the floor's lighting gradient changes, interpolated over coarser quads
+  EXPECT_GT(c.max_diff, 0) << "the setting has no effect";
+  EXPECT_LE(c.max_diff, 12);
+  EXPECT_LT(c.mean_diff, 1.0);
+}
+
+TEST(RendererTest, BilinearTexturesKeepTheLook) {
+  RenderSettings trilinear;
+  trilinear.trilinear_filtering = true;
+  const Comparison c = CompareWithDefaults(trilinear, "render_filter");
+  // edges of the floor's far checkers and of the face boards, nothing else
+  EXPECT_GT(c.max_diff, 0) << "the setting has no effect";
+  EXPECT_LT(c.mean_diff, 0.2);
+}
+
+TEST(RendererTest, UploadingATextureKeepsItsFilter) {
+  testing::SceneFixture f(kFaceAhead, "render_upload");
+  OffscreenRenderer renderer(f.world->model(), RenderSettings{});
+  cv::Mat left, right;
+  renderer.RenderEyes(f.world->data(), f.world->eye_camera_id(0), f.world->eye_camera_id(1), &left, &right);
+  const cv::Mat before = left.clone();
+  // the same pixels uploaded again (as a changed face would be): MuJoCo resets the filter
+  const int tex = mj_name2id(f.world->model(), mjOBJ_TEXTURE, "tex_visitor");
+  ASSERT_GE(tex, 0);
+  renderer.UploadTexture(tex);
+  renderer.RenderEyes(f.world->data(), f.world->eye_camera_id(0), f.world->eye_camera_id(1), &left, &right);
+  cv::Mat diff;
+  cv::absdiff(before, left, diff);
+  EXPECT_EQ(cv::countNonZero(diff.reshape(1)), 0);
 }
 
 TEST(GroundTruthTest, AnActorBehindAnotherIsNotVisible) {

@@ -73,19 +73,29 @@ void ApplyRenderOverride(const std::string& kv, RenderSettings* r) {
   else if (key == "reflections") r->reflections = as_bool();
   else if (key == "frustum_culling") r->frustum_culling = as_bool();
   else if (key == "plane_grid_m") r->plane_grid_m = as_number();
+  else if (key == "trilinear_filtering") r->trilinear_filtering = as_bool();
   else {
     throw InputError("--render", 0, "unknown render setting '" + key + "' (eye_width_px, eye_height_px, multisamples, "
-                                    "shadows, reflections, frustum_culling, plane_grid_m)");
+                                    "shadows, reflections, frustum_culling, plane_grid_m, trilinear_filtering)");
   }
 }
 
 nlohmann::json RenderJson(const RenderSettings& r) {
   return {{"eye_px", {r.eye_width_px, r.eye_height_px}}, {"multisamples", r.multisamples}, {"shadows", r.shadows},
-          {"reflections", r.reflections}, {"frustum_culling", r.frustum_culling}, {"plane_grid_m", r.plane_grid_m}};
+          {"reflections", r.reflections}, {"frustum_culling", r.frustum_culling}, {"plane_grid_m", r.plane_grid_m},
+          {"trilinear_filtering", r.trilinear_filtering}};
+}
+
+// CPU time of the whole process (every thread: llvmpipe rasterises on its own threads)
+double ProcessCpuS() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
 struct Pass {
   double wall_s = 0;
+  double cpu_s = 0;  // process CPU time, Haar's included in the full pass
   int ticks = 0;
   LoopTimes times;
   double haar_s = 0;
@@ -101,6 +111,7 @@ Pass RunPass(const Scenario& s, const RunConfig& config, const std::string& out,
   p.ticks = ticks;
   Clock::duration haar_time{};
   const auto start = Clock::now();
+  const double cpu0 = ProcessCpuS();
   for (int k = 0; k < ticks; ++k) {
     loop.Tick(k, mode);
     if (haar != nullptr) {
@@ -110,6 +121,7 @@ Pass RunPass(const Scenario& s, const RunConfig& config, const std::string& out,
       haar_time += Clock::now() - h0;
     }
   }
+  p.cpu_s = ProcessCpuS() - cpu0;
   p.wall_s = std::chrono::duration<double>(Clock::now() - start - haar_time).count();
   p.haar_s = std::chrono::duration<double>(haar_time).count();
   p.times = loop.times();
@@ -160,6 +172,9 @@ int Bench(const BenchArgs& a) {
   j["rtf_full"] = full.rtf(tick_s);
   j["rtf_render_only"] = render.rtf(tick_s);
   j["rtf_physics_only"] = physics.rtf(tick_s);
+  // CPU per tick is steadier than wall time on a loaded machine; Haar's time is in the full pass's
+  j["cpu_ms_per_tick"] = {{"full", full.ms(full.cpu_s)}, {"render_only", render.ms(render.cpu_s)},
+                          {"physics_only", physics.ms(physics.cpu_s)}};
   j["full_over_render_only"] = render.rtf(tick_s) > 0 ? full.rtf(tick_s) / render.rtf(tick_s) : 0.0;
   j["stage_ms"] = {{"render", full.ms(full.times.render_s)},
                    {"perception", full.ms(full.times.perception_s)},
