@@ -10,3 +10,10 @@ if(MEXI_BENCH_SOURCES)
   endforeach()
   target_compile_definitions(mexi_micro_bench PRIVATE MEXI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# where the eyes' render time goes (docs/performance.md): a diagnostic, not a test
+if(TARGET mexi_sim)
+  add_executable(mexi_render_probe render_probe.cc)
+  target_link_libraries(mexi_render_probe PRIVATE mexi_sim mexi_scenario mexi_warnings)
+  target_compile_definitions(mexi_render_probe PRIVATE MEXI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

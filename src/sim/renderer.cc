@@ -103,15 +103,15 @@ void OffscreenRenderer::Render(const mjData* data, int camera_id, const mjrRect&
   camera_.fixedcamid = camera_id;
   mjv_updateScene(model_, const_cast<mjData*>(data), &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
   if (settings_.frustum_culling && !settings_.shadows && !settings_.reflections && !scene_.enabletransform) {
-    CullOutsideView(viewport);
+    CullGeomsOutsideView(model_, &scene_, viewport);
   }
   mjr_render(viewport, &scene_, &context_);
 }
 
-void OffscreenRenderer::CullOutsideView(const mjrRect& viewport) {
+void CullGeomsOutsideView(const mjModel* model, mjvScene* scene, const mjrRect& viewport) {
   // the view volume as mjr_render sets it up: glFrustum(centre -/+ half width, bottom, top,
   // near, far) with the half width from the viewport's aspect, looking along `forward`
-  const mjvGLCamera& c = scene_.camera[0];
+  const mjvGLCamera& c = scene->camera[0];
   const float* f = c.forward;
   const float* u = c.up;
   const float r[3] = {f[1] * u[2] - f[2] * u[1], f[2] * u[0] - f[0] * u[2], f[0] * u[1] - f[1] * u[0]};
@@ -126,9 +126,9 @@ void OffscreenRenderer::CullOutsideView(const mjrRect& viewport) {
     return sign * (a * near - edge * z) / std::sqrt(near * near + edge * edge);
   };
   int kept = 0;
-  for (int i = 0; i < scene_.ngeom; ++i) {
-    const mjvGeom& g = scene_.geoms[i];
-    const float radius = BoundingRadius(model_, g);
+  for (int i = 0; i < scene->ngeom; ++i) {
+    const mjvGeom& g = scene->geoms[i];
+    const float radius = BoundingRadius(model, g);
     bool visible = true;
     if (radius >= 0) {
       const float margin = 1.01f * radius + 1e-4f;
@@ -139,9 +139,9 @@ void OffscreenRenderer::CullOutsideView(const mjrRect& viewport) {
       visible = z > near - margin && z < far + margin && outside(x, z, right, 1) < margin &&
                 outside(x, z, left, -1) < margin && outside(y, z, top, 1) < margin && outside(y, z, bottom, -1) < margin;
     }
-    if (visible) scene_.geoms[kept++] = g;
+    if (visible) scene->geoms[kept++] = g;
   }
-  scene_.ngeom = kept;
+  scene->ngeom = kept;
 }
 
 void OffscreenRenderer::ReadBack(const mjrRect& rect, cv::Mat* bgr) {

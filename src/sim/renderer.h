@@ -37,6 +37,11 @@ struct RenderSettings {
   bool trilinear_filtering = false;
 };
 
+/// Drops from `scene` the geoms whose bounding sphere lies wholly outside the view volume that
+/// mjr_render sets up for scene->camera[0] in `viewport` (planes, height fields and decorations
+/// stay). Call between mjv_updateScene and mjr_render, without shadows or reflections.
+void CullGeomsOutsideView(const mjModel* model, mjvScene* scene, const mjrRect& viewport);
+
 class OffscreenRenderer {
  public:
   /// Sizes the model's off-screen buffer and creates MuJoCo's GL resources.
@@ -62,7 +67,6 @@ class OffscreenRenderer {
 
  private:
   void Render(const mjData* data, int camera_id, const mjrRect& viewport);
-  void CullOutsideView(const mjrRect& viewport);
   void SetTextureFilter(int texture_id);
   void ReadBack(const mjrRect& rect, cv::Mat* bgr);
 
