@@ -89,12 +89,14 @@ class CliBadConfigNumber : public ::testing::TestWithParam<BadConfigCase> {};
 
 TEST_P(CliBadConfigNumber, ExitsTwoNamingFileLineAndField) {
   const BadConfigCase& c = GetParam();
-  const auto scenario = Write("cli_num.yaml", "duration: 0.2\n");
+  // every name its own: ctest runs the cases side by side
+  const auto scenario = Write(std::string("cli_num_scenario_") + c.name + ".yaml", "duration: 0.2\n");
   const std::string broken = Write(std::string("cli_num_") + c.name + ".yaml", c.text);
-  const std::string config =
-      *c.key == '\0' ? broken : Write(std::string("cli_num_run_") + c.name + ".yaml", std::string(c.key) + ": " + broken + "\n");
+  const std::string config = *c.key == '\0' ? broken
+                                             : Write(std::string("cli_num_run_") + c.name + ".yaml",
+                                                     std::string(c.key) + ": " + broken + "\n");
   const Result r = Mexi("run " + scenario + " --no-speech --config " + config + " --out " +
-                        (fs::temp_directory_path() / "cli_num").string());
+                        (fs::temp_directory_path() / (std::string("cli_num_out_") + c.name)).string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find(broken + ":" + std::to_string(c.line) + ": " + c.field + ": "), std::string::npos)
       << r.output;

@@ -76,8 +76,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadField{"vote", "behaviors:\n  - name: Smile\n    pose: {mouth_upper_left: 0.1}\n    vote: @\n", 4, "vote"},
         BadField{"pose", "behaviors:\n  - name: Smile\n    pose:\n      mouth_upper_left: @\n", 4,
                  "pose.mouth_upper_left"},
-        BadField{"leds", "behaviors:\n  - name: Smile\n    pose: {ear_left_tilt: 0}\n    leds: [0, 0, @, 0, 0, 0, 0, 0]\n",
-                     4, "leds"},
+        BadField{"leds", "behaviors:\n  - name: Smile\n    pose: {ear_left_tilt: 0}\n"
+                         "    leds: [0, 0, @, 0, 0, 0, 0, 0]\n", 4, "leds"},
         BadField{"period", "behaviors:\n  - name: LookAround\n    motions:\n"
                            "      - {servos: [neck_pan], amplitude_rad: 0.5, period_s: @}\n", 4, "period_s"},
         BadField{"vote_scale", "behaviors:\n  - name: FollowFace\n    vote_scale: @\n", 3, "vote_scale"},
