@@ -1,6 +1,7 @@
 #include "behavior/accumulator.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace mexi {
@@ -28,9 +29,58 @@ MotorAccumulator::MotorAccumulator(std::size_t behavior_count)
       influence_(behavior_count, 0.0),
       servo_influence_(behavior_count * kServoCount, 0.0),
       max_vote_(behavior_count, 0.0),
-      max_weight_(behavior_count, 0.0) {
+      max_weight_(behavior_count, 0.0),
+      gain_(behavior_count, 0.0),
+      vote_(behavior_count * kServoCount, 0.0),
+      weight_(behavior_count * kServoCount, 0.0),
+      rejected_(behavior_count, 0),
+      rejected_last_(behavior_count, 0),
+      first_rejection_(behavior_count) {
   order_.reserve(behavior_count);
   top_.fill(-1);
+}
+
+void MotorAccumulator::ResetHold(const ServoCommands& hold) {
+  commands_ = hold;
+  for (double& x : commands_.target_rad) x = std::isfinite(x) ? x : 0.0;
+  for (double& x : commands_.velocity_rad_s) x = std::isfinite(x) ? x : 0.0;
+}
+
+void MotorAccumulator::Reject(std::size_t b, Field field, std::size_t servo, double value) {
+  if (rejected_last_[b]++ == 0) first_rejection_[b] = Rejection{field, servo, value};
+  ++rejected_[b];
+  ++rejected_total_;
+}
+
+void MotorAccumulator::Sanitize(std::span<const BehaviorOutput> outputs, std::span<const double> gains) {
+  std::fill(rejected_last_.begin(), rejected_last_.end(), 0u);
+  for (std::size_t b = 0; b < behavior_count_; ++b) {
+    double g = gains[b];
+    if (!std::isfinite(g)) {
+      Reject(b, Field::kGain, kServoCount, g);
+      g = 0.0;
+    }
+    gain_[b] = std::clamp(g, 0.0, 1.0);
+    for (std::size_t s = 0; s < kServoCount; ++s) {
+      const ServoVote& sv = outputs[b].servo[s];
+      double v = sv.vote;
+      if (!std::isfinite(v)) {
+        Reject(b, Field::kVote, s, v);
+        v = 0.0;
+      }
+      v = std::clamp(v, 0.0, 1.0);
+      // what a servo without a say carries does not matter
+      if (v > 0.0 && !std::isfinite(sv.nominal_rad)) {
+        Reject(b, Field::kNominal, s, sv.nominal_rad);
+        v = 0.0;
+      } else if (v > 0.0 && !std::isfinite(sv.velocity_rad_s)) {
+        Reject(b, Field::kVelocity, s, sv.velocity_rad_s);
+        v = 0.0;
+      }
+      vote_[s * behavior_count_ + b] = v;
+      weight_[s * behavior_count_ + b] = gain_[b] * v;
+    }
+  }
 }
 
 void MotorAccumulator::Accumulate(std::span<const BehaviorOutput> outputs,
@@ -38,7 +88,8 @@ void MotorAccumulator::Accumulate(std::span<const BehaviorOutput> outputs,
   if (outputs.size() != behavior_count_ || gains.size() != behavior_count_) {
     throw std::logic_error("MotorAccumulator: outputs/gains size differs from behavior_count");
   }
-  for (std::size_t s = 0; s < kServoCount; ++s) AccumulateServo(s, outputs, gains);
+  Sanitize(outputs, gains);
+  for (std::size_t s = 0; s < kServoCount; ++s) AccumulateServo(s, outputs);
 
   // per-behaviour summaries: vote/weight maxima and the median influence I[b]
   std::array<double, kServoCount> voted{};
@@ -46,12 +97,12 @@ void MotorAccumulator::Accumulate(std::span<const BehaviorOutput> outputs,
     double vmax = 0.0;
     std::size_t n = 0;
     for (std::size_t s = 0; s < kServoCount; ++s) {
-      const double v = outputs[b].servo[s].vote;
+      const double v = vote_[s * behavior_count_ + b];
       vmax = std::max(vmax, v);
       if (v > 0.0) voted[n++] = servo_influence_[s * behavior_count_ + b];
     }
     max_vote_[b] = vmax;
-    max_weight_[b] = gains[b] * vmax;
+    max_weight_[b] = gain_[b] * vmax;
     influence_[b] = n == 0 ? 0.0 : SmallMedian(&voted, n);
   }
 
@@ -59,7 +110,12 @@ void MotorAccumulator::Accumulate(std::span<const BehaviorOutput> outputs,
   int led_top = -1;
   double led_best = 0.0;
   for (std::size_t b = 0; b < behavior_count_; ++b) {
-    const double w = gains[b] * outputs[b].led_vote;
+    double led_vote = outputs[b].led_vote;
+    if (!std::isfinite(led_vote)) {
+      Reject(b, Field::kLedVote, kServoCount, led_vote);
+      led_vote = 0.0;
+    }
+    const double w = gain_[b] * std::clamp(led_vote, 0.0, 1.0);
     if (w > led_best) {
       led_best = w;
       led_top = static_cast<int>(b);
@@ -68,18 +124,24 @@ void MotorAccumulator::Accumulate(std::span<const BehaviorOutput> outputs,
   if (led_top >= 0) commands_.led_level = outputs[static_cast<std::size_t>(led_top)].led_level;
 }
 
-void MotorAccumulator::AccumulateServo(std::size_t s, std::span<const BehaviorOutput> outputs,
-                                       std::span<const double> gains) {
+void MotorAccumulator::AccumulateServo(std::size_t s, std::span<const BehaviorOutput> outputs) {
   double* row = &servo_influence_[s * behavior_count_];
+  const double* weight = &weight_[s * behavior_count_];
   std::fill(row, row + behavior_count_, 0.0);
+  // only read where weight > 0, so finite
+  const auto nominal = [&](std::size_t b) {
+    return std::clamp(outputs[b].servo[s].nominal_rad, -kMaxNominalRad, kMaxNominalRad);
+  };
+  const auto velocity = [&](std::size_t b) {
+    return std::clamp(outputs[b].servo[s].velocity_rad_s, 0.0, kMaxVelocityRadS);
+  };
 
   // rank: strict '>' keeps the first listed on ties
   int top = -1;
   double best = 0.0;
   for (std::size_t b = 0; b < behavior_count_; ++b) {
-    const double w = gains[b] * outputs[b].servo[s].vote;
-    if (w > best) {
-      best = w;
+    if (weight[b] > best) {
+      best = weight[b];
       top = static_cast<int>(b);
     }
   }
@@ -87,10 +149,9 @@ void MotorAccumulator::AccumulateServo(std::size_t s, std::span<const BehaviorOu
   if (top < 0) return;  // hold the last nominal value and velocity
 
   const auto top_b = static_cast<std::size_t>(top);
-  const ServoVote& winner = outputs[top_b].servo[s];
-  if (winner.mode == VoteMode::kCompetitive) {
-    commands_.target_rad[s] = winner.nominal_rad;
-    commands_.velocity_rad_s[s] = winner.velocity_rad_s;
+  if (outputs[top_b].servo[s].mode == VoteMode::kCompetitive) {
+    commands_.target_rad[s] = nominal(top_b);
+    commands_.velocity_rad_s[s] = velocity(top_b);
     row[top_b] = 1.0;
     return;
   }
@@ -100,34 +161,33 @@ void MotorAccumulator::AccumulateServo(std::size_t s, std::span<const BehaviorOu
   double total = 0.0;
   double velocity_sum = 0.0;
   for (std::size_t b = 0; b < behavior_count_; ++b) {
-    const ServoVote& sv = outputs[b].servo[s];
-    const double w = gains[b] * sv.vote;
-    if (sv.mode != VoteMode::kCooperative || !(w > 0.0)) continue;
+    // a mode that is neither counts as cooperative, so the top is always among these
+    if (outputs[b].servo[s].mode == VoteMode::kCompetitive || !(weight[b] > 0.0)) continue;
     order_.push_back(b);  // capacity reserved: no allocation
-    total += w;
-    velocity_sum += w * sv.velocity_rad_s;
+    total += weight[b];
+    velocity_sum += weight[b] * velocity(b);
   }
   // stable insertion sort by value keeps listing order among equal values
   for (std::size_t i = 1; i < order_.size(); ++i) {
     const std::size_t x = order_[i];
-    const double xv = outputs[x].servo[s].nominal_rad;
+    const double xv = nominal(x);
     std::size_t j = i;
-    for (; j > 0 && outputs[order_[j - 1]].servo[s].nominal_rad > xv; --j) order_[j] = order_[j - 1];
+    for (; j > 0 && nominal(order_[j - 1]) > xv; --j) order_[j] = order_[j - 1];
     order_[j] = x;
   }
   const double half = 0.5 * total * (1.0 - kHalfTolerance);
   double cumulative = 0.0;
-  double median = outputs[order_.back()].servo[s].nominal_rad;
+  double median = nominal(order_.back());
   for (std::size_t b : order_) {
-    cumulative += gains[b] * outputs[b].servo[s].vote;
+    cumulative += weight[b];
     if (cumulative >= half) {
-      median = outputs[b].servo[s].nominal_rad;
+      median = nominal(b);
       break;
     }
   }
   commands_.target_rad[s] = median;
-  commands_.velocity_rad_s[s] = velocity_sum / total;
-  for (std::size_t b : order_) row[b] = gains[b] * outputs[b].servo[s].vote / total;
+  commands_.velocity_rad_s[s] = std::clamp(velocity_sum / total, 0.0, kMaxVelocityRadS);  // rounding
+  for (std::size_t b : order_) row[b] = weight[b] / total;
 }
 
 }  // namespace mexi

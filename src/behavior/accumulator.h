@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -25,9 +26,29 @@ namespace mexi {
 /// for an even count), 0 when b votes on no servo.
 /// LEDs: the pattern of the behaviour with the largest g[b] * led_vote[b] > 0 (ties: listed
 /// first); none: hold the last pattern.
+///
+/// Values that cannot be used are caught here, at the boundary (docs/model-tower.md §2): a
+/// vote, gain, weight, nominal value or velocity that is NaN or infinite drops that
+/// behaviour's contribution to that servo for the tick (as if it had not voted; a servo left
+/// without any holds its last command), likewise a non-finite LED vote; each is counted.
+/// Finite values are brought into range: gains and votes to [0, 1], nominal values to
+/// [-kMaxNominalRad, kMaxNominalRad], velocities to [0, kMaxVelocityRadS]. So the commands are
+/// always finite and within those limits.
 /// Allocates only in the constructor.
 class MotorAccumulator {
  public:
+  /// The widest nominal value and velocity a command can carry (the config readers' bounds).
+  static constexpr double kMaxNominalRad = 3.2;
+  static constexpr double kMaxVelocityRadS = 100.0;
+
+  /// Which value of a behaviour's output was dropped.
+  enum class Field : std::uint8_t { kVote, kGain, kNominal, kVelocity, kLedVote };
+  struct Rejection {
+    Field field = Field::kVote;
+    std::size_t servo = 0;  // kServoCount for the LED vote and the gain
+    double value = 0.0;
+  };
+
   explicit MotorAccumulator(std::size_t behavior_count);
 
   /// Merges `outputs` (one per behaviour, listing order) with `gains` (same size).
@@ -48,12 +69,21 @@ class MotorAccumulator {
   /// index of the behaviour ranked first on servo s, or -1 when no weight was > 0.
   int top(std::size_t s) const { return top_[s]; }
 
-  /// Sets the values held when no behaviour has weight (e.g. the servos' start position).
-  void ResetHold(const ServoCommands& hold) { commands_ = hold; }
+  /// Sets the values held when no behaviour has weight (e.g. the servos' start position);
+  /// a non-finite value becomes 0 (home).
+  void ResetHold(const ServoCommands& hold);
+
+  /// Non-finite values dropped so far: in all, and behaviour b's.
+  std::uint64_t rejected_values() const { return rejected_total_; }
+  std::uint64_t rejected_values(std::size_t b) const { return rejected_[b]; }
+  /// How many of behaviour b's values the last Accumulate dropped, and the first of them.
+  std::uint32_t rejected_last(std::size_t b) const { return rejected_last_[b]; }
+  const Rejection& first_rejection_last(std::size_t b) const { return first_rejection_[b]; }
 
  private:
-  void AccumulateServo(std::size_t s, std::span<const BehaviorOutput> outputs,
-                       std::span<const double> gains);
+  void Sanitize(std::span<const BehaviorOutput> outputs, std::span<const double> gains);
+  void Reject(std::size_t b, Field field, std::size_t servo, double value);
+  void AccumulateServo(std::size_t s, std::span<const BehaviorOutput> outputs);
 
   std::size_t behavior_count_;
   ServoCommands commands_{};
@@ -63,6 +93,15 @@ class MotorAccumulator {
   std::vector<double> max_weight_;
   std::array<int, kServoCount> top_{};
   std::vector<std::size_t> order_;  // scratch: cooperative behaviours sorted by value
+  // this tick's usable values: gain, and per servo (S x B, row-major by servo) vote and
+  // weight, 0 where the contribution was dropped
+  std::vector<double> gain_;
+  std::vector<double> vote_;
+  std::vector<double> weight_;
+  std::vector<std::uint64_t> rejected_;
+  std::vector<std::uint32_t> rejected_last_;
+  std::vector<Rejection> first_rejection_;
+  std::uint64_t rejected_total_ = 0;
 };
 
 }  // namespace mexi

@@ -2,6 +2,7 @@
 // The Behavior System (SPEC §5): the behaviour network of config/behavior.yaml, its gains,
 // and the motor accumulator. One Tick per 25 Hz frame.
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <span>
@@ -42,12 +43,23 @@ class BehaviorSystem {
   const Behavior& behavior(std::size_t b) const { return *behaviors_[b]; }
   std::vector<std::string> Names() const;
 
-  /// g[b]; set from outside (the Emotion Engine). Setting clamps to [0, 1].
+  /// g[b]; set from outside (the Emotion Engine). Setting clamps to [0, 1]; a NaN or
+  /// infinite gain is refused: the gain holds its last value (counted, logged).
   double gain(std::size_t b) const { return gains_[b]; }
   void set_gain(std::size_t b, double gain);
   std::span<const double> gains() const { return gains_; }
-  /// Direct access for the Emotion Engine; values outside [0, 1] are clamped at Tick.
+  /// Direct access for the Emotion Engine; AcceptGains (and Tick) clamp what is written to
+  /// [0, 1] and put the last accepted value back where it is NaN or infinite.
   std::span<double> mutable_gains() { return gains_; }
+  /// Checks the gains written through mutable_gains(). No allocation.
+  void AcceptGains(double t_s);
+
+  /// Values refused at the boundary so far (docs/model-tower.md §2): NaN or infinite votes,
+  /// nominal values, velocities and LED votes the behaviours emitted (dropped for that tick)
+  /// plus NaN or infinite gains (held). For the run summary.
+  std::uint64_t rejected_values() const { return accumulator_.rejected_values() + rejected_gains_; }
+  /// The part of rejected_values() that were gains.
+  std::uint64_t rejected_gains() const { return rejected_gains_; }
 
   /// Outputs of the last Tick.
   const ServoCommands& commands() const { return accumulator_.commands(); }
@@ -63,7 +75,19 @@ class BehaviorSystem {
  private:
   std::vector<std::unique_ptr<Behavior>> behaviors_;
   std::vector<BehaviorOutput> outputs_;
+  // counts a behaviour's refused values: logs the first, then at 10, 100, 1000, ...
+  struct WarnCounter {
+    std::uint64_t count = 0;
+    std::uint64_t next_log = 1;
+    bool Add(std::uint64_t n);  // true when this crosses the next count to log
+  };
+
   std::vector<double> gains_;
+  std::vector<double> accepted_gains_;  // the last finite gain of each behaviour
+  std::uint64_t rejected_gains_ = 0;
+  double last_t_s_ = 0.0;  // of the last Tick, for the log
+  std::vector<WarnCounter> value_warnings_;
+  std::vector<WarnCounter> gain_warnings_;
   MotorAccumulator accumulator_;
 };
 

@@ -40,6 +40,8 @@ const ServoCommands& ModelTower::Tick(double t_s, double dt_s, const PerceptFram
   emotions_.Update(t_s, dt_s, percepts,
                    BehaviorFeedback{behaviors_.influence(), behaviors_.max_vote()},
                    behaviors_.mutable_gains());
+  // a NaN or infinite gain is refused here, so that the trace and the next tick see the held one
+  behaviors_.AcceptGains(t_s);
   return behaviors_.commands();
 }
 

@@ -9,4 +9,4 @@ mexi_add_library(mexi_perception
     perception_config.cc
     ratio_template.cc
     sound.cc
-  DEPS mexi_common opencv_core opencv_imgproc opencv_imgcodecs opencv_objdetect yaml-cpp)
+  DEPS mexi_common opencv_core opencv_imgproc opencv_imgcodecs opencv_objdetect yaml-cpp spdlog::spdlog)

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include <spdlog/spdlog.h>
+
 #include "common/input_error.h"
 
 namespace mexi {
@@ -49,17 +51,91 @@ Perception Perception::FromFile(const std::string& config_path) {
   return Perception(LoadPerceptionConfig(config_path));
 }
 
-void Perception::ProcessEye(const cv::Mat& bgr, Eye eye, EyeResult* r) {
-  r->eye = eye;
-  r->image_size = bgr.size();
+std::string_view Name(FrameFault fault) {
+  switch (fault) {
+    case FrameFault::kNone: return "none";
+    case FrameFault::kEmpty: return "an empty image";
+    case FrameFault::kWrongType: return "not an 8-bit BGR image";
+    case FrameFault::kTooSmall: return "an image too small to look at";
+    case FrameFault::kBlack: return "an all-black image (a covered or dead camera, or nothing rendered?)";
+    case FrameFault::kOpenCvError: return "an image OpenCV failed on";
+  }
+  return "?";
+}
+
+namespace {
+
+// no byte above `level`; stops at the first brighter one, so a normal frame costs a few bytes
+bool IsBlack(const cv::Mat& bgr, int level) {
+  const std::size_t row_bytes = static_cast<std::size_t>(bgr.cols) * bgr.elemSize();
+  for (int y = 0; y < bgr.rows; ++y) {
+    const std::uint8_t* p = bgr.ptr<std::uint8_t>(y);
+    if (std::any_of(p, p + row_bytes, [level](std::uint8_t v) { return v > level; })) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::uint64_t Perception::rejected_frames() const {
+  std::uint64_t n = 0;
+  for (std::size_t f = 1; f < kFrameFaultCount; ++f) n += rejected_[f];
+  return n;
+}
+
+void Perception::Refuse(FrameFault fault, Eye eye, const cv::Mat& bgr, const char* detail, EyeResult* r) {
+  r->fault = fault;
   r->percepts.clear();
   r->face_candidates.clear();
   r->toys.clear();
   r->tuxes.clear();
   r->regions.clear();
+  const auto f = static_cast<std::size_t>(fault);
+  const std::uint64_t n = ++rejected_[f];
+  if (n < next_log_[f]) return;
+  next_log_[f] = next_log_[f] == 0 ? 10 : next_log_[f] * 10;
+  const char* side = eye == Eye::kRight ? "right" : "left";
+  if (n == 1) {
+    spdlog::warn("perception: {} eye: {} ({}x{}, type {}{}{}): no percepts from it (further ones are counted, "
+                 "logged at 10, 100, ...)", side, Name(fault), bgr.cols, bgr.rows, bgr.type(),
+                 *detail != '\0' ? ": " : "", detail);
+  } else {
+    spdlog::warn("perception: {} eye images refused so far as {} (latest: {} eye)", n, Name(fault), side);
+  }
+}
+
+void Perception::ProcessEye(const cv::Mat& bgr, Eye eye, EyeResult* r) {
+  r->eye = eye;
+  r->fault = FrameFault::kNone;
+  r->image_size = bgr.size();
   r->class_colors = class_colors_;
-  if (bgr.empty()) return;
-  CV_Assert(bgr.type() == CV_8UC3);
+  FrameFault fault = FrameFault::kNone;
+  if (bgr.empty()) {
+    fault = FrameFault::kEmpty;
+  } else if (bgr.dims != 2 || bgr.type() != CV_8UC3) {
+    fault = FrameFault::kWrongType;
+  } else if (bgr.rows < kMinFrameSidePx || bgr.cols < kMinFrameSidePx) {
+    fault = FrameFault::kTooSmall;
+  } else if (IsBlack(bgr, kBlackLevel)) {
+    fault = FrameFault::kBlack;
+  }
+  if (fault != FrameFault::kNone) {
+    Refuse(fault, eye, bgr, "", r);
+    return;
+  }
+  try {
+    Look(bgr, eye, r);
+  } catch (const cv::Exception& e) {
+    Refuse(FrameFault::kOpenCvError, eye, bgr, e.what(), r);
+  }
+}
+
+void Perception::Look(const cv::Mat& bgr, Eye eye, EyeResult* r) {
+  r->percepts.clear();
+  r->face_candidates.clear();
+  r->toys.clear();
+  r->tuxes.clear();
+  r->regions.clear();
   // the field of view is fixed; the focal length follows the frame's height
   r->focal_px = config_.camera.FocalPxForHeight(bgr.rows);
   const EyePose& pose = eye == Eye::kRight ? right_pose_ : left_pose_;

@@ -2,7 +2,10 @@
 // The perception tower (SPEC §4): both eye images -> colour regions -> faces, toys, Tux;
 // the microphones -> noise; the two eyes' detections fused into one percept per object.
 
+#include <array>
+#include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -23,9 +26,23 @@ struct EyePose {
   double pitch_rad = 0.0;  // > 0 turns the eye up
 };
 
+/// Why an eye image was not looked at (docs/perception.md, "Frames that go wrong"): it gives
+/// no percepts, is counted and logged (the first of each kind, then at 10, 100, ...).
+enum class FrameFault : std::uint8_t {
+  kNone = 0,
+  kEmpty,        // an empty cv::Mat
+  kWrongType,    // not 8-bit BGR (CV_8UC3) or not 2-D
+  kTooSmall,     // fewer than kMinFrameSidePx rows or columns
+  kBlack,        // no byte above kBlackLevel: a covered or dead camera, a renderer that drew nothing
+  kOpenCvError,  // OpenCV threw while looking at it
+};
+inline constexpr std::size_t kFrameFaultCount = 6;
+std::string_view Name(FrameFault fault);
+
 /// Everything one eye found, kept for overlays and evaluation.
 struct EyeResult {
   Eye eye = Eye::kNone;
+  FrameFault fault = FrameFault::kNone;  // kNone: the image was looked at
   cv::Size image_size;
   double focal_px = 0;
   std::vector<Region> regions;
@@ -38,6 +55,12 @@ struct EyeResult {
 
 class Perception {
  public:
+  /// The smallest eye image looked at (run.yaml's smallest eye size).
+  static constexpr int kMinFrameSidePx = 16;
+  /// An image with no byte above this is black: nothing in it could be perceived (the
+  /// darkest colour class a percept needs starts at 50).
+  static constexpr int kBlackLevel = 8;
+
   /// `camera` overrides config.camera. Throws InputError when the config is invalid.
   Perception(const PerceptionConfig& config, const CameraIntrinsics& camera);
   explicit Perception(const PerceptionConfig& config) : Perception(config, config.camera) {}
@@ -50,14 +73,20 @@ class Perception {
     right_pose_ = right;
   }
 
-  /// One tick: both eyes (an empty image skips that eye) and the microphones. `out->percepts`
-  /// is refilled (capacity kept); `out->t_s` is left to the caller. Directions are
-  /// head-relative through the eye poses (zero poses: eye-camera-relative).
+  /// One tick: both eyes and the microphones. `out->percepts` is refilled (capacity kept);
+  /// `out->t_s` is left to the caller. Directions are head-relative through the eye poses
+  /// (zero poses: eye-camera-relative). An eye image that is empty, black, too small or not
+  /// 8-bit BGR gives no percepts (see FrameFault); nothing throws.
   void Process(const cv::Mat& left_bgr, const cv::Mat& right_bgr, const SoundInput& sound,
                PerceptFrame* out);
 
   /// One image (a photo, a video frame): the same pipeline, no fusion, no sound.
   void ProcessEye(const cv::Mat& bgr, Eye eye, EyeResult* result);
+
+  /// Eye images refused so far (FrameFault other than kNone): in all, and of one kind.
+  /// For the run summary.
+  std::uint64_t rejected_frames() const;
+  std::uint64_t rejected_frames(FrameFault fault) const { return rejected_[static_cast<std::size_t>(fault)]; }
 
   const EyeResult& left() const { return left_; }
   const EyeResult& right() const { return right_; }
@@ -67,6 +96,8 @@ class Perception {
 
  private:
   void Fuse(PerceptType type, PerceptFrame* out) const;
+  void Look(const cv::Mat& bgr, Eye eye, EyeResult* result);
+  void Refuse(FrameFault fault, Eye eye, const cv::Mat& bgr, const char* detail, EyeResult* result);
 
   PerceptionConfig config_;
   ColorLut lut_;
@@ -77,6 +108,8 @@ class Perception {
   EyeResult left_, right_;
   MicLevels mic_levels_;
   std::vector<cv::Scalar> class_colors_;
+  std::array<std::uint64_t, kFrameFaultCount> rejected_{};
+  std::array<std::uint64_t, kFrameFaultCount> next_log_{};  // log when the count reaches it
 };
 
 /// Draws region ellipses (class colours), face candidate boxes (grey: rejected by shape,

@@ -1,6 +1,7 @@
 mexi_add_test(behavior_test
   SOURCES
     accumulator_test.cc
+    bad_values_test.cc
     behavior_system_test.cc
     behaviors/avoid_tux_test.cc
     behaviors/expression_behavior_test.cc

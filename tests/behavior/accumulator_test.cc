@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -258,6 +261,103 @@ GTEST_TEST(MotorAccumulator, PropertiesOverRandomInputs) {
       ASSERT_LE(dut.influence()[b], 1.0);
     }
   }
+}
+
+}  // namespace
+}  // namespace mexi
+
+namespace mexi {
+namespace {
+
+// random networks where a fifth of the values are NaN, infinite or far out of range: the
+// commands are those of the same network with every unusable contribution removed and
+// every finite value brought into range, so finite and within the limits
+GTEST_TEST(MotorAccumulator, UnusableValuesAreDroppedAndTheRestClamped) {
+  std::mt19937 rng(777);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double inf = std::numeric_limits<double>::infinity();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double weird[] = {nan, inf, -inf, 1e300, -1e300, 5.0, -2.0};
+  const auto maybe_weird = [&](double v) { return unit(rng) < 0.2 ? weird[rng() % 7] : v; };
+  using A = MotorAccumulator;
+  for (int trial = 0; trial < 500; ++trial) {
+    const std::size_t n = 1 + rng() % 8;
+    std::vector<BehaviorOutput> out(n), clean(n);
+    std::vector<double> gains(n), clean_gains(n);
+    std::uint64_t expected_rejections = 0;
+    for (std::size_t b = 0; b < n; ++b) {
+      gains[b] = maybe_weird(unit(rng));
+      clean_gains[b] = std::isfinite(gains[b]) ? std::clamp(gains[b], 0.0, 1.0) : 0.0;
+      expected_rejections += std::isfinite(gains[b]) ? 0 : 1;
+      for (std::size_t s = 0; s < kServoCount; ++s) {
+        const ServoVote v{maybe_weird(unit(rng) * 2 - 1), maybe_weird(unit(rng) < 0.3 ? 0.0 : unit(rng)),
+                          unit(rng) < 0.4 ? kComp : kCoop, maybe_weird(unit(rng))};
+        out[b].servo[s] = v;
+        ServoVote& c = clean[b].servo[s];
+        c = v;
+        if (!std::isfinite(v.vote)) {
+          c.vote = 0.0;
+          ++expected_rejections;
+        } else {
+          c.vote = std::clamp(v.vote, 0.0, 1.0);
+          if (c.vote > 0.0 && (!std::isfinite(v.nominal_rad) || !std::isfinite(v.velocity_rad_s))) {
+            c.vote = 0.0;
+            ++expected_rejections;
+          }
+        }
+        if (c.vote > 0.0) {
+          c.nominal_rad = std::clamp(v.nominal_rad, -A::kMaxNominalRad, A::kMaxNominalRad);
+          c.velocity_rad_s = std::clamp(v.velocity_rad_s, 0.0, A::kMaxVelocityRadS);
+        }
+      }
+    }
+    MotorAccumulator dut(n), reference(n);
+    dut.Accumulate(out, gains);
+    reference.Accumulate(clean, clean_gains);
+    ASSERT_EQ(dut.rejected_values(), expected_rejections) << "trial " << trial;
+    ASSERT_EQ(reference.rejected_values(), 0u);
+    for (std::size_t s = 0; s < kServoCount; ++s) {
+      const double r = dut.commands().target_rad[s];
+      const double v = dut.commands().velocity_rad_s[s];
+      ASSERT_TRUE(std::isfinite(r) && std::isfinite(v)) << "trial " << trial << " servo " << s;
+      ASSERT_LE(std::abs(r), A::kMaxNominalRad);
+      ASSERT_GE(v, 0.0);
+      ASSERT_LE(v, A::kMaxVelocityRadS);
+      ASSERT_EQ(r, reference.commands().target_rad[s]) << "trial " << trial << " servo " << s;
+      ASSERT_EQ(v, reference.commands().velocity_rad_s[s]);
+      ASSERT_EQ(dut.top(s), reference.top(s));
+    }
+    for (std::size_t b = 0; b < n; ++b) {
+      ASSERT_EQ(dut.influence()[b], reference.influence()[b]);
+      ASSERT_EQ(dut.max_weight()[b], reference.max_weight()[b]);
+    }
+  }
+}
+
+GTEST_TEST(MotorAccumulator, RecordsTheFirstRejectionOfEachBehaviour) {
+  std::vector<BehaviorOutput> out(2);
+  SetVote(&out[0], 2, std::numeric_limits<double>::quiet_NaN(), 0.5, kCoop);
+  SetVote(&out[0], 5, 0.1, std::numeric_limits<double>::infinity(), kCoop);
+  SetVote(&out[1], 2, 0.3, 0.5, kCoop);
+  out[1].led_vote = -std::numeric_limits<double>::infinity();
+  MotorAccumulator dut(2);
+  ServoCommands hold;
+  hold.target_rad[0] = std::numeric_limits<double>::quiet_NaN();
+  dut.ResetHold(hold);
+  EXPECT_EQ(dut.commands().target_rad[0], 0.0) << "a non-finite hold is home";
+  dut.Accumulate(out, std::vector<double>{1.0, 1.0});
+  EXPECT_EQ(dut.rejected_last(0), 2u);
+  EXPECT_EQ(dut.first_rejection_last(0).field, MotorAccumulator::Field::kNominal);
+  EXPECT_EQ(dut.first_rejection_last(0).servo, 2u);
+  EXPECT_EQ(dut.rejected_last(1), 1u);
+  EXPECT_EQ(dut.first_rejection_last(1).field, MotorAccumulator::Field::kLedVote);
+  EXPECT_EQ(dut.commands().target_rad[2], 0.3);
+  dut.Accumulate(out, std::vector<double>{1.0, std::numeric_limits<double>::quiet_NaN()});
+  EXPECT_EQ(dut.first_rejection_last(1).field, MotorAccumulator::Field::kGain);
+  EXPECT_EQ(dut.rejected_values(), 7u);
+  EXPECT_EQ(dut.rejected_values(1), 3u);
+  EXPECT_EQ(dut.commands().target_rad[2], 0.3) << "nobody valid: held";
+  EXPECT_EQ(dut.top(2), -1);
 }
 
 }  // namespace

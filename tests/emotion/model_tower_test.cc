@@ -3,30 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
 #include <limits>
-#include <new>
 
-// counts heap allocations while armed (the no-allocation-per-tick test); gcc cannot see
-// that the replaced new and delete pair malloc with free
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-namespace {
-std::atomic<bool> g_armed{false};
-std::atomic<long> g_allocations{0};
-}  // namespace
+#include <spdlog/spdlog.h>
 
-void* operator new(std::size_t size) {
-  if (g_armed.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#include "behavior/faulty_behavior.h"
+#include "common/allocation_counter.h"
+#include "common/yaml_fields.h"
 
 namespace mexi {
 namespace {
@@ -111,9 +95,9 @@ int First(const std::vector<Sample>& trace, int from, P pred) {
   return -1;
 }
 
-class Figure6 : public testing::TestWithParam<Scene> {};
+class Figure6 : public ::testing::TestWithParam<Scene> {};
 
-std::string SessionName(const testing::TestParamInfo<Scene>& param) {
+std::string SessionName(const ::testing::TestParamInfo<Scene>& param) {
   static const char* const kNames[] = {"PaperLike", "SlowFromTheRight", "QuickAndClose"};
   return kNames[param.index];
 }
@@ -170,14 +154,15 @@ TEST_P(Figure6, EventsHappenInOrder) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Sessions, Figure6,
-                         testing::Values(Scene{},                                 // paper-like
+                         ::testing::Values(Scene{},                                 // paper-like
                                          Scene{-0.4, 0.0, 5.0, 20.0, 0.8},       // slower, right
                                          Scene{0.1, -0.1, 1.0, 4.0, 0.95}),      // quick, close
                          SessionName);
 
-GTEST_TEST(ModelTower, TickAllocatesNothingAndIsDeterministic) {
-  auto a = ShippedTower();
-  auto b = ShippedTower();
+// runs two towers side by side for 60 s in the walk-up scene; check(k, a's, b's commands)
+// after every tick; returns the heap allocations of a's ticks
+template <class Check>
+long SideBySide(ModelTower* a, ModelTower* b, Check check) {
   Scene scene;
   ServoStates sa, sb;
   PerceptFrame frame;
@@ -186,20 +171,66 @@ GTEST_TEST(ModelTower, TickAllocatesNothingAndIsDeterministic) {
   for (int k = 1; k <= 1500; ++k) {
     const double t_s = k * kDt;
     scene.Perceive(t_s, sa, &frame);
-    g_allocations = 0;
-    g_armed = true;
+    testing::CountAllocations counting;
     const ServoCommands& ca = a->Tick(t_s, kDt, frame, sa);
-    g_armed = false;
-    allocations += g_allocations.load();
+    allocations += counting.Stop();
+    scene.Perceive(t_s, sb, &frame);
     const ServoCommands& cb = b->Tick(t_s, kDt, frame, sb);
+    check(k, ca, cb);
+    Scene::MoveServos(ca, &sa);
+    Scene::MoveServos(cb, &sb);
+  }
+  return allocations;
+}
+
+GTEST_TEST(ModelTower, TickAllocatesNothingAndIsDeterministic) {
+  auto a = ShippedTower();
+  auto b = ShippedTower();
+  const long allocations = SideBySide(a.get(), b.get(), [](int k, const ServoCommands& ca, const ServoCommands& cb) {
     for (std::size_t s = 0; s < kServoCount; ++s) {
       ASSERT_EQ(ca.target_rad[s], cb.target_rad[s]) << "tick " << k;
       ASSERT_EQ(ca.velocity_rad_s[s], cb.velocity_rad_s[s]) << "tick " << k;
     }
-    Scene::MoveServos(ca, &sa);
-    Scene::MoveServos(cb, &sb);
-  }
+  });
   EXPECT_EQ(allocations, 0);
+}
+
+// issue #8: the shipped tower plus a behaviour that votes for NaN on the neck for the first
+// 40 s: the commands stay finite, the tower moves exactly as the one without it, the counter
+// counts, and the tick still allocates nothing (its log included); then it votes sanely and wins
+GTEST_TEST(ModelTower, ABehaviourEmittingNaNIsDroppedAndAllocatesNothing) {
+  spdlog::set_pattern("%^%l%$: %v");  // as mexi's main sets it (a time stamp pattern caches the zone once)
+  const auto tower = [](bool with_faulty) {
+    BehaviorSystemConfig behaviors = LoadBehaviorSystemConfig(MEXI_SOURCE_DIR "/config/behavior.yaml");
+    if (with_faulty) {
+      BehaviorSpec spec;
+      spec.file = "test.yaml";
+      spec.node = yaml::LoadText("{servos: [neck_pan, neck_tilt], field: nominal, value: nan, vote: 1.0,"
+                                 " nominal_rad: 0.3, bad_until_s: 40}", "test.yaml");
+      spec.name = "Broken";
+      spec.type = "Faulty";
+      behaviors.behaviors.push_back(spec);
+    }
+    return std::make_unique<ModelTower>(behaviors, LoadEmotionParams(MEXI_SOURCE_DIR "/config/emotion.yaml"),
+                                        testing::FactoryWithFaulty());
+  };
+  auto a = tower(true);
+  auto b = tower(false);  // the same without it
+  const int bad_until = 40 * 25;
+  const long allocations = SideBySide(a.get(), b.get(), [&](int k, const ServoCommands& ca, const ServoCommands& cb) {
+    for (std::size_t s = 0; s < kServoCount; ++s) {
+      ASSERT_TRUE(std::isfinite(ca.target_rad[s]) && std::isfinite(ca.velocity_rad_s[s])) << "tick " << k;
+      if (k < bad_until) {
+        ASSERT_EQ(ca.target_rad[s], cb.target_rad[s]) << "tick " << k;
+      }
+    }
+    if (k > bad_until) {
+      ASSERT_EQ(ca.target_rad[Index(Servo::kNeckPan)], 0.3) << "tick " << k;
+    }
+  });
+  EXPECT_EQ(allocations, 0);
+  EXPECT_EQ(a->behaviors().rejected_values(), 2u * (bad_until - 1));
+  EXPECT_EQ(b->behaviors().rejected_values(), 0u);
 }
 
 GTEST_TEST(ModelTower, TraceSignalsAreReadable) {

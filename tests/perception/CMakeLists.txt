@@ -7,5 +7,6 @@ mexi_add_test(perception_test
     sound_test.cc
     perception_config_test.cc
     perception_test.cc
+    bad_frames_test.cc
   DEPS mexi_perception
   LABELS perception)

@@ -12,12 +12,6 @@
 namespace mexi {
 namespace {
 
-int Count(const PerceptFrame& f, PerceptType t) {
-  int n = 0;
-  for (const auto& p : f.percepts) n += p.type == t;
-  return n;
-}
-
 // an eye view: the toy left of centre, Tux right of it, the astronaut's face (if installed)
 // near the top; `shift_px` moves everything sideways (the other eye's parallax)
 cv::Mat Scene(int shift_px, const cv::Mat& face_photo) {
@@ -48,11 +42,11 @@ TEST(PerceptionTest, BothEyesFuseIntoOnePerceptPerObject) {
   PerceptFrame frame;
   perception.Process(Scene(0, photo), Scene(-4, photo), sound, &frame);
 
-  EXPECT_EQ(Count(frame, PerceptType::kToy), 1);
-  EXPECT_EQ(Count(frame, PerceptType::kTux), 1);
-  EXPECT_EQ(Count(frame, PerceptType::kNoise), 1);
+  EXPECT_EQ(test::CountPercepts(frame, PerceptType::kToy), 1);
+  EXPECT_EQ(test::CountPercepts(frame, PerceptType::kTux), 1);
+  EXPECT_EQ(test::CountPercepts(frame, PerceptType::kNoise), 1);
   if (!photo.empty()) {
-    EXPECT_EQ(Count(frame, PerceptType::kFace), 1);
+    EXPECT_EQ(test::CountPercepts(frame, PerceptType::kFace), 1);
   }
   for (const Percept& p : frame.percepts) {
     EXPECT_GE(p.strength, 0.0);
@@ -95,7 +89,7 @@ TEST(PerceptionTest, EyePoseTurnsTheDirection) {
   toy = frame.Strongest(PerceptType::kToy);
   ASSERT_NE(toy, nullptr);
   EXPECT_NEAR(toy->azimuth_rad, az + 0.2, 1e-12);
-  EXPECT_EQ(Count(frame, PerceptType::kNoise), 0);
+  EXPECT_EQ(test::CountPercepts(frame, PerceptType::kNoise), 0);
 }
 
 TEST(PerceptionTest, FarApartDetectionsStaySeparate) {

@@ -6,6 +6,8 @@
 
 #include <opencv2/core.hpp>
 
+#include "perception/percept.h"
+
 namespace mexi::test {
 
 // BGR colours that fall well inside the default classes
@@ -16,6 +18,13 @@ inline const cv::Scalar kBlack(20, 20, 20);
 inline const cv::Scalar kWhite(245, 245, 245);
 inline const cv::Scalar kYellow(0, 220, 240);
 inline const cv::Scalar kBackground(128, 128, 128);  // grey: no class
+
+/// How many percepts of a type a frame holds.
+inline int CountPercepts(const PerceptFrame& f, PerceptType t) {
+  int n = 0;
+  for (const auto& p : f.percepts) n += p.type == t;
+  return n;
+}
 
 inline std::string SourcePath(const std::string& rel) {
   return std::string(MEXI_SOURCE_DIR) + "/" + rel;
