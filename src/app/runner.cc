@@ -208,6 +208,32 @@ std::vector<PlotPanel> Figure6Panels() {
   };
 }
 
+// hardware mode: each utterance goes to the sound card as it starts, as its own WAV in said/
+// (aplay in the background, so the loop keeps its pace); no card or no aplay is said once
+class SoundCard {
+ public:
+  void PlayNew(const ClosedLoop& loop, const fs::path& out) {
+    const SpeechDirector* speech = loop.speech();
+    if (speech == nullptr) return;
+    const auto& said = speech->speaker().said();
+    for (; played_ < said.size(); ++played_) {
+      std::error_code ec;
+      fs::create_directories(out / "said", ec);
+      const std::string wav = (out / "said" / fmt::format("{:03d}.wav", played_)).string();
+      speech->speaker().track().WriteWav(wav, said[played_].t_s, said[played_].duration_s);
+      const ToolStatus s = PlayOnSoundCard(wav);
+      if (!s.ok && !warned_) {
+        spdlog::warn("no sound: {}", s.message);
+        warned_ = true;
+      }
+    }
+  }
+
+ private:
+  std::size_t played_ = 0;
+  bool warned_ = false;
+};
+
 // everything a run writes after its last tick; called once, also when the loop threw
 void WriteOutputs(const Scenario& scenario, const RunOptions& options, ClosedLoop& loop, Trace& trace,
                   std::optional<VideoRecorder>& video, int planned_ticks, const std::string& ended,
@@ -364,6 +390,7 @@ RunResult RunScenario(const Scenario& scenario, const RunConfig& config, const R
   ProgressBar progress(options.progress && !live && scenario.duration_s >= config.progress_after_s, ticks);
   Clock::duration record_time{};
   std::string ended = "completed";
+  SoundCard sound_card;
   const int memory_sample_ticks = static_cast<int>(std::lround(60.0 * config.tick_rate_hz));
   const auto finish = [&] {
     result.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
@@ -415,6 +442,7 @@ RunResult RunScenario(const Scenario& scenario, const RunConfig& config, const R
       // memory once a simulated minute: a long run must stay flat
       if ((k + 1) % memory_sample_ticks == 0) result.rss_mb.push_back(ResidentMb());
       progress.Update(k + 1, t + loop.tick_s());
+      if (options.sound) sound_card.PlayNew(loop, out);
       if (live && !live->Show(loop, t)) {
         ended = "viewer closed";
         break;

@@ -25,6 +25,7 @@ struct RunOptions {
   ServoBusOptions bus;          // --backend sim|serial|mock and its settings
   std::string camera;           // mexi live: frames from a camera or video file replace the rendered eyes
   std::optional<ViewerOptions> viewer;  // --viewer: a live window, paced to the wall clock
+  bool sound = false;           // play each utterance on the sound card as it starts (hardware mode)
 };
 
 struct StageTimes {

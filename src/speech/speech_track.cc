@@ -50,18 +50,26 @@ bool SpeechTrack::IsSpeaking(double t_s) const {
   return false;
 }
 
-void SpeechTrack::WriteWav(const std::string& path) const {
+namespace {
+void WriteMonoWav(const std::string& path, int sample_rate_hz, std::span<const int16_t> pcm) {
   SF_INFO info{};
-  info.samplerate = sample_rate_hz_;
+  info.samplerate = sample_rate_hz;
   info.channels = 1;
   info.format = SF_FORMAT_WAV | SF_FORMAT_PCM_16;
   SNDFILE* file = sf_open(path.c_str(), SFM_WRITE, &info);
   if (file == nullptr) throw std::runtime_error("cannot write " + path + ": " + sf_strerror(nullptr));
-  const sf_count_t written = sf_write_short(file, pcm_.data(), static_cast<sf_count_t>(pcm_.size()));
+  const sf_count_t written = sf_write_short(file, pcm.data(), static_cast<sf_count_t>(pcm.size()));
   const int close_error = sf_close(file);
-  if (written != static_cast<sf_count_t>(pcm_.size()) || close_error != 0) {
+  if (written != static_cast<sf_count_t>(pcm.size()) || close_error != 0) {
     throw std::runtime_error("cannot write " + path + ": short write");
   }
+}
+}  // namespace
+
+void SpeechTrack::WriteWav(const std::string& path) const { WriteMonoWav(path, sample_rate_hz_, pcm_); }
+
+void SpeechTrack::WriteWav(const std::string& path, double start_s, double duration_s) const {
+  WriteMonoWav(path, sample_rate_hz_, Window(start_s, duration_s));
 }
 
 Utterance ReadWav(const std::string& path) {

@@ -33,6 +33,8 @@ class SpeechTrack {
 
   /// Writes a mono 16-bit PCM WAV with libsndfile. @throws std::runtime_error.
   void WriteWav(const std::string& path) const;
+  /// Writes [start_s, start_s + duration_s) of the track (one utterance, for the sound card).
+  void WriteWav(const std::string& path, double start_s, double duration_s) const;
 
   const std::vector<int16_t>& pcm() const { return pcm_; }
   int sample_rate_hz() const { return sample_rate_hz_; }

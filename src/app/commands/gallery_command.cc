@@ -1,12 +1,17 @@
 // mexi gallery [--out DIR]: each expression (neutral, joy, sadness, anger, disgust) as the
 // expression behaviours pose it (config/behavior.yaml), played through the firmware and the
 // servos at their real speed and filmed from the front: DIR/<emotion>.png, a contact sheet
-// like the paper's Figure 1, and gallery.mp4 walking through them.
+// like the paper's Figure 1, and gallery.mp4 walking through them; gallery.json says where the
+// mouth and the brows are in each picture (for tests and for anyone cropping them).
 
 #include <fmt/format.h>
 
+#include <Eigen/Dense>
+#include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -46,6 +51,29 @@ ServoCommands PoseOf(const BehaviorSystemConfig& config, const char* behavior) {
   return system.commands();
 }
 
+// the box around a face region in a model camera's image: every geom of the bodies (or named
+// geoms) whose name starts with `prefix`, each as its bounding sphere projected (pinhole)
+std::array<int, 4> RegionBox(const mjModel* m, const mjData* d, int camera, cv::Size image, const std::string& prefix,
+                             mjtObj by) {
+  const Eigen::Vector3d cam_pos = Eigen::Map<const Eigen::Vector3d>(d->cam_xpos + 3 * camera);
+  const Eigen::Matrix3d cam_rot = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->cam_xmat + 9 * camera);
+  const double focal_px = 0.5 * image.height / std::tan(0.5 * m->cam_fovy[camera] * M_PI / 180.0);
+  double u0 = image.width, v0 = image.height, u1 = 0, v1 = 0;
+  for (int g = 0; g < m->ngeom; ++g) {
+    const char* name = by == mjOBJ_BODY ? mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[g]) : mj_id2name(m, mjOBJ_GEOM, g);
+    if (name == nullptr || std::string(name).rfind(prefix, 0) != 0) continue;
+    // camera frame: x right, y up, looking along -z
+    const Eigen::Vector3d p = cam_rot.transpose() * (Eigen::Map<const Eigen::Vector3d>(d->geom_xpos + 3 * g) - cam_pos);
+    const double depth = -p.z();
+    if (depth <= 1e-6) continue;
+    const double u = 0.5 * image.width + focal_px * p.x() / depth, v = 0.5 * image.height - focal_px * p.y() / depth;
+    const double r = focal_px * m->geom_rbound[g] / depth;
+    u0 = std::min(u0, u - r), v0 = std::min(v0, v - r), u1 = std::max(u1, u + r), v1 = std::max(v1, v + r);
+  }
+  const auto clamp = [](double x, int hi) { return static_cast<int>(std::clamp(std::lround(x), 0L, static_cast<long>(hi))); };
+  return {clamp(u0, image.width), clamp(v0, image.height), clamp(u1, image.width), clamp(v1, image.height)};
+}
+
 int Gallery(const GalleryArgs& a) {
   RunConfig config = a.config.empty() ? DefaultRunConfig() : LoadRunConfig(a.config);
   config.speech = false;
@@ -73,6 +101,7 @@ int Gallery(const GalleryArgs& a) {
   VideoRecorder video((out / "gallery.mp4").string(),
                       {config.render.view_width_px, config.render.view_height_px}, config.tick_rate_hz);
   std::vector<cv::Mat> stills;
+  nlohmann::json regions = nlohmann::json::array();
   cv::Mat view;
   const int ticks = static_cast<int>(std::lround(scenario.duration_s * config.tick_rate_hz));
   for (int k = 0; k < ticks; ++k) {
@@ -83,11 +112,20 @@ int Gallery(const GalleryArgs& a) {
     video.Write(view);
     if (stills.size() == i && t - i * kHold_s >= kSettle_s) {
       stills.push_back(view.clone());
-      const std::string file = (out / fmt::format("{}.png", kExpressions[i].emotion)).string();
-      if (!cv::imwrite(file, view)) throw InputError(file, 0, "cannot write the picture");
+      const std::string file = fmt::format("{}.png", kExpressions[i].emotion);
+      if (!cv::imwrite((out / file).string(), view)) throw InputError((out / file).string(), 0, "cannot write the picture");
+      const mjModel* m = loop.world().model();
+      const mjData* d = loop.world().data();
+      regions.push_back({{"emotion", kExpressions[i].emotion},
+                         {"image", file},
+                         {"mouth_px", RegionBox(m, d, front, view.size(), "mouth_", mjOBJ_BODY)},
+                         {"brows_px", RegionBox(m, d, front, view.size(), "brow_", mjOBJ_GEOM)}});
     }
   }
   video.Close();
+  // where the face's regions are: boxes [left, top, right, bottom] in pixels of each picture
+  std::ofstream((out / "gallery.json").string())
+      << nlohmann::json{{"view_px", {view.cols, view.rows}}, {"camera", "front"}, {"expressions", regions}}.dump(2) << "\n";
   // the contact sheet: the expressions side by side, captioned, like the paper's Figure 1
   std::vector<cv::Mat> tiles;
   for (std::size_t i = 0; i < stills.size(); ++i) {

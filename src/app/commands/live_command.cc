@@ -25,6 +25,7 @@ int Live(LiveArgs& a) {
   scenario.file = a.options.camera;
   scenario.duration_s = a.seconds;
   a.options.realtime = true;  // the camera and the servos live in real time
+  a.options.sound = true;     // and MEXI speaks through the sound card
   a.options.progress = false;
   RunConfig config = a.config.empty() ? DefaultRunConfig() : LoadRunConfig(a.config);
   if (a.no_speech) config.speech = false;

@@ -27,8 +27,8 @@ struct RunArgs {
 int Run(RunArgs& a) {
   if (*a.seed_opt) a.options.seed = a.seed;
   a.options.progress = !a.quiet;
-  // a real device lives in real time: the simulation must not run ahead of it
-  if (a.options.bus.backend == "serial") a.options.realtime = true;
+  // a real device lives in real time: the simulation must not run ahead of it, and it speaks
+  if (a.options.bus.backend == "serial") a.options.realtime = a.options.sound = true;
   const Scenario scenario = LoadScenario(a.scenario);
   RunConfig config = a.config.empty() ? DefaultRunConfig() : LoadRunConfig(a.config);
   if (a.no_speech) config.speech = false;
@@ -75,6 +75,8 @@ Command AddRunCommand(CLI::App& mexi) {
   run->add_option("--baud", args->options.bus.baud, "serial baud rate (also the emulated wire's)")
       ->check(CLI::Range(1200, 4000000));
   run->add_flag("--realtime", args->options.realtime, "pace the loop to the wall clock (implied by --backend serial)");
+  run->add_flag("--sound", args->options.sound,
+                "play each utterance on the sound card as it starts (aplay; implied by --backend serial)");
   run->add_flag("--viewer", args->viewer,
                 "live window (needs an X display): space pause, s step, -/+ speed, c camera, o overlays, q quit");
   run->add_option("--viewer-camera", args->viewer_options.camera, "the viewer's first camera (default three_quarter)");
