@@ -307,6 +307,9 @@ void WriteOutputs(const Scenario& scenario, const RunOptions& options, ClosedLoo
   summary["renderer"] = result->gl_renderer;
   summary["mujoco_warnings"] = result->mujoco_warnings;
   summary["memory_mb"] = {{"peak", result->peak_rss_mb}, {"resident_each_minute_and_end", result->rss_mb}};
+  // values and frames refused at the towers' boundaries (NaN votes, black frames): counted, not fatal
+  summary["rejected"] = {{"behavior_values", loop.tower().behaviors().rejected_values()},
+                         {"eye_frames", loop.perception().rejected_frames()}};
   summary["pwm_frames_checked"] = limits.frames_checked;
   summary["limit_violations"] = limits.violations;
   if (options.viewer) summary["viewer_frames"] = result->viewer_frames;

@@ -127,6 +127,8 @@ TEST(RunEndingsTest, CompletedRunChecksEveryPwmFrameAndThePhysics) {
   EXPECT_NEAR(summary["pwm_frames_checked"].get<double>(), 50.0 * summary["duration_s"].get<double>(), 2.0);
   EXPECT_EQ(summary["limit_violations"], 0);
   EXPECT_EQ(summary["mujoco_warnings"], 0);
+  EXPECT_EQ(summary["rejected"]["behavior_values"], 0);
+  EXPECT_EQ(summary["rejected"]["eye_frames"], 0);
   EXPECT_NE(r.output.find("ok    physics no MuJoCo warnings"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("ok    limits servo limits"), std::string::npos) << r.output;
 }
