@@ -45,6 +45,10 @@ TextureApi LoadTextureApi() {
   return a;
 }
 
+// the renderer whose GL context this thread made current last: several renderers may live in
+// one process (mexi bench keeps a loop per pass), each with its own context
+thread_local const OffscreenRenderer* t_current = nullptr;
+
 }  // namespace
 
 OffscreenRenderer::OffscreenRenderer(mjModel* model, const RenderSettings& settings, std::unique_ptr<GlContext> gl)
@@ -79,6 +83,7 @@ OffscreenRenderer::OffscreenRenderer(mjModel* model, const RenderSettings& setti
   scene_.flags[mjRND_SHADOW] = settings.shadows ? 1 : 0;
   scene_.flags[mjRND_REFLECTION] = settings.reflections ? 1 : 0;
   camera_.type = mjCAMERA_FIXED;
+  t_current = this;
   gl_renderer_ = CurrentGlRenderer();
   for (int t = 0; t < model->ntex; ++t) SetTextureFilter(t);
 }
@@ -95,8 +100,19 @@ void OffscreenRenderer::SetTextureFilter(int texture_id) {
 }
 
 OffscreenRenderer::~OffscreenRenderer() {
+  MakeCurrent();
   mjr_freeContext(&context_);
   mjv_freeScene(&scene_);
+  t_current = nullptr;
+}
+
+void OffscreenRenderer::MakeCurrent() {
+  if (t_current == this) return;
+  gl_->MakeCurrent();
+  // MuJoCo's buffer binding is state of the context, but restore it in case the other
+  // renderer shares this context (a viewer's window)
+  mjr_setBuffer(mjFB_OFFSCREEN, &context_);
+  t_current = this;
 }
 
 void OffscreenRenderer::Render(const mjData* data, int camera_id, const mjrRect& viewport) {
@@ -154,6 +170,7 @@ void OffscreenRenderer::ReadBack(const mjrRect& rect, cv::Mat* bgr) {
 
 void OffscreenRenderer::RenderEyes(const mjData* data, int left_camera_id, int right_camera_id, cv::Mat* left,
                                    cv::Mat* right) {
+  MakeCurrent();
   const int w = settings_.eye_width_px, h = settings_.eye_height_px;
   // one buffer, two viewports: mjr_render clears only its own viewport
   Render(data, left_camera_id, mjrRect{0, 0, w, h});
@@ -164,12 +181,14 @@ void OffscreenRenderer::RenderEyes(const mjData* data, int left_camera_id, int r
 }
 
 void OffscreenRenderer::RenderView(const mjData* data, int camera_id, cv::Mat* out) {
+  MakeCurrent();
   const mjrRect rect{0, 0, settings_.view_width_px, settings_.view_height_px};
   Render(data, camera_id, rect);
   ReadBack(rect, out);
 }
 
 void OffscreenRenderer::UploadTexture(int texture_id) {
+  MakeCurrent();
   mjr_uploadTexture(model_, &context_, texture_id);  // sets MuJoCo's filter again
   SetTextureFilter(texture_id);
 }

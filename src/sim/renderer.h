@@ -66,6 +66,7 @@ class OffscreenRenderer {
   int geoms_drawn() const { return scene_.ngeom; }
 
  private:
+  void MakeCurrent();
   void Render(const mjData* data, int camera_id, const mjrRect& viewport);
   void SetTextureFilter(int texture_id);
   void ReadBack(const mjrRect& rect, cv::Mat* bgr);

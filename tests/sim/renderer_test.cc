@@ -277,6 +277,38 @@ TEST(RendererTest, UploadingATextureKeepsItsFilter) {
   EXPECT_EQ(cv::countNonZero(diff.reshape(1)), 0);
 }
 
+TEST(RendererTest, TwoRenderersInOneProcessEachDrawTheirOwnScene) {
+  // mexi bench keeps a loop (and a renderer, each with its own GL context) per pass. The two
+  // scenes differ only in the face's texture, which lives in each context under the same name
+  SceneFixture alice(kFaceAhead, "render_two_alice");
+  std::string bob_yaml = kFaceAhead;
+  bob_yaml.replace(bob_yaml.find("drawn:alice"), 11, "drawn:bob");
+  SceneFixture bob(bob_yaml, "render_two_bob");
+  const auto eyes = [](OffscreenRenderer& r, SceneFixture& f) {
+    cv::Mat left, right;
+    r.RenderEyes(f.world->data(), f.world->eye_camera_id(0), f.world->eye_camera_id(1), &left, &right);
+    return left.clone();
+  };
+  cv::Mat alice_alone;
+  {
+    OffscreenRenderer a(alice.world->model(), RenderSettings{});
+    alice_alone = eyes(a, alice);
+  }
+  OffscreenRenderer a(alice.world->model(), RenderSettings{});
+  OffscreenRenderer b(bob.world->model(), RenderSettings{});  // its context is current now
+  const cv::Mat alice_then = eyes(a, alice);
+  const cv::Mat bob_then = eyes(b, bob);
+  const cv::Mat alice_again = eyes(a, alice);
+  const auto differing = [](const cv::Mat& x, const cv::Mat& y) {
+    cv::Mat diff;
+    cv::absdiff(x, y, diff);
+    return cv::countNonZero(diff.reshape(1));
+  };
+  EXPECT_EQ(differing(alice_alone, alice_then), 0) << "drawn in the other renderer's context";
+  EXPECT_EQ(differing(alice_alone, alice_again), 0);
+  EXPECT_GT(differing(alice_alone, bob_then), 100) << "the two faces differ";
+}
+
 TEST(GroundTruthTest, AnActorBehindAnotherIsNotVisible) {
   SceneFixture f(R"(
 duration: 1

@@ -1,12 +1,17 @@
 // mexi bench [--json] [--seconds S] [--scenario F] [--config F] [--render KEY=VALUE]...
-//            [--passes full,render,physics] [--no-haar]:
-// the standard scene (the example session's) headless, three ways in one run: the complete
-// loop, rendering and physics only, physics only; the per-tick cost of every stage; our
-// perception beside Haar on the same frames; peak memory; the load average before and after
-// (the machine is shared: figures are comparable only within one run). docs/performance.md.
+//            [--passes physics,render,full,haar] [--no-haar]:
+// the standard scene (the example session's) headless, in passes of one run: physics only;
+// rendering and physics only beside the complete loop (the real-time factors and the per-tick
+// cost of every stage; the two take turns a simulated second at a time); and the complete loop
+// again with OpenCV's Haar detector on every left-eye frame (our perception beside Haar on the
+// same frames, in the same pass; Haar is kept out of the complete-loop pass because its 6-15 ms
+// a tick evict the loop's caches and inflate the other stages' times). Peak memory; the load
+// average before and after (the machine is shared: figures are comparable only within one
+// run). docs/performance.md.
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <ctime>
@@ -15,6 +20,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <vector>
 
 #include "app/closed_loop.h"
 #include "app/commands/command.h"
@@ -34,7 +40,7 @@ struct BenchArgs {
   double seconds = 20.0;
   std::string scenario, config;
   std::vector<std::string> render;  // KEY=VALUE overrides of the config's render section
-  std::vector<std::string> passes = {"physics", "render", "full"};
+  std::vector<std::string> passes = {"physics", "render", "full", "haar"};
 };
 
 double LoadAverage1() {
@@ -95,37 +101,68 @@ double ProcessCpuS() {
 
 struct Pass {
   double wall_s = 0;
-  double cpu_s = 0;  // process CPU time, Haar's included in the full pass
+  double cpu_s = 0;  // process CPU time, Haar's included
   int ticks = 0;
   LoopTimes times;
-  double haar_s = 0;
+  // each stage's time in every tick, for medians: a mean of a 10 us stage is at the mercy of
+  // the few ticks in which another process took the core
+  std::vector<LoopTimes> per_tick;
+  double haar_s = 0;  // Haar's time, not in wall_s
   double rtf(double tick_s) const { return wall_s > 0 ? ticks * tick_s / wall_s : 0.0; }
   double ms(double s) const { return ticks ? 1000.0 * s / ticks : 0.0; }
 };
 
-Pass RunPass(const Scenario& s, const RunConfig& config, const std::string& out, TickMode mode, int ticks,
-             HaarFaceDetector* haar, std::string* renderer) {
-  ClosedLoop loop(s, config, ServoBusOptions{}, ProjectRoot() + "/models/mexi.xml", ProjectRoot() + "/data", out);
-  *renderer = loop.renderer().gl_renderer();
-  Pass p;
-  p.ticks = ticks;
-  Clock::duration haar_time{};
-  const auto start = Clock::now();
-  const double cpu0 = ProcessCpuS();
-  for (int k = 0; k < ticks; ++k) {
-    loop.Tick(k, mode);
-    if (haar != nullptr) {
-      // the peer on the same frames; its time is taken out of the loop's
-      const auto h0 = Clock::now();
-      haar->Detect(loop.left_eye());
-      haar_time += Clock::now() - h0;
+// one pass: its own loop, run a chunk of ticks at a time so that the passes take turns
+class PassRunner {
+ public:
+  PassRunner(const Scenario& s, const RunConfig& config, const std::string& out, TickMode mode, HaarFaceDetector* haar)
+      : loop_(s, config, ServoBusOptions{}, ProjectRoot() + "/models/mexi.xml", ProjectRoot() + "/data", out),
+        mode_(mode),
+        haar_(haar) {}
+
+  const std::string& gl_renderer() { return loop_.renderer().gl_renderer(); }
+
+  void Run(int from, int to) {
+    Clock::duration haar_time{};
+    const auto start = Clock::now();
+    const double cpu0 = ProcessCpuS();
+    for (int k = from; k < to; ++k) {
+      const LoopTimes before = loop_.times();
+      loop_.Tick(k, mode_);
+      const LoopTimes& after = loop_.times();
+      pass_.per_tick.push_back({after.render_s - before.render_s, after.perception_s - before.perception_s,
+                                after.model_s - before.model_s, after.speech_s - before.speech_s,
+                                after.firmware_s - before.firmware_s, after.physics_s - before.physics_s});
+      if (haar_ != nullptr) {
+        // the peer on the same frames; its time is taken out of the loop's
+        const auto h0 = Clock::now();
+        haar_->Detect(loop_.left_eye());
+        haar_time += Clock::now() - h0;
+      }
     }
+    pass_.cpu_s += ProcessCpuS() - cpu0;
+    pass_.wall_s += std::chrono::duration<double>(Clock::now() - start - haar_time).count();
+    pass_.haar_s += std::chrono::duration<double>(haar_time).count();
+    pass_.ticks += to - from;
+    pass_.times = loop_.times();
   }
-  p.cpu_s = ProcessCpuS() - cpu0;
-  p.wall_s = std::chrono::duration<double>(Clock::now() - start - haar_time).count();
-  p.haar_s = std::chrono::duration<double>(haar_time).count();
-  p.times = loop.times();
-  return p;
+
+  const Pass& pass() const { return pass_; }
+
+ private:
+  ClosedLoop loop_;
+  TickMode mode_;
+  HaarFaceDetector* haar_;
+  Pass pass_;
+};
+
+double MedianMs(const std::vector<LoopTimes>& ticks, double LoopTimes::*stage) {
+  if (ticks.empty()) return 0.0;
+  std::vector<double> v;
+  v.reserve(ticks.size());
+  for (const auto& t : ticks) v.push_back(t.*stage);
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+  return 1000.0 * v[v.size() / 2];
 }
 
 int Bench(const BenchArgs& a) {
@@ -136,26 +173,51 @@ int Bench(const BenchArgs& a) {
   for (const auto& kv : a.render) ApplyRenderOverride(kv, &config.render);
   const std::set<std::string> passes(a.passes.begin(), a.passes.end());
   for (const auto& p : passes) {
-    if (p != "full" && p != "render" && p != "physics") {
-      throw InputError("--passes", 0, "unknown pass '" + p + "' (full, render, physics)");
+    if (p != "full" && p != "render" && p != "physics" && p != "haar") {
+      throw InputError("--passes", 0, "unknown pass '" + p + "' (physics, render, full, haar)");
     }
   }
   const int ticks = static_cast<int>(std::lround(std::min(a.seconds, scenario.duration_s) * config.tick_rate_hz));
   const std::string out = (std::filesystem::temp_directory_path() / "mexi_bench").string();
   HaarFaceDetector haar;
-  if (!a.no_haar && !haar.loaded()) {
+  const bool with_haar = passes.count("haar") && !a.no_haar;
+  if (with_haar && !haar.loaded()) {
     throw InputError(kDefaultHaarCascadePath, 0, "cannot load the Haar cascade (Debian's opencv-data)");
   }
   std::string renderer;
   const double tick_s = 1.0 / config.tick_rate_hz;
   const double load_before = LoadAverage1();
   const std::string date = Now();
-  Pass physics, render, full;
-  if (passes.count("physics")) physics = RunPass(scenario, config, out, TickMode::kPhysicsOnly, ticks, nullptr, &renderer);
-  if (passes.count("render")) render = RunPass(scenario, config, out, TickMode::kRenderOnly, ticks, nullptr, &renderer);
-  if (passes.count("full")) {
-    full = RunPass(scenario, config, out, TickMode::kFull, ticks, a.no_haar ? nullptr : &haar, &renderer);
+  // the two passes of the ratio full / render only have their loops side by side and take turns a
+  // simulated second at a time: a load that comes and goes on this shared machine then weighs
+  // on both alike. Physics only before and the Haar comparison after, each alone (two loops at
+  // once take about 25 MB more memory than one).
+  const int chunk = std::max(1, static_cast<int>(std::lround(config.tick_rate_hz)));
+  const auto run_alone = [&](const std::string& name, TickMode mode, HaarFaceDetector* detector) {
+    PassRunner runner(scenario, config, out + "/" + name, mode, detector);
+    renderer = runner.gl_renderer();
+    runner.Run(0, ticks);
+    return runner.pass();
+  };
+  Pass physics, render, full, beside_haar;
+  if (passes.count("physics")) physics = run_alone("physics", TickMode::kPhysicsOnly, nullptr);
+  {
+    std::vector<std::pair<Pass*, std::unique_ptr<PassRunner>>> side_by_side;
+    if (passes.count("render")) {
+      side_by_side.emplace_back(&render, std::make_unique<PassRunner>(scenario, config, out + "/render", TickMode::kRenderOnly, nullptr));
+    }
+    if (passes.count("full")) {
+      side_by_side.emplace_back(&full, std::make_unique<PassRunner>(scenario, config, out + "/full", TickMode::kFull, nullptr));
+    }
+    for (int from = 0; from < ticks; from += chunk) {
+      for (auto& [pass, runner] : side_by_side) runner->Run(from, std::min(ticks, from + chunk));
+    }
+    for (auto& [pass, runner] : side_by_side) {
+      *pass = runner->pass();
+      renderer = runner->gl_renderer();
+    }
   }
+  if (with_haar) beside_haar = run_alone("haar", TickMode::kFull, &haar);
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
 
@@ -172,7 +234,7 @@ int Bench(const BenchArgs& a) {
   j["rtf_full"] = full.rtf(tick_s);
   j["rtf_render_only"] = render.rtf(tick_s);
   j["rtf_physics_only"] = physics.rtf(tick_s);
-  // CPU per tick is steadier than wall time on a loaded machine; Haar's time is in the full pass's
+  // CPU per tick is steadier than wall time on a loaded machine
   j["cpu_ms_per_tick"] = {{"full", full.ms(full.cpu_s)}, {"render_only", render.ms(render.cpu_s)},
                           {"physics_only", physics.ms(physics.cpu_s)}};
   j["full_over_render_only"] = render.rtf(tick_s) > 0 ? full.rtf(tick_s) / render.rtf(tick_s) : 0.0;
@@ -182,11 +244,21 @@ int Bench(const BenchArgs& a) {
                    {"speech", full.ms(full.times.speech_s)},
                    {"firmware", full.ms(full.times.firmware_s)},
                    {"physics", full.ms(full.times.physics_s)}};
+  j["stage_ms_median"] = {{"render", MedianMs(full.per_tick, &LoopTimes::render_s)},
+                          {"perception", MedianMs(full.per_tick, &LoopTimes::perception_s)},
+                          {"behavior_emotion", MedianMs(full.per_tick, &LoopTimes::model_s)},
+                          {"speech", MedianMs(full.per_tick, &LoopTimes::speech_s)},
+                          {"firmware", MedianMs(full.per_tick, &LoopTimes::firmware_s)},
+                          {"physics", MedianMs(full.per_tick, &LoopTimes::physics_s)}};
   j["perception_ms"] = full.ms(full.times.perception_s);
-  j["haar_ms"] = full.ms(full.haar_s);
-  j["perception_speedup_vs_haar"] =
-      full.times.perception_s > 0 && full.haar_s > 0 ? full.haar_s / full.times.perception_s : 0.0;
+  // the comparison pass: both on the same frames, under the same conditions
+  j["perception_ms_beside_haar"] = beside_haar.ms(beside_haar.times.perception_s);
+  j["haar_ms"] = beside_haar.ms(beside_haar.haar_s);
+  j["perception_speedup_vs_haar"] = beside_haar.times.perception_s > 0 && beside_haar.haar_s > 0
+                                        ? beside_haar.haar_s / beside_haar.times.perception_s
+                                        : 0.0;
   j["behavior_emotion_us"] = 1000.0 * full.ms(full.times.model_s);
+  j["behavior_emotion_us_median"] = 1000.0 * MedianMs(full.per_tick, &LoopTimes::model_s);
   j["peak_rss_mb"] = usage.ru_maxrss / 1024.0;
   j["renderer"] = renderer;
   if (a.json) {
@@ -200,13 +272,19 @@ int Bench(const BenchArgs& a) {
               j["load_average_1min"][1].get<double>(), lp_threads ? ", LP_NUM_THREADS=" : "", lp_threads ? lp_threads : "");
   std::printf("  real-time factor   full loop %6.2f   render only %6.2f   physics only %7.1f   (full/render %.2f)\n",
               full.rtf(tick_s), render.rtf(tick_s), physics.rtf(tick_s), j["full_over_render_only"].get<double>());
-  std::printf("  ms per tick        render %.3f   perception %.3f   behaviour+emotion %.4f   speech %.3f   firmware %.3f"
+  std::printf("  mean ms per tick   render %.3f   perception %.3f   behaviour+emotion %.4f   speech %.3f   firmware %.3f"
               "   physics %.3f\n",
               j["stage_ms"]["render"].get<double>(), j["stage_ms"]["perception"].get<double>(),
               j["stage_ms"]["behavior_emotion"].get<double>(), j["stage_ms"]["speech"].get<double>(),
               j["stage_ms"]["firmware"].get<double>(), j["stage_ms"]["physics"].get<double>());
-  std::printf("  perception (both eyes) %.3f ms   Haar (one eye) %.3f ms   (%.1fx)\n", j["perception_ms"].get<double>(),
-              j["haar_ms"].get<double>(), j["perception_speedup_vs_haar"].get<double>());
+  std::printf("  median per tick    render %.3f   perception %.3f   behaviour+emotion %.4f   speech %.3f   firmware %.3f"
+              "   physics %.3f\n",
+              j["stage_ms_median"]["render"].get<double>(), j["stage_ms_median"]["perception"].get<double>(),
+              j["stage_ms_median"]["behavior_emotion"].get<double>(), j["stage_ms_median"]["speech"].get<double>(),
+              j["stage_ms_median"]["firmware"].get<double>(), j["stage_ms_median"]["physics"].get<double>());
+  std::printf("  beside Haar, same frames: perception (both eyes) %.3f ms   Haar (one eye) %.3f ms   (%.1fx)\n",
+              j["perception_ms_beside_haar"].get<double>(), j["haar_ms"].get<double>(),
+              j["perception_speedup_vs_haar"].get<double>());
   std::printf("  peak memory %.0f MB\n", j["peak_rss_mb"].get<double>());
   return kExitOk;
 }
@@ -221,8 +299,9 @@ Command AddBenchCommand(CLI::App& mexi) {
   c->add_option("--config", args->config, "run settings, e.g. another eye resolution");
   c->add_option("--render", args->render,
                 "KEY=VALUE: change one render setting for this run (repeatable), e.g. frustum_culling=false");
-  c->add_option("--passes", args->passes, "which passes: full, render, physics (default all three)")->delimiter(',');
-  c->add_flag("--no-haar", args->no_haar, "skip the Haar comparison (long runs)");
+  c->add_option("--passes", args->passes, "which passes: physics, render, full, haar (default all four)")
+      ->delimiter(',');
+  c->add_flag("--no-haar", args->no_haar, "skip the Haar pass (long runs)");
   return {c, [args] { return Bench(*args); }};
 }
 
