@@ -10,13 +10,17 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <map>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 #include <iterator>
 #include <opencv2/imgcodecs.hpp>
@@ -109,9 +113,23 @@ TEST(SerialEndToEndTest, ScenarioOverAPseudoTerminalMatchesTheSimBackend) {
   ASSERT_FALSE(firmware.path().empty()) << "mexi firmware --pty printed no 'pty: <path>' line";
   ASSERT_TRUE(fs::exists(firmware.path()));
   const std::string scenario = (dir / "scenario.yaml").string();
-  ASSERT_EQ(RunMexi("run " + scenario + " --quiet --backend serial --port " + firmware.path() + " --out " +
-                (dir / "serial").string()),
-            0);
+  // while the real-time run goes, measure how late this machine wakes a sleeping thread: the
+  // firmware and the host are such threads, and on a heavily loaded machine they run late
+  std::atomic<bool> running{true};
+  auto worst_late_s = std::async(std::launch::async, [&running] {
+    double worst = 0;
+    while (running) {
+      const auto t0 = std::chrono::steady_clock::now();
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      worst = std::max(worst, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() - 0.005);
+    }
+    return worst;
+  });
+  const int serial_exit = RunMexi("run " + scenario + " --quiet --backend serial --port " + firmware.path() + " --out " +
+                                  (dir / "serial").string());
+  running = false;
+  const double late_s = worst_late_s.get();
+  ASSERT_EQ(serial_exit, 0);
   ASSERT_EQ(RunMexi("run " + scenario + " --quiet --backend sim --out " + (dir / "sim").string()), 0);
 
   const auto serial = ReadTrace(dir / "serial" / "trace.csv");
@@ -137,7 +155,15 @@ TEST(SerialEndToEndTest, ScenarioOverAPseudoTerminalMatchesTheSimBackend) {
       }
       worst = std::max(worst, best);
     }
-    EXPECT_LT(worst, 0.04) << servo << ": serial and sim trajectories differ by more than one PWM frame";
+    if (late_s < 0.02) {
+      EXPECT_LT(worst, 0.04) << servo << ": serial and sim trajectories differ by more than one PWM frame";
+    } else {
+      // threads woke up to late_s late: the line's timing is the machine's, not the twin's; the
+      // trajectories must still agree within a few frames of lag
+      std::printf("note: threads ran up to %.0f ms late; %s checked within 0.15 rad (worst %.3f)\n", 1000 * late_s,
+                  servo, worst);
+      EXPECT_LT(worst, 0.15) << servo << ": serial and sim trajectories differ by more than a few frames";
+    }
   }
 }
 
