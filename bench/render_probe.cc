@@ -8,7 +8,7 @@
 //
 //   build-pt/bench/mexi_render_probe [--frames N] [--scenario F] [--t S] [--w W --h H] [--no-cull]
 //     [--floor-grid M] [--trilinear] [--lights N] [--no-headlight] [--no-walls] [--no-floor]
-//     [--no-floor-texture] [--slices N] [--stacks N] [--one-eye] [--per-eye-read] [--flush]
+//     [--no-floor-texture] [--slices N --stacks N (0 0: the model's)] [--one-eye] [--per-eye-read] [--flush]
 //     [--finish] [--save PNG]
 
 #include <dlfcn.h>
@@ -48,7 +48,7 @@ double CpuMs() {
 struct Options {
   std::string scenario = std::string(MEXI_SOURCE_DIR) + "/scenarios/example_session.yaml";
   double t = 20;  // the example session's visitor stands in front of the head
-  int frames = 300, w = 320, h = 240, lights = -1, slices = 0, stacks = 0;
+  int frames = 300, w = 320, h = 240, lights = -1, slices = 14, stacks = 8;  // the eyes' tessellation
   double floor_grid = 0.5;
   bool cull = true, trilinear = false, headlight = true, walls = true, floor = true, floor_texture = true;
   bool one_eye = false, per_eye_read = false, flush = false, finish = false;
@@ -118,7 +118,7 @@ int main(int argc, char** argv) {
   m->vis.global.offwidth = std::max(2 * o.w, 640);
   m->vis.global.offheight = std::max(o.h, 480);
   m->vis.quality.offsamples = 0;
-  if (o.slices > 0) m->vis.quality.numslices = o.slices;
+  if (o.slices > 0) m->vis.quality.numslices = o.slices;  // 0: the model's (28 x 16)
   if (o.stacks > 0) m->vis.quality.numstacks = o.stacks;
   if (!o.headlight) m->vis.headlight.active = 0;
   const int floor_id = mj_name2id(m, mjOBJ_GEOM, "floor");
@@ -149,9 +149,11 @@ int main(int argc, char** argv) {
   scn.flags[mjRND_REFLECTION] = 0;
   cam.type = mjCAMERA_FIXED;
   if (!o.trilinear) {
-    for (int t = 0; t < m->ntex; ++t) {
-      if (m->tex_type[t] != mjTEXTURE_2D) continue;
-      gl_bind(0x0DE1 /*GL_TEXTURE_2D*/, con.texture[t]);
+    // as the renderer does: the planes' textures (the floor's) bilinear from the nearest mipmap
+    for (int g = 0; g < m->ngeom; ++g) {
+      const int material = m->geom_matid[g];
+      if (m->geom_type[g] != mjGEOM_PLANE || material < 0 || m->mat_texid[material] < 0) continue;
+      gl_bind(0x0DE1 /*GL_TEXTURE_2D*/, con.texture[m->mat_texid[material]]);
       gl_tex_parameter(0x0DE1, 0x2801 /*MIN_FILTER*/, 0x2701 /*LINEAR_MIPMAP_NEAREST*/);
     }
     gl_bind(0x0DE1, 0);

@@ -57,50 +57,67 @@ OffscreenRenderer::OffscreenRenderer(mjModel* model, const RenderSettings& setti
       settings.eye_height_px > 4096) {
     throw std::runtime_error("eye image size must be between 16 and 4096 pixels");
   }
-  // the buffer must be sized before mjr_makeContext: 2.2.2 has no mjr_resizeOffscreen
-  model->vis.global.offwidth = std::max(2 * settings.eye_width_px, settings.view_width_px);
-  model->vis.global.offheight = std::max(settings.eye_height_px, settings.view_height_px);
-  model->vis.quality.offsamples = settings.multisamples;
-  // planes' display lists are built in mjr_makeContext from the third size (the grid spacing,
-  // used for nothing but drawing): coarser for the build, then the model's value again
-  std::vector<std::pair<int, mjtNum>> plane_spacing;
-  for (int g = 0; g < model->ngeom; ++g) {
-    if (model->geom_type[g] != mjGEOM_PLANE || model->geom_size[3 * g + 2] >= settings.plane_grid_m) continue;
-    plane_spacing.emplace_back(g, model->geom_size[3 * g + 2]);
-    model->geom_size[3 * g + 2] = settings.plane_grid_m;
-  }
-
   mjv_defaultScene(&scene_);
   mjv_defaultOption(&option_);
   mjv_defaultCamera(&camera_);
   mjr_defaultContext(&context_);
+  mjr_defaultContext(&view_context_);
   mjv_makeScene(model, &scene_, 2000);
-  mjr_makeContext(model, &context_, mjFONTSCALE_100);
-  for (const auto& [g, spacing] : plane_spacing) model->geom_size[3 * g + 2] = spacing;
-  // under OSMesa the user buffer counts as a window: select the FBO explicitly
-  mjr_setBuffer(mjFB_OFFSCREEN, &context_);
-  if (context_.currentBuffer != mjFB_OFFSCREEN) throw std::runtime_error("MuJoCo: off-screen buffer unavailable");
+  t_current = this;
+  MakeContext(&context_, 2 * settings.eye_width_px, settings.eye_height_px, settings.eye_geom_slices,
+              settings.eye_geom_stacks);
   scene_.flags[mjRND_SHADOW] = settings.shadows ? 1 : 0;
   scene_.flags[mjRND_REFLECTION] = settings.reflections ? 1 : 0;
   camera_.type = mjCAMERA_FIXED;
-  t_current = this;
   gl_renderer_ = CurrentGlRenderer();
-  for (int t = 0; t < model->ntex; ++t) SetTextureFilter(t);
 }
 
-void OffscreenRenderer::SetTextureFilter(int texture_id) {
-  if (settings_.trilinear_filtering || model_->tex_type[texture_id] != mjTEXTURE_2D) return;
+void OffscreenRenderer::MakeContext(mjrContext* context, int width, int height, int slices, int stacks) {
+  // mjr_makeContext reads the buffer size, the samples, the tessellation and the planes' grid
+  // from the model (2.2.2 has no mjr_resizeOffscreen); they are set for the build and the
+  // model's values put back after (none of them matters to physics)
+  const mjVisual visual = model_->vis;
+  model_->vis.global.offwidth = width;
+  model_->vis.global.offheight = height;
+  model_->vis.quality.offsamples = settings_.multisamples;
+  if (slices > 0) model_->vis.quality.numslices = slices;
+  if (stacks > 0) model_->vis.quality.numstacks = stacks;
+  // a plane's third size is its grid spacing, used for nothing but drawing
+  std::vector<std::pair<int, mjtNum>> plane_spacing;
+  for (int g = 0; g < model_->ngeom; ++g) {
+    if (model_->geom_type[g] != mjGEOM_PLANE || model_->geom_size[3 * g + 2] >= settings_.plane_grid_m) continue;
+    plane_spacing.emplace_back(g, model_->geom_size[3 * g + 2]);
+    model_->geom_size[3 * g + 2] = settings_.plane_grid_m;
+  }
+  mjr_makeContext(model_, context, mjFONTSCALE_100);
+  for (const auto& [g, spacing] : plane_spacing) model_->geom_size[3 * g + 2] = spacing;
+  model_->vis = visual;
+  // under OSMesa the user buffer counts as a window: select the FBO explicitly
+  mjr_setBuffer(mjFB_OFFSCREEN, context);
+  if (context->currentBuffer != mjFB_OFFSCREEN) throw std::runtime_error("MuJoCo: off-screen buffer unavailable");
+  for (int t = 0; t < model_->ntex; ++t) SetTextureFilter(*context, t);
+}
+
+void OffscreenRenderer::SetTextureFilter(const mjrContext& context, int texture_id) {
+  if (settings_.plane_textures_trilinear || model_->tex_type[texture_id] != mjTEXTURE_2D) return;
+  bool on_a_plane = false;
+  for (int g = 0; g < model_->ngeom && !on_a_plane; ++g) {
+    const int material = model_->geom_matid[g];
+    on_a_plane = model_->geom_type[g] == mjGEOM_PLANE && material >= 0 && model_->mat_texid[material] == texture_id;
+  }
+  if (!on_a_plane) return;
   static const TextureApi gl = LoadTextureApi();
   if (!gl.ok()) return;  // MuJoCo's trilinear filtering stays
   int bound = 0;
   gl.get_integer(kGlTextureBinding2d, &bound);
-  gl.bind(kGlTexture2d, context_.texture[texture_id]);
+  gl.bind(kGlTexture2d, context.texture[texture_id]);
   gl.parameter(kGlTexture2d, kGlTextureMinFilter, kGlLinearMipmapNearest);
   gl.bind(kGlTexture2d, static_cast<unsigned>(bound));
 }
 
 OffscreenRenderer::~OffscreenRenderer() {
   MakeCurrent();
+  if (view_context_made_) mjr_freeContext(&view_context_);
   mjr_freeContext(&context_);
   mjv_freeScene(&scene_);
   t_current = nullptr;
@@ -109,19 +126,18 @@ OffscreenRenderer::~OffscreenRenderer() {
 void OffscreenRenderer::MakeCurrent() {
   if (t_current == this) return;
   gl_->MakeCurrent();
-  // MuJoCo's buffer binding is state of the context, but restore it in case the other
-  // renderer shares this context (a viewer's window)
-  mjr_setBuffer(mjFB_OFFSCREEN, &context_);
   t_current = this;
 }
 
-void OffscreenRenderer::Render(const mjData* data, int camera_id, const mjrRect& viewport) {
+void OffscreenRenderer::Render(mjrContext* context, const mjData* data, int camera_id, const mjrRect& viewport) {
+  // the eyes' and the view's buffers live in one GL context: bind this one's
+  if (context->currentBuffer != mjFB_OFFSCREEN || view_context_made_) mjr_setBuffer(mjFB_OFFSCREEN, context);
   camera_.fixedcamid = camera_id;
   mjv_updateScene(model_, const_cast<mjData*>(data), &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
   if (settings_.frustum_culling && !settings_.shadows && !settings_.reflections && !scene_.enabletransform) {
     CullGeomsOutsideView(model_, &scene_, viewport);
   }
-  mjr_render(viewport, &scene_, &context_);
+  mjr_render(viewport, &scene_, context);
 }
 
 void CullGeomsOutsideView(const mjModel* model, mjvScene* scene, const mjrRect& viewport) {
@@ -160,9 +176,9 @@ void CullGeomsOutsideView(const mjModel* model, mjvScene* scene, const mjrRect& 
   scene->ngeom = kept;
 }
 
-void OffscreenRenderer::ReadBack(const mjrRect& rect, cv::Mat* bgr) {
+void OffscreenRenderer::ReadBack(mjrContext* context, const mjrRect& rect, cv::Mat* bgr) {
   rgb_.create(rect.height, rect.width, CV_8UC3);
-  mjr_readPixels(rgb_.data, nullptr, rect, &context_);
+  mjr_readPixels(rgb_.data, nullptr, rect, context);
   // GL rows are bottom-up and RGB
   cv::flip(rgb_, rgb_, 0);
   cv::cvtColor(rgb_, *bgr, cv::COLOR_RGB2BGR);
@@ -173,24 +189,34 @@ void OffscreenRenderer::RenderEyes(const mjData* data, int left_camera_id, int r
   MakeCurrent();
   const int w = settings_.eye_width_px, h = settings_.eye_height_px;
   // one buffer, two viewports: mjr_render clears only its own viewport
-  Render(data, left_camera_id, mjrRect{0, 0, w, h});
-  Render(data, right_camera_id, mjrRect{w, 0, w, h});
-  ReadBack(mjrRect{0, 0, 2 * w, h}, &eyes_);
+  Render(&context_, data, left_camera_id, mjrRect{0, 0, w, h});
+  Render(&context_, data, right_camera_id, mjrRect{w, 0, w, h});
+  ReadBack(&context_, mjrRect{0, 0, 2 * w, h}, &eyes_);
   *left = eyes_(cv::Rect(0, 0, w, h));
   *right = eyes_(cv::Rect(w, 0, w, h));
 }
 
 void OffscreenRenderer::RenderView(const mjData* data, int camera_id, cv::Mat* out) {
   MakeCurrent();
+  if (!view_context_made_) {
+    // the model's tessellation: the view films the head from close by
+    MakeContext(&view_context_, settings_.view_width_px, settings_.view_height_px, 0, 0);
+    view_context_made_ = true;
+  }
   const mjrRect rect{0, 0, settings_.view_width_px, settings_.view_height_px};
-  Render(data, camera_id, rect);
-  ReadBack(rect, out);
+  Render(&view_context_, data, camera_id, rect);
+  ReadBack(&view_context_, rect, out);
 }
 
 void OffscreenRenderer::UploadTexture(int texture_id) {
   MakeCurrent();
-  mjr_uploadTexture(model_, &context_, texture_id);  // sets MuJoCo's filter again
-  SetTextureFilter(texture_id);
+  // mjr_uploadTexture sets MuJoCo's filter again
+  mjr_uploadTexture(model_, &context_, texture_id);
+  SetTextureFilter(context_, texture_id);
+  if (view_context_made_) {
+    mjr_uploadTexture(model_, &view_context_, texture_id);
+    SetTextureFilter(view_context_, texture_id);
+  }
 }
 
 }  // namespace mexi

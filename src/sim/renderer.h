@@ -31,10 +31,18 @@ struct RenderSettings {
   // 0.5 m changes pixel values by at most 7 of 255 in the lighting gradient.
   double plane_grid_m = 0.5;
   // MuJoCo samples 2D textures trilinearly (GL_LINEAR_MIPMAP_LINEAR: two mipmap levels per
-  // pixel). false: bilinear from the nearest level (GL_LINEAR_MIPMAP_NEAREST), about a quarter
-  // less CPU per frame in llvmpipe; only the floor's far checker edges and the face boards'
-  // edges change (mean 0.02 of 255).
-  bool trilinear_filtering = false;
+  // pixel). false: the planes' textures (the floor's checker, a third of the eyes' pixels)
+  // are sampled bilinearly from the nearest level (GL_LINEAR_MIPMAP_NEAREST), 10-25 % less CPU
+  // per frame in llvmpipe; only the far checker edges change. The actors' textures (the faces)
+  // stay trilinear: bilinear faces cost a drawn face at 1.2 m 1 % of its recall.
+  bool plane_textures_trilinear = false;
+  // Spheres, ellipsoids, cylinders and capsules are display lists of numslices x numstacks
+  // (the model's: 28 x 16, about 840 triangles a sphere, each lit per vertex). The eyes use
+  // this coarser tessellation (0: the model's); at 320x240 a 14-sided ball 30 px across
+  // changes by a few pixels on its rim (mean 0.04 of 255), while each actor's cost halves.
+  // The outside view (videos, the gallery) keeps the model's, in a context of its own.
+  int eye_geom_slices = 14;
+  int eye_geom_stacks = 8;
 };
 
 /// Drops from `scene` the geoms whose bounding sphere lies wholly outside the view volume that
@@ -44,7 +52,8 @@ void CullGeomsOutsideView(const mjModel* model, mjvScene* scene, const mjrRect& 
 
 class OffscreenRenderer {
  public:
-  /// Sizes the model's off-screen buffer and creates MuJoCo's GL resources.
+  /// Creates MuJoCo's GL resources for the eyes (an off-screen buffer of both eyes side by
+  /// side); those of the outside view are made at the first RenderView.
   /// @throws std::runtime_error when the GL context or the framebuffer cannot be made.
   /// `gl`: a context that is already current (a viewer's window); none: a headless OSMesa one.
   OffscreenRenderer(mjModel* model, const RenderSettings& settings, std::unique_ptr<GlContext> gl = nullptr);
@@ -67,15 +76,20 @@ class OffscreenRenderer {
 
  private:
   void MakeCurrent();
-  void Render(const mjData* data, int camera_id, const mjrRect& viewport);
-  void SetTextureFilter(int texture_id);
-  void ReadBack(const mjrRect& rect, cv::Mat* bgr);
+  // one of MuJoCo's contexts: an off-screen buffer of width x height, the geoms tessellated
+  // with slices x stacks (0: the model's)
+  void MakeContext(mjrContext* context, int width, int height, int slices, int stacks);
+  void Render(mjrContext* context, const mjData* data, int camera_id, const mjrRect& viewport);
+  void ReadBack(mjrContext* context, const mjrRect& rect, cv::Mat* bgr);
+  void SetTextureFilter(const mjrContext& context, int texture_id);
 
-  const mjModel* model_;
+  mjModel* model_;
   RenderSettings settings_;
   std::unique_ptr<GlContext> gl_;
   mjvScene scene_;
-  mjrContext context_;
+  mjrContext context_;       // the eyes
+  mjrContext view_context_;  // the outside view, once RenderView was called
+  bool view_context_made_ = false;
   mjvOption option_;
   mjvCamera camera_;
   std::string gl_renderer_;

@@ -252,13 +252,45 @@ TEST(RendererTest, CoarserFloorGridKeepsTheLook) {
   EXPECT_LT(c.mean_diff, 1.0);
 }
 
-TEST(RendererTest, BilinearTexturesKeepTheLook) {
+TEST(RendererTest, BilinearFloorKeepsTheLook) {
   RenderSettings trilinear;
-  trilinear.trilinear_filtering = true;
+  trilinear.plane_textures_trilinear = true;
   const Comparison c = CompareWithDefaults(trilinear, "render_filter");
-  // edges of the floor's far checkers and of the face boards, nothing else
+  // edges of the floor's far checkers, nothing else
   EXPECT_GT(c.max_diff, 0) << "the setting has no effect";
   EXPECT_LT(c.mean_diff, 0.2);
+}
+
+TEST(RendererTest, CoarserEyeTessellationKeepsTheLookAndTheViewKeepsTheModels) {
+  RenderSettings model_tessellation;
+  model_tessellation.eye_geom_slices = 0;
+  model_tessellation.eye_geom_stacks = 0;
+  int drawn = 0;
+  std::vector<cv::Mat> a, b;
+  {
+    testing::SceneFixture f(kCrowd, "render_tess_defaults");
+    a = RenderPoses(f, RenderSettings{}, &drawn);
+  }
+  {
+    testing::SceneFixture f(kCrowd, "render_tess_model");
+    b = RenderPoses(f, model_tessellation, &drawn);
+  }
+  double eyes_max = 0, eyes_mean = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    cv::Mat diff;
+    cv::absdiff(a[i], b[i], diff);
+    if (i % 3 == 2) {
+      EXPECT_EQ(cv::countNonZero(diff.reshape(1)), 0) << "the outside view (image " << i << ") keeps the model's";
+      continue;
+    }
+    double max_diff = 0;
+    cv::minMaxLoc(diff.reshape(1), nullptr, &max_diff);
+    eyes_max = std::max(eyes_max, max_diff);
+    const cv::Scalar m = cv::mean(diff);
+    eyes_mean = std::max(eyes_mean, (m[0] + m[1] + m[2]) / 3.0);
+  }
+  EXPECT_GT(eyes_max, 0) << "the setting has no effect";
+  EXPECT_LT(eyes_mean, 0.2) << "only the rims and shading of round geoms change";
 }
 
 TEST(RendererTest, UploadingATextureKeepsItsFilter) {
@@ -267,8 +299,8 @@ TEST(RendererTest, UploadingATextureKeepsItsFilter) {
   cv::Mat left, right;
   renderer.RenderEyes(f.world->data(), f.world->eye_camera_id(0), f.world->eye_camera_id(1), &left, &right);
   const cv::Mat before = left.clone();
-  // the same pixels uploaded again (as a changed face would be): MuJoCo resets the filter
-  const int tex = mj_name2id(f.world->model(), mjOBJ_TEXTURE, "tex_visitor");
+  // the same pixels uploaded again (as a changed texture would be): MuJoCo resets the filter
+  const int tex = mj_name2id(f.world->model(), mjOBJ_TEXTURE, "floor");
   ASSERT_GE(tex, 0);
   renderer.UploadTexture(tex);
   renderer.RenderEyes(f.world->data(), f.world->eye_camera_id(0), f.world->eye_camera_id(1), &left, &right);

@@ -79,17 +79,21 @@ void ApplyRenderOverride(const std::string& kv, RenderSettings* r) {
   else if (key == "reflections") r->reflections = as_bool();
   else if (key == "frustum_culling") r->frustum_culling = as_bool();
   else if (key == "plane_grid_m") r->plane_grid_m = as_number();
-  else if (key == "trilinear_filtering") r->trilinear_filtering = as_bool();
+  else if (key == "plane_textures_trilinear") r->plane_textures_trilinear = as_bool();
+  else if (key == "eye_geom_slices") r->eye_geom_slices = static_cast<int>(as_number());
+  else if (key == "eye_geom_stacks") r->eye_geom_stacks = static_cast<int>(as_number());
   else {
     throw InputError("--render", 0, "unknown render setting '" + key + "' (eye_width_px, eye_height_px, multisamples, "
-                                    "shadows, reflections, frustum_culling, plane_grid_m, trilinear_filtering)");
+                                    "shadows, reflections, frustum_culling, plane_grid_m, plane_textures_trilinear, eye_geom_slices, "
+                                    "eye_geom_stacks)");
   }
 }
 
 nlohmann::json RenderJson(const RenderSettings& r) {
   return {{"eye_px", {r.eye_width_px, r.eye_height_px}}, {"multisamples", r.multisamples}, {"shadows", r.shadows},
           {"reflections", r.reflections}, {"frustum_culling", r.frustum_culling}, {"plane_grid_m", r.plane_grid_m},
-          {"trilinear_filtering", r.trilinear_filtering}};
+          {"plane_textures_trilinear", r.plane_textures_trilinear}, {"eye_geom_slices", r.eye_geom_slices},
+          {"eye_geom_stacks", r.eye_geom_stacks}};
 }
 
 // CPU time of the whole process (every thread: llvmpipe rasterises on its own threads)
