@@ -2,6 +2,7 @@
 // brows; gallery.json says where those regions are, and they are where the lips and LEDs are.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -20,7 +21,8 @@ namespace fs = std::filesystem;
 class GalleryTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    out_ = new fs::path(fs::temp_directory_path() / "mexi_gallery_regions");
+    // one folder per process: ctest runs this suite's tests as parallel processes
+    out_ = new fs::path(fs::temp_directory_path() / ("mexi_gallery_regions_" + std::to_string(getpid())));
     fs::remove_all(*out_);
     const auto r = mexi::testing::RunMexi("gallery --out " + out_->string());
     ASSERT_EQ(r.exit_code, 0) << r.output;
