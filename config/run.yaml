@@ -10,3 +10,6 @@ render:
   shadows: false        # 2.3x slower in software rendering
   reflections: false
   multisamples: 0       # MSAA: 1.8x slower; the eyes do not need it
+  # Not settable here (RenderSettings in src/sim/renderer.h, docs/performance.md), but for a
+  # measurement with `mexi bench --render KEY=VALUE`: frustum_culling (true), plane_grid_m
+  # (0.5), plane_textures_trilinear (false), eye_geom_slices (14), eye_geom_stacks (8).
