@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "test_utils/run_mexi.h"
+#include "test_utils/run_outputs.h"
 
 namespace {
 
@@ -25,17 +26,8 @@ using mexi::testing::RunMexi;
 
 const std::string kSource = MEXI_SOURCE_DIR;
 
-fs::path FreshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("mexi_run_endings_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-nlohmann::json ReadJson(const fs::path& p) {
-  std::ifstream in(p);
-  return nlohmann::json::parse(in);
-}
+fs::path FreshDir(const std::string& name) { return mexi::testing::FreshDir("mexi_run_endings", name); }
+using mexi::testing::ReadJson;
 
 // rows of a CSV file, and whether every row has as many fields as the header
 struct CsvShape {

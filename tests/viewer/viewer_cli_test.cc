@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "test_utils/run_mexi.h"
+#include "test_utils/run_outputs.h"
 #include "xvfb.h"
 
 namespace {
@@ -23,17 +24,8 @@ using mexi::testing::RunMexi;
 
 const std::string kSource = MEXI_SOURCE_DIR;
 
-fs::path FreshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("mexi_viewer_cli_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-nlohmann::json ReadJson(const fs::path& p) {
-  std::ifstream in(p);
-  return nlohmann::json::parse(in);
-}
+fs::path FreshDir(const std::string& name) { return mexi::testing::FreshDir("mexi_viewer_cli", name); }
+using mexi::testing::ReadJson;
 
 // the trace rows streamed so far (the trace is flushed row by row)
 std::size_t TraceRows(const fs::path& part) {
