@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <stdexcept>
 
@@ -13,12 +14,17 @@ SpeechTrack::SpeechTrack(int sample_rate_hz, double duration_s) : sample_rate_hz
   if (sample_rate_hz <= 0 || !(duration_s >= 0.0) || duration_s > 24 * 3600.0) {
     throw std::invalid_argument("speech track: need a positive sample rate and a duration in [0, 1 day]");
   }
-  pcm_.assign(static_cast<std::size_t>(std::llround(duration_s * sample_rate_hz)), 0);
+  sample_count_ = static_cast<std::size_t>(std::llround(duration_s * sample_rate_hz));
 }
 
 std::size_t SpeechTrack::SampleAt(double t_s) const {
   if (!(t_s > 0.0)) return 0;
-  return std::min(pcm_.size(), static_cast<std::size_t>(std::llround(t_s * sample_rate_hz_)));
+  return std::min(sample_count_, static_cast<std::size_t>(std::llround(t_s * sample_rate_hz_)));
+}
+
+std::pair<std::size_t, std::size_t> SpeechTrack::Range(double start_s, double duration_s) const {
+  const std::size_t a = SampleAt(start_s);
+  return {a, std::max(a, SampleAt(start_s + duration_s))};
 }
 
 double SpeechTrack::Add(double start_s, const Utterance& utterance) {
@@ -27,20 +33,68 @@ double SpeechTrack::Add(double start_s, const Utterance& utterance) {
                                 " Hz, track at " + std::to_string(sample_rate_hz_) + " Hz");
   }
   const std::size_t first = SampleAt(start_s);
-  const std::size_t n = std::min(utterance.pcm.size(), pcm_.size() - first);
-  for (std::size_t i = 0; i < n; ++i) {
-    const int sum = static_cast<int>(pcm_[first + i]) + utterance.pcm[i];
-    pcm_[first + i] = static_cast<int16_t>(std::clamp(sum, -32768, 32767));
-  }
+  const std::size_t n = std::min(utterance.pcm.size(), sample_count_ - first);
+  if (n > 0) Mix(first, std::span<const int16_t>(utterance.pcm).first(n));
   const double end_s = std::max(0.0, start_s) + utterance.duration_s();
   spans_s_.emplace_back(std::max(0.0, start_s), end_s);
   busy_until_s_ = std::max(busy_until_s_, end_s);
   return end_s;
 }
 
+void SpeechTrack::Mix(std::size_t first, std::span<const int16_t> samples) {
+  const std::size_t last = first + samples.size();
+  // the pieces that overlap [first, last) or touch it: [lo, hi) (ends are sorted like starts)
+  const auto lo = std::partition_point(pieces_.begin(), pieces_.end(), [&](const Piece& p) { return p.end() < first; });
+  const auto hi = std::partition_point(lo, pieces_.end(), [&](const Piece& p) { return p.start <= last; });
+  if (lo == hi) {  // into silence: 0 + s needs no clamp
+    pieces_.insert(lo, Piece{first, std::vector<int16_t>(samples.begin(), samples.end())});
+    return;
+  }
+  // grow the first piece met over [min start, max end), move the others' samples into it
+  Piece& into = *lo;
+  const std::size_t start = std::min(first, into.start), end = std::max(last, std::prev(hi)->end());
+  if (into.start > start) {
+    into.pcm.insert(into.pcm.begin(), into.start - start, int16_t{0});
+    into.start = start;
+  }
+  into.pcm.resize(end - start, int16_t{0});
+  for (auto it = std::next(lo); it != hi; ++it) {
+    std::copy(it->pcm.begin(), it->pcm.end(), into.pcm.begin() + static_cast<std::ptrdiff_t>(it->start - start));
+  }
+  int16_t* out = into.pcm.data() + (first - start);
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const int sum = static_cast<int>(out[i]) + samples[i];
+    out[i] = static_cast<int16_t>(std::clamp(sum, -32768, 32767));
+  }
+  pieces_.erase(std::next(lo), hi);
+}
+
+void SpeechTrack::CopyInto(std::size_t first, std::span<int16_t> out) const {
+  std::fill(out.begin(), out.end(), int16_t{0});
+  const std::size_t last = first + out.size();
+  auto it = std::partition_point(pieces_.begin(), pieces_.end(), [&](const Piece& p) { return p.end() <= first; });
+  for (; it != pieces_.end() && it->start < last; ++it) {
+    const std::size_t a = std::max(first, it->start), b = std::min(last, it->end());
+    std::copy(it->pcm.begin() + static_cast<std::ptrdiff_t>(a - it->start),
+              it->pcm.begin() + static_cast<std::ptrdiff_t>(b - it->start), out.begin() + static_cast<std::ptrdiff_t>(a - first));
+  }
+}
+
 std::span<const int16_t> SpeechTrack::Window(double start_s, double period_s) const {
-  const std::size_t a = SampleAt(start_s), b = SampleAt(start_s + period_s);
-  return std::span<const int16_t>(pcm_).subspan(a, b - a);
+  const auto [a, b] = Range(start_s, period_s);
+  if (a == b) return {};
+  // inside one piece: straight into it
+  const auto it = std::partition_point(pieces_.begin(), pieces_.end(), [&](const Piece& p) { return p.end() <= a; });
+  if (it != pieces_.end() && it->start <= a && b <= it->end()) {
+    return std::span<const int16_t>(it->pcm).subspan(a - it->start, b - a);
+  }
+  // silence or a piece's edge: mixed into the scratch buffer, grown with some slack (a tick's
+  // length varies by a sample with the rounding of its times)
+  const std::size_t n = b - a;
+  if (scratch_.capacity() < n) scratch_.reserve(n + n / 4);
+  scratch_.resize(n);
+  CopyInto(a, scratch_);
+  return scratch_;
 }
 
 bool SpeechTrack::IsSpeaking(double t_s) const {
@@ -50,26 +104,51 @@ bool SpeechTrack::IsSpeaking(double t_s) const {
   return false;
 }
 
-namespace {
-void WriteMonoWav(const std::string& path, int sample_rate_hz, std::span<const int16_t> pcm) {
+std::size_t SpeechTrack::stored_samples() const {
+  std::size_t n = 0;
+  for (const Piece& p : pieces_) n += p.pcm.size();
+  return n;
+}
+
+std::vector<int16_t> SpeechTrack::Samples(double start_s, double duration_s) const {
+  const auto [a, b] = Range(start_s, duration_s);
+  std::vector<int16_t> out(b - a);
+  CopyInto(a, out);
+  return out;
+}
+
+std::vector<int16_t> SpeechTrack::Samples() const {
+  std::vector<int16_t> out(sample_count_);
+  CopyInto(0, out);
+  return out;
+}
+
+void SpeechTrack::WriteRange(const std::string& path, std::size_t a, std::size_t b) const {
   SF_INFO info{};
-  info.samplerate = sample_rate_hz;
+  info.samplerate = sample_rate_hz_;
   info.channels = 1;
   info.format = SF_FORMAT_WAV | SF_FORMAT_PCM_16;
   SNDFILE* file = sf_open(path.c_str(), SFM_WRITE, &info);
   if (file == nullptr) throw std::runtime_error("cannot write " + path + ": " + sf_strerror(nullptr));
-  const sf_count_t written = sf_write_short(file, pcm.data(), static_cast<sf_count_t>(pcm.size()));
-  const int close_error = sf_close(file);
-  if (written != static_cast<sf_count_t>(pcm.size()) || close_error != 0) {
-    throw std::runtime_error("cannot write " + path + ": short write");
+  // in chunks of 64 Ki samples (128 KB), silence included: the file is exactly [a, b)
+  constexpr std::size_t kChunk = std::size_t{1} << 16;
+  std::vector<int16_t> chunk(std::min(kChunk, b - a));
+  bool short_write = false;
+  for (std::size_t pos = a; pos < b && !short_write; pos += kChunk) {
+    const std::span<int16_t> part = std::span<int16_t>(chunk).first(std::min(kChunk, b - pos));
+    CopyInto(pos, part);
+    const auto n = static_cast<sf_count_t>(part.size());
+    short_write = sf_write_short(file, part.data(), n) != n;
   }
+  const int close_error = sf_close(file);
+  if (short_write || close_error != 0) throw std::runtime_error("cannot write " + path + ": short write");
 }
-}  // namespace
 
-void SpeechTrack::WriteWav(const std::string& path) const { WriteMonoWav(path, sample_rate_hz_, pcm_); }
+void SpeechTrack::WriteWav(const std::string& path) const { WriteRange(path, 0, sample_count_); }
 
 void SpeechTrack::WriteWav(const std::string& path, double start_s, double duration_s) const {
-  WriteMonoWav(path, sample_rate_hz_, Window(start_s, duration_s));
+  const auto [a, b] = Range(start_s, duration_s);
+  WriteRange(path, a, b);
 }
 
 Utterance ReadWav(const std::string& path) {

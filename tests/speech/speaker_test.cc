@@ -70,8 +70,8 @@ TEST(SpeakerTest, SameTriggersGiveTheSameTrack) {
     Speaker dut(config, &synth, 4.0);
     dut.Trigger("greet_face", 0.5);
     dut.Trigger("loud_noise", 2.5);
-    if (run == 0) first = dut.track().pcm();
-    else EXPECT_EQ(dut.track().pcm(), first);
+    if (run == 0) first = dut.track().Samples();
+    else EXPECT_EQ(dut.track().Samples(), first);
   }
 }
 
