@@ -98,8 +98,10 @@ void BM_PerceptionFaceSearchOneCandidate(benchmark::State& state) {
 }
 BENCHMARK(BM_PerceptionFaceSearchOneCandidate)->Unit(benchmark::kMicrosecond);
 
+// Arg 0: one eye after the other; 1: the left eye on a helper thread (run.yaml's parallel_eyes)
 void BM_PerceptionProcessTwoEyes(benchmark::State& state) {
-  Perception perception(DefaultPerceptionConfig());
+  const PerceptionConfig config = DefaultPerceptionConfig();
+  Perception perception(config, config.camera, PerceptionExecution{state.range(0) != 0});
   const cv::Mat left = EyeFrame(0), right = EyeFrame(-4);
   SoundInput sound;
   sound.sources.push_back({{1.0, 1.0, 0.5}, 0.8, true});
@@ -110,7 +112,7 @@ void BM_PerceptionProcessTwoEyes(benchmark::State& state) {
   }
   state.counters["percepts"] = static_cast<double>(frame.percepts.size());
 }
-BENCHMARK(BM_PerceptionProcessTwoEyes)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PerceptionProcessTwoEyes)->ArgName("parallel_eyes")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 void BM_PerceptionHaarOneEye(benchmark::State& state) {
   HaarFaceDetector haar;

@@ -10,6 +10,11 @@ render:
   shadows: false        # 2.3x slower in software rendering
   reflections: false
   multisamples: 0       # MSAA: 1.8x slower; the eyes do not need it
-  # Not settable here (RenderSettings in src/sim/renderer.h, docs/performance.md), but for a
-  # measurement with `mexi bench --render KEY=VALUE`: frustum_culling (true), plane_grid_m
-  # (0.5), plane_textures_trilinear (false), eye_geom_slices (14), eye_geom_stacks (8).
+  # what makes the eyes cheap in software rendering and keeps perception working (the fields
+  # of RenderSettings in src/sim/renderer.h; figures in docs/performance.md)
+  frustum_culling: true # geoms outside an eye's view are not drawn (same pixels)
+  plane_grid_m: 0.5     # the floor's grid spacing at least this, m (0: the model's)
+  plane_textures_trilinear: false  # the floor's checker sampled bilinearly from one mipmap level
+  eye_geom_slices: 14   # round geoms in the eyes: 14 x 8 (0: the model's 28 x 16; the
+  eye_geom_stacks: 8    # outside view keeps the model's)
+parallel_eyes: true     # the two eyes' perception on two threads: the same percepts, sooner

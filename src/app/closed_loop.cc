@@ -54,7 +54,7 @@ ClosedLoop::ClosedLoop(const Scenario& scenario, const RunConfig& config, const 
     auto& m = side == 0 ? perception_config.sound.left_mic_m : perception_config.sound.right_mic_m;
     m = {mic.x(), mic.y(), mic.z()};
   }
-  perception_ = std::make_unique<Perception>(perception_config, intrinsics);
+  perception_ = std::make_unique<Perception>(perception_config, intrinsics, PerceptionExecution{config.parallel_eyes});
   tower_ = ModelTower::FromFiles(config.behavior_config, config.emotion_config);
   // scripted runs show poses as scripted; the model tower's runs speak
   if (config.speech && source_ == CommandSource::kModelTower) {

@@ -20,6 +20,7 @@ struct RunConfig {
   std::string emotion_config = "config/emotion.yaml";
   std::string speech_config = "config/speech.yaml";
   bool speech = true;              // MEXI speaks (espeak-ng); the mouth moves with the audio
+  bool parallel_eyes = true;       // the two eyes' perception on two threads (same percepts)
 };
 
 /// The project root (models/, config/, data/): $MEXI_ROOT, else the source tree it was built from.

@@ -30,11 +30,12 @@ PerceptionConfig WithCamera(PerceptionConfig c, const CameraIntrinsics& camera) 
 
 }  // namespace
 
-Perception::Perception(const PerceptionConfig& config, const CameraIntrinsics& camera)
+Perception::Perception(const PerceptionConfig& config, const CameraIntrinsics& camera, PerceptionExecution execution)
     : config_(WithCamera(config, camera)),
       lut_(config_.color_classes),
-      segmenter_(&lut_, config_.segmentation),
-      faces_(config_.face),
+      left_pipeline_{ColorSegmenter(&lut_, config_.segmentation), FaceDetector(config_.face), {}},
+      right_pipeline_{ColorSegmenter(&lut_, config_.segmentation), FaceDetector(config_.face), {}},
+      helper_(execution.parallel_eyes ? std::make_unique<HelperThread>() : nullptr),
       skin_id_(config_.ClassId("skin")),
       toy_a_id_(config_.ClassId("toy_a")),
       toy_b_id_(config_.ClassId("toy_b")),
@@ -83,32 +84,34 @@ std::uint64_t Perception::rejected_frames() const {
   return n;
 }
 
-void Perception::Refuse(FrameFault fault, Eye eye, const cv::Mat& bgr, const char* detail, EyeResult* r) {
-  r->fault = fault;
-  r->percepts.clear();
-  r->face_candidates.clear();
-  r->toys.clear();
-  r->tuxes.clear();
-  r->regions.clear();
-  const auto f = static_cast<std::size_t>(fault);
+void Perception::CountRefusal(const cv::Mat& bgr, const EyeResult& r) {
+  const auto f = static_cast<std::size_t>(r.fault);
   const std::uint64_t n = ++rejected_[f];
   if (n < next_log_[f]) return;
   next_log_[f] = next_log_[f] == 0 ? 10 : next_log_[f] * 10;
-  const char* side = eye == Eye::kRight ? "right" : "left";
+  const char* side = r.eye == Eye::kRight ? "right" : "left";
+  const std::string& detail = PipelineFor(r.eye).fault_detail;
   if (n == 1) {
     spdlog::warn("perception: {} eye: {} ({}x{}, type {}{}{}): no percepts from it (further ones are counted, "
-                 "logged at 10, 100, ...)", side, Name(fault), bgr.cols, bgr.rows, bgr.type(),
-                 *detail != '\0' ? ": " : "", detail);
+                 "logged at 10, 100, ...)", side, Name(r.fault), bgr.cols, bgr.rows, bgr.type(),
+                 detail.empty() ? "" : ": ", detail);
   } else {
-    spdlog::warn("perception: {} eye images refused so far as {} (latest: {} eye)", n, Name(fault), side);
+    spdlog::warn("perception: {} eye images refused so far as {} (latest: {} eye)", n, Name(r.fault), side);
   }
 }
 
 void Perception::ProcessEye(const cv::Mat& bgr, Eye eye, EyeResult* r) {
+  Examine(bgr, eye, r);
+  if (r->fault != FrameFault::kNone) CountRefusal(bgr, *r);
+}
+
+void Perception::Examine(const cv::Mat& bgr, Eye eye, EyeResult* r) {
   r->eye = eye;
   r->fault = FrameFault::kNone;
   r->image_size = bgr.size();
   r->class_colors = class_colors_;
+  EyePipeline& pipeline = PipelineFor(eye);
+  pipeline.fault_detail.clear();
   FrameFault fault = FrameFault::kNone;
   if (bgr.empty()) {
     fault = FrameFault::kEmpty;
@@ -118,19 +121,25 @@ void Perception::ProcessEye(const cv::Mat& bgr, Eye eye, EyeResult* r) {
     fault = FrameFault::kTooSmall;
   } else if (IsBlack(bgr, kBlackLevel)) {
     fault = FrameFault::kBlack;
+  } else {
+    try {
+      Look(bgr, eye, &pipeline, r);
+    } catch (const cv::Exception& e) {
+      fault = FrameFault::kOpenCvError;
+      pipeline.fault_detail = e.what();
+    }
   }
   if (fault != FrameFault::kNone) {
-    Refuse(fault, eye, bgr, "", r);
-    return;
-  }
-  try {
-    Look(bgr, eye, r);
-  } catch (const cv::Exception& e) {
-    Refuse(FrameFault::kOpenCvError, eye, bgr, e.what(), r);
+    r->fault = fault;
+    r->percepts.clear();
+    r->face_candidates.clear();
+    r->toys.clear();
+    r->tuxes.clear();
+    r->regions.clear();
   }
 }
 
-void Perception::Look(const cv::Mat& bgr, Eye eye, EyeResult* r) {
+void Perception::Look(const cv::Mat& bgr, Eye eye, EyePipeline* pipeline, EyeResult* r) {
   r->percepts.clear();
   r->face_candidates.clear();
   r->toys.clear();
@@ -140,10 +149,10 @@ void Perception::Look(const cv::Mat& bgr, Eye eye, EyeResult* r) {
   r->focal_px = config_.camera.FocalPxForHeight(bgr.rows);
   const EyePose& pose = eye == Eye::kRight ? right_pose_ : left_pose_;
 
-  segmenter_.Segment(bgr);
-  r->regions = segmenter_.regions();
+  pipeline->segmenter.Segment(bgr);
+  r->regions = pipeline->segmenter.regions();
 
-  faces_.Detect(bgr, r->regions, skin_id_, r->focal_px, &r->face_candidates);
+  pipeline->faces.Detect(bgr, r->regions, skin_id_, r->focal_px, &r->face_candidates);
   for (const auto& c : r->face_candidates) {
     if (c.verdict != CandidateVerdict::kFace) continue;
     Percept p;
@@ -183,10 +192,30 @@ void Perception::Look(const cv::Mat& bgr, Eye eye, EyeResult* r) {
   for (const auto& t : r->tuxes) add_object(PerceptType::kTux, t);
 }
 
+void Perception::LookAtLeftEye(void* job) {
+  const auto* j = static_cast<const EyeJob*>(job);
+  j->perception->Examine(*j->bgr, Eye::kLeft, &j->perception->left_);
+}
+
 void Perception::Process(const cv::Mat& left_bgr, const cv::Mat& right_bgr,
                          const SoundInput& sound, PerceptFrame* out) {
-  ProcessEye(left_bgr, Eye::kLeft, &left_);
-  ProcessEye(right_bgr, Eye::kRight, &right_);
+  if (helper_) {
+    // the left eye on the helper thread, the right one here; each with its own pipeline
+    EyeJob left_job{this, &left_bgr};
+    helper_->Post(&LookAtLeftEye, &left_job);
+    try {
+      Examine(right_bgr, Eye::kRight, &right_);
+    } catch (...) {
+      helper_->Wait();  // the job points into this frame
+      throw;
+    }
+    helper_->Wait();
+  } else {
+    Examine(left_bgr, Eye::kLeft, &left_);
+    Examine(right_bgr, Eye::kRight, &right_);
+  }
+  if (left_.fault != FrameFault::kNone) CountRefusal(left_bgr, left_);
+  if (right_.fault != FrameFault::kNone) CountRefusal(right_bgr, right_);
   out->percepts.clear();
   for (PerceptType type : {PerceptType::kFace, PerceptType::kToy, PerceptType::kTux}) {
     Fuse(type, out);

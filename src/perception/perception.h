@@ -4,12 +4,14 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include <opencv2/core.hpp>
 
+#include "common/helper_thread.h"
 #include "perception/color_segmenter.h"
 #include "perception/face_detector.h"
 #include "perception/object_detectors.h"
@@ -53,6 +55,13 @@ struct EyeResult {
   std::vector<cv::Scalar> class_colors;  // overlay colour per class id (0 = none)
 };
 
+/// How perception runs, not what it perceives: the percepts are the same either way.
+struct PerceptionExecution {
+  /// The left eye is looked at on a helper thread while the caller's thread looks at the right
+  /// one (docs/performance.md): a tick's perception takes the longer eye's time, not both.
+  bool parallel_eyes = false;
+};
+
 class Perception {
  public:
   /// The smallest eye image looked at (run.yaml's smallest eye size).
@@ -62,8 +71,11 @@ class Perception {
   static constexpr int kBlackLevel = 8;
 
   /// `camera` overrides config.camera. Throws InputError when the config is invalid.
-  Perception(const PerceptionConfig& config, const CameraIntrinsics& camera);
+  Perception(const PerceptionConfig& config, const CameraIntrinsics& camera, PerceptionExecution execution = {});
   explicit Perception(const PerceptionConfig& config) : Perception(config, config.camera) {}
+  // the eyes' pipelines point at the colour table
+  Perception(const Perception&) = delete;
+  Perception& operator=(const Perception&) = delete;
 
   /// Loads config/perception.yaml-style files; throws InputError(file, line, what).
   static Perception FromFile(const std::string& config_path);
@@ -83,6 +95,8 @@ class Perception {
   /// One image (a photo, a video frame): the same pipeline, no fusion, no sound.
   void ProcessEye(const cv::Mat& bgr, Eye eye, EyeResult* result);
 
+  bool parallel_eyes() const { return helper_ != nullptr; }
+
   /// Eye images refused so far (FrameFault other than kNone): in all, and of one kind.
   /// For the run summary.
   std::uint64_t rejected_frames() const;
@@ -95,14 +109,31 @@ class Perception {
   const ColorLut& lut() const { return lut_; }
 
  private:
+  // what one eye looks with: its own buffers, so that the two eyes can be looked at at once
+  struct EyePipeline {
+    ColorSegmenter segmenter;
+    FaceDetector faces;
+    std::string fault_detail;  // OpenCV's message when it threw
+  };
+  // one eye's job for the helper thread
+  struct EyeJob {
+    Perception* perception;
+    const cv::Mat* bgr;
+  };
+  static void LookAtLeftEye(void* job);
+
   void Fuse(PerceptType type, PerceptFrame* out) const;
-  void Look(const cv::Mat& bgr, Eye eye, EyeResult* result);
-  void Refuse(FrameFault fault, Eye eye, const cv::Mat& bgr, const char* detail, EyeResult* result);
+  // looks at one image with the eye's pipeline; touches nothing the other eye uses
+  void Examine(const cv::Mat& bgr, Eye eye, EyeResult* result);
+  void Look(const cv::Mat& bgr, Eye eye, EyePipeline* pipeline, EyeResult* result);
+  // counts and logs a refused image (on the caller's thread, in eye order)
+  void CountRefusal(const cv::Mat& bgr, const EyeResult& result);
+  EyePipeline& PipelineFor(Eye eye) { return eye == Eye::kRight ? right_pipeline_ : left_pipeline_; }
 
   PerceptionConfig config_;
   ColorLut lut_;
-  ColorSegmenter segmenter_;
-  FaceDetector faces_;
+  EyePipeline left_pipeline_, right_pipeline_;
+  std::unique_ptr<HelperThread> helper_;  // with parallel_eyes
   int skin_id_, toy_a_id_, toy_b_id_, black_id_, white_id_, yellow_id_;
   EyePose left_pose_, right_pose_;
   EyeResult left_, right_;

@@ -48,6 +48,8 @@ RatioTemplate::RatioTemplate(const RatioTemplateConfig& config) : config_(config
     relations_.push_back({TemplateRegionId(r.bright), TemplateRegionId(r.dark), w});
     total_weight_ += w;
   }
+  weight_after_.assign(relations_.size(), 0.0);
+  for (std::size_t k = relations_.size(); k-- > 1;) weight_after_[k - 1] = weight_after_[k] + relations_[k].weight;
 }
 
 void RatioTemplate::SetImage(const cv::Mat& grey) {
@@ -57,6 +59,7 @@ void RatioTemplate::SetImage(const cv::Mat& grey) {
 
 RatioTemplate::Offsets RatioTemplate::MakeOffsets(double cell_px) const {
   Offsets o;
+  const auto step = static_cast<std::ptrdiff_t>(integral_.step1());
   for (int i = 0; i < kTemplateRegionCount; ++i) {
     const auto& r = kRegions[i];
     o.x0[i] = static_cast<int>(std::lround(r.x * cell_px));
@@ -64,18 +67,36 @@ RatioTemplate::Offsets RatioTemplate::MakeOffsets(double cell_px) const {
     // every region keeps at least one pixel
     o.x1[i] = std::max(o.x0[i] + 1, static_cast<int>(std::lround((r.x + r.w) * cell_px)));
     o.y1[i] = std::max(o.y0[i] + 1, static_cast<int>(std::lround((r.y + r.h) * cell_px)));
+    o.c00[i] = o.y0[i] * step + o.x0[i];
+    o.c01[i] = o.y0[i] * step + o.x1[i];
+    o.c10[i] = o.y1[i] * step + o.x0[i];
+    o.c11[i] = o.y1[i] * step + o.x1[i];
+    o.area[i] = static_cast<double>((o.x1[i] - o.x0[i]) * (o.y1[i] - o.y0[i]));
+    o.max_x1 = std::max(o.max_x1, o.x1[i]);
+    o.max_y1 = std::max(o.max_y1, o.y1[i]);
   }
   return o;
 }
 
-TemplateMatch RatioTemplate::EvaluateAt(int x, int y, const Offsets& o, double cell_px) const {
+TemplateMatch RatioTemplate::EvaluateAt(int x, int y, const Offsets& o, double cell_px, double must_reach) const {
   const int max_x = integral_.cols - 1, max_y = integral_.rows - 1;
   const auto step = static_cast<std::ptrdiff_t>(integral_.step1());
   const int* base = integral_.ptr<int>(0);
 
-  // region means from four integral reads each; +1 keeps ratios finite on black
-  std::array<double, kTemplateRegionCount> mean;
-  for (int i = 0; i < kTemplateRegionCount; ++i) {
+  // region means from four integral reads each, +1 keeping ratios finite on black; computed
+  // when a relation first needs them (a window dropped early reads only a few regions)
+  const bool inside = x >= 0 && y >= 0 && x + o.max_x1 <= max_x && y + o.max_y1 <= max_y;
+  const int* window = inside ? base + y * step + x : base;
+  std::array<double, kTemplateRegionCount> means;
+  unsigned known = 0;
+  const auto mean = [&](int i) {
+    if ((known >> i & 1u) != 0) return means[i];
+    known |= 1u << i;
+    if (inside) {
+      // the whole window lies in the image (every search window does): no corner is clipped
+      const int sum = window[o.c11[i]] - window[o.c10[i]] - window[o.c01[i]] + window[o.c00[i]];
+      return means[i] = static_cast<double>(sum) / o.area[i] + 1.0;
+    }
     const int x0 = std::clamp(x + o.x0[i], 0, max_x - 1);
     const int y0 = std::clamp(y + o.y0[i], 0, max_y - 1);
     const int x1 = std::clamp(x + o.x1[i], x0 + 1, max_x);
@@ -83,15 +104,23 @@ TemplateMatch RatioTemplate::EvaluateAt(int x, int y, const Offsets& o, double c
     const int* row0 = base + y0 * step;
     const int* row1 = base + y1 * step;
     const int sum = row1[x1] - row1[x0] - row0[x1] + row0[x0];
-    mean[i] = static_cast<double>(sum) / ((x1 - x0) * (y1 - y0)) + 1.0;
-  }
+    return means[i] = static_cast<double>(sum) / ((x1 - x0) * (y1 - y0)) + 1.0;
+  };
 
-  // margin: a cheap monotone stand-in for the log ratio, clipped
-  double satisfied = 0, margin = 0;
+  // the score first: once even every remaining relation could not lift it to `must_reach`,
+  // the window is out (the bound has a margin far above the sums' rounding)
   const double thr = config_.ratio_threshold;
+  const double reach = must_reach * total_weight_ - 1e-9;
+  double satisfied = 0;
+  for (std::size_t k = 0; k < relations_.size(); ++k) {
+    const Relation& rel = relations_[k];
+    if (mean(rel.bright) > thr * mean(rel.dark)) satisfied += rel.weight;
+    if (satisfied + weight_after_[k] < reach) return TemplateMatch{};
+  }
+  // margin: a cheap monotone stand-in for the log ratio, clipped
+  double margin = 0;
   for (const auto& rel : relations_) {
-    const double a = mean[rel.bright], b = mean[rel.dark];
-    if (a > thr * b) satisfied += rel.weight;
+    const double a = mean(rel.bright), b = mean(rel.dark);
     margin += rel.weight * std::clamp((a - b) / (a + b), -0.25, 0.25);
   }
   TemplateMatch m;
@@ -157,8 +186,10 @@ TemplateMatch RatioTemplate::Search(const cv::Rect& roi_in, double min_width_px,
             (cv::Rect(x, y, w, h) & *within).area() < min_inside * w * h) {
           continue;
         }
-        const TemplateMatch m = EvaluateAt(x, y, o, cell);
-        if (static_cast<int>(top.size()) == top_n && !better(m, top.back())) continue;
+        // a full list takes only windows that beat its last: its score less 1e-12 at least
+        const bool full = static_cast<int>(top.size()) == top_n;
+        const TemplateMatch m = EvaluateAt(x, y, o, cell, full ? top.back().score - 1e-12 : -1.0);
+        if (!m.valid || (full && !better(m, top.back()))) continue;
         auto at = std::find_if(top.begin(), top.end(), [&](const TemplateMatch& t) { return better(m, t); });
         top.insert(at, m);
         if (static_cast<int>(top.size()) > top_n) top.pop_back();
@@ -185,8 +216,8 @@ TemplateMatch RatioTemplate::Search(const cv::Rect& roi_in, double min_width_px,
       for (int y = cy - r; y <= cy + r; ++y) {
         for (int x = cx - r; x <= cx + r; ++x) {
           if (!fits(x, y, w, h)) continue;
-          const TemplateMatch m = EvaluateAt(x, y, o, rc);
-          if (better(m, best)) best = m;
+          const TemplateMatch m = EvaluateAt(x, y, o, rc, best.score - 1e-12);
+          if (m.valid && better(m, best)) best = m;
         }
       }
     }

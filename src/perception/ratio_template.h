@@ -67,15 +67,24 @@ class RatioTemplate {
     int bright, dark;
     double weight;
   };
-  // region corners relative to the window's top-left at one scale, in pixels
+  // region corners relative to the window's top-left at one scale, in pixels; with the
+  // integral image's row step, the four corners of each region as offsets from the window's
+  // top-left entry, and the extent a window needs to lie inside the image unclipped
   struct Offsets {
     std::array<int, kTemplateRegionCount> x0, y0, x1, y1;
+    std::array<std::ptrdiff_t, kTemplateRegionCount> c00, c01, c10, c11;
+    std::array<double, kTemplateRegionCount> area;
+    int max_x1 = 0, max_y1 = 0;
   };
   Offsets MakeOffsets(double cell_px) const;
-  TemplateMatch EvaluateAt(int x, int y, const Offsets& o, double cell_px) const;
+  // the window at (x, y); a window whose score cannot reach `must_reach` is dropped as soon as
+  // that is certain (valid stays false), which spares most of the search's windows the rest
+  TemplateMatch EvaluateAt(int x, int y, const Offsets& o, double cell_px,
+                           double must_reach = -1.0) const;
 
   RatioTemplateConfig config_;
   std::vector<Relation> relations_;
+  std::vector<double> weight_after_;  // weight of the relations after each one
   double total_weight_ = 0;
   cv::Mat integral_;  // CV_32S, (rows + 1) x (cols + 1)
 };

@@ -2,6 +2,8 @@
 
 #include "app/runner.h"
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -9,6 +11,9 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/videoio.hpp>
 #include <sstream>
+
+#include "app/run_config.h"
+#include "common/input_error.h"
 
 namespace mexi {
 namespace {
@@ -40,13 +45,13 @@ std::string ReadAll(const fs::path& p) {
   return ss.str();
 }
 
-RunResult RunInto(const std::string& dir, bool record) {
+RunResult RunInto(const std::string& dir, bool record, const RunConfig& config = DefaultRunConfig()) {
   fs::remove_all(dir);
   RunOptions options;
   options.out_dir = dir;
   options.record = record;
   options.progress = false;
-  return RunScenario(ParseScenario(kScenario, "short_walk.yaml"), DefaultRunConfig(), options);
+  return RunScenario(ParseScenario(kScenario, "short_walk.yaml"), config, options);
 }
 
 TEST(RunnerTest, WritesTraceSummaryPlotAndVideo) {
@@ -94,6 +99,80 @@ TEST(RunnerTest, SameScenarioSameTraceBitForBit) {
   const std::string ta = ReadAll(a / "trace.csv"), tb = ReadAll(b / "trace.csv");
   EXPECT_GT(ta.size(), 1000u);
   EXPECT_EQ(ta, tb);
+}
+
+TEST(RunnerTest, EyesPerceivedInParallelGiveTheSameTrace) {
+  // the two eyes on two threads (the default) or one after the other: the same percepts
+  RunConfig serial = DefaultRunConfig();
+  serial.parallel_eyes = false;
+  ASSERT_TRUE(DefaultRunConfig().parallel_eyes);
+  const fs::path a = fs::temp_directory_path() / "mexi_run_eyes_parallel",
+                 b = fs::temp_directory_path() / "mexi_run_eyes_serial";
+  RunInto(a.string(), false);
+  RunInto(b.string(), false, serial);
+  const std::string ta = ReadAll(a / "trace.csv"), tb = ReadAll(b / "trace.csv");
+  EXPECT_EQ(ta, tb);
+  // and the comparison means something: the walking face was seen, by both eyes at once
+  std::istringstream rows(ta);
+  std::string header, row;
+  std::getline(rows, header);
+  const std::string column = "percept.face.strength";
+  const auto at = header.find(column);
+  ASSERT_NE(at, std::string::npos);
+  const auto index = std::count(header.begin(), header.begin() + static_cast<std::ptrdiff_t>(at), ',');
+  int seen = 0;
+  while (std::getline(rows, row)) {
+    std::istringstream cells(row);
+    std::string cell;
+    for (long c = 0; c <= index; ++c) std::getline(cells, cell, ',');
+    if (!cell.empty() && std::stod(cell) > 0) ++seen;
+  }
+  EXPECT_GT(seen, 10) << "ticks with a face percept, of 50";
+}
+
+TEST(RunConfigTest, ShippedRunYamlHoldsTheDefaults) {
+  // config/run.yaml documents the defaults: loading it changes nothing
+  const RunConfig shipped = LoadRunConfig(ProjectRoot() + "/config/run.yaml"), d = DefaultRunConfig();
+  const RenderSettings &a = shipped.render, &b = d.render;
+  EXPECT_EQ(shipped.tick_rate_hz, d.tick_rate_hz);
+  EXPECT_EQ(shipped.pwm_frame_s, d.pwm_frame_s);
+  EXPECT_EQ(shipped.video_camera, d.video_camera);
+  EXPECT_EQ(shipped.parallel_eyes, d.parallel_eyes);
+  EXPECT_EQ(a.eye_width_px, b.eye_width_px);
+  EXPECT_EQ(a.eye_height_px, b.eye_height_px);
+  EXPECT_EQ(a.view_width_px, b.view_width_px);
+  EXPECT_EQ(a.view_height_px, b.view_height_px);
+  EXPECT_EQ(a.shadows, b.shadows);
+  EXPECT_EQ(a.reflections, b.reflections);
+  EXPECT_EQ(a.multisamples, b.multisamples);
+  EXPECT_EQ(a.frustum_culling, b.frustum_culling);
+  EXPECT_EQ(a.plane_grid_m, b.plane_grid_m);
+  EXPECT_EQ(a.plane_textures_trilinear, b.plane_textures_trilinear);
+  EXPECT_EQ(a.eye_geom_slices, b.eye_geom_slices);
+  EXPECT_EQ(a.eye_geom_stacks, b.eye_geom_stacks);
+}
+
+TEST(RunConfigTest, RenderSettingsAreReadAndCheckedWithTheirLine) {
+  const fs::path path = fs::temp_directory_path() / "mexi_run_config_render.yaml";
+  const auto write = [&](const std::string& text) { std::ofstream(path) << text; };
+  write("parallel_eyes: false\nrender:\n  frustum_culling: false\n  plane_grid_m: 0\n  eye_geom_slices: 0\n");
+  const RunConfig c = LoadRunConfig(path.string());
+  EXPECT_FALSE(c.parallel_eyes);
+  EXPECT_FALSE(c.render.frustum_culling);
+  EXPECT_EQ(c.render.plane_grid_m, 0.0);
+  EXPECT_EQ(c.render.eye_geom_slices, 0);
+  EXPECT_EQ(c.render.eye_geom_stacks, 8);
+  write("render:\n  eye_width_px: 320\n  eye_geom_stacks: 1\n");
+  try {
+    LoadRunConfig(path.string());
+    FAIL() << "a sphere of one stack was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(path.string() + ":3: eye_geom_stacks: 0 (the model's) or at least 2"),
+              std::string::npos)
+        << e.what();
+  }
+  write("render:\n  plane_grid_m: .nan\n");
+  EXPECT_THROW(LoadRunConfig(path.string()), InputError);
 }
 
 }  // namespace

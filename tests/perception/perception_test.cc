@@ -124,6 +124,44 @@ TEST(PerceptionTest, OverlayDrawsOnTheImage) {
   cv::imwrite(std::string(MEXI_BINARY_DIR) + "/perception_overlay.png", drawn);
 }
 
+TEST(PerceptionTest, ParallelEyesGiveTheSamePerceptsAsOneAfterTheOther) {
+  const cv::Mat photo = cv::imread(test::kAstronautPath, cv::IMREAD_COLOR);
+  const PerceptionConfig config = LoadPerceptionConfig(test::SourcePath("config/perception.yaml"));
+  Perception serial(config, config.camera), parallel(config, config.camera, PerceptionExecution{true});
+  ASSERT_FALSE(serial.parallel_eyes());
+  ASSERT_TRUE(parallel.parallel_eyes());
+  SoundInput sound;
+  sound.sources.push_back({{1.0, 1.0, 0.5}, 0.8, true});
+  PerceptFrame a, b;
+  const cv::Mat black = cv::Mat::zeros(240, 320, CV_8UC3);
+  int faces = 0;
+  // scenes moving across the view, an eye that goes black now and then
+  for (int k = 0; k < 12; ++k) {
+    const cv::Mat left = k % 5 == 4 ? black : Scene(3 * k - 20, photo), right = Scene(3 * k - 24, photo);
+    serial.Process(left, right, sound, &a);
+    parallel.Process(left, right, sound, &b);
+    ASSERT_EQ(a.percepts.size(), b.percepts.size()) << "tick " << k;
+    for (std::size_t i = 0; i < a.percepts.size(); ++i) {
+      const Percept &p = a.percepts[i], &q = b.percepts[i];
+      EXPECT_EQ(p.type, q.type);
+      EXPECT_EQ(p.eye, q.eye);
+      EXPECT_EQ(p.strength, q.strength);
+      EXPECT_EQ(p.azimuth_rad, q.azimuth_rad);
+      EXPECT_EQ(p.elevation_rad, q.elevation_rad);
+      EXPECT_EQ(p.box_x, q.box_x);
+      EXPECT_EQ(p.box_w, q.box_w);
+      if (std::isfinite(p.distance_m) || std::isfinite(q.distance_m)) EXPECT_EQ(p.distance_m, q.distance_m);
+      faces += p.type == PerceptType::kFace;
+    }
+    EXPECT_EQ(serial.left().fault, parallel.left().fault);
+    EXPECT_EQ(serial.left().regions.size(), parallel.left().regions.size());
+    EXPECT_EQ(serial.right().face_candidates.size(), parallel.right().face_candidates.size());
+  }
+  EXPECT_EQ(serial.rejected_frames(FrameFault::kBlack), 2u);
+  EXPECT_EQ(parallel.rejected_frames(FrameFault::kBlack), 2u);
+  if (!photo.empty()) EXPECT_GT(faces, 0);
+}
+
 TEST(PerceptionTest, InvalidConfigThrowsAtConstruction) {
   PerceptionConfig c = DefaultPerceptionConfig();
   c.color_classes.erase(c.color_classes.begin());  // no tux_yellow

@@ -231,6 +231,7 @@ int Bench(const BenchArgs& a) {
   j["simulated_s"] = ticks * tick_s;
   j["eye_px"] = {config.render.eye_width_px, config.render.eye_height_px};
   j["render_settings"] = RenderJson(config.render);
+  j["parallel_eyes"] = config.parallel_eyes;
   const char* lp_threads = std::getenv("LP_NUM_THREADS");
   j["lp_num_threads"] = lp_threads ? nlohmann::json(lp_threads) : nlohmann::json(nullptr);
   j["date"] = date;
@@ -286,8 +287,8 @@ int Bench(const BenchArgs& a) {
               j["stage_ms_median"]["render"].get<double>(), j["stage_ms_median"]["perception"].get<double>(),
               j["stage_ms_median"]["behavior_emotion"].get<double>(), j["stage_ms_median"]["speech"].get<double>(),
               j["stage_ms_median"]["firmware"].get<double>(), j["stage_ms_median"]["physics"].get<double>());
-  std::printf("  beside Haar, same frames: perception (both eyes) %.3f ms   Haar (one eye) %.3f ms   (%.1fx)\n",
-              j["perception_ms_beside_haar"].get<double>(), j["haar_ms"].get<double>(),
+  std::printf("  beside Haar, same frames: perception (both eyes%s) %.3f ms   Haar (one eye) %.3f ms   (%.1fx)\n",
+              config.parallel_eyes ? ", two threads" : "", j["perception_ms_beside_haar"].get<double>(), j["haar_ms"].get<double>(),
               j["perception_speedup_vs_haar"].get<double>());
   std::printf("  peak memory %.0f MB\n", j["peak_rss_mb"].get<double>());
   return kExitOk;
