@@ -68,13 +68,17 @@ void FaceDetector::Detect(const cv::Mat& bgr, const std::vector<Region>& regions
     c.search_roi =
         cv::Rect(r.x_min - gx, r.y_min - gy, r.width_px() + 2 * gx, r.height_px() + 2 * gy) &
         image;
-    cv::cvtColor(bgr(c.search_roi), grey_, cv::COLOR_BGR2GRAY);
+    cv::Mat& grey = grey_.Resize(c.search_roi.size(), CV_8UC1);
+    cv::cvtColor(bgr(c.search_roi), grey, cv::COLOR_BGR2GRAY);
     // far faces are a few pixels wide: scale the cut-out up so template cells stay >= 1 px
     const double k = std::max(1.0, static_cast<double>(cc.upsample_to_px) / r.width_px());
-    const cv::Mat* search = &grey_;
+    const cv::Mat* search = &grey;
     if (k > 1.0) {
-      cv::resize(grey_, scaled_, cv::Size(), k, k, cv::INTER_LINEAR);
-      search = &scaled_;
+      // the size cv::resize gives for scale k (it keeps a destination of that size)
+      cv::Mat& scaled = scaled_.Resize(
+          cv::Size(cv::saturate_cast<int>(grey.cols * k), cv::saturate_cast<int>(grey.rows * k)), CV_8UC1);
+      cv::resize(grey, scaled, cv::Size(), k, k, cv::INTER_LINEAR);
+      search = &scaled;
     }
     template_.SetImage(*search);
     const double min_width =
@@ -108,7 +112,8 @@ void FaceDetector::Detect(const cv::Mat& bgr, const std::vector<Region>& regions
   }
 
   // overlapping faces are one face: keep the better score; then at most max_faces
-  std::vector<int> faces;
+  std::vector<int>& faces = faces_;
+  faces.clear();
   for (int i = 0; i < static_cast<int>(candidates->size()); ++i) {
     if ((*candidates)[i].verdict == CandidateVerdict::kFace) faces.push_back(i);
   }

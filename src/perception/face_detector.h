@@ -7,6 +7,7 @@
 #include <opencv2/core.hpp>
 
 #include "perception/color_segmenter.h"
+#include "perception/growing_image.h"
 #include "perception/perception_config.h"
 #include "perception/ratio_template.h"
 
@@ -63,8 +64,8 @@ class FaceDetector {
  private:
   FaceConfig config_;
   RatioTemplate template_;
-  cv::Mat grey_;  // reused cut-out buffers
-  cv::Mat scaled_;
+  GrowingImage grey_, scaled_;  // the cut-out, and scaled up
+  std::vector<int> faces_;      // candidates that are faces, best first
 };
 
 }  // namespace mexi

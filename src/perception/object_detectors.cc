@@ -5,16 +5,14 @@
 
 namespace mexi {
 
-std::vector<ObjectDetection> DetectToys(const std::vector<Region>& regions, int toy_a_id,
-                                        int toy_b_id, const ToyConfig& config, double focal_px) {
-  struct Pair {
-    int a, b;
-    double confidence;
-  };
+void DetectToys(const std::vector<Region>& regions, int toy_a_id, int toy_b_id, const ToyConfig& config,
+                double focal_px, ObjectDetectorScratch* scratch, std::vector<ObjectDetection>* out) {
+  using Pair = ObjectDetectorScratch::Pair;
   auto ball_ok = [&](const Region& r) {
     return r.area_px >= config.min_area_px && r.roundness() >= config.min_roundness;
   };
-  std::vector<Pair> pairs;
+  std::vector<Pair>& pairs = scratch->pairs;
+  pairs.clear();
   for (int i = 0; i < static_cast<int>(regions.size()); ++i) {
     if (regions[i].color != toy_a_id || !ball_ok(regions[i])) continue;
     for (int j = 0; j < static_cast<int>(regions.size()); ++j) {
@@ -39,11 +37,12 @@ std::vector<ObjectDetection> DetectToys(const std::vector<Region>& regions, int 
     return p.a != q.a ? p.a < q.a : p.b < q.b;
   });
 
-  std::vector<ObjectDetection> out;
-  std::vector<bool> used(regions.size(), false);
+  out->clear();
+  std::vector<std::uint8_t>& used = scratch->used;
+  used.assign(regions.size(), 0);
   for (const Pair& p : pairs) {
     if (used[p.a] || used[p.b]) continue;
-    used[p.a] = used[p.b] = true;
+    used[p.a] = used[p.b] = 1;
     const Region& a = regions[p.a];
     const Region& b = regions[p.b];
     ObjectDetection t;
@@ -54,17 +53,18 @@ std::vector<ObjectDetection> DetectToys(const std::vector<Region>& regions, int 
     t.distance_m = focal_px * 0.5 * config.ball_diameter_m / t.size_px;
     t.strength = config.strength.Strength(t.distance_m);
     t.confidence = p.confidence;
-    t.regions = {p.a, p.b};
-    out.push_back(t);
+    t.AddRegion(p.a);
+    t.AddRegion(p.b);
+    out->push_back(t);
   }
-  return out;
 }
 
-std::vector<ObjectDetection> DetectTux(const std::vector<Region>& regions, int black_id,
-                                       int white_id, int yellow_id, const TuxConfig& config,
-                                       double focal_px) {
-  std::vector<ObjectDetection> out;
-  std::vector<bool> used(regions.size(), false);
+void DetectTux(const std::vector<Region>& regions, int black_id, int white_id, int yellow_id,
+               const TuxConfig& config, double focal_px, ObjectDetectorScratch* scratch,
+               std::vector<ObjectDetection>* out) {
+  out->clear();
+  std::vector<std::uint8_t>& used = scratch->used;
+  used.assign(regions.size(), 0);
   // regions come largest first, so the largest black body is tried first
   for (int i = 0; i < static_cast<int>(regions.size()); ++i) {
     const Region& body = regions[i];
@@ -94,7 +94,8 @@ std::vector<ObjectDetection> DetectTux(const std::vector<Region>& regions, int b
     // beak and feet: yellow regions near the body
     const double mx = config.yellow_margin * body.width_px();
     const double my = config.yellow_margin * body.height_px();
-    std::vector<int> yellow;
+    std::vector<int>& yellow = scratch->yellow;
+    yellow.clear();
     for (int j = 0; j < static_cast<int>(regions.size()); ++j) {
       const Region& y = regions[j];
       if (y.color != yellow_id || used[j] || y.area_px < config.min_yellow_area_px) continue;
@@ -107,11 +108,12 @@ std::vector<ObjectDetection> DetectTux(const std::vector<Region>& regions, int b
 
     ObjectDetection t;
     t.box = body.box() | regions[belly].box();
-    t.regions = {i, belly};
-    used[i] = used[belly] = true;
+    t.AddRegion(i);
+    t.AddRegion(belly);
+    used[i] = used[belly] = 1;
     for (int j : yellow) {
-      t.regions.push_back(j);
-      used[j] = true;
+      t.AddRegion(j);
+      used[j] = 1;
     }
     // the belly's hole pulls the black centroid up: the body box gives the position;
     // feet may hang below the body, so body and belly give the height
@@ -123,8 +125,23 @@ std::vector<ObjectDetection> DetectTux(const std::vector<Region>& regions, int b
     t.strength = config.strength.Strength(t.distance_m);
     // one yellow part is enough; beak plus feet fit better
     t.confidence = std::min(1.0, 0.7 + 0.1 * static_cast<double>(yellow.size()));
-    out.push_back(t);
+    out->push_back(t);
   }
+}
+
+std::vector<ObjectDetection> DetectToys(const std::vector<Region>& regions, int toy_a_id, int toy_b_id,
+                                        const ToyConfig& config, double focal_px) {
+  ObjectDetectorScratch scratch;
+  std::vector<ObjectDetection> out;
+  DetectToys(regions, toy_a_id, toy_b_id, config, focal_px, &scratch, &out);
+  return out;
+}
+
+std::vector<ObjectDetection> DetectTux(const std::vector<Region>& regions, int black_id, int white_id,
+                                       int yellow_id, const TuxConfig& config, double focal_px) {
+  ObjectDetectorScratch scratch;
+  std::vector<ObjectDetection> out;
+  DetectTux(regions, black_id, white_id, yellow_id, config, focal_px, &scratch, &out);
   return out;
 }
 

@@ -33,8 +33,8 @@ PerceptionConfig WithCamera(PerceptionConfig c, const CameraIntrinsics& camera) 
 Perception::Perception(const PerceptionConfig& config, const CameraIntrinsics& camera, PerceptionExecution execution)
     : config_(WithCamera(config, camera)),
       lut_(config_.color_classes),
-      left_pipeline_{ColorSegmenter(&lut_, config_.segmentation), FaceDetector(config_.face), {}},
-      right_pipeline_{ColorSegmenter(&lut_, config_.segmentation), FaceDetector(config_.face), {}},
+      left_pipeline_{ColorSegmenter(&lut_, config_.segmentation), FaceDetector(config_.face), {}, {}},
+      right_pipeline_{ColorSegmenter(&lut_, config_.segmentation), FaceDetector(config_.face), {}, {}},
       helper_(execution.parallel_eyes ? std::make_unique<HelperThread>() : nullptr),
       skin_id_(config_.ClassId("skin")),
       toy_a_id_(config_.ClassId("toy_a")),
@@ -170,9 +170,8 @@ void Perception::Look(const cv::Mat& bgr, Eye eye, EyePipeline* pipeline, EyeRes
     r->percepts.push_back(p);
   }
 
-  r->toys = DetectToys(r->regions, toy_a_id_, toy_b_id_, config_.toy, r->focal_px);
-  r->tuxes =
-      DetectTux(r->regions, black_id_, white_id_, yellow_id_, config_.tux, r->focal_px);
+  DetectToys(r->regions, toy_a_id_, toy_b_id_, config_.toy, r->focal_px, &pipeline->objects, &r->toys);
+  DetectTux(r->regions, black_id_, white_id_, yellow_id_, config_.tux, r->focal_px, &pipeline->objects, &r->tuxes);
   auto add_object = [&](PerceptType type, const ObjectDetection& d) {
     Percept p;
     p.type = type;
@@ -225,21 +224,20 @@ void Perception::Process(const cv::Mat& left_bgr, const cv::Mat& right_bgr,
   if (MakeNoisePercept(mic_levels_, config_.sound, &noise)) out->percepts.push_back(noise);
 }
 
-void Perception::Fuse(PerceptType type, PerceptFrame* out) const {
+void Perception::Fuse(PerceptType type, PerceptFrame* out) {
   // greedy: the closest left/right pair in direction first; both within max_angle_deg
   const double max_angle = config_.fusion.max_angle_deg * kDegToRad;
-  struct Match {
-    double angle;
-    int l, r;
-  };
-  std::vector<const Percept*> ls, rs;
+  using Match = FusionScratch::Match;
+  auto& [ls, rs, matches, lused, rused] = fusion_;
+  ls.clear();
+  rs.clear();
+  matches.clear();
   for (const auto& p : left_.percepts) {
     if (p.type == type) ls.push_back(&p);
   }
   for (const auto& p : right_.percepts) {
     if (p.type == type) rs.push_back(&p);
   }
-  std::vector<Match> matches;
   for (int i = 0; i < static_cast<int>(ls.size()); ++i) {
     for (int j = 0; j < static_cast<int>(rs.size()); ++j) {
       const double a = std::hypot(ls[i]->azimuth_rad - rs[j]->azimuth_rad,
@@ -251,10 +249,11 @@ void Perception::Fuse(PerceptType type, PerceptFrame* out) const {
     if (a.angle != b.angle) return a.angle < b.angle;
     return a.l != b.l ? a.l < b.l : a.r < b.r;
   });
-  std::vector<bool> lused(ls.size(), false), rused(rs.size(), false);
+  lused.assign(ls.size(), 0);
+  rused.assign(rs.size(), 0);
   for (const Match& m : matches) {
     if (lused[m.l] || rused[m.r]) continue;
-    lused[m.l] = rused[m.r] = true;
+    lused[m.l] = rused[m.r] = 1;
     const Percept& a = *ls[m.l];
     const Percept& b = *rs[m.r];
     // the image box comes from the eye that sees it more strongly (ties: left)

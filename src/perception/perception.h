@@ -113,7 +113,18 @@ class Perception {
   struct EyePipeline {
     ColorSegmenter segmenter;
     FaceDetector faces;
+    ObjectDetectorScratch objects;
     std::string fault_detail;  // OpenCV's message when it threw
+  };
+  // the fusion's working lists, kept so that a tick allocates nothing
+  struct FusionScratch {
+    struct Match {
+      double angle;
+      int l, r;
+    };
+    std::vector<const Percept*> ls, rs;
+    std::vector<Match> matches;
+    std::vector<std::uint8_t> lused, rused;
   };
   // one eye's job for the helper thread
   struct EyeJob {
@@ -122,7 +133,7 @@ class Perception {
   };
   static void LookAtLeftEye(void* job);
 
-  void Fuse(PerceptType type, PerceptFrame* out) const;
+  void Fuse(PerceptType type, PerceptFrame* out);
   // looks at one image with the eye's pipeline; touches nothing the other eye uses
   void Examine(const cv::Mat& bgr, Eye eye, EyeResult* result);
   void Look(const cv::Mat& bgr, Eye eye, EyePipeline* pipeline, EyeResult* result);
@@ -137,6 +148,7 @@ class Perception {
   int skin_id_, toy_a_id_, toy_b_id_, black_id_, white_id_, yellow_id_;
   EyePose left_pose_, right_pose_;
   EyeResult left_, right_;
+  FusionScratch fusion_;
   MicLevels mic_levels_;
   std::vector<cv::Scalar> class_colors_;
   std::array<std::uint64_t, kFrameFaultCount> rejected_{};

@@ -54,6 +54,7 @@ RatioTemplate::RatioTemplate(const RatioTemplateConfig& config) : config_(config
 
 void RatioTemplate::SetImage(const cv::Mat& grey) {
   CV_Assert(grey.type() == CV_8UC1);
+  integral_ = integral_buffer_.Resize(cv::Size(grey.cols + 1, grey.rows + 1), CV_32S);
   cv::integral(grey, integral_, CV_32S);
 }
 
@@ -168,7 +169,8 @@ TemplateMatch RatioTemplate::Search(const cv::Rect& roi_in, double min_width_px,
   };
   // the coarse grid keeps its refine_top best windows (best first)
   const int top_n = std::max(1, config_.refine_top);
-  std::vector<TemplateMatch> top;
+  std::vector<TemplateMatch>& top = top_;
+  top.clear();
   top.reserve(top_n + 1);
   // scales grow by `step`; the largest window that fits is always among them
   for (bool last = false; !last; cell = std::min(cell * step, max_cell)) {

@@ -9,6 +9,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "perception/growing_image.h"
 #include "perception/perception_config.h"
 
 namespace mexi {
@@ -86,7 +87,9 @@ class RatioTemplate {
   std::vector<Relation> relations_;
   std::vector<double> weight_after_;  // weight of the relations after each one
   double total_weight_ = 0;
-  cv::Mat integral_;  // CV_32S, (rows + 1) x (cols + 1)
+  GrowingImage integral_buffer_;
+  cv::Mat integral_;  // CV_32S, (rows + 1) x (cols + 1): a view into integral_buffer_
+  mutable std::vector<TemplateMatch> top_;  // Search's best coarse windows
 };
 
 }  // namespace mexi

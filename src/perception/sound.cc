@@ -33,10 +33,11 @@ MicLevels ComputeMicLevels(const SoundInput& input, const SoundConfig& config) {
 }
 
 double IldAt90DegDb(const SoundConfig& config) {
-  SoundInput in;
-  in.sources.push_back({{0.0, 1.0, 0.0}, 1.0, true});
-  const MicLevels m = ComputeMicLevels(in, config);
-  const double ild = 10.0 * std::log10(m.left / std::max(m.right, 1e-12));
+  // one source straight to the left (no SoundInput: this runs every tick and allocates nothing)
+  const SoundSource side{{0.0, 1.0, 0.0}, 1.0, true};
+  const double left = MicLevel(side, config.left_mic_m, 1.0, config);
+  const double right = MicLevel(side, config.right_mic_m, -1.0, config);
+  const double ild = 10.0 * std::log10(left / std::max(right, 1e-12));
   return std::max(ild, 1e-3);
 }
 

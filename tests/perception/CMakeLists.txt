@@ -8,5 +8,6 @@ mexi_add_test(perception_test
     perception_config_test.cc
     perception_test.cc
     bad_frames_test.cc
+    perception_alloc_test.cc
   DEPS mexi_perception
   LABELS perception)

@@ -88,7 +88,7 @@ TEST_F(ObjectsTest, TuxIsFoundAndABlackBallIsNot) {
   EXPECT_NEAR(tux[0].cy_px, 120, 2.0);
   const double expected_m = config_.camera.FocalPx() * config_.tux.height_m / 101.0;
   EXPECT_NEAR(tux[0].distance_m, expected_m, 0.05 * expected_m);
-  EXPECT_GE(tux[0].regions.size(), 4u);  // body, belly, beak, feet
+  EXPECT_GE(tux[0].region_count, 4);  // body, belly, beak, feet
 
   cv::Mat ball = Blank();
   cv::circle(ball, cv::Point(160, 120), 40, test::kBlack, cv::FILLED);
