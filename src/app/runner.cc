@@ -5,6 +5,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -306,7 +307,14 @@ void WriteOutputs(const Scenario& scenario, const RunOptions& options, ClosedLoo
                          {"firmware", st.firmware_ms}, {"physics", st.physics_ms}, {"record", st.record_ms}};
   summary["renderer"] = result->gl_renderer;
   summary["mujoco_warnings"] = result->mujoco_warnings;
-  summary["memory_mb"] = {{"peak", result->peak_rss_mb}, {"resident_each_minute_and_end", result->rss_mb}};
+  // what the run keeps in memory by design, so that a long run's growth can be told from a leak
+  constexpr double kMb = 1024.0 * 1024.0;
+  const double speech_mb =
+      loop.speech() ? static_cast<double>(loop.speech()->speaker().track().stored_samples() * sizeof(int16_t)) / kMb : 0.0;
+  summary["memory_mb"] = {{"peak", result->peak_rss_mb},
+                          {"resident_each_minute_and_end", result->rss_mb},
+                          {"recorded_in_memory", {{"trace", static_cast<double>(trace.InMemoryBytes()) / kMb},
+                                                  {"speech", speech_mb}}}};
   // values and frames refused at the towers' boundaries (NaN votes, black frames): counted, not fatal
   summary["rejected"] = {{"behavior_values", loop.tower().behaviors().rejected_values()},
                          {"eye_frames", loop.perception().rejected_frames()}};
@@ -373,6 +381,9 @@ RunResult RunScenario(const Scenario& scenario, const RunConfig& config, const R
     for (const auto& series : panel.series) kept.push_back(series.column);
   }
   trace.KeepInMemoryOnly(kept);
+  // room for the scenario's ticks, up to two hours' (a longer or open-ended live run grows)
+  trace.ReserveRows(static_cast<std::size_t>(
+      std::clamp(std::lround(scenario.duration_s * config.tick_rate_hz) + 1, 1L, std::lround(7200 * config.tick_rate_hz))));
   trace.OpenFile((out / "trace.csv").string());
 
   std::optional<VideoRecorder> video;

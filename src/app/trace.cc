@@ -35,6 +35,18 @@ void Trace::KeepInMemoryOnly(const std::vector<std::string>& names) {
   }
 }
 
+void Trace::ReserveRows(std::size_t rows) {
+  for (std::size_t i = 0; i < values_.size(); ++i) {
+    if (kept_[i]) values_[i].reserve(rows);
+  }
+}
+
+std::size_t Trace::InMemoryBytes() const {
+  std::size_t bytes = 0;
+  for (const auto& column : values_) bytes += column.size() * sizeof(double);
+  return bytes;
+}
+
 const std::vector<double>& Trace::Column(int index) const {
   if (!kept_[index]) throw std::logic_error("Trace: column " + names_[index] + " is only in the file");
   return values_[index];

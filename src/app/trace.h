@@ -21,6 +21,9 @@ class Trace {
   /// ignored); every column still goes to the file. Long runs stay flat in memory this way.
   /// Only before the first row; by default every column is kept.
   void KeepInMemoryOnly(const std::vector<std::string>& names);
+  /// Room for `rows` rows in the kept columns, so that a long run's columns grow in place
+  /// (no copies, no freed blocks left behind in the heap).
+  void ReserveRows(std::size_t rows);
 
   /// Opens `<path>.part` for streaming. @throws InputError when it cannot be written.
   void OpenFile(const std::string& path);
@@ -33,6 +36,9 @@ class Trace {
   ~Trace();
 
   std::size_t rows() const { return rows_; }
+  /// Bytes of the values kept in memory (the columns of KeepInMemoryOnly; the rest is only in
+  /// the file): what a long run's memory grows by, by design.
+  std::size_t InMemoryBytes() const;
   /// A column's values. @throws std::logic_error for a column not kept in memory.
   const std::vector<double>& Column(int index) const;
   const std::vector<double>& Column(const std::string& name) const;

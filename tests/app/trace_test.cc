@@ -51,6 +51,26 @@ TEST(TraceTest, NumbersRoundTripExactly) {
   EXPECT_EQ(std::stod(text.substr(2)), value);
 }
 
+TEST(TraceTest, KeptColumnsGrowInPlaceAndCountTheirBytes) {
+  Trace trace;
+  const int t = trace.AddColumn("t");
+  const int x = trace.AddColumn("x");
+  trace.AddColumn("file_only");
+  trace.KeepInMemoryOnly({"t", "x"});
+  trace.ReserveRows(1000);
+  trace.Set(t, 0.0);
+  trace.CommitRow();
+  const double* t_data = trace.Column(t).data();
+  for (int k = 1; k < 1000; ++k) {
+    trace.Set(t, 0.04 * k);
+    trace.Set(x, k);
+    trace.CommitRow();
+  }
+  EXPECT_EQ(trace.Column(t).data(), t_data) << "reserved: no reallocation in 1000 rows";
+  EXPECT_EQ(trace.InMemoryBytes(), 2u * 1000u * sizeof(double)) << "two kept columns; the third is only in the file";
+  EXPECT_THROW(trace.Column("file_only"), std::logic_error);
+}
+
 TEST(TraceTest, ColumnsOnlyBeforeRows) {
   Trace trace;
   trace.AddColumn("t");

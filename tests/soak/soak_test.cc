@@ -75,8 +75,15 @@ TEST(SoakTest, OneSimulatedHourStaysFlatAndHealthy) {
               summary["ticks"].get<int>(), summary["wall_s"].get<double>(), summary["realtime_factor"].get<double>(),
               first, last, highest, summary["memory_mb"]["peak"].get<double>(), summary["pwm_frames_checked"].get<long>(),
               summary["limit_violations"].get<int>(), summary["mujoco_warnings"].get<int>());
-  // what grows by design: the in-memory columns the expectations and the plot read (~20 doubles a tick)
-  EXPECT_LT(last - first, 30.0) << "memory grows over the hour";
+  // what grows by design is what the run keeps: the in-memory trace columns the expectations and
+  // the plot read (~20 doubles a tick) and the utterances' samples; anything beyond them (and a
+  // few MB of allocator slack) would be a leak
+  const auto& recorded = summary["memory_mb"]["recorded_in_memory"];
+  const double kept_mb = recorded["trace"].get<double>() + recorded["speech"].get<double>();
+  std::printf("soak: kept in memory by design %.1f MB (trace %.1f, speech %.1f); resident grew %.1f MB\n", kept_mb,
+              recorded["trace"].get<double>(), recorded["speech"].get<double>(), last - first);
+  EXPECT_GT(recorded["trace"].get<double>(), 5.0) << "an hour's kept trace columns";
+  EXPECT_LT(last - first, kept_mb + 8.0) << "memory grows beyond what the run records";
 }
 
 }  // namespace
