@@ -1,3 +1,19 @@
+# MEXI_SANITIZE (set by the preset asan, docs/reliability.md): the build runs under ASan + UBSan;
+# every test executable (and the `mexi` the integration tests start) gets the test-only shim
+# tests/test_utils/keep_libraries_loaded.cc, so that LeakSanitizer can name the GL libraries
+# that Mesa loads with dlopen() and would unload before the leak check at exit
+option(MEXI_SANITIZE "Sanitizer build: link the LeakSanitizer shim into the test executables" OFF)
+
+# mexi_keep_libraries_loaded(TARGET): links the shim into an executable (MEXI_SANITIZE only)
+function(mexi_keep_libraries_loaded target)
+  if(MEXI_SANITIZE)
+    target_sources(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests/test_utils/keep_libraries_loaded.cc)
+    # exported, so that it also interposes for libraries dlopen()ed later (their references
+    # to dlclose bind to the first definition in the global scope: the executable's)
+    target_link_options(${target} PRIVATE "LINKER:--export-dynamic-symbol=dlclose")
+  endif()
+endfunction()
+
 # warnings shared by every target of the project
 add_library(mexi_warnings INTERFACE)
 target_compile_options(mexi_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
@@ -29,6 +45,7 @@ function(mexi_add_test name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE MEXI_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                               MEXI_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  mexi_keep_libraries_loaded(${name})
   set(properties RUN_SERIAL FALSE)
   if(ARG_RUN_SERIAL)
     set(properties RUN_SERIAL TRUE)

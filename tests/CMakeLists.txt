@@ -4,3 +4,9 @@ foreach(dir common scenario sim hardware perception behavior emotion speech view
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# the sanitizer build's LeakSanitizer shim (cmake/mexi_helpers.cmake) also goes into the `mexi`
+# that the integration and app tests start as a child process (it inherits ASAN_OPTIONS)
+if(TARGET mexi)
+  mexi_keep_libraries_loaded(mexi)
+endif()
