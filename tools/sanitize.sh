@@ -2,20 +2,20 @@
 # ASan + UBSan + LeakSanitizer (docs/reliability.md#sanitizers-asan--ubsan-gcc): configures the
 # gcc preset `asan` in build-asan, builds everything the tests need (libraries, `mexi`, every
 # test executable; no benchmarks) and runs the unit and integration tests under the sanitizers,
-# leak checks on for every test; any report fails its test.
-# Left out: the scenario runs (label scenario: each is a whole `mexi run` of a shipped scenario,
-# which the integration and app tests already cover at a fraction of the cost under ASan), the
-# fuzzing (label fuzz: tools/fuzz.sh) and the soak (label soak). The fuzz replays (label
-# regression) run.
+# and every shipped scenario's `mexi run` (label scenario), leak checks on for every test and
+# every `mexi` they start; any report fails its test. The fuzz replays (label regression) run.
+# Left out: the fuzzing (label fuzz, only in the fuzz build: tools/fuzz.sh) and the soak (label
+# soak: a simulated hour, over twice the whole run's test time; the code it runs is the scenario
+# runs', and what it checks, memory over an hour, is measured in the ordinary build).
 #   tools/sanitize.sh --ci            # what CI runs (.ci/run)
 #   tools/sanitize.sh                 # the same
 #   tools/sanitize.sh -R Batch        # extra arguments pass through to ctest
-#   MEXI_SANITIZE_EXCLUDE='fuzz|soak' tools/sanitize.sh   # the scenario runs too
+#   MEXI_SANITIZE_EXCLUDE='scenario|fuzz|soak' tools/sanitize.sh   # without the scenario runs (-3 min)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 [ "${1:-}" = "--ci" ] && shift
 jobs=${MEXI_JOBS:-$(nproc)}
-exclude=${MEXI_SANITIZE_EXCLUDE:-scenario|fuzz|soak}
+exclude=${MEXI_SANITIZE_EXCLUDE:-fuzz|soak}
 start=$(date +%s)
 # intercept_tls_get_addr=0: gcc 12's LeakSanitizer misreads some dynamic TLS blocks (a library
 # dlopen()ed with thread-locals, e.g. OpenCV's libOpenCL.so.1) as a glibc 2.19 block with a header,
