@@ -31,6 +31,14 @@ extern char** environ;
 
 namespace {
 
+// AddressSanitizer (gcc and clang define __SANITIZE_ADDRESS__ with -fsanitize=address)
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+
+
 namespace fs = std::filesystem;
 const std::string kMexi = std::string(MEXI_BINARY_DIR) + "/mexi";
 
@@ -155,13 +163,14 @@ TEST(SerialEndToEndTest, ScenarioOverAPseudoTerminalMatchesTheSimBackend) {
       }
       worst = std::max(worst, best);
     }
-    if (late_s < 0.02) {
+    if (late_s < 0.02 && !kSanitized) {
       EXPECT_LT(worst, 0.04) << servo << ": serial and sim trajectories differ by more than one PWM frame";
     } else {
-      // threads woke up to late_s late: the line's timing is the machine's, not the twin's; the
-      // trajectories must still agree within a few frames of lag
-      std::printf("note: threads ran up to %.0f ms late; %s checked within 0.15 rad (worst %.3f)\n", 1000 * late_s,
-                  servo, worst);
+      // threads woke up to late_s late, or the sanitizers slow both processes down (2-3x): the
+      // line's timing is the machine's, not the twin's; the trajectories must still agree within
+      // a few frames of lag (the one-frame check is the ordinary build's)
+      std::printf("note: threads ran up to %.0f ms late%s; %s checked within 0.15 rad (worst %.3f)\n", 1000 * late_s,
+                  kSanitized ? ", sanitizer build" : "", servo, worst);
       EXPECT_LT(worst, 0.15) << servo << ": serial and sim trajectories differ by more than a few frames";
     }
   }
