@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# ASan + UBSan + LeakSanitizer (docs/reliability.md#sanitizers-asan--ubsan-gcc): configures the
+# ASan + UBSan + LeakSanitizer (docs/reliability.md#sanitizers-asan--ubsan--leaksanitizer-gcc): configures the
 # gcc preset `asan` in build-asan, builds everything the tests need (libraries, `mexi`, every
 # test executable; no benchmarks) and runs the unit and integration tests under the sanitizers,
 # and every shipped scenario's `mexi run` (label scenario), leak checks on for every test and
