@@ -7,7 +7,7 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
-#include "perception/percept.h"
+#include "common/percept.h"
 #include "sim/ground_truth.h"
 #include "sim/scene_builder.h"
 

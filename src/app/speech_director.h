@@ -8,7 +8,7 @@
 #include <string>
 
 #include "emotion/model_tower.h"
-#include "perception/percept.h"
+#include "common/percept.h"
 #include "speech/speaker.h"
 #include "speech/speech_config.h"
 #include "speech/speech_synth.h"

@@ -9,7 +9,7 @@
 
 #include "common/servo_names.h"
 #include "common/servo_types.h"
-#include "perception/percept.h"
+#include "common/percept.h"
 
 namespace mexi {
 

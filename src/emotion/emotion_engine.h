@@ -19,7 +19,7 @@
 
 #include "behavior/behavior.h"
 #include "emotion/emotion_params.h"
-#include "perception/percept.h"
+#include "common/percept.h"
 
 namespace mexi {
 

@@ -9,7 +9,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "perception/percept.h"
+#include "common/percept.h"
 
 namespace mexi {
 

@@ -15,7 +15,7 @@
 #include "perception/color_segmenter.h"
 #include "perception/face_detector.h"
 #include "perception/object_detectors.h"
-#include "perception/percept.h"
+#include "common/percept.h"
 #include "perception/perception_config.h"
 #include "perception/sound.h"
 

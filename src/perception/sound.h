@@ -8,7 +8,7 @@
 #include <array>
 #include <vector>
 
-#include "perception/percept.h"
+#include "common/percept.h"
 #include "perception/perception_config.h"
 
 namespace mexi {

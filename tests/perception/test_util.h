@@ -6,7 +6,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "perception/percept.h"
+#include "common/percept.h"
 
 namespace mexi::test {
 
