@@ -10,6 +10,7 @@
 #include <mutex>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace mexi {
@@ -211,8 +212,6 @@ class WrappedContext final : public GlContext {
   std::function<void()> make_current_;
 };
 
-using GetStringFn = const GLubyte* (*)(GLenum);
-
 }  // namespace
 
 void* FindGlFunction(const char* name) {
@@ -253,8 +252,28 @@ std::unique_ptr<GlContext> WrapGlContext(std::string backend, std::function<void
   return std::make_unique<WrappedContext>(std::move(backend), std::move(make_current));
 }
 
+bool GlFunctions::complete() const {
+  return get_string && get_integerv && bind_texture && tex_parameteri && bind_framebuffer && draw_buffer && read_buffer;
+}
+
+const GlFunctions& Gl() {
+  static const GlFunctions gl = [] {
+    GlFunctions f;
+    const auto find = [](auto* fn, const char* name) { *fn = reinterpret_cast<std::remove_pointer_t<decltype(fn)>>(FindGlFunction(name)); };
+    find(&f.get_string, "glGetString");
+    find(&f.get_integerv, "glGetIntegerv");
+    find(&f.bind_texture, "glBindTexture");
+    find(&f.tex_parameteri, "glTexParameteri");
+    find(&f.bind_framebuffer, "glBindFramebuffer");
+    find(&f.draw_buffer, "glDrawBuffer");
+    find(&f.read_buffer, "glReadBuffer");
+    return f;
+  }();
+  return gl;
+}
+
 std::string CurrentGlRenderer() {
-  const auto get_string = reinterpret_cast<GetStringFn>(FindGlFunction("glGetString"));
+  const auto get_string = Gl().get_string;
   if (get_string == nullptr) return "?, OpenGL ?";
   const auto* renderer = reinterpret_cast<const char*>(get_string(GL_RENDERER));
   const auto* version = reinterpret_cast<const char*>(get_string(GL_VERSION));

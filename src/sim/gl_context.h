@@ -3,8 +3,9 @@
 // EGL (surfaceless or a GPU device) is optional; the viewer brings its own GLX window context.
 //
 // MuJoCo 2.2.2's glad resolves GL functions through dlopen(NULL), trying eglGetProcAddress,
-// then OSMesaGetProcAddress, then glXGetProcAddressARB (notes/mujoco-2.2.2.md §1). One process
-// must therefore hold only one GL platform library: nothing here is linked, each backend
+// then OSMesaGetProcAddress, then glXGetProcAddressARB (docs/architecture.md, "GL: one platform
+// per process"). One process must therefore hold only one GL platform library: nothing here is
+// linked, each backend
 // dlopens its library (RTLD_GLOBAL, so glad finds it) when it is first used, and a process that
 // claimed one platform refuses the others with a clear error instead of rendering garbage.
 
@@ -48,5 +49,23 @@ std::string CurrentGlRenderer();
 /// already loaded by a window toolkit), for the few GL calls MuJoCo does not make itself;
 /// nullptr when none is found.
 void* FindGlFunction(const char* name);
+
+/// The few GL functions the project calls itself (MuJoCo makes all the others): the one table
+/// the renderer and the viewer share. GL's types spelled out, so that no GL header is needed.
+struct GlFunctions {
+  const unsigned char* (*get_string)(unsigned name) = nullptr;
+  void (*get_integerv)(unsigned pname, int* data) = nullptr;
+  void (*bind_texture)(unsigned target, unsigned texture) = nullptr;
+  void (*tex_parameteri)(unsigned target, unsigned pname, int param) = nullptr;
+  void (*bind_framebuffer)(unsigned target, unsigned framebuffer) = nullptr;
+  void (*draw_buffer)(unsigned buffer) = nullptr;
+  void (*read_buffer)(unsigned buffer) = nullptr;
+  /// Whether every function was found.
+  bool complete() const;
+};
+
+/// The table, looked up through FindGlFunction the first time (a context must be current, and
+/// the process's one GL platform claimed); members not found stay null.
+const GlFunctions& Gl();
 
 }  // namespace mexi

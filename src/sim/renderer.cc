@@ -30,21 +30,6 @@ float BoundingRadius(const mjModel* m, const mjvGeom& g) {
 // the GL calls MuJoCo does not make: set a 2D texture's minification filter
 constexpr unsigned kGlTexture2d = 0x0DE1, kGlTextureBinding2d = 0x8069, kGlTextureMinFilter = 0x2801;
 constexpr int kGlLinearMipmapNearest = 0x2701;
-struct TextureApi {
-  void (*bind)(unsigned target, unsigned texture) = nullptr;
-  void (*parameter)(unsigned target, unsigned pname, int param) = nullptr;
-  void (*get_integer)(unsigned pname, int* data) = nullptr;
-  bool ok() const { return bind && parameter && get_integer; }
-};
-
-TextureApi LoadTextureApi() {
-  TextureApi a;
-  a.bind = reinterpret_cast<decltype(a.bind)>(FindGlFunction("glBindTexture"));
-  a.parameter = reinterpret_cast<decltype(a.parameter)>(FindGlFunction("glTexParameteri"));
-  a.get_integer = reinterpret_cast<decltype(a.get_integer)>(FindGlFunction("glGetIntegerv"));
-  return a;
-}
-
 // the renderer whose GL context this thread made current last: several renderers may live in
 // one process (mexi bench keeps a loop per pass), each with its own context
 thread_local const OffscreenRenderer* t_current = nullptr;
@@ -106,13 +91,13 @@ void OffscreenRenderer::SetTextureFilter(const mjrContext& context, int texture_
     on_a_plane = model_->geom_type[g] == mjGEOM_PLANE && material >= 0 && model_->mat_texid[material] == texture_id;
   }
   if (!on_a_plane) return;
-  static const TextureApi gl = LoadTextureApi();
-  if (!gl.ok()) return;  // MuJoCo's trilinear filtering stays
+  const GlFunctions& gl = Gl();
+  if (!gl.get_integerv || !gl.bind_texture || !gl.tex_parameteri) return;  // MuJoCo's trilinear filtering stays
   int bound = 0;
-  gl.get_integer(kGlTextureBinding2d, &bound);
-  gl.bind(kGlTexture2d, context.texture[texture_id]);
-  gl.parameter(kGlTexture2d, kGlTextureMinFilter, kGlLinearMipmapNearest);
-  gl.bind(kGlTexture2d, static_cast<unsigned>(bound));
+  gl.get_integerv(kGlTextureBinding2d, &bound);
+  gl.bind_texture(kGlTexture2d, context.texture[texture_id]);
+  gl.tex_parameteri(kGlTexture2d, kGlTextureMinFilter, kGlLinearMipmapNearest);
+  gl.bind_texture(kGlTexture2d, static_cast<unsigned>(bound));
 }
 
 OffscreenRenderer::~OffscreenRenderer() {

@@ -12,35 +12,28 @@
 
 namespace mexi {
 
+/// How the eyes and the outside view are rendered (config/run.yaml's `render`). What each
+/// setting costs and changes, measured: docs/performance.md, "Render settings".
 struct RenderSettings {
   int eye_width_px = 320;
   int eye_height_px = 240;
   int view_width_px = 640;   // outside camera, for videos
   int view_height_px = 480;
-  bool shadows = false;      // about 2.3x slower in software (notes/mujoco-2.2.2.md §3)
+  bool shadows = false;      // several times slower in software rendering
   bool reflections = false;
-  int multisamples = 0;      // MSAA costs about 1.8x and the eyes do not need it
-  // Geoms whose bounding sphere lies outside a camera's view are not sent to GL. The image is
-  // the same pixel for pixel; without it every geom of the head is transformed and lit for
-  // each eye although the eye cameras see almost none of them. Off with shadows or reflections
-  // (a geom out of view can cast a shadow or a reflection into it).
+  int multisamples = 0;      // MSAA: the eyes do not need it
+  // geoms whose bounding sphere lies outside a camera's view are not sent to GL (the same
+  // image pixel for pixel); off with shadows or reflections, which can reach into the view
   bool frustum_culling = true;
-  // Planes (the floor) are drawn as a grid of quads with per-vertex lighting; MuJoCo makes
-  // the quads 2 x the plane's third size (0.1 m in models/mexi.xml: 62 x 62 quads, most of
-  // the vertex work of a frame). The grid spacing is raised to at least this (0: the model's).
-  // 0.5 m changes pixel values by at most 7 of 255 in the lighting gradient.
+  // planes (the floor) are drawn as grids of quads lit per vertex; their spacing is raised to
+  // at least this (0: the model's)
   double plane_grid_m = 0.5;
-  // MuJoCo samples 2D textures trilinearly (GL_LINEAR_MIPMAP_LINEAR: two mipmap levels per
-  // pixel). false: the planes' textures (the floor's checker, a third of the eyes' pixels)
-  // are sampled bilinearly from the nearest level (GL_LINEAR_MIPMAP_NEAREST), 10-25 % less CPU
-  // per frame in llvmpipe; only the far checker edges change. The actors' textures (the faces)
-  // stay trilinear: bilinear faces cost a drawn face at 1.2 m 1 % of its recall.
+  // false: the planes' 2D textures are sampled from the nearest mipmap level
+  // (GL_LINEAR_MIPMAP_NEAREST) instead of MuJoCo's trilinear filtering; the actors' textures
+  // (the faces) always stay trilinear
   bool plane_textures_trilinear = false;
-  // Spheres, ellipsoids, cylinders and capsules are display lists of numslices x numstacks
-  // (the model's: 28 x 16, about 840 triangles a sphere, each lit per vertex). The eyes use
-  // this coarser tessellation (0: the model's); at 320x240 a 14-sided ball 30 px across
-  // changes by a few pixels on its rim (mean 0.04 of 255), while each actor's cost halves.
-  // The outside view (videos, the gallery) keeps the model's, in a context of its own.
+  // the eyes' tessellation of spheres, ellipsoids, cylinders and capsules (0: the model's);
+  // the outside view keeps the model's, in a context of its own
   int eye_geom_slices = 14;
   int eye_geom_stacks = 8;
 };

@@ -19,27 +19,14 @@ std::string g_glfw_error;  // the last GLFW error, for exception messages
 
 void OnGlfwError(int code, const char* text) { g_glfw_error = std::to_string(code) + ": " + (text ? text : "?"); }
 
-// GL entry points through GLFW (GLFW loads libGL itself; nothing GL is linked)
-struct GlApi {
-  void (*get_integerv)(GLenum, GLint*) = nullptr;
-  void (*bind_framebuffer)(GLenum, GLuint) = nullptr;
-  void (*draw_buffer)(GLenum) = nullptr;
-  void (*read_buffer)(GLenum) = nullptr;
-};
-
-const GlApi& Gl() {
-  static const GlApi api = [] {
-    GlApi a;
-    a.get_integerv = reinterpret_cast<decltype(a.get_integerv)>(glfwGetProcAddress("glGetIntegerv"));
-    a.bind_framebuffer = reinterpret_cast<decltype(a.bind_framebuffer)>(glfwGetProcAddress("glBindFramebuffer"));
-    a.draw_buffer = reinterpret_cast<decltype(a.draw_buffer)>(glfwGetProcAddress("glDrawBuffer"));
-    a.read_buffer = reinterpret_cast<decltype(a.read_buffer)>(glfwGetProcAddress("glReadBuffer"));
-    if (!a.get_integerv || !a.bind_framebuffer || !a.draw_buffer || !a.read_buffer) {
-      throw std::runtime_error("viewer: the GL context lacks framebuffer functions");
-    }
-    return a;
-  }();
-  return api;
+// the GL functions the viewer calls itself: sim's one table (GLFW loaded libGL, which
+// FindGlFunction finds); checked once, when the first window opens
+const GlFunctions& FramebufferGl() {
+  const GlFunctions& gl = Gl();
+  if (!gl.get_integerv || !gl.bind_framebuffer || !gl.draw_buffer || !gl.read_buffer) {
+    throw std::runtime_error("viewer: the GL context lacks framebuffer functions");
+  }
+  return gl;
 }
 
 // the framebuffer state of whoever else renders in this context (OffscreenRenderer's FBO)
@@ -47,17 +34,19 @@ struct FramebufferState {
   GLint draw_fbo = 0, read_fbo = 0, draw_buffer = GL_BACK, read_buffer = GL_BACK;
   static FramebufferState Save() {
     FramebufferState s;
-    Gl().get_integerv(GL_DRAW_FRAMEBUFFER_BINDING, &s.draw_fbo);
-    Gl().get_integerv(GL_READ_FRAMEBUFFER_BINDING, &s.read_fbo);
-    Gl().get_integerv(GL_DRAW_BUFFER, &s.draw_buffer);
-    Gl().get_integerv(GL_READ_BUFFER, &s.read_buffer);
+    const GlFunctions& gl = FramebufferGl();
+    gl.get_integerv(GL_DRAW_FRAMEBUFFER_BINDING, &s.draw_fbo);
+    gl.get_integerv(GL_READ_FRAMEBUFFER_BINDING, &s.read_fbo);
+    gl.get_integerv(GL_DRAW_BUFFER, &s.draw_buffer);
+    gl.get_integerv(GL_READ_BUFFER, &s.read_buffer);
     return s;
   }
   void Restore() const {
-    Gl().bind_framebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(draw_fbo));
-    Gl().bind_framebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(read_fbo));
-    Gl().draw_buffer(static_cast<GLenum>(draw_buffer));
-    Gl().read_buffer(static_cast<GLenum>(read_buffer));
+    const GlFunctions& gl = FramebufferGl();
+    gl.bind_framebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(draw_fbo));
+    gl.bind_framebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(read_fbo));
+    gl.draw_buffer(static_cast<GLenum>(draw_buffer));
+    gl.read_buffer(static_cast<GLenum>(read_buffer));
   }
 };
 
