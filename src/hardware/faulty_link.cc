@@ -128,72 +128,76 @@ LinkStats FaultyLink::to_host_stats() const {
   return to_host_.stats();
 }
 
+int FaultyLink::ServicePlugRequest() {
+  // plugging happens on this thread only, so no poll ever sees a closed descriptor
+  const std::lock_guard<std::mutex> lock(mutex_);
+  if (want_plugged_ != plugged_) {
+    if (want_plugged_) {
+      if (!Plug(&error_)) want_plugged_ = false;
+    } else {
+      Cut();
+    }
+    changed_.notify_all();
+  }
+  return master_fd_;
+}
+
+void FaultyLink::MoveBytes(double t, std::vector<std::uint8_t>* bytes) {
+  std::uint8_t buf[256];
+  if (master_fd_ >= 0) {
+    for (;;) {
+      const ssize_t n = ::read(master_fd_, buf, sizeof(buf));
+      if (n > 0) {
+        to_device_.Push(t, std::span<const std::uint8_t>(buf, static_cast<std::size_t>(n)));
+        continue;
+      }
+      if (n < 0 && errno == EINTR) continue;
+      break;  // EAGAIN: nothing more
+    }
+  }
+  bytes->clear();
+  if (device_.ReadAvailable(bytes, 0.0) == SerialPort::Result::kGone) {
+    if (device_error_.empty()) device_error_ = "the device went away";
+  }
+  to_host_.Push(t, *bytes);
+
+  bytes->clear();
+  to_device_.Pop(t, bytes);
+  if (!bytes->empty() && device_.Write(*bytes, 0.01) != SerialPort::Result::kOk) {
+    if (device_error_.empty()) device_error_ = "the device refused bytes";
+  }
+  bytes->clear();
+  to_host_.Pop(t, bytes);
+  std::size_t done = 0;
+  while (master_fd_ >= 0 && done < bytes->size()) {
+    const ssize_t w = ::write(master_fd_, bytes->data() + done, bytes->size() - done);
+    if (w > 0) {
+      done += static_cast<std::size_t>(w);
+    } else if (w < 0 && errno == EINTR) {
+      continue;
+    } else {
+      break;  // the host does not read (20 KB unread): the rest is lost, as on a UART
+    }
+  }
+}
+
 void FaultyLink::Run() {
   std::vector<std::uint8_t> bytes;
   bytes.reserve(1024);
-  std::uint8_t buf[256];
   double last_pass_s = Now();
   while (!stop_.load()) {
-    int fd = -1;
-    {
-      // plugging happens on this thread only, so no poll ever sees a closed descriptor
-      const std::lock_guard<std::mutex> lock(mutex_);
-      if (want_plugged_ != plugged_) {
-        if (want_plugged_) {
-          if (!Plug(&error_)) want_plugged_ = false;
-        } else {
-          Cut();
-        }
-        changed_.notify_all();
-      }
-      fd = master_fd_;
-    }
+    const int fd = ServicePlugRequest();
     if (fd >= 0) {
       pollfd p{fd, POLLIN, 0};
       ::poll(&p, 1, options_.poll_period_ms);
     } else {
       std::this_thread::sleep_for(std::chrono::milliseconds(options_.poll_period_ms));
     }
-
     const std::lock_guard<std::mutex> lock(mutex_);
     const double t = Now();
     max_stall_s_ = std::max(max_stall_s_, t - last_pass_s - options_.poll_period_ms * 1e-3);
     last_pass_s = t;
-    if (master_fd_ >= 0) {
-      for (;;) {
-        const ssize_t n = ::read(master_fd_, buf, sizeof(buf));
-        if (n > 0) {
-          to_device_.Push(t, std::span<const std::uint8_t>(buf, static_cast<std::size_t>(n)));
-          continue;
-        }
-        if (n < 0 && errno == EINTR) continue;
-        break;  // EAGAIN: nothing more
-      }
-    }
-    bytes.clear();
-    if (device_.ReadAvailable(&bytes, 0.0) == SerialPort::Result::kGone) {
-      if (device_error_.empty()) device_error_ = "the device went away";
-    }
-    to_host_.Push(t, bytes);
-
-    bytes.clear();
-    to_device_.Pop(t, &bytes);
-    if (!bytes.empty() && device_.Write(bytes, 0.01) != SerialPort::Result::kOk) {
-      if (device_error_.empty()) device_error_ = "the device refused bytes";
-    }
-    bytes.clear();
-    to_host_.Pop(t, &bytes);
-    std::size_t done = 0;
-    while (master_fd_ >= 0 && done < bytes.size()) {
-      const ssize_t w = ::write(master_fd_, bytes.data() + done, bytes.size() - done);
-      if (w > 0) {
-        done += static_cast<std::size_t>(w);
-      } else if (w < 0 && errno == EINTR) {
-        continue;
-      } else {
-        break;  // the host does not read (20 KB unread): the rest is lost, as on a UART
-      }
-    }
+    MoveBytes(t, &bytes);
   }
 }
 

@@ -16,6 +16,7 @@
 #include <mutex>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "hardware/link_faults.h"
 #include "hardware/serial_port.h"
@@ -62,6 +63,10 @@ class FaultyLink {
 
  private:
   void Run();
+  // Run's parts: plug or cut as asked (returns the pty's descriptor, -1 when cut); move the
+  // bytes that came in both ways through the fault models (with mutex_ held)
+  int ServicePlugRequest();
+  void MoveBytes(double t_s, std::vector<std::uint8_t>* bytes);
   // the host side's pty and its name; false and a message when it fails
   bool Plug(std::string* error);
   void Cut();

@@ -109,6 +109,55 @@ cv::Mat DrawFace(const std::string& name) {
   return img;
 }
 
+namespace {
+
+// a face board: the picture as its texture (written to assets/), at a real face's width
+void AppendFaceActor(const Scenario& s, const ActorSpec& a, const SceneBuildOptions& o, BuiltActor* b,
+                     std::string* xml_asset, std::string* xml_body) {
+  const fs::path out(o.out_dir);
+  cv::Mat picture = LoadFacePicture(s, a, o.data_dir);
+  const double aspect = static_cast<double>(picture.rows) / picture.cols;
+  cv::Mat texture;
+  cv::resize(picture, texture, cv::Size(static_cast<int>(std::lround(kTextureHeight_px / aspect)), kTextureHeight_px),
+             0, 0, cv::INTER_CUBIC);
+  const std::string file = fmt::format("assets/{}.png", a.name);
+  if (!cv::imwrite((out / file).string(), texture)) {
+    throw InputError((out / file).string(), 0, "cannot write the face texture (is the output folder writable?)");
+  }
+  b->width_m = a.size_m > 0 ? a.size_m : kFaceWidth_m;
+  b->height_m = b->width_m * aspect;
+  b->radius_m = 0.5 * std::hypot(b->width_m, b->height_m);
+  AppendFace(xml_asset, xml_body, *b, file);
+}
+
+// the toy: two balls of its two colours, side by side
+void AppendToy(const ActorSpec& a, BuiltActor* b, std::string* xml_body) {
+  const double r = a.size_m > 0 ? 0.25 * a.size_m : 0.035;
+  b->width_m = 4 * r;
+  b->height_m = 2 * r;
+  b->radius_m = 2 * r;
+  *xml_body += fmt::format(
+      "    <body name=\"{}\" mocap=\"true\">\n"
+      "      <geom type=\"sphere\" size=\"{:.4f}\" pos=\"0 {:.4f} 0\" rgba=\"{}\"/>\n"
+      "      <geom type=\"sphere\" size=\"{:.4f}\" pos=\"0 {:.4f} 0\" rgba=\"{}\"/>\n"
+      "    </body>\n",
+      b->body, r, r, Rgb(a.color.value_or(Eigen::Vector3d(0.1, 0.75, 0.2))), r, -r,
+      Rgb(a.color2.value_or(Eigen::Vector3d(0.8, 0.1, 0.8))));
+}
+
+void AppendBall(const ActorSpec& a, BuiltActor* b, std::string* xml_body) {
+  const double r = a.size_m > 0 ? 0.5 * a.size_m : 0.04;
+  b->width_m = b->height_m = 2 * r;
+  b->radius_m = r;
+  *xml_body += fmt::format(
+      "    <body name=\"{}\" mocap=\"true\">\n"
+      "      <geom type=\"sphere\" size=\"{:.4f}\" rgba=\"{}\"/>\n"
+      "    </body>\n",
+      b->body, r, Rgb(a.color.value_or(Eigen::Vector3d(1.0, 0.5, 0.1))));
+}
+
+}  // namespace
+
 BuiltScene BuildScene(const Scenario& s, const SceneBuildOptions& o) {
   const fs::path out(o.out_dir), assets = out / "assets";
   fs::create_directories(assets);
@@ -117,48 +166,15 @@ BuiltScene BuildScene(const Scenario& s, const SceneBuildOptions& o) {
   for (const auto& a : s.actors) {
     BuiltActor b{a.name, a.type, "actor_" + a.name};
     switch (a.type) {
-      case ActorType::kFace: {
-        cv::Mat picture = LoadFacePicture(s, a, o.data_dir);
-        const double aspect = static_cast<double>(picture.rows) / picture.cols;
-        cv::Mat texture;
-        cv::resize(picture, texture, cv::Size(static_cast<int>(std::lround(kTextureHeight_px / aspect)), kTextureHeight_px),
-                   0, 0, cv::INTER_CUBIC);
-        const std::string file = fmt::format("assets/{}.png", a.name);
-        if (!cv::imwrite((out / file).string(), texture)) {
-          throw InputError((out / file).string(), 0, "cannot write the face texture (is the output folder writable?)");
-        }
-        b.width_m = a.size_m > 0 ? a.size_m : kFaceWidth_m;
-        b.height_m = b.width_m * aspect;
-        b.radius_m = 0.5 * std::hypot(b.width_m, b.height_m);
-        AppendFace(&xml_asset, &xml_body, b, file);
-        break;
-      }
+      case ActorType::kFace: AppendFaceActor(s, a, o, &b, &xml_asset, &xml_body); break;
       case ActorType::kTux:
-        b.width_m = 0.2; b.height_m = 0.38; b.radius_m = 0.2;
+        b.width_m = 0.2;
+        b.height_m = 0.38;
+        b.radius_m = 0.2;
         AppendTux(&xml_body, b);
         break;
-      case ActorType::kToy: {
-        const double r = a.size_m > 0 ? 0.25 * a.size_m : 0.035;
-        b.width_m = 4 * r; b.height_m = 2 * r; b.radius_m = 2 * r;
-        xml_body += fmt::format(
-            "    <body name=\"{}\" mocap=\"true\">\n"
-            "      <geom type=\"sphere\" size=\"{:.4f}\" pos=\"0 {:.4f} 0\" rgba=\"{}\"/>\n"
-            "      <geom type=\"sphere\" size=\"{:.4f}\" pos=\"0 {:.4f} 0\" rgba=\"{}\"/>\n"
-            "    </body>\n",
-            b.body, r, r, Rgb(a.color.value_or(Eigen::Vector3d(0.1, 0.75, 0.2))), r, -r,
-            Rgb(a.color2.value_or(Eigen::Vector3d(0.8, 0.1, 0.8))));
-        break;
-      }
-      case ActorType::kBall: {
-        const double r = a.size_m > 0 ? 0.5 * a.size_m : 0.04;
-        b.width_m = b.height_m = 2 * r; b.radius_m = r;
-        xml_body += fmt::format(
-            "    <body name=\"{}\" mocap=\"true\">\n"
-            "      <geom type=\"sphere\" size=\"{:.4f}\" rgba=\"{}\"/>\n"
-            "    </body>\n",
-            b.body, r, Rgb(a.color.value_or(Eigen::Vector3d(1.0, 0.5, 0.1))));
-        break;
-      }
+      case ActorType::kToy: AppendToy(a, &b, &xml_body); break;
+      case ActorType::kBall: AppendBall(a, &b, &xml_body); break;
     }
     built.actors.push_back(b);
   }
