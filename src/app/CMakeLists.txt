@@ -1,5 +1,12 @@
 mexi_add_library(mexi_app
-  SOURCES trace.cc expectations.cc plot.cc video_recorder.cc run_config.cc closed_loop.cc perception_eval.cc speech_director.cc wall_clock_pacer.cc stop_signals.cc live_view.cc runner.cc batch.cc
+  SOURCES
+    # the assembly, the loop and its seams
+    assembly.cc closed_loop.cc command_sources.cc eye_sources.cc loop.cc scene_world.cc servo_plants.cc tick_record.cc
+    # the observers of a run and its end
+    live_view.cc plot.cc run_monitors.cc run_summary.cc run_video.cc state_panel.cc trace.cc trace_recorder.cc
+    video_recorder.cc expectations.cc
+    # the rest
+    batch.cc perception_eval.cc run_config.cc runner.cc speech_director.cc stop_signals.cc wall_clock_pacer.cc
   DEPS mexi_common mexi_scenario mexi_sim mexi_perception mexi_behavior mexi_emotion mexi_hardware mexi_speech mexi_viewer
        opencv_videoio nlohmann_json::nlohmann_json fmt::fmt spdlog::spdlog)
 target_compile_definitions(mexi_app PRIVATE MEXI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -2,8 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
+#include <variant>
 
 #include "common/input_error.h"
 
@@ -11,12 +13,15 @@ namespace mexi {
 
 namespace {
 
-void RequireSignal(const Scenario& s, const Trace& trace, const Expectation& e, const std::string& name) {
-  if (trace.ColumnIndex(name) >= 0) return;
+using EventTimes = std::map<std::string, std::optional<double>>;
+
+void RequireSignal(const Scenario& s, const std::vector<std::string>& signals, const Expectation& e,
+                   const std::string& name) {
+  if (std::find(signals.begin(), signals.end(), name) != signals.end()) return;
   // list close names, so a typo is quick to fix
   std::string similar;
   const auto dot = name.find('.');
-  for (const auto& c : trace.columns()) {
+  for (const auto& c : signals) {
     if (dot != std::string::npos && c.compare(0, dot + 1, name, 0, dot + 1) == 0 && similar.size() < 300) {
       similar += (similar.empty() ? "" : ", ") + c;
     }
@@ -25,12 +30,84 @@ void RequireSignal(const Scenario& s, const Trace& trace, const Expectation& e, 
                    fmt::format("unknown signal '{}'{}", name, similar.empty() ? "" : " (the trace has: " + similar + ")"));
 }
 
-bool Holds(const Condition& c, double lhs, double rhs) {
-  if (std::isnan(lhs) || std::isnan(rhs)) return false;
-  if (c.op == ">") return lhs > rhs;
-  if (c.op == ">=") return lhs >= rhs;
-  if (c.op == "<") return lhs < rhs;
-  return lhs <= rhs;
+// the signals one expectation reads
+std::vector<std::string> SignalsOf(const Expectation& e) {
+  if (const EventExpectation* ev = e.event()) {
+    std::vector<std::string> names{ev->condition.lhs};
+    if (ev->condition.rhs_signal) names.push_back(*ev->condition.rhs_signal);
+    return names;
+  }
+  if (const RangeExpectation* r = e.range()) return {r->signal};
+  return {};
+}
+
+void EvaluateEvent(const EventExpectation& e, const Trace& trace, EventTimes& event_time, ExpectationResult* r) {
+  const auto& t = trace.Column("t");
+  const auto& lhs = trace.Column(e.condition.lhs);
+  const std::vector<double>* rhs = e.condition.rhs_signal ? &trace.Column(*e.condition.rhs_signal) : nullptr;
+  double from = e.within.from_s;
+  bool after_known = true;
+  if (e.after_event) {
+    const auto& at = event_time[*e.after_event];
+    after_known = at.has_value();
+    if (at) from = std::max(from, *at);
+  }
+  // the n-th rising edge: false (or the window's start) -> true
+  int seen = 0;
+  bool previous = false;
+  for (std::size_t i = 0; after_known && i < t.size(); ++i) {
+    if (t[i] < from || t[i] > e.within.to_s) {
+      previous = false;
+      continue;
+    }
+    const bool now = e.condition.Holds(lhs[i], rhs ? (*rhs)[i] : e.condition.rhs_value);
+    if (now && !previous && ++seen == e.occurrence) {
+      r->time_s = t[i];
+      break;
+    }
+    previous = now;
+  }
+  r->passed = r->time_s.has_value();
+  r->detail = r->passed ? fmt::format("at t = {:.2f} s", *r->time_s)
+                        : (!after_known ? fmt::format("not looked for: '{}' never happened", *e.after_event)
+                                        : fmt::format("never happened (occurrence {} wanted, {} seen)", e.occurrence, seen));
+  event_time[r->name] = r->time_s;
+}
+
+void EvaluateRange(const RangeExpectation& e, const Trace& trace, ExpectationResult* r) {
+  const auto& t = trace.Column("t");
+  const auto& v = trace.Column(e.signal);
+  double lo = 1e300, hi = -1e300;
+  std::optional<double> first_bad;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (!e.within.Contains(t[i]) || std::isnan(v[i])) continue;
+    lo = std::min(lo, v[i]);
+    hi = std::max(hi, v[i]);
+    if (!first_bad && (v[i] < e.min || v[i] > e.max)) first_bad = t[i];
+  }
+  r->passed = !first_bad && lo <= hi;
+  r->detail = lo > hi ? "no samples in the window"
+                      : fmt::format("values in [{:.4g}, {:.4g}]{}", lo, hi,
+                                    first_bad ? fmt::format(", first outside at t = {:.2f} s", *first_bad) : "");
+}
+
+void EvaluateOrder(const OrderExpectation& e, EventTimes& event_time, ExpectationResult* r) {
+  r->passed = true;
+  double last = -1e300;
+  for (const auto& name : e.events) {
+    const auto& at = event_time[name];
+    if (!at) {
+      r->passed = false;
+      r->detail += fmt::format("{} never happened; ", name);
+      continue;
+    }
+    if (*at <= last) {
+      r->passed = false;
+      r->detail += fmt::format("{} ({:.2f} s) is not after the previous; ", name, *at);
+    }
+    last = std::max(last, *at);
+  }
+  if (r->passed) r->detail = "in order";
 }
 
 }  // namespace
@@ -38,93 +115,32 @@ bool Holds(const Condition& c, double lhs, double rhs) {
 std::vector<std::string> ExpectationSignals(const Scenario& s) {
   std::vector<std::string> names;
   for (const auto& e : s.expectations) {
-    if (e.kind == Expectation::Kind::kEvent) {
-      names.push_back(e.condition.lhs);
-      if (e.condition.rhs_signal) names.push_back(*e.condition.rhs_signal);
-    } else if (e.kind == Expectation::Kind::kRange) {
-      names.push_back(e.signal);
-    }
+    for (auto& n : SignalsOf(e)) names.push_back(std::move(n));
   }
   return names;
 }
 
-void CheckExpectationSignals(const Scenario& s, const Trace& trace) {
+void CheckExpectationSignals(const Scenario& s, const std::vector<std::string>& signals) {
   for (const auto& e : s.expectations) {
-    if (e.kind == Expectation::Kind::kEvent) {
-      RequireSignal(s, trace, e, e.condition.lhs);
-      if (e.condition.rhs_signal) RequireSignal(s, trace, e, *e.condition.rhs_signal);
-    } else if (e.kind == Expectation::Kind::kRange) {
-      RequireSignal(s, trace, e, e.signal);
-    }
+    for (const auto& n : SignalsOf(e)) RequireSignal(s, signals, e, n);
   }
 }
 
 std::vector<ExpectationResult> EvaluateExpectations(const Scenario& s, const Trace& trace) {
   std::vector<ExpectationResult> results;
-  std::map<std::string, std::optional<double>> event_time;
-  const auto& t = trace.Column("t");
+  EventTimes event_time;
   for (const auto& e : s.expectations) {
     ExpectationResult r;
     r.name = e.name;
-    switch (e.kind) {
-      case Expectation::Kind::kEvent: {
-        r.kind = "event";
-        const auto& lhs = trace.Column(e.condition.lhs);
-        const std::vector<double>* rhs = e.condition.rhs_signal ? &trace.Column(*e.condition.rhs_signal) : nullptr;
-        double from = e.within_from_s;
-        bool after_known = true;
-        if (e.after_event) {
-          const auto& at = event_time[*e.after_event];
-          after_known = at.has_value();
-          if (at) from = std::max(from, *at);
-        }
-        // the n-th rising edge: false (or the window's start) -> true
-        int seen = 0;
-        bool previous = false;
-        for (std::size_t i = 0; after_known && i < t.size(); ++i) {
-          if (t[i] < from || t[i] > e.within_to_s) { previous = false; continue; }
-          const bool now = Holds(e.condition, lhs[i], rhs ? (*rhs)[i] : e.condition.rhs_value);
-          if (now && !previous && ++seen == e.occurrence) { r.time_s = t[i]; break; }
-          previous = now;
-        }
-        r.passed = r.time_s.has_value();
-        r.detail = r.passed ? fmt::format("at t = {:.2f} s", *r.time_s)
-                            : (!after_known ? fmt::format("not looked for: '{}' never happened", *e.after_event)
-                                            : fmt::format("never happened (occurrence {} wanted, {} seen)", e.occurrence, seen));
-        event_time[e.name] = r.time_s;
-        break;
-      }
-      case Expectation::Kind::kRange: {
-        r.kind = "range";
-        const auto& v = trace.Column(e.signal);
-        double lo = 1e300, hi = -1e300;
-        std::optional<double> first_bad;
-        for (std::size_t i = 0; i < t.size(); ++i) {
-          if (t[i] < e.within_from_s || t[i] > e.within_to_s || std::isnan(v[i])) continue;
-          lo = std::min(lo, v[i]);
-          hi = std::max(hi, v[i]);
-          if (!first_bad && (v[i] < e.min || v[i] > e.max)) first_bad = t[i];
-        }
-        r.passed = !first_bad && lo <= hi;
-        r.detail = lo > hi ? "no samples in the window"
-                           : fmt::format("values in [{:.4g}, {:.4g}]{}", lo, hi,
-                                         first_bad ? fmt::format(", first outside at t = {:.2f} s", *first_bad) : "");
-        break;
-      }
-      case Expectation::Kind::kOrder: {
-        r.kind = "order";
-        r.passed = true;
-        double last = -1e300;
-        for (const auto& name : e.order) {
-          const auto& at = event_time[name];
-          if (!at) { r.passed = false; r.detail += fmt::format("{} never happened; ", name); continue; }
-          if (*at <= last) { r.passed = false; r.detail += fmt::format("{} ({:.2f} s) is not after the previous; ", name, *at); }
-          last = std::max(last, *at);
-        }
-        if (r.passed) r.detail = "in order";
-        break;
-      }
-    }
+    r.kind = std::string(e.kind());
+    std::visit(
+        [&](const auto& check) {
+          using T = std::decay_t<decltype(check)>;
+          if constexpr (std::is_same_v<T, EventExpectation>) EvaluateEvent(check, trace, event_time, &r);
+          if constexpr (std::is_same_v<T, RangeExpectation>) EvaluateRange(check, trace, &r);
+          if constexpr (std::is_same_v<T, OrderExpectation>) EvaluateOrder(check, event_time, &r);
+        },
+        e.check);
     results.push_back(std::move(r));
   }
   return results;

@@ -18,7 +18,7 @@ void SleepFor(double seconds) { std::this_thread::sleep_for(std::chrono::duratio
 
 LiveView::LiveView(const ViewerOptions& options) : options_(options) {}
 
-// the renderer shares the window's context, so it must go first: ClosedLoop dies before us
+// the renderer shares the window's context, so it must go first: the rig dies before us
 LiveView::~LiveView() = default;
 
 GlContextFactory LiveView::GlFactory() {
@@ -29,7 +29,7 @@ GlContextFactory LiveView::GlFactory() {
   };
 }
 
-bool LiveView::AwaitTick(const ClosedLoop& loop, double t_s) {
+bool LiveView::AwaitTick(const TickRecord& last, double t_s) {
   if (!viewer_) return true;
   auto last_redraw = WallClockPacer::Clock::now();
   for (;;) {
@@ -55,7 +55,7 @@ bool LiveView::AwaitTick(const ClosedLoop& loop, double t_s) {
     // keep the window alive while waiting: keys, and a redraw now and then
     const auto now = WallClockPacer::Clock::now();
     if (controls.paused && std::chrono::duration<double>(now - last_redraw).count() >= kIdleRedrawPeriod_s) {
-      if (!Show(loop, t_s)) return false;
+      if (!Show(last, t_s)) return false;
       last_redraw = now;
     } else {
       viewer_->PollEvents();
@@ -64,31 +64,13 @@ bool LiveView::AwaitTick(const ClosedLoop& loop, double t_s) {
   }
 }
 
-bool LiveView::Show(const ClosedLoop& loop, double t_s) {
-  if (!viewer_) return true;
-  const bool overlays = viewer_->controls().overlays;
-  loop.left_eye().copyTo(left_);
-  loop.right_eye().copyTo(right_);
-  if (overlays && !left_.empty()) {
-    DrawOverlay(left_, loop.perception().left());
-    DrawOverlay(right_, loop.perception().right());
-  }
+bool LiveView::Show(const TickRecord& record, double t_s) {
+  if (!viewer_ || world_ == nullptr) return true;
+  CopyEyesWithOverlay(record, viewer_->controls().overlays, &left_, &right_);
+  ReadStatePanel(*signals_, record, &panel_);
+  panel_.t_s = t_s;
   ++frames_shown_;
-  return viewer_->Show(loop.world().data(), left_, right_, PanelLines(loop, t_s));
-}
-
-std::vector<std::string> LiveView::PanelLines(const ClosedLoop& loop, double t_s) const {
-  std::vector<std::string> lines;
-  lines.push_back(fmt::format("t {:.2f} s", t_s));
-  const EmotionEngine& e = loop.tower().emotions();
-  for (std::size_t i = 0; i < e.emotion_count(); ++i) lines.push_back(fmt::format("{:<14} {:5.2f}", e.emotion_name(i), e.emotion(i)));
-  for (std::size_t i = 0; i < e.drive_count(); ++i) lines.push_back(fmt::format("drive {:<8} {:+5.2f}", e.drive_name(i), e.drive(i)));
-  // the behaviours that shape the face now
-  const BehaviorSystem& b = loop.tower().behaviors();
-  for (std::size_t i = 0; i < b.size(); ++i) {
-    if (b.influence()[i] > 0.05) lines.push_back(fmt::format("{:<14} gain {:4.2f} infl {:4.2f}", b.name(i), b.gain(i), b.influence()[i]));
-  }
-  return lines;
+  return viewer_->Show(world_->data(), left_, right_, StatePanelLines(panel_));
 }
 
 }  // namespace mexi

@@ -11,7 +11,9 @@
 
 #include <opencv2/core.hpp>
 
-#include "app/closed_loop.h"
+#include "app/assembly.h"
+#include "app/state_panel.h"
+#include "app/tick_record.h"
 #include "app/wall_clock_pacer.h"
 #include "viewer/viewer.h"
 
@@ -22,15 +24,21 @@ class LiveView {
   explicit LiveView(const ViewerOptions& options);
   ~LiveView();
 
-  /// For ClosedLoop: opens the window for the loaded model and shares its GL context.
+  /// For the assembly: opens the window for the loaded model and shares its GL context.
   /// @throws std::runtime_error without a display (see Viewer).
   GlContextFactory GlFactory();
+  /// The world the window films and the names of the records' signals; before the first tick.
+  void Attach(const MujocoWorld& world, const TickSignals& signals) {
+    world_ = &world;
+    signals_ = &signals;
+  }
 
-  /// Before the tick at simulated time t_s: waits while paused (redrawing, handling keys) and
-  /// until t_s is due at the chosen speed. Returns false once the user quit.
-  bool AwaitTick(const ClosedLoop& loop, double t_s);
-  /// After a tick: shows what the loop saw and decided. Returns false once the user quit.
-  bool Show(const ClosedLoop& loop, double t_s);
+  /// Before the tick at simulated time t_s: waits while paused (redrawing the last tick's
+  /// record, handling keys) and until t_s is due at the chosen speed. Returns false once the
+  /// user quit.
+  bool AwaitTick(const TickRecord& last, double t_s);
+  /// After a tick: shows its record. Returns false once the user quit.
+  bool Show(const TickRecord& record, double t_s);
 
   /// The pacer the loop's serial reads wait on (real time at the viewer's speed).
   const WallClockPacer& pacer() const { return pacer_; }
@@ -38,13 +46,14 @@ class LiveView {
   bool opened() const { return viewer_ != nullptr; }
 
  private:
-  std::vector<std::string> PanelLines(const ClosedLoop& loop, double t_s) const;
-
   ViewerOptions options_;
   std::unique_ptr<Viewer> viewer_;
   WallClockPacer pacer_;
   bool was_paused_ = false;
   int frames_shown_ = 0;
+  const MujocoWorld* world_ = nullptr;
+  const TickSignals* signals_ = nullptr;
+  StatePanel panel_;
   cv::Mat left_, right_;  // the eyes with overlays (copies: the renderer's buffer is reused)
 };
 

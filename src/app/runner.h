@@ -1,7 +1,10 @@
 #pragma once
 // Runs a scenario: the closed loop tick by tick in simulated time, recording the trace, the
-// video and the plot, then judging the expectations (SPEC §8).
+// video and the plot, then judging the expectations (SPEC §8). It only wires the parts: the
+// assembly (app/assembly.h), the loop (app/loop.h), the observers of each tick, and the
+// summary at the end (app/run_summary.h).
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -34,6 +37,9 @@ struct StageTimes {
          record_ms = 0;
 };
 
+/// How a run ended. Completed and camera ended are normal ends; the others cut it short.
+enum class RunEnd : std::uint8_t { kCompleted, kCameraEnded, kViewerClosed, kInterrupted, kError };
+
 struct RunResult {
   std::string out_dir;
   int ticks = 0;
@@ -45,8 +51,12 @@ struct RunResult {
   int video_frames = 0;
   std::string gl_renderer;
   int mujoco_warnings = 0;      // MuJoCo warnings during this run (each fails it)
-  std::string ended;            // completed | camera ended | viewer closed | interrupted by SIGINT|SIGTERM | error: ...
+  RunEnd end = RunEnd::kCompleted;
+  std::string end_detail;       // kInterrupted: the signal's name (SIGINT); kError: the message
   int stop_signal = 0;          // the signal that interrupted the run, or 0
+  /// As summary.json has it: completed | camera ended | viewer closed | interrupted by SIGINT
+  /// | error: <message>.
+  std::string ended() const;
   int viewer_frames = 0;
   std::vector<double> rss_mb;   // resident memory after each simulated minute, and at the end
   double peak_rss_mb = 0;

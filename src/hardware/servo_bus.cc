@@ -55,14 +55,30 @@ BusStatus ServoBus::Read(double t_s, ServoStates* states) {
   return OnRead(t_s, states);
 }
 
+std::string_view ToString(ServoBackend backend) {
+  switch (backend) {
+    case ServoBackend::kSim: return "sim";
+    case ServoBackend::kSerial: return "serial";
+    case ServoBackend::kMock: return "mock";
+  }
+  return "?";
+}
+
+std::optional<ServoBackend> ParseServoBackend(std::string_view name) {
+  for (ServoBackend b : {ServoBackend::kSim, ServoBackend::kSerial, ServoBackend::kMock}) {
+    if (ToString(b) == name) return b;
+  }
+  return std::nullopt;
+}
+
 std::unique_ptr<ServoBus> MakeServoBus(const ServoCalibration& calibration,
                                        const ServoBusOptions& options) {
-  if (options.backend == "sim") return std::make_unique<SimServoBus>(calibration, options);
-  if (options.backend == "serial") return std::make_unique<SerialServoBus>(calibration, options);
-  if (options.backend == "mock") return std::make_unique<MockServoBus>(calibration);
-  throw InputError("--backend", 0,
-                   fmt::format("unknown servo bus backend '{}' (sim, serial or mock)",
-                               options.backend));
+  switch (options.backend) {
+    case ServoBackend::kSim: return std::make_unique<SimServoBus>(calibration, options);
+    case ServoBackend::kSerial: return std::make_unique<SerialServoBus>(calibration, options);
+    case ServoBackend::kMock: return std::make_unique<MockServoBus>(calibration);
+  }
+  return nullptr;
 }
 
 }  // namespace mexi

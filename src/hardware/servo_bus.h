@@ -13,6 +13,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -37,9 +38,16 @@ const char* ToString(BusStatus status);
 
 enum class BusState : std::uint8_t { kUnconfigured, kInactive, kActive };
 
+/// What is behind the bus: the firmware emulated in-process, a real serial device, or nothing.
+enum class ServoBackend : std::uint8_t { kSim, kSerial, kMock };
+/// "sim", "serial" or "mock": the name on the command line and in summary.json.
+std::string_view ToString(ServoBackend backend);
+/// The backend of that name; nullopt for another.
+std::optional<ServoBackend> ParseServoBackend(std::string_view name);
+
 /// Everything a backend may need; each uses what applies to it.
 struct ServoBusOptions {
-  std::string backend{"sim"};          // sim | serial | mock
+  ServoBackend backend{ServoBackend::kSim};
   std::string port{"/dev/ttyACM0"};    // serial
   int baud{115200};                    // serial, and the emulated wire of sim
   double io_timeout_s{0.05};           // serial: how long replies may take
@@ -85,7 +93,7 @@ class ServoBus {
   BusState state_{BusState::kUnconfigured};
 };
 
-/// The backend named by options.backend. @throws InputError for an unknown name.
+/// The backend of options.backend.
 std::unique_ptr<ServoBus> MakeServoBus(const ServoCalibration& calibration,
                                        const ServoBusOptions& options);
 

@@ -3,7 +3,8 @@
 // advanced in simulated time. Commands travel as Maestro bytes at the configured baud
 // rate; the firmware's 50 Hz PWM frames are what the MuJoCo servos follow.
 //
-// How the simulator uses it (src/sim owns MuJoCo; this class knows nothing of it):
+// How the simulator uses it (src/sim owns MuJoCo; this class knows nothing of it; the loop's
+// FirmwarePlant, src/app/servo_plants.h, is the one place that does this):
 //   each physics step at time t:   bus.Advance(t);
 //   when bus.frame_index() changed: for each servo s with bus.pulse_us(s) > 0,
 //                                   ctrl[s] = calibration.AngleFromPulseUs(s, bus.pulse_us(s));

@@ -164,40 +164,52 @@ std::pair<double, double> ParseWindow(const std::string& file, const YAML::Node&
   return {w[0], w[1]};
 }
 
+EventExpectation ParseEvent(const std::string& file, const YAML::Node& node, const YAML::Node& ev, std::string* name) {
+  y::CheckKeys(file, node, "event expectation", {"event", "name", "after", "within", "occurrence"});
+  EventExpectation e;
+  const std::string text = y::String(file, ev, "event");
+  std::string error;
+  auto c = ParseCondition(text, &error);
+  if (!c) y::Fail(file, ev, fmt::format("event '{}': {}", text, error));
+  e.condition = *c;
+  *name = text;
+  if (auto a = y::Field(node, "after"); a.IsDefined()) e.after_event = y::String(file, a, "after");
+  if (auto w = y::Field(node, "within"); w.IsDefined()) std::tie(e.within.from_s, e.within.to_s) = ParseWindow(file, w);
+  if (auto oc = y::Field(node, "occurrence"); oc.IsDefined()) e.occurrence = static_cast<int>(y::Integer(file, oc, "occurrence", 1, 100000));
+  return e;
+}
+
+RangeExpectation ParseRange(const std::string& file, const YAML::Node& node, const YAML::Node& r, std::string* name) {
+  y::CheckKeys(file, node, "range expectation", {"range", "name", "min", "max", "within"});
+  RangeExpectation e;
+  e.signal = y::String(file, r, "range");
+  *name = "range " + e.signal;
+  if (auto mn = y::Field(node, "min"); mn.IsDefined()) e.min = y::Number(file, mn, "min");
+  if (auto mx = y::Field(node, "max"); mx.IsDefined()) e.max = y::Number(file, mx, "max");
+  if (e.min > e.max) y::Fail(file, node, "range: min is above max");
+  if (auto w = y::Field(node, "within"); w.IsDefined()) std::tie(e.within.from_s, e.within.to_s) = ParseWindow(file, w);
+  return e;
+}
+
 Expectation ParseExpectation(const std::string& file, const YAML::Node& node) {
   if (!node.IsMap()) y::Fail(file, node, "expectation: expected a mapping with event, range or order");
   Expectation e;
   e.line = y::LineOf(node);
-  std::string error;
   if (auto ev = y::Field(node, "event"); ev.IsDefined()) {
-    y::CheckKeys(file, node, "event expectation", {"event", "name", "after", "within", "occurrence"});
-    e.kind = Expectation::Kind::kEvent;
-    const std::string text = y::String(file, ev, "event");
-    auto c = ParseCondition(text, &error);
-    if (!c) y::Fail(file, ev, fmt::format("event '{}': {}", text, error));
-    e.condition = *c;
-    e.name = text;
+    e.check = ParseEvent(file, node, ev, &e.name);
   } else if (auto r = y::Field(node, "range"); r.IsDefined()) {
-    y::CheckKeys(file, node, "range expectation", {"range", "name", "min", "max", "within"});
-    e.kind = Expectation::Kind::kRange;
-    e.signal = y::String(file, r, "range");
-    e.name = "range " + e.signal;
-    if (auto mn = y::Field(node, "min"); mn.IsDefined()) e.min = y::Number(file, mn, "min");
-    if (auto mx = y::Field(node, "max"); mx.IsDefined()) e.max = y::Number(file, mx, "max");
-    if (e.min > e.max) y::Fail(file, node, "range: min is above max");
+    e.check = ParseRange(file, node, r, &e.name);
   } else if (auto o = y::Field(node, "order"); o.IsDefined()) {
     y::CheckKeys(file, node, "order expectation", {"order", "name"});
-    e.kind = Expectation::Kind::kOrder;
     if (!o.IsSequence() || o.size() < 2) y::Fail(file, o, "order: expected a list of at least two event names");
-    for (const auto& n : o) e.order.push_back(y::String(file, n, "order entry"));
+    OrderExpectation order;
+    for (const auto& n : o) order.events.push_back(y::String(file, n, "order entry"));
+    e.check = std::move(order);
     e.name = "order";
   } else {
     y::Fail(file, node, "expectation: needs one of 'event', 'range' or 'order'");
   }
   if (auto n = y::Field(node, "name"); n.IsDefined()) e.name = y::String(file, n, "name");
-  if (auto a = y::Field(node, "after"); a.IsDefined()) e.after_event = y::String(file, a, "after");
-  if (auto w = y::Field(node, "within"); w.IsDefined()) std::tie(e.within_from_s, e.within_to_s) = ParseWindow(file, w);
-  if (auto oc = y::Field(node, "occurrence"); oc.IsDefined()) e.occurrence = static_cast<int>(y::Integer(file, oc, "occurrence", 1, 100000));
   return e;
 }
 
@@ -247,15 +259,16 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& file) {
     std::set<std::string> events;
     for (const auto& n : expect) {
       Expectation e = ParseExpectation(file, n);
-      if (e.after_event && !events.count(*e.after_event)) {
-        y::Fail(file, n, fmt::format("after: '{}' is not an event declared above", *e.after_event));
+      const EventExpectation* event = e.event();
+      if (event && event->after_event && !events.count(*event->after_event)) {
+        y::Fail(file, n, fmt::format("after: '{}' is not an event declared above", *event->after_event));
       }
-      if (e.kind == Expectation::Kind::kOrder) {
-        for (const auto& name : e.order) {
+      if (const OrderExpectation* order = e.order()) {
+        for (const auto& name : order->events) {
           if (!events.count(name)) y::Fail(file, n, fmt::format("order: '{}' is not an event declared above", name));
         }
       }
-      if (e.kind == Expectation::Kind::kEvent && !events.insert(e.name).second) {
+      if (event && !events.insert(e.name).second) {
         y::Fail(file, n, fmt::format("event name '{}' is used twice", e.name));
       }
       s.expectations.push_back(std::move(e));

@@ -4,6 +4,11 @@ mexi_add_test(app_test
   DEPS mexi_app opencv_videoio nlohmann_json::nlohmann_json)
 add_dependencies(app_test mexi)
 
+# the loop through fake seams, the tick record's signals (no files, no GL, no firmware)
+mexi_add_test(loop_test
+  SOURCES loop_test.cc
+  DEPS mexi_app)
+
 # how runs end: signals mid-run, MuJoCo warnings, the limit check (each runs `mexi`)
 mexi_add_test(run_endings_test
   SOURCES run_endings_test.cc

@@ -83,7 +83,7 @@ GTEST_TEST(SerialServoBusTest, PrintsThePtyPath) {
 GTEST_TEST(SerialServoBusTest, MovesAServoOverAPtyAndReadsItBack) {
   ServedPty pty;
   ServoBusOptions options;
-  options.backend = "serial";
+  options.backend = ServoBackend::kSerial;
   options.port = pty.server().slave_path();
   SerialServoBus dut(test::MexiCalibration(), options);
   ASSERT_EQ(dut.Configure(), BusStatus::kOk);

@@ -10,7 +10,7 @@ namespace {
 
 GTEST_TEST(ServoBusTest, LifecycleGatesWrites) {
   ServoBusOptions options;
-  options.backend = "mock";
+  options.backend = ServoBackend::kMock;
   auto dut = MakeServoBus(test::MexiCalibration(), options);
   ServoStates states;
   EXPECT_EQ(dut->state(), BusState::kUnconfigured);
@@ -32,11 +32,14 @@ GTEST_TEST(ServoBusTest, LifecycleGatesWrites) {
 GTEST_TEST(ServoBusTest, FactoryPicksBackendByName) {
   ServoBusOptions options;
   for (const char* name : {"sim", "serial", "mock"}) {
-    options.backend = name;
+    const std::optional<ServoBackend> backend = ParseServoBackend(name);
+    ASSERT_TRUE(backend.has_value()) << name;
+    EXPECT_EQ(ToString(*backend), name);
+    options.backend = *backend;
     EXPECT_EQ(MakeServoBus(test::MexiCalibration(), options)->backend(), name);
   }
-  options.backend = "maestro";
-  EXPECT_THROW(MakeServoBus(test::MexiCalibration(), options), InputError);
+  EXPECT_FALSE(ParseServoBackend("maestro").has_value());
+  EXPECT_FALSE(ParseServoBackend("Sim").has_value());
 }
 
 }  // namespace

@@ -72,9 +72,13 @@ TEST(ScenarioTest, ParsesEveryField) {
   EXPECT_FALSE(s.servo_script[0].target_rad[Index(Servo::kNeckTilt)].has_value());
   EXPECT_EQ((*s.servo_script[1].led_level)[4], 255);
   ASSERT_EQ(s.expectations.size(), 4u);
-  EXPECT_EQ(s.expectations[1].after_event, "near");
-  EXPECT_EQ(s.expectations[3].kind, Expectation::Kind::kRange);
-  EXPECT_DOUBLE_EQ(s.expectations[3].within_to_s, 5.0);
+  ASSERT_NE(s.expectations[1].event(), nullptr);
+  EXPECT_EQ(s.expectations[1].event()->after_event, "near");
+  EXPECT_EQ(s.expectations[1].kind(), "event");
+  const RangeExpectation* range = s.expectations[3].range();
+  ASSERT_NE(range, nullptr);
+  EXPECT_EQ(s.expectations[3].kind(), "range");
+  EXPECT_DOUBLE_EQ(range->within.to_s, 5.0);
 }
 
 TEST(ScenarioTest, NameDefaultsToTheFileStem) {

@@ -22,7 +22,8 @@
 #include <sstream>
 #include <vector>
 
-#include "app/closed_loop.h"
+#include "app/assembly.h"
+#include "app/loop.h"
 #include "app/commands/command.h"
 #include "app/run_config.h"
 #include "common/input_error.h"
@@ -116,31 +117,47 @@ struct Pass {
   double ms(double s) const { return ticks ? 1000.0 * s / ticks : 0.0; }
 };
 
-// one pass: its own loop, run a chunk of ticks at a time so that the passes take turns
+// what a pass runs: a choice of the loop's parts (app/loop.h), not a mode inside the loop
+enum class PassParts { kPhysicsOnly, kRenderOnly, kFull };
+
+LoopParts PartsOf(Rig& rig, PassParts parts) {
+  switch (parts) {
+    case PassParts::kPhysicsOnly: return {rig.world.get()};  // the scene and physics
+    case PassParts::kRenderOnly: return {rig.world.get(), rig.eyes.get()};  // and rendering
+    case PassParts::kFull: return rig.FullLoop();
+  }
+  return rig.FullLoop();
+}
+
+RigSpec BenchRig(const Scenario& s, const RunConfig& config, const std::string& out) {
+  RigSpec spec;
+  spec.scenario = &s;
+  spec.config = config;
+  spec.model_path = ProjectRoot() + "/models/mexi.xml";
+  spec.data_dir = ProjectRoot() + "/data";
+  spec.out_dir = out;
+  return spec;
+}
+
+// one pass: its own rig and loop, run a chunk of ticks at a time so that the passes take turns
 class PassRunner {
  public:
-  PassRunner(const Scenario& s, const RunConfig& config, const std::string& out, TickMode mode, HaarFaceDetector* haar)
-      : loop_(s, config, ServoBusOptions{}, ProjectRoot() + "/models/mexi.xml", ProjectRoot() + "/data", out),
-        mode_(mode),
-        haar_(haar) {}
+  PassRunner(const Scenario& s, const RunConfig& config, const std::string& out, PassParts parts, HaarFaceDetector* haar)
+      : rig_(AssembleRig(BenchRig(s, config, out))), loop_(PartsOf(*rig_, parts), rig_->tick_s()), haar_(haar) {}
 
-  const std::string& gl_renderer() { return loop_.renderer().gl_renderer(); }
+  const std::string& gl_renderer() { return rig_->renderer->gl_renderer(); }
 
   void Run(int from, int to) {
     Clock::duration haar_time{};
     const auto start = Clock::now();
     const double cpu0 = ProcessCpuS();
     for (int k = from; k < to; ++k) {
-      const LoopTimes before = loop_.times();
-      loop_.Tick(k, mode_);
-      const LoopTimes& after = loop_.times();
-      pass_.per_tick.push_back({after.render_s - before.render_s, after.perception_s - before.perception_s,
-                                after.model_s - before.model_s, after.speech_s - before.speech_s,
-                                after.firmware_s - before.firmware_s, after.physics_s - before.physics_s});
+      loop_.Tick(k);
+      pass_.per_tick.push_back(loop_.record().times);
       if (haar_ != nullptr) {
         // the peer on the same frames; its time is taken out of the loop's
         const auto h0 = Clock::now();
-        haar_->Detect(loop_.left_eye());
+        haar_->Detect(loop_.record().left_eye);
         haar_time += Clock::now() - h0;
       }
     }
@@ -154,8 +171,8 @@ class PassRunner {
   const Pass& pass() const { return pass_; }
 
  private:
-  ClosedLoop loop_;
-  TickMode mode_;
+  std::unique_ptr<Rig> rig_;
+  Loop loop_;
   HaarFaceDetector* haar_;
   Pass pass_;
 };
@@ -169,128 +186,168 @@ double MedianMs(const std::vector<LoopTimes>& ticks, double LoopTimes::*stage) {
   return 1000.0 * v[v.size() / 2];
 }
 
+// everything one `mexi bench` measured, before it is printed or written as JSON
+struct BenchResults {
+  std::string scenario, date, renderer;
+  std::size_t actors = 0;
+  int ticks = 0;
+  double tick_s = 0.04;
+  double load_before = 0, load_after = 0, peak_rss_mb = 0;
+  Pass physics, render, full, beside_haar;
+};
+
+// the passes as `--passes` names them; @throws InputError for another name
+std::set<std::string> ParsePasses(const std::vector<std::string>& names) {
+  const std::set<std::string> passes(names.begin(), names.end());
+  for (const auto& p : passes) {
+    if (p != "full" && p != "render" && p != "physics" && p != "haar") {
+      throw InputError("--passes", 0, "unknown pass '" + p + "' (physics, render, full, haar)");
+    }
+  }
+  return passes;
+}
+
+// the two passes of the ratio full / render only have their loops side by side and take turns a
+// simulated second at a time: a load that comes and goes on this shared machine then weighs on
+// both alike. Physics only before and the Haar comparison after, each alone (two loops at once
+// take about 25 MB more memory than one).
+void RunPasses(const Scenario& scenario, const RunConfig& config, const std::set<std::string>& passes,
+               HaarFaceDetector* haar, BenchResults* r) {
+  const std::string out = (std::filesystem::temp_directory_path() / "mexi_bench").string();
+  const auto run_alone = [&](const std::string& name, PassParts parts, HaarFaceDetector* detector) {
+    PassRunner runner(scenario, config, out + "/" + name, parts, detector);
+    r->renderer = runner.gl_renderer();
+    runner.Run(0, r->ticks);
+    return runner.pass();
+  };
+  if (passes.count("physics")) r->physics = run_alone("physics", PassParts::kPhysicsOnly, nullptr);
+  std::vector<std::pair<Pass*, std::unique_ptr<PassRunner>>> side_by_side;
+  if (passes.count("render")) {
+    side_by_side.emplace_back(&r->render, std::make_unique<PassRunner>(scenario, config, out + "/render",
+                                                                       PassParts::kRenderOnly, nullptr));
+  }
+  if (passes.count("full")) {
+    side_by_side.emplace_back(&r->full,
+                              std::make_unique<PassRunner>(scenario, config, out + "/full", PassParts::kFull, nullptr));
+  }
+  const int chunk = std::max(1, static_cast<int>(std::lround(config.tick_rate_hz)));
+  for (int from = 0; from < r->ticks; from += chunk) {
+    for (auto& [pass, runner] : side_by_side) runner->Run(from, std::min(r->ticks, from + chunk));
+  }
+  for (auto& [pass, runner] : side_by_side) {
+    *pass = runner->pass();
+    r->renderer = runner->gl_renderer();
+  }
+  side_by_side.clear();
+  if (haar != nullptr) r->beside_haar = run_alone("haar", PassParts::kFull, haar);
+}
+
+// the stages of a pass, as mean or median ms per tick
+struct StageMs {
+  double render, perception, model, speech, firmware, physics;
+};
+StageMs MeanMs(const Pass& p) {
+  return {p.ms(p.times.render_s),   p.ms(p.times.perception_s), p.ms(p.times.model_s),
+          p.ms(p.times.speech_s),   p.ms(p.times.firmware_s),   p.ms(p.times.physics_s)};
+}
+StageMs MedianMs(const Pass& p) {
+  return {MedianMs(p.per_tick, &LoopTimes::render_s),   MedianMs(p.per_tick, &LoopTimes::perception_s),
+          MedianMs(p.per_tick, &LoopTimes::model_s),    MedianMs(p.per_tick, &LoopTimes::speech_s),
+          MedianMs(p.per_tick, &LoopTimes::firmware_s), MedianMs(p.per_tick, &LoopTimes::physics_s)};
+}
+nlohmann::json StageJson(const StageMs& s) {
+  return {{"render", s.render},   {"perception", s.perception}, {"behavior_emotion", s.model},
+          {"speech", s.speech},   {"firmware", s.firmware},     {"physics", s.physics}};
+}
+double HaarSpeedup(const Pass& p) { return p.times.perception_s > 0 && p.haar_s > 0 ? p.haar_s / p.times.perception_s : 0.0; }
+double FullOverRender(const BenchResults& r) {
+  return r.render.rtf(r.tick_s) > 0 ? r.full.rtf(r.tick_s) / r.render.rtf(r.tick_s) : 0.0;
+}
+
+nlohmann::json BenchJson(const BenchResults& r, const RunConfig& config) {
+  const char* lp_threads = std::getenv("LP_NUM_THREADS");
+  nlohmann::json j;
+  j["scenario"] = r.scenario;
+  j["actors"] = r.actors;
+  j["simulated_s"] = r.ticks * r.tick_s;
+  j["eye_px"] = {config.render.eye_width_px, config.render.eye_height_px};
+  j["render_settings"] = RenderJson(config.render);
+  j["parallel_eyes"] = config.parallel_eyes;
+  j["lp_num_threads"] = lp_threads ? nlohmann::json(lp_threads) : nlohmann::json(nullptr);
+  j["date"] = r.date;
+  j["load_average_1min"] = {r.load_before, r.load_after};  // before and after the passes
+  j["rtf_full"] = r.full.rtf(r.tick_s);
+  j["rtf_render_only"] = r.render.rtf(r.tick_s);
+  j["rtf_physics_only"] = r.physics.rtf(r.tick_s);
+  // CPU per tick is steadier than wall time on a loaded machine
+  j["cpu_ms_per_tick"] = {{"full", r.full.ms(r.full.cpu_s)}, {"render_only", r.render.ms(r.render.cpu_s)},
+                          {"physics_only", r.physics.ms(r.physics.cpu_s)}};
+  j["full_over_render_only"] = FullOverRender(r);
+  j["stage_ms"] = StageJson(MeanMs(r.full));
+  j["stage_ms_median"] = StageJson(MedianMs(r.full));
+  j["perception_ms"] = r.full.ms(r.full.times.perception_s);
+  // the comparison pass: both on the same frames, under the same conditions
+  j["perception_ms_beside_haar"] = r.beside_haar.ms(r.beside_haar.times.perception_s);
+  j["haar_ms"] = r.beside_haar.ms(r.beside_haar.haar_s);
+  j["perception_speedup_vs_haar"] = HaarSpeedup(r.beside_haar);
+  j["behavior_emotion_us"] = 1000.0 * r.full.ms(r.full.times.model_s);
+  j["behavior_emotion_us_median"] = 1000.0 * MedianMs(r.full.per_tick, &LoopTimes::model_s);
+  j["peak_rss_mb"] = r.peak_rss_mb;
+  j["renderer"] = r.renderer;
+  return j;
+}
+
+void PrintStages(const char* label, const StageMs& s) {
+  std::printf("  %-18s render %.3f   perception %.3f   behaviour+emotion %.4f   speech %.3f   firmware %.3f"
+              "   physics %.3f\n",
+              label, s.render, s.perception, s.model, s.speech, s.firmware, s.physics);
+}
+
+void PrintBench(const BenchResults& r, const RunConfig& config) {
+  const char* lp_threads = std::getenv("LP_NUM_THREADS");
+  std::printf("mexi bench: %s (%zu actors), %.0f s simulated, eyes %dx%d, %s\n", r.scenario.c_str(), r.actors,
+              r.ticks * r.tick_s, config.render.eye_width_px, config.render.eye_height_px, r.renderer.c_str());
+  std::printf("  %s, load average %.2f before, %.2f after%s%s\n", r.date.c_str(), r.load_before, r.load_after,
+              lp_threads ? ", LP_NUM_THREADS=" : "", lp_threads ? lp_threads : "");
+  std::printf("  real-time factor   full loop %6.2f   render only %6.2f   physics only %7.1f   (full/render %.2f)\n",
+              r.full.rtf(r.tick_s), r.render.rtf(r.tick_s), r.physics.rtf(r.tick_s), FullOverRender(r));
+  PrintStages("mean ms per tick", MeanMs(r.full));
+  PrintStages("median per tick", MedianMs(r.full));
+  std::printf("  beside Haar, same frames: perception (both eyes%s) %.3f ms   Haar (one eye) %.3f ms   (%.1fx)\n",
+              config.parallel_eyes ? ", two threads" : "", r.beside_haar.ms(r.beside_haar.times.perception_s),
+              r.beside_haar.ms(r.beside_haar.haar_s), HaarSpeedup(r.beside_haar));
+  std::printf("  peak memory %.0f MB\n", r.peak_rss_mb);
+}
+
 int Bench(const BenchArgs& a) {
   const std::string path = a.scenario.empty() ? ProjectRoot() + "/scenarios/example_session.yaml" : a.scenario;
   Scenario scenario = LoadScenario(path);
   scenario.expectations.clear();
   RunConfig config = a.config.empty() ? DefaultRunConfig() : LoadRunConfig(a.config);
   for (const auto& kv : a.render) ApplyRenderOverride(kv, &config.render);
-  const std::set<std::string> passes(a.passes.begin(), a.passes.end());
-  for (const auto& p : passes) {
-    if (p != "full" && p != "render" && p != "physics" && p != "haar") {
-      throw InputError("--passes", 0, "unknown pass '" + p + "' (physics, render, full, haar)");
-    }
-  }
-  const int ticks = static_cast<int>(std::lround(std::min(a.seconds, scenario.duration_s) * config.tick_rate_hz));
-  const std::string out = (std::filesystem::temp_directory_path() / "mexi_bench").string();
+  const std::set<std::string> passes = ParsePasses(a.passes);
   HaarFaceDetector haar;
   const bool with_haar = passes.count("haar") && !a.no_haar;
   if (with_haar && !haar.loaded()) {
     throw InputError(kDefaultHaarCascadePath, 0, "cannot load the Haar cascade (Debian's opencv-data)");
   }
-  std::string renderer;
-  const double tick_s = 1.0 / config.tick_rate_hz;
-  const double load_before = LoadAverage1();
-  const std::string date = Now();
-  // the two passes of the ratio full / render only have their loops side by side and take turns a
-  // simulated second at a time: a load that comes and goes on this shared machine then weighs
-  // on both alike. Physics only before and the Haar comparison after, each alone (two loops at
-  // once take about 25 MB more memory than one).
-  const int chunk = std::max(1, static_cast<int>(std::lround(config.tick_rate_hz)));
-  const auto run_alone = [&](const std::string& name, TickMode mode, HaarFaceDetector* detector) {
-    PassRunner runner(scenario, config, out + "/" + name, mode, detector);
-    renderer = runner.gl_renderer();
-    runner.Run(0, ticks);
-    return runner.pass();
-  };
-  Pass physics, render, full, beside_haar;
-  if (passes.count("physics")) physics = run_alone("physics", TickMode::kPhysicsOnly, nullptr);
-  {
-    std::vector<std::pair<Pass*, std::unique_ptr<PassRunner>>> side_by_side;
-    if (passes.count("render")) {
-      side_by_side.emplace_back(&render, std::make_unique<PassRunner>(scenario, config, out + "/render", TickMode::kRenderOnly, nullptr));
-    }
-    if (passes.count("full")) {
-      side_by_side.emplace_back(&full, std::make_unique<PassRunner>(scenario, config, out + "/full", TickMode::kFull, nullptr));
-    }
-    for (int from = 0; from < ticks; from += chunk) {
-      for (auto& [pass, runner] : side_by_side) runner->Run(from, std::min(ticks, from + chunk));
-    }
-    for (auto& [pass, runner] : side_by_side) {
-      *pass = runner->pass();
-      renderer = runner->gl_renderer();
-    }
-  }
-  if (with_haar) beside_haar = run_alone("haar", TickMode::kFull, &haar);
+  BenchResults r;
+  r.scenario = scenario.name;
+  r.actors = scenario.actors.size();
+  r.ticks = static_cast<int>(std::lround(std::min(a.seconds, scenario.duration_s) * config.tick_rate_hz));
+  r.tick_s = 1.0 / config.tick_rate_hz;
+  r.load_before = LoadAverage1();
+  r.date = Now();
+  RunPasses(scenario, config, passes, with_haar ? &haar : nullptr, &r);
+  r.load_after = LoadAverage1();
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
-
-  nlohmann::json j;
-  j["scenario"] = scenario.name;
-  j["actors"] = scenario.actors.size();
-  j["simulated_s"] = ticks * tick_s;
-  j["eye_px"] = {config.render.eye_width_px, config.render.eye_height_px};
-  j["render_settings"] = RenderJson(config.render);
-  j["parallel_eyes"] = config.parallel_eyes;
-  const char* lp_threads = std::getenv("LP_NUM_THREADS");
-  j["lp_num_threads"] = lp_threads ? nlohmann::json(lp_threads) : nlohmann::json(nullptr);
-  j["date"] = date;
-  j["load_average_1min"] = {load_before, LoadAverage1()};  // before and after the passes
-  j["rtf_full"] = full.rtf(tick_s);
-  j["rtf_render_only"] = render.rtf(tick_s);
-  j["rtf_physics_only"] = physics.rtf(tick_s);
-  // CPU per tick is steadier than wall time on a loaded machine
-  j["cpu_ms_per_tick"] = {{"full", full.ms(full.cpu_s)}, {"render_only", render.ms(render.cpu_s)},
-                          {"physics_only", physics.ms(physics.cpu_s)}};
-  j["full_over_render_only"] = render.rtf(tick_s) > 0 ? full.rtf(tick_s) / render.rtf(tick_s) : 0.0;
-  j["stage_ms"] = {{"render", full.ms(full.times.render_s)},
-                   {"perception", full.ms(full.times.perception_s)},
-                   {"behavior_emotion", full.ms(full.times.model_s)},
-                   {"speech", full.ms(full.times.speech_s)},
-                   {"firmware", full.ms(full.times.firmware_s)},
-                   {"physics", full.ms(full.times.physics_s)}};
-  j["stage_ms_median"] = {{"render", MedianMs(full.per_tick, &LoopTimes::render_s)},
-                          {"perception", MedianMs(full.per_tick, &LoopTimes::perception_s)},
-                          {"behavior_emotion", MedianMs(full.per_tick, &LoopTimes::model_s)},
-                          {"speech", MedianMs(full.per_tick, &LoopTimes::speech_s)},
-                          {"firmware", MedianMs(full.per_tick, &LoopTimes::firmware_s)},
-                          {"physics", MedianMs(full.per_tick, &LoopTimes::physics_s)}};
-  j["perception_ms"] = full.ms(full.times.perception_s);
-  // the comparison pass: both on the same frames, under the same conditions
-  j["perception_ms_beside_haar"] = beside_haar.ms(beside_haar.times.perception_s);
-  j["haar_ms"] = beside_haar.ms(beside_haar.haar_s);
-  j["perception_speedup_vs_haar"] = beside_haar.times.perception_s > 0 && beside_haar.haar_s > 0
-                                        ? beside_haar.haar_s / beside_haar.times.perception_s
-                                        : 0.0;
-  j["behavior_emotion_us"] = 1000.0 * full.ms(full.times.model_s);
-  j["behavior_emotion_us_median"] = 1000.0 * MedianMs(full.per_tick, &LoopTimes::model_s);
-  j["peak_rss_mb"] = usage.ru_maxrss / 1024.0;
-  j["renderer"] = renderer;
+  r.peak_rss_mb = usage.ru_maxrss / 1024.0;
   if (a.json) {
-    std::printf("%s\n", j.dump(2).c_str());
-    return kExitOk;
+    std::printf("%s\n", BenchJson(r, config).dump(2).c_str());
+  } else {
+    PrintBench(r, config);
   }
-  std::printf("mexi bench: %s (%zu actors), %.0f s simulated, eyes %dx%d, %s\n", scenario.name.c_str(),
-              scenario.actors.size(), ticks * tick_s, config.render.eye_width_px, config.render.eye_height_px,
-              renderer.c_str());
-  std::printf("  %s, load average %.2f before, %.2f after%s%s\n", date.c_str(), load_before,
-              j["load_average_1min"][1].get<double>(), lp_threads ? ", LP_NUM_THREADS=" : "", lp_threads ? lp_threads : "");
-  std::printf("  real-time factor   full loop %6.2f   render only %6.2f   physics only %7.1f   (full/render %.2f)\n",
-              full.rtf(tick_s), render.rtf(tick_s), physics.rtf(tick_s), j["full_over_render_only"].get<double>());
-  std::printf("  mean ms per tick   render %.3f   perception %.3f   behaviour+emotion %.4f   speech %.3f   firmware %.3f"
-              "   physics %.3f\n",
-              j["stage_ms"]["render"].get<double>(), j["stage_ms"]["perception"].get<double>(),
-              j["stage_ms"]["behavior_emotion"].get<double>(), j["stage_ms"]["speech"].get<double>(),
-              j["stage_ms"]["firmware"].get<double>(), j["stage_ms"]["physics"].get<double>());
-  std::printf("  median per tick    render %.3f   perception %.3f   behaviour+emotion %.4f   speech %.3f   firmware %.3f"
-              "   physics %.3f\n",
-              j["stage_ms_median"]["render"].get<double>(), j["stage_ms_median"]["perception"].get<double>(),
-              j["stage_ms_median"]["behavior_emotion"].get<double>(), j["stage_ms_median"]["speech"].get<double>(),
-              j["stage_ms_median"]["firmware"].get<double>(), j["stage_ms_median"]["physics"].get<double>());
-  std::printf("  beside Haar, same frames: perception (both eyes%s) %.3f ms   Haar (one eye) %.3f ms   (%.1fx)\n",
-              config.parallel_eyes ? ", two threads" : "", j["perception_ms_beside_haar"].get<double>(), j["haar_ms"].get<double>(),
-              j["perception_speedup_vs_haar"].get<double>());
-  std::printf("  peak memory %.0f MB\n", j["peak_rss_mb"].get<double>());
   return kExitOk;
 }
 }  // namespace

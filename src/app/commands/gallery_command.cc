@@ -74,11 +74,8 @@ std::array<int, 4> RegionBox(const mjModel* m, const mjData* d, int camera, cv::
   return {clamp(u0, image.width), clamp(v0, image.height), clamp(u1, image.width), clamp(v1, image.height)};
 }
 
-int Gallery(const GalleryArgs& a) {
-  RunConfig config = a.config.empty() ? DefaultRunConfig() : LoadRunConfig(a.config);
-  config.speech = false;
-  const BehaviorSystemConfig behaviors = LoadBehaviorSystemConfig(config.behavior_config);
-  // a scripted scene: no actors, one expression after the other
+// a scripted scene: no actors, one expression after the other
+Scenario GalleryScenario(const BehaviorSystemConfig& behaviors) {
   Scenario scenario;
   scenario.name = "gallery";
   scenario.file = "mexi gallery";
@@ -92,6 +89,28 @@ int Gallery(const GalleryArgs& a) {
     key.led_level = pose.led_level;
     scenario.servo_script.push_back(key);
   }
+  return scenario;
+}
+
+// the contact sheet: the expressions side by side, captioned, like the paper's Figure 1
+void WriteContactSheet(const std::vector<cv::Mat>& stills, const std::string& path) {
+  std::vector<cv::Mat> tiles;
+  for (std::size_t i = 0; i < stills.size(); ++i) {
+    cv::Mat tile;
+    cv::resize(stills[i], tile, {320, 240});
+    cv::putText(tile, kExpressions[i].emotion, {10, 228}, cv::FONT_HERSHEY_SIMPLEX, 0.8, {0, 0, 0}, 3, cv::LINE_AA);
+    cv::putText(tile, kExpressions[i].emotion, {10, 228}, cv::FONT_HERSHEY_SIMPLEX, 0.8, {255, 255, 255}, 1, cv::LINE_AA);
+    tiles.push_back(tile);
+  }
+  cv::Mat sheet;
+  cv::hconcat(tiles, sheet);
+  cv::imwrite(path, sheet);
+}
+
+int Gallery(const GalleryArgs& a) {
+  RunConfig config = a.config.empty() ? DefaultRunConfig() : LoadRunConfig(a.config);
+  config.speech = false;
+  const Scenario scenario = GalleryScenario(LoadBehaviorSystemConfig(config.behavior_config));
   fs::create_directories(a.out_dir);
   const fs::path out(a.out_dir);
   ClosedLoop loop(scenario, config, ServoBusOptions{}, ProjectRoot() + "/models/mexi.xml", ProjectRoot() + "/data",
@@ -126,18 +145,7 @@ int Gallery(const GalleryArgs& a) {
   // where the face's regions are: boxes [left, top, right, bottom] in pixels of each picture
   std::ofstream((out / "gallery.json").string())
       << nlohmann::json{{"view_px", {view.cols, view.rows}}, {"camera", "front"}, {"expressions", regions}}.dump(2) << "\n";
-  // the contact sheet: the expressions side by side, captioned, like the paper's Figure 1
-  std::vector<cv::Mat> tiles;
-  for (std::size_t i = 0; i < stills.size(); ++i) {
-    cv::Mat tile;
-    cv::resize(stills[i], tile, {320, 240});
-    cv::putText(tile, kExpressions[i].emotion, {10, 228}, cv::FONT_HERSHEY_SIMPLEX, 0.8, {0, 0, 0}, 3, cv::LINE_AA);
-    cv::putText(tile, kExpressions[i].emotion, {10, 228}, cv::FONT_HERSHEY_SIMPLEX, 0.8, {255, 255, 255}, 1, cv::LINE_AA);
-    tiles.push_back(tile);
-  }
-  cv::Mat sheet;
-  cv::hconcat(tiles, sheet);
-  cv::imwrite((out / "contact_sheet.png").string(), sheet);
+  WriteContactSheet(stills, (out / "contact_sheet.png").string());
   std::printf("gallery: %zu expressions, contact_sheet.png and gallery.mp4 in %s\n", stills.size(), a.out_dir.c_str());
   return kExitOk;
 }

@@ -28,7 +28,7 @@ int Run(RunArgs& a) {
   if (*a.seed_opt) a.options.seed = a.seed;
   a.options.progress = !a.quiet;
   // a real device lives in real time: the simulation must not run ahead of it, and it speaks
-  if (a.options.bus.backend == "serial") a.options.realtime = a.options.sound = true;
+  if (a.options.bus.backend == ServoBackend::kSerial) a.options.realtime = a.options.sound = true;
   const Scenario scenario = LoadScenario(a.scenario);
   RunConfig config = a.config.empty() ? DefaultRunConfig() : LoadRunConfig(a.config);
   if (a.no_speech) config.speech = false;
@@ -49,7 +49,7 @@ int Run(RunArgs& a) {
   }
   const double simulated_s = r.ticks / config.tick_rate_hz;
   std::printf("%s: %s, %d ticks, %.1f s simulated in %.1f s wall (%.1fx real time); outputs in %s\n",
-              scenario.name.c_str(), r.ended.c_str(), r.ticks, simulated_s, r.wall_s,
+              scenario.name.c_str(), r.ended().c_str(), r.ticks, simulated_s, r.wall_s,
               r.wall_s > 0 ? simulated_s / r.wall_s : 0.0, r.out_dir.c_str());
   // interrupted: the shell's convention, 128 + the signal
   if (r.stop_signal != 0) return 128 + r.stop_signal;
@@ -69,7 +69,9 @@ Command AddRunCommand(CLI::App& mexi) {
   run->add_option("--data", args->options.data_dir, "folder of the extracted photographs (default data/)");
   run->add_flag("--quiet", args->quiet, "no progress bar");
   run->add_flag("--no-speech", args->no_speech, "MEXI stays silent (no espeak-ng)");
-  run->add_option("--backend", args->options.bus.backend, "servo backend: sim (firmware emulated), serial, mock")
+  run->add_option_function<std::string>(
+        "--backend", [args](const std::string& name) { args->options.bus.backend = *ParseServoBackend(name); },
+        "servo backend: sim (firmware emulated), serial, mock")
       ->check(CLI::IsMember({"sim", "serial", "mock"}));
   run->add_option("--port", args->options.bus.port, "serial device, e.g. /dev/ttyACM0 or a pty from 'mexi firmware --pty'");
   run->add_option("--baud", args->options.bus.baud, "serial baud rate (also the emulated wire's)")

@@ -1,0 +1,109 @@
+#include "app/assembly.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "app/speech_director.h"
+#include "common/input_error.h"
+#include "hardware/sim_servo_bus.h"
+
+namespace mexi {
+
+namespace {
+
+std::unique_ptr<SceneWorld> BuildWorld(const RigSpec& spec) {
+  BuiltScene scene = BuildScene(*spec.scenario, {spec.model_path, spec.data_dir, spec.out_dir});
+  auto world = std::make_unique<MujocoWorld>(LoadModel(scene.xml_path));
+  const RenderSettings& r = spec.config.render;
+  const double fovy_deg = world->model()->cam_fovy[world->eye_camera_id(0)];
+  const CameraModel eye_camera{r.eye_width_px, r.eye_height_px, fovy_deg * std::numbers::pi / 180.0};
+  return std::make_unique<SceneWorld>(*spec.scenario, std::move(scene), std::move(world), eye_camera);
+}
+
+// the Action Control: the firmware behind an emulated wire driving the simulated servos, or a
+// bus (a real device, or a mirror) whose read-back they follow
+void BuildServoPlant(const RigSpec& spec, Rig* rig) {
+  MujocoWorld& world = rig->world->world();
+  if (spec.bus.backend == ServoBackend::kSim) {
+    auto sim = std::make_unique<SimServoBus>(rig->calibration, spec.bus);
+    SimServoBus& bus = *sim;
+    rig->bus = std::move(sim);
+    if (const BusStatus s = bus.Configure(); s != BusStatus::kOk) {
+      throw InputError("sim", 0, fmt::format("cannot configure the sim servo bus: {}", ToString(s)));
+    }
+    bus.Activate(0.0);
+    auto plant = std::make_unique<FirmwarePlant>(bus, rig->calibration, world);
+    rig->limit_check = &plant->limit_check();
+    rig->plant = std::move(plant);
+    return;
+  }
+  rig->bus = MakeServoBus(rig->calibration, spec.bus);
+  if (const BusStatus s = rig->bus->Configure(); s != BusStatus::kOk) {
+    const std::string name(ToString(spec.bus.backend));
+    throw InputError(spec.bus.backend == ServoBackend::kSerial ? spec.bus.port : name, 0,
+                     fmt::format("cannot configure the {} servo bus: {}", name, ToString(s)));
+  }
+  rig->bus->Activate(0.0);
+  const int steps_per_tick = static_cast<int>(std::lround(rig->tick_s() / world.timestep_s()));
+  const int frames_per_tick = static_cast<int>(std::lround(rig->tick_s() / spec.config.pwm_frame_s));
+  rig->plant = std::make_unique<ReadBackPlant>(*rig->bus, rig->calibration, world, steps_per_tick / frames_per_tick,
+                                              spec.wait_until);
+}
+
+}  // namespace
+
+HeadGeometry ResolveHeadGeometry(const MujocoWorld& world, const RenderSettings& render) {
+  HeadGeometry g;
+  g.eye = {render.eye_width_px, render.eye_height_px, world.model()->cam_fovy[world.eye_camera_id(0)]};
+  const HeadPose head = HeadPoseOf(world);
+  for (int side = 0; side < 2; ++side) {
+    const Eigen::Vector3d mic = head.ToHead(world.SitePosition(world.mic_site_id(side)));
+    (side == 0 ? g.left_mic_m : g.right_mic_m) = {mic.x(), mic.y(), mic.z()};
+  }
+  return g;
+}
+
+Rig::~Rig() = default;
+
+std::unique_ptr<Rig> AssembleRig(const RigSpec& spec) {
+  auto rig = std::make_unique<Rig>();
+  const RunConfig& config = spec.config;
+  rig->config = config;
+  rig->commands_from = spec.scenario->servo_script.empty() ? CommandsFrom::kModelTower : CommandsFrom::kServoScript;
+  rig->calibration = ServoCalibration::LoadFile(config.servo_config);
+  rig->world = BuildWorld(spec);
+  MujocoWorld& world = rig->world->world();
+  rig->renderer = std::make_unique<OffscreenRenderer>(world.model(), config.render,
+                                                      spec.make_gl ? spec.make_gl(world.model()) : nullptr);
+
+  // perception sees through the model's eye cameras and hears through its microphones
+  rig->head = ResolveHeadGeometry(world, config.render);
+  PerceptionConfig perception_config = LoadPerceptionConfig(config.perception_config);
+  perception_config.sound.left_mic_m = rig->head.left_mic_m;
+  perception_config.sound.right_mic_m = rig->head.right_mic_m;
+  rig->perception = std::make_unique<Perception>(perception_config, rig->head.eye,
+                                                 PerceptionExecution{config.parallel_eyes});
+
+  rig->tower = ModelTower::FromFiles(config.behavior_config, config.emotion_config);
+  // scripted runs show poses as scripted; the model tower's runs speak
+  if (rig->commands_from == CommandsFrom::kModelTower) {
+    if (config.speech) {
+      rig->speech = std::make_unique<SpeechDirector>(config.speech_config, spec.scenario->duration_s, *rig->tower);
+    }
+    rig->commands = std::make_unique<TowerCommands>(*rig->tower, rig->speech.get());
+  } else {
+    rig->commands = std::make_unique<ScriptCommands>(spec.scenario->servo_script, *rig->tower);
+  }
+
+  BuildServoPlant(spec, rig.get());
+  if (spec.camera.empty()) {
+    rig->eyes = std::make_unique<RenderedEyes>(world, *rig->renderer);
+  } else {
+    rig->eyes = std::make_unique<CameraEyes>(spec.camera, cv::Size(config.render.eye_width_px, config.render.eye_height_px));
+  }
+  return rig;
+}
+
+}  // namespace mexi
