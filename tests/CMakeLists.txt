@@ -1,5 +1,5 @@
 # tests mirror the source tree: tests/<component>/<file>_test.cc, one executable per component
-foreach(dir common scenario sim hardware perception behavior emotion speech viewer app firmware_sim integration fuzz soak)
+foreach(dir common scenario sim hardware perception behavior emotion speech viewer app firmware_sim integration cluster fuzz soak)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -1,25 +1,44 @@
 #!/usr/bin/env bash
-# Sets up a fresh Debian 12 machine for the MEXI twin (as root): installs the Debian packages,
-# extracts the face photographs from Debian's python3-skimage into data/, and builds.
-#   tools/setup.sh [BUILD_DIR]      (default: build)
+# Installs what the MEXI twin needs on a fresh Debian 12 machine (as root), in three layers, each
+# with the ones before it, and extracts the face photographs from Debian's python3-skimage into data/:
+#   tools/setup.sh run     what a run uses besides the libraries mexi links: ffmpeg (the video's
+#                          sound), the photographs
+#   tools/setup.sh build   + the compiler, CMake and every library mexi is built on (tools/demo.sh)
+#   tools/setup.sh test    + what the tests, benchmarks, fuzzers, the viewer's, browser's and
+#                          cluster's tests need (tools/test.sh, CI)
+# Building is the caller's: tools/demo.sh builds mexi alone, tools/test.sh everything.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-build_dir=${1:-build}
+layer=${1:-test}
 
-packages=(
-  cmake ninja-build pkg-config g++ git
-  libmujoco-dev libmujoco-samples libqhull-dev     # MuJoCo 2.2.2 (its CMake config needs qhull's headers)
-  libosmesa6-dev                                    # headless software OpenGL
-  libopencv-dev opencv-data                         # images, video, Haar cascades (the peer detector)
-  opencv-doc                                        # messi5.jpg: a real photo with a crowd (perception test)
-  libeigen3-dev libglfw3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
-  ffmpeg                                            # H.264 through OpenCV's FFmpeg backend, ffprobe
+run_packages=(
+  ffmpeg                                            # the video's sound muxed in, ffprobe
   python3-skimage python3-numpy python3-pil         # the astronaut photograph and the LFW face crops
-  libespeak-ng-dev libsndfile1-dev                  # speech synthesis, WAV files
-  xvfb xauth xdotool                                # the live viewer's tests (a virtual X display, keys)
-  clang libclang-rt-14-dev                          # libFuzzer targets, sanitizers
 )
+build_packages=(
+  cmake ninja-build pkg-config g++ git
+  libmujoco-dev libqhull-dev                        # MuJoCo 2.2.2 (its CMake config needs qhull's headers)
+  libosmesa6-dev                                    # headless software OpenGL
+  libopencv-dev                                     # images, video, the ratio template's integral images
+  libeigen3-dev libglfw3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
+  libespeak-ng-dev libsndfile1-dev                  # speech synthesis, WAV files
+)
+test_packages=(
+  libgtest-dev libgmock-dev libbenchmark-dev
+  libmujoco-samples                                 # mujoco-testspeed: the model loads in MuJoCo's own tools
+  opencv-data                                       # Haar cascades (the peer detector)
+  opencv-doc                                        # messi5.jpg: a real photo with a crowd (perception test)
+  xvfb xauth xdotool                                # the live viewer's tests (a virtual X display, keys)
+  clang libclang-rt-14-dev                          # libFuzzer targets
+  slurmctld slurmd slurm-client munge               # a single-node Slurm (the cluster test)
+)
+case "$layer" in
+  run) packages=("${run_packages[@]}") ;;
+  build) packages=("${run_packages[@]}" "${build_packages[@]}") ;;
+  test) packages=("${run_packages[@]}" "${build_packages[@]}" "${test_packages[@]}") ;;
+  *) echo "tools/setup.sh: unknown layer '$layer' (run, build or test)" >&2; exit 2 ;;
+esac
+
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -35,6 +54,3 @@ fi
 if [ ! -f data/faces/astronaut.png ] || [ ! -f data/lfw/face_099.png ]; then
   /usr/bin/python3 tools/extract_faces.py data
 fi
-
-cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-cmake --build "$build_dir" -j"$(nproc)"
