@@ -1,6 +1,6 @@
 mexi_add_test(app_test
   SOURCES trace_test.cc expectations_test.cc runner_test.cc cli_test.cc batch_test.cc wall_clock_pacer_test.cc
-          gallery_test.cc sound_test.cc
+          gallery_test.cc sound_test.cc report_test.cc
   DEPS mexi_app opencv_videoio nlohmann_json::nlohmann_json)
 add_dependencies(app_test mexi)
 
@@ -10,3 +10,9 @@ mexi_add_test(run_endings_test
   DEPS nlohmann_json::nlohmann_json opencv_videoio
   LABELS integration)
 add_dependencies(run_endings_test mexi)
+
+# the batch report rendered by headless Chromium from the file system, the JUnit file validated
+# (label browser; skipped, 77, where chromium or xmllint is not installed)
+add_test(NAME report.browser
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.sh $<TARGET_FILE:mexi> ${PROJECT_SOURCE_DIR})
+set_tests_properties(report.browser PROPERTIES LABELS browser TIMEOUT 300 SKIP_RETURN_CODE 77)

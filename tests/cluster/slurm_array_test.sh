@@ -14,7 +14,7 @@ mexi=$(realpath "$1")
 src=$(realpath "$2")
 
 # docs/batch.md prints tools/sweep.sbatch verbatim: the array tested here is the one users copy
-python3 - "$src" <<'PY' || { echo "FAIL: docs/batch.md does not print tools/sweep.sbatch as it is"; exit 1; }
+/usr/bin/python3 - "$src" <<'PY' || { echo "FAIL: docs/batch.md does not print tools/sweep.sbatch as it is"; exit 1; }
 import pathlib, sys
 src = pathlib.Path(sys.argv[1])
 doc = (src / "docs/batch.md").read_text()
@@ -124,7 +124,7 @@ done
 "$mexi" batch $scenarios --seeds 1 --jobs 2 --out out/one >out/one.txt 2>&1
 [ $? -eq 1 ] || fail "mexi batch on one machine: expected exit 1 (fails.yaml)"
 
-python3 - "$tmp/submit/out" <<'EOF' || fail "the array and the one-machine batch differ"
+/usr/bin/python3 - "$tmp/submit/out" <<'EOF' || fail "the array and the one-machine batch differ"
 import json, pathlib, sys
 out = pathlib.Path(sys.argv[1])
 def rows(paths):

@@ -12,6 +12,9 @@
 
 #include "app/batch.h"
 #include "app/commands/command.h"
+#include "app/html_report.h"
+#include "app/junit_xml.h"
+#include "common/whole_file.h"
 
 namespace mexi::cli {
 
@@ -23,8 +26,38 @@ struct BatchArgs {
   int jobs = 0;
   std::string shard = "0/1";
   std::string config;
+  std::string junit;  // JUnit XML file, or ""
   bool record = false;
 };
+
+// what each child left in its folder, for the HTML page and the JUnit file
+std::vector<RunReport> Reports(const std::vector<BatchResult>& results) {
+  std::vector<RunReport> reports;
+  for (const auto& r : results) {
+    RunReport report;
+    report.scenario = r.run.scenario_name;
+    report.file = r.run.scenario_file;
+    report.seed = r.run.seed;
+    report.out_dir = r.run.out_dir;
+    report.result = OutcomeText(r);
+    report.ok = r.outcome == RunOutcome::kOk;
+    report.wall_s = r.wall_s;
+    if (r.has_summary) ReadSummary(report);
+    if (report.message.empty() && !report.verdict) report.message = LastLines(report.out_dir / "run.log", 8);
+    reports.push_back(std::move(report));
+  }
+  return reports;
+}
+
+// index.html (index_shard<I>of<N>.html in a job array's shared folder), and the JUnit file
+void WriteReports(const BatchArgs& a, const std::vector<BatchResult>& results, double wall_s) {
+  const std::vector<RunReport> reports = Reports(results);
+  const std::string page = a.plan.shard.count == 1
+                               ? std::string("index.html")
+                               : fmt::format("index_shard{}of{}.html", a.plan.shard.index, a.plan.shard.count);
+  WriteWholeFile(std::filesystem::path(a.plan.out_dir) / page, BatchHtml(reports, a.plan.out_dir, wall_s));
+  if (!a.junit.empty()) WriteWholeFile(a.junit, JUnitXml(reports));
+}
 
 void WriteBatchJson(const BatchArgs& a, const std::vector<BatchResult>& results, double wall_s) {
   nlohmann::json j;
@@ -75,6 +108,7 @@ int Batch(BatchArgs& a) {
   std::error_code ec;
   std::filesystem::create_directories(a.plan.out_dir, ec);
   WriteBatchJson(a, results, wall_s);
+  WriteReports(a, results, wall_s);
   return BatchExitCode(results);
 }
 }  // namespace
@@ -91,6 +125,7 @@ Command AddBatchCommand(CLI::App& mexi) {
   batch->add_option("--out", args->plan.out_dir, "output folder; run k goes to DIR/<scenario>_s<seed> (default out/batch)");
   batch->add_option("--config", args->config, "run settings passed to every run (YAML)");
   batch->add_flag("--record", args->record, "every run also writes video.mp4");
+  batch->add_option("--junit", args->junit, "also write every run's result as JUnit XML (a suite per run)");
   return {batch, [args] { return Batch(*args); }};
 }
 

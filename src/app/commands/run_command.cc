@@ -1,12 +1,16 @@
 // mexi run SCENARIO [--out DIR] [--record] [--seed N] [--config FILE] [--backend ...] [--viewer]
 
 #include <cstdlib>
+#include <filesystem>
 #include <memory>
 
 #include "app/commands/command.h"
+#include "app/html_report.h"
+#include "app/junit_xml.h"
 #include "app/run_config.h"
 #include "app/runner.h"
 #include "common/input_error.h"
+#include "common/whole_file.h"
 #include "scenario/scenario.h"
 
 namespace mexi::cli {
@@ -16,6 +20,7 @@ struct RunArgs {
   std::string scenario, config;
   RunOptions options;
   std::uint64_t seed = 0;
+  std::string junit;  // JUnit XML file, or ""
   bool quiet = false;
   bool no_speech = false;
   bool viewer = false;
@@ -24,7 +29,40 @@ struct RunArgs {
   CLI::Option* seed_opt = nullptr;
 };
 
+// report.html in the run's folder, and the JUnit file when asked for
+void WriteReports(const RunArgs& a, const Scenario& scenario, const RunResult& r) {
+  RunReport report;
+  report.scenario = scenario.name;
+  report.file = a.scenario;
+  report.out_dir = r.out_dir;
+  report.wall_s = r.wall_s;
+  report.ok = r.passed && r.stop_signal == 0;
+  report.result = r.stop_signal != 0 ? r.ended : (r.passed ? "ok" : "FAIL");
+  ReadSummary(report);
+  WriteWholeFile(report.out_dir / "report.html", RunHtml(report));
+  if (!a.junit.empty()) WriteWholeFile(a.junit, JUnitXml({report}));
+}
+
+int RunAndReport(RunArgs& a);
+
 int Run(RunArgs& a) {
+  try {
+    return RunAndReport(a);
+  } catch (const InputError& e) {
+    // the CI system still gets its case: an error, with the message the terminal shows
+    if (!a.junit.empty()) {
+      RunReport report;
+      report.scenario = std::filesystem::path(a.scenario).stem().string();
+      report.file = a.scenario;
+      report.result = "bad input";
+      report.message = e.what();
+      WriteWholeFile(a.junit, JUnitXml({report}));
+    }
+    throw;
+  }
+}
+
+int RunAndReport(RunArgs& a) {
   if (*a.seed_opt) a.options.seed = a.seed;
   a.options.progress = !a.quiet;
   // a real device lives in real time: the simulation must not run ahead of it, and it speaks
@@ -51,6 +89,7 @@ int Run(RunArgs& a) {
   std::printf("%s: %s, %d ticks, %.1f s simulated in %.1f s wall (%.1fx real time); outputs in %s\n",
               scenario.name.c_str(), r.ended.c_str(), r.ticks, simulated_s, r.wall_s,
               r.wall_s > 0 ? simulated_s / r.wall_s : 0.0, r.out_dir.c_str());
+  WriteReports(a, scenario, r);
   // interrupted: the shell's convention, 128 + the signal
   if (r.stop_signal != 0) return 128 + r.stop_signal;
   return r.passed ? kExitOk : kExitFailed;
@@ -68,6 +107,7 @@ Command AddRunCommand(CLI::App& mexi) {
   run->add_option("--model", args->options.model_path, "head model (default models/mexi.xml)");
   run->add_option("--data", args->options.data_dir, "folder of the extracted photographs (default data/)");
   run->add_flag("--quiet", args->quiet, "no progress bar");
+  run->add_option("--junit", args->junit, "also write the result as JUnit XML (one case per expectation and check)");
   run->add_flag("--no-speech", args->no_speech, "MEXI stays silent (no espeak-ng)");
   run->add_option("--backend", args->options.bus.backend, "servo backend: sim (firmware emulated), serial, mock")
       ->check(CLI::IsMember({"sim", "serial", "mock"}));
