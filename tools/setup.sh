@@ -31,6 +31,7 @@ test_packages=(
   xvfb xauth xdotool                                # the live viewer's tests (a virtual X display, keys)
   clang libclang-rt-14-dev                          # libFuzzer targets
   slurmctld slurmd slurm-client munge               # a single-node Slurm (the cluster test)
+  chromium libxml2-utils                            # the HTML report in a real browser, xmllint for JUnit
 )
 case "$layer" in
   run) packages=("${run_packages[@]}") ;;
