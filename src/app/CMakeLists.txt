@@ -5,6 +5,8 @@ mexi_add_library(mexi_app
     # the observers of a run and its end
     live_view.cc plot.cc run_monitors.cc run_summary.cc run_video.cc state_panel.cc trace.cc trace_recorder.cc
     video_recorder.cc expectations.cc
+    # the reports read back from a run's folder: JUnit XML, HTML
+    run_report.cc junit_xml.cc html_report.cc
     # the rest
     batch.cc perception_eval.cc run_config.cc runner.cc speech_director.cc stop_signals.cc wall_clock_pacer.cc
   DEPS mexi_common mexi_scenario mexi_sim mexi_perception mexi_behavior mexi_emotion mexi_hardware mexi_speech mexi_viewer
