@@ -10,4 +10,5 @@ mexi_add_library(mexi_behavior
     behaviors/look_around.cc
     behaviors/tracking_behavior.cc
     behaviors/turn_to_sound.cc
+    vote_channel.cc
   DEPS mexi_common yaml-cpp fmt::fmt spdlog::spdlog)

@@ -7,9 +7,6 @@
 namespace mexi {
 
 namespace {
-// a cumulative sum "reaches" half the total up to rounding of the running sum
-constexpr double kHalfTolerance = 1e-12;
-
 // median of a small array, sorted in place by insertion (n <= kServoCount)
 double SmallMedian(std::array<double, kServoCount>* values, std::size_t n) {
   auto& v = *values;
@@ -35,7 +32,8 @@ MotorAccumulator::MotorAccumulator(std::size_t behavior_count)
       weight_(behavior_count * kServoCount, 0.0),
       rejected_(behavior_count, 0),
       rejected_last_(behavior_count, 0),
-      first_rejection_(behavior_count) {
+      first_rejection_(behavior_count),
+      channel_votes_(behavior_count) {
   order_.reserve(behavior_count);
   top_.fill(-1);
 }
@@ -124,70 +122,25 @@ void MotorAccumulator::Accumulate(std::span<const BehaviorOutput> outputs,
   if (led_top >= 0) commands_.led_level = outputs[static_cast<std::size_t>(led_top)].led_level;
 }
 
+// the rule of one channel (vote_channel.h) on servo s
 void MotorAccumulator::AccumulateServo(std::size_t s, std::span<const BehaviorOutput> outputs) {
-  double* row = &servo_influence_[s * behavior_count_];
   const double* weight = &weight_[s * behavior_count_];
-  std::fill(row, row + behavior_count_, 0.0);
-  // only read where weight > 0, so finite
-  const auto nominal = [&](std::size_t b) {
-    return std::clamp(outputs[b].servo[s].nominal_rad, -kMaxNominalRad, kMaxNominalRad);
-  };
-  const auto velocity = [&](std::size_t b) {
-    return std::clamp(outputs[b].servo[s].velocity_rad_s, 0.0, kMaxVelocityRadS);
-  };
-
-  // rank: strict '>' keeps the first listed on ties
-  int top = -1;
-  double best = 0.0;
   for (std::size_t b = 0; b < behavior_count_; ++b) {
-    if (weight[b] > best) {
-      best = weight[b];
-      top = static_cast<int>(b);
-    }
+    const ServoVote& sv = outputs[b].servo[s];
+    ChannelVote& v = channel_votes_[b];
+    v.weight = weight[b];
+    v.mode = sv.mode;
+    // only read where weight > 0, so finite
+    v.value = weight[b] > 0.0 ? std::clamp(sv.nominal_rad, -kMaxNominalRad, kMaxNominalRad) : 0.0;
+    v.velocity = weight[b] > 0.0 ? std::clamp(sv.velocity_rad_s, 0.0, kMaxVelocityRadS) : 0.0;
   }
-  top_[s] = top;
-  if (top < 0) return;  // hold the last nominal value and velocity
-
-  const auto top_b = static_cast<std::size_t>(top);
-  if (outputs[top_b].servo[s].mode == VoteMode::kCompetitive) {
-    commands_.target_rad[s] = nominal(top_b);
-    commands_.velocity_rad_s[s] = velocity(top_b);
-    row[top_b] = 1.0;
-    return;
-  }
-
-  // cooperative: weighted median over the cooperative votes with w > 0
-  order_.clear();
-  double total = 0.0;
-  double velocity_sum = 0.0;
-  for (std::size_t b = 0; b < behavior_count_; ++b) {
-    // a mode that is neither counts as cooperative, so the top is always among these
-    if (outputs[b].servo[s].mode == VoteMode::kCompetitive || !(weight[b] > 0.0)) continue;
-    order_.push_back(b);  // capacity reserved: no allocation
-    total += weight[b];
-    velocity_sum += weight[b] * velocity(b);
-  }
-  // stable insertion sort by value keeps listing order among equal values
-  for (std::size_t i = 1; i < order_.size(); ++i) {
-    const std::size_t x = order_[i];
-    const double xv = nominal(x);
-    std::size_t j = i;
-    for (; j > 0 && nominal(order_[j - 1]) > xv; --j) order_[j] = order_[j - 1];
-    order_[j] = x;
-  }
-  const double half = 0.5 * total * (1.0 - kHalfTolerance);
-  double cumulative = 0.0;
-  double median = nominal(order_.back());
-  for (std::size_t b : order_) {
-    cumulative += weight[b];
-    if (cumulative >= half) {
-      median = nominal(b);
-      break;
-    }
-  }
-  commands_.target_rad[s] = median;
-  commands_.velocity_rad_s[s] = std::clamp(velocity_sum / total, 0.0, kMaxVelocityRadS);  // rounding
-  for (std::size_t b : order_) row[b] = weight[b] / total;
+  const ChannelResult hold{commands_.target_rad[s], commands_.velocity_rad_s[s], -1};
+  const ChannelResult r = AccumulateChannel(
+      channel_votes_, CooperativeMerge::kWeightedMedian, hold,
+      std::span<double>(servo_influence_).subspan(s * behavior_count_, behavior_count_), &order_);
+  top_[s] = r.top;
+  commands_.target_rad[s] = r.value;
+  commands_.velocity_rad_s[s] = std::clamp(r.velocity, 0.0, kMaxVelocityRadS);  // rounding
 }
 
 }  // namespace mexi

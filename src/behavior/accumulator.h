@@ -10,11 +10,12 @@
 #include <vector>
 
 #include "behavior/behavior.h"
+#include "behavior/vote_channel.h"
 #include "common/servo_types.h"
 
 namespace mexi {
 
-/// Per servo s:
+/// Per servo s, the rule of AccumulateChannel (vote_channel.h) with the weighted median:
 ///  - w[s,b] = g[b] * v[s,b]; behaviours ranked by w (ties: the one listed first wins);
 ///  - top competitive (and w > 0): r[s] = c[s,top], i[s,top] = 1, all other i = 0;
 ///  - else r[s] = lower weighted median of the cooperative nominal values with w > 0
@@ -102,6 +103,7 @@ class MotorAccumulator {
   std::vector<std::uint32_t> rejected_last_;
   std::vector<Rejection> first_rejection_;
   std::uint64_t rejected_total_ = 0;
+  std::vector<ChannelVote> channel_votes_;  // scratch: one servo's votes
 };
 
 }  // namespace mexi

@@ -105,11 +105,143 @@ EmotionEngine::EmotionEngine(EmotionParams params, std::vector<BehaviorInfo> beh
   for (const auto& d : params_.drives) signal_names_.push_back("drive." + d.name);
   signal_names_.push_back("drive." + params_.exploration.name);
 
-  rate_.resize(params_.emotions.size() + params_.drives.size());
-  set_.resize(params_.emotions.size());
+  for (std::size_t b = 0; b < behaviors_.size(); ++b) {
+    if (!owner[b].empty()) configured_.push_back(b);
+  }
+  stimulus_active_.resize(params_.stimuli.size());
+  stimulus_started_.resize(params_.stimuli.size());
   started_.resize(behaviors_.size());
   prev_dominates_.resize(behaviors_.size());
+  BuildComponents();
   Reset();
+}
+
+EngineComponent::EngineComponent(std::string name_in, std::vector<std::string> channels,
+                                 std::vector<ComponentBehavior> behaviors_in, CooperativeMerge merge)
+    : name(std::move(name_in)),
+      channel_names(std::move(channels)),
+      behaviors(std::move(behaviors_in)),
+      accumulator(channel_names.size(), behaviors.size(), merge) {
+  for (const auto& b : behaviors) gains.push_back(b.gain);
+}
+
+int EngineComponent::Find(std::string_view behavior) const {
+  for (std::size_t b = 0; b < behaviors.size(); ++b) {
+    if (behaviors[b].name == behavior) return static_cast<int>(b);
+  }
+  return -1;
+}
+
+namespace {
+// the strongest percept of the stimulus' type is there (min_strength, max_distance_m)
+bool Present(const EmotionParams::Stimulus& s, const PerceptFrame& percepts) {
+  const Percept* p = percepts.Strongest(s.percept);
+  bool present = p != nullptr && p->strength >= s.min_strength && p->strength > 0.0;
+  if (present && std::isfinite(s.max_distance_m)) {
+    present = !std::isnan(p->distance_m) && p->distance_m <= s.max_distance_m;
+  }
+  return present;
+}
+
+std::string StimulusName(const EmotionParams::Stimulus& s, std::size_t k) {
+  using K = EmotionParams::StimulusKind;
+  const char* on = "percept";
+  switch (s.kind) {
+    case K::kPercept: on = "percept"; break;
+    case K::kPerceptAbsent: on = "percept_absent"; break;
+    case K::kDominanceStart: on = "dominance_start"; break;
+    case K::kDriveAbove: on = "drive_above"; break;
+    case K::kDriveBelow: on = "drive_below"; break;
+  }
+  return fmt::format("stimulus{}.{}.{}", k, s.emotion, on);
+}
+}  // namespace
+
+// builds the behaviours of the four components from the config entries (see the header)
+void EmotionEngine::BuildComponents() {
+  using R = ComponentRule;
+  const std::size_t n_emotions = params_.emotions.size();
+  const std::size_t n_drives = params_.drives.size();
+  // excitation and evaluation share the channels: emotions, then drives
+  std::vector<std::string> channels;
+  for (const auto& e : params_.emotions) channels.push_back(e.name);
+  for (const auto& d : params_.drives) channels.push_back(d.name);
+
+  std::vector<ComponentBehavior> excite;
+  for (std::size_t d = 0; d < n_drives; ++d) {
+    excite.push_back({"excite." + params_.drives[d].name, R::kDriveExcitation, n_emotions + d, d});
+  }
+  for (std::size_t e = 0; e < n_emotions; ++e) {
+    excite.push_back({"base_decay." + params_.emotions[e].name, R::kEmotionBaseDecay, e, e});
+    excite.push_back({"decay." + params_.emotions[e].name, R::kEmotionDecay, e, e});
+  }
+  excitation_ = std::make_unique<EngineComponent>("excitation", channels, std::move(excite),
+                                                  CooperativeMerge::kWeightedSum);
+
+  // set stimuli first: on a tie of weights the one listed first wins, so a set beats the hold
+  std::vector<ComponentBehavior> eval;
+  for (std::size_t k = 0; k < params_.stimuli.size(); ++k) {
+    const auto& s = params_.stimuli[k];
+    if (s.enabled && !std::isnan(s.set_to)) {
+      // gain 1: a set must outrank the hold (weight 1) to win
+      eval.push_back({StimulusName(s, k), R::kStimulusSet, stimuli_[k].emotion, k, 1.0});
+    }
+  }
+  for (std::size_t c = 0; c < channels.size(); ++c) {
+    eval.push_back({"hold." + channels[c], R::kHold, c, c});
+    eval.push_back({"excitation." + channels[c], R::kExcite, c, c});
+  }
+  for (std::size_t d = 0; d < n_drives; ++d) {
+    eval.push_back({"satisfy." + params_.drives[d].name, R::kSatisfy, n_emotions + d, d});
+  }
+  for (std::size_t k = 0; k < params_.stimuli.size(); ++k) {
+    const auto& s = params_.stimuli[k];
+    if (s.enabled && std::isnan(s.set_to)) {
+      eval.push_back({StimulusName(s, k), R::kStimulusRate, stimuli_[k].emotion, k, s.gain});
+    }
+  }
+  for (std::size_t k = 0; k < links_.size(); ++k) {
+    const auto& l = params_.interdependencies[k];
+    eval.push_back({"link." + l.from + "." + l.to, R::kInterdependency, links_[k].second, k});
+  }
+  evaluation_ = std::make_unique<EngineComponent>("evaluation", channels, std::move(eval),
+                                                  CooperativeMerge::kWeightedSum);
+
+  std::vector<ComponentBehavior> claims;
+  for (std::size_t d = 0; d < n_drives; ++d) {
+    claims.push_back({"claim." + params_.drives[d].name, R::kDriveClaim, 0, d});
+  }
+  conflict_ = std::make_unique<EngineComponent>("conflict", std::vector<std::string>{"drive"},
+                                                std::move(claims), CooperativeMerge::kWeightedMedian);
+
+  // configuration: one channel per managed Behavior System gain
+  std::vector<std::string> gain_channels;
+  const auto channel_of = [&](std::size_t b) {
+    return static_cast<std::size_t>(std::find(configured_.begin(), configured_.end(), b) -
+                                    configured_.begin());
+  };
+  for (std::size_t b : configured_) gain_channels.push_back("gain." + behaviors_[b].name);
+  std::vector<ComponentBehavior> conf;
+  for (std::size_t e = 0; e < n_emotions; ++e) {
+    for (std::size_t b : emotion_behaviors_[e]) {
+      const std::string& who = params_.emotions[e].name + "." + behaviors_[b].name;
+      conf.push_back({"shows." + who, R::kEmotionShows, channel_of(b), e});
+      conf.push_back({"fades." + who, R::kEmotionFades, channel_of(b), e});
+    }
+  }
+  for (std::size_t d = 0; d < n_drives; ++d) {
+    for (std::size_t b : drive_behaviors_[d]) {
+      const std::string& who = params_.drives[d].name + "." + behaviors_[b].name;
+      conf.push_back({"raises." + who, R::kDriveRaises, channel_of(b), d});
+      conf.push_back({"lowers." + who, R::kDriveLowers, channel_of(b), d});
+    }
+  }
+  for (std::size_t b : exploration_behaviors_) {
+    conf.push_back({"holds." + params_.exploration.name + "." + behaviors_[b].name,
+                    R::kExplorationHolds, channel_of(b), 0});
+  }
+  configuration_ = std::make_unique<EngineComponent>("configuration", std::move(gain_channels),
+                                                     std::move(conf), CooperativeMerge::kWeightedMedian);
 }
 
 void EmotionEngine::Reset() {
@@ -126,6 +258,8 @@ void EmotionEngine::Reset() {
   state_.last_dominated_s.assign(behaviors_.size(), std::numeric_limits<double>::quiet_NaN());
   state_.dominance_gap_s.assign(behaviors_.size(), std::numeric_limits<double>::infinity());
   prev_dominates_.assign(behaviors_.size(), false);
+  std::fill(stimulus_active_.begin(), stimulus_active_.end(), false);
+  std::fill(stimulus_started_.begin(), stimulus_started_.end(), false);
 }
 
 double EmotionEngine::Strength(std::string_view name) const {
@@ -151,31 +285,22 @@ bool EmotionEngine::Condition(std::size_t k, const PerceptFrame& percepts) const
   const EmotionParams::Stimulus& s = params_.stimuli[k];
   switch (s.kind) {
     case K::kPercept:
-    case K::kPerceptAbsent: {
-      const Percept* p = percepts.Strongest(s.percept);
-      bool present = p != nullptr && p->strength >= s.min_strength && p->strength > 0.0;
-      if (present && std::isfinite(s.max_distance_m)) {
-        present = !std::isnan(p->distance_m) && p->distance_m <= s.max_distance_m;
-      }
-      return s.kind == K::kPercept ? present : !present;
-    }
+      return Present(s, percepts);
+    case K::kPerceptAbsent:
+      return !Present(s, percepts);
     case K::kDominanceStart:
       return started_[stimuli_[k].target] &&
              state_.dominance_gap_s[stimuli_[k].target] >= s.rearm_s - kEps;
     case K::kDriveAbove:
-      return state_.drive[stimuli_[k].target] >= s.level - kEps;
+      return state_.drive[stimuli_[k].target] >= s.level - kEps && (!s.with_percept || Present(s, percepts));
     case K::kDriveBelow:
-      return state_.drive[stimuli_[k].target] <= s.level + kEps;
+      return state_.drive[stimuli_[k].target] <= s.level + kEps && (!s.with_percept || Present(s, percepts));
   }
   return false;
 }
 
-void EmotionEngine::Update(double t_s, double dt_s, const PerceptFrame& percepts,
-                           const BehaviorFeedback& feedback, std::span<double> gains) {
-  const std::size_t n_emotions = params_.emotions.size();
-  const std::size_t n_drives = params_.drives.size();
-
-  // 1. evaluation: dominance from the influence vector
+// the input of Evaluation: which behaviours dominate the actions performed (paper §5.2)
+void EmotionEngine::EvaluateDominance(double t_s, const BehaviorFeedback& feedback) {
   for (std::size_t b = 0; b < behaviors_.size(); ++b) {
     const double threshold = behaviors_[b].mode == VoteMode::kCompetitive
                                  ? params_.dominance.competitive_influence
@@ -193,117 +318,219 @@ void EmotionEngine::Update(double t_s, double dt_s, const PerceptFrame& percepts
     prev_dominates_[b] = dominates;
   }
   bool any_satisfied = false;
-  for (std::size_t d = 0; d < n_drives; ++d) {
+  for (std::size_t d = 0; d < params_.drives.size(); ++d) {
     bool satisfied = false;
     for (std::size_t b : drive_behaviors_[d]) satisfied = satisfied || state_.dominates[b];
     state_.drive_satisfied[d] = satisfied;
     any_satisfied = any_satisfied || satisfied;
   }
-  for (std::size_t e = 0; e < n_emotions; ++e) {
+  for (std::size_t e = 0; e < params_.emotions.size(); ++e) {
     for (std::size_t b : emotion_behaviors_[e]) {
       if (state_.dominates[b]) state_.decay_on[e] = true;
     }
   }
   state_.exploration = any_satisfied ? 0.0 : 1.0;
+}
 
-  // 2. excitation: rates (summed) and set events (the largest wins)
-  double* emotion_rate = rate_.data();
-  double* drive_rate = rate_.data() + n_emotions;
-  std::fill(set_.begin(), set_.end(), -1.0);
-  for (std::size_t d = 0; d < n_drives; ++d) {
-    const auto& dp = params_.drives[d];
-    drive_rate[d] = dp.excitation_per_s - (state_.drive_satisfied[d] ? dp.satisfaction_per_s : 0.0);
-  }
-  for (std::size_t e = 0; e < n_emotions; ++e) {
-    const auto& ep = params_.emotions[e];
-    emotion_rate[e] = -ep.base_decay_per_s - (state_.decay_on[e] ? ep.decay_per_s : 0.0);
-  }
-  // links read the start-of-tick strengths
-  for (std::size_t k = 0; k < links_.size(); ++k) {
-    emotion_rate[links_[k].second] +=
-        params_.interdependencies[k].rate_per_s * state_.emotion[links_[k].first];
-  }
-  for (std::size_t k = 0; k < stimuli_.size(); ++k) {
+// which stimuli hold (and have held for after_s), and which started to this tick
+void EmotionEngine::UpdateStimuli(double t_s, double dt_s, const PerceptFrame& percepts) {
+  for (std::size_t k = 0; k < params_.stimuli.size(); ++k) {
     const auto& s = params_.stimuli[k];
     double& since = state_.condition_since_s[k];
-    const bool holds = Condition(k, percepts);
+    const bool holds = s.enabled && Condition(k, percepts);
     const bool was_active = !std::isnan(since) && t_s - dt_s - since >= s.after_s - kEps;
+    stimulus_active_[k] = false;
+    stimulus_started_[k] = false;
     if (!holds) {
       since = std::numeric_limits<double>::quiet_NaN();
       continue;
     }
     if (std::isnan(since)) since = t_s;
-    const bool active = t_s - since >= s.after_s - kEps;
-    if (!active) continue;
-    if (std::isnan(s.set_to)) {
-      emotion_rate[stimuli_[k].emotion] += s.rate_per_s;
-    } else if (!was_active) {
-      set_[stimuli_[k].emotion] = std::max(set_[stimuli_[k].emotion], s.set_to);
-    }
+    stimulus_active_[k] = t_s - since >= s.after_s - kEps;
+    stimulus_started_[k] = stimulus_active_[k] && !was_active;
   }
+}
 
-  // 3. integration
-  for (std::size_t d = 0; d < n_drives; ++d) {
-    state_.drive[d] = std::clamp(state_.drive[d] + drive_rate[d] * dt_s, -1.0, 1.0);
-  }
-  for (std::size_t e = 0; e < n_emotions; ++e) {
-    double& x = state_.emotion[e];
-    x = std::clamp(x + emotion_rate[e] * dt_s, 0.0, 1.0);
-    if (set_[e] >= 0.0) {
-      // a new episode: decay waits until its behaviour dominates again
-      x = set_[e];
-      state_.decay_on[e] = false;
+void EmotionEngine::RunExcitation() {
+  using R = ComponentRule;
+  EngineComponent& c = *excitation_;
+  c.accumulator.ClearVotes();
+  for (std::size_t b = 0; b < c.behaviors.size(); ++b) {
+    const ComponentBehavior& cb = c.behaviors[b];
+    switch (cb.rule) {
+      case R::kDriveExcitation:
+        c.accumulator.Vote(cb.channel, b, params_.drives[cb.source].excitation_per_s, 1.0);
+        break;
+      case R::kEmotionBaseDecay:
+        c.accumulator.Vote(cb.channel, b, -params_.emotions[cb.source].base_decay_per_s, 1.0);
+        break;
+      case R::kEmotionDecay:
+        c.accumulator.Vote(cb.channel, b, -params_.emotions[cb.source].decay_per_s,
+                           state_.decay_on[cb.source] ? 1.0 : 0.0);
+        break;
+      default:
+        break;
     }
-    if (x <= 0.0) state_.decay_on[e] = false;
   }
+  // a channel nobody votes on has no rate
+  for (std::size_t ch = 0; ch < c.channel_names.size(); ++ch) c.accumulator.SetHold(ch, 0.0);
+  c.accumulator.Accumulate(c.gains);
+}
 
-  // 4. configuration: emotions set their behaviours' gains
-  for (std::size_t e = 0; e < n_emotions; ++e) {
-    const auto& ep = params_.emotions[e];
-    const bool shown = state_.emotion[e] >= ep.threshold - kEps;
-    for (std::size_t b : emotion_behaviors_[e]) {
-      gains[b] = shown ? ep.gain_on : std::max(0.0, gains[b] - ep.gain_fall_per_s * dt_s);
+void EmotionEngine::RunEvaluation(double dt_s) {
+  using R = ComponentRule;
+  const std::size_t n_emotions = params_.emotions.size();
+  const auto strength = [&](std::size_t ch) {
+    return ch < n_emotions ? state_.emotion[ch] : state_.drive[ch - n_emotions];
+  };
+  EngineComponent& c = *evaluation_;
+  c.accumulator.ClearVotes();
+  for (std::size_t b = 0; b < c.behaviors.size(); ++b) {
+    const ComponentBehavior& cb = c.behaviors[b];
+    switch (cb.rule) {
+      case R::kStimulusSet:
+        c.accumulator.Vote(cb.channel, b, params_.stimuli[cb.source].set_to,
+                           stimulus_started_[cb.source] ? 1.0 : 0.0, VoteMode::kCompetitive);
+        break;
+      case R::kHold:
+        c.accumulator.Vote(cb.channel, b, strength(cb.channel), 1.0);
+        break;
+      case R::kExcite:
+        c.accumulator.Vote(cb.channel, b, excitation_->accumulator.value(cb.channel) * dt_s, 1.0);
+        break;
+      case R::kSatisfy:
+        c.accumulator.Vote(cb.channel, b, -params_.drives[cb.source].satisfaction_per_s * dt_s,
+                           state_.drive_satisfied[cb.source] ? 1.0 : 0.0);
+        break;
+      case R::kStimulusRate:
+        c.accumulator.Vote(cb.channel, b, params_.stimuli[cb.source].rate_per_s * dt_s,
+                           stimulus_active_[cb.source] ? 1.0 : 0.0);
+        break;
+      case R::kInterdependency:
+        // links read the start-of-tick strengths
+        c.accumulator.Vote(cb.channel, b, params_.interdependencies[cb.source].rate_per_s * dt_s,
+                           state_.emotion[links_[cb.source].first]);
+        break;
+      default:
+        break;
     }
   }
-  // drives: at/above upper rise, at/below lower fall; among the drives that want to rise
-  // and have something to act on (a satisfying behaviour votes), only the one with the
-  // best priority rises, the others yield (fall)
-  int best_priority = std::numeric_limits<int>::max();
-  const auto needy = [&](std::size_t d) {
-    const auto& dp = params_.drives[d];
-    const double x = state_.drive[d];
-    return x >= dp.upper_threshold - kEps && !(x <= dp.lower_threshold + kEps);
-  };
-  const auto sated = [&](std::size_t d) {
-    const auto& dp = params_.drives[d];
-    const double x = state_.drive[d];
-    return x <= dp.lower_threshold + kEps && !(x >= dp.upper_threshold - kEps);
-  };
-  const auto actionable = [&](std::size_t d) {
-    for (std::size_t b : drive_behaviors_[d]) {
-      if (b < feedback.max_vote.size() && feedback.max_vote[b] > 0.0) return true;
+  c.accumulator.Accumulate(c.gains);
+  for (std::size_t ch = 0; ch < c.channel_names.size(); ++ch) {
+    const int top = c.accumulator.top(ch);
+    if (ch >= n_emotions) {
+      state_.drive[ch - n_emotions] = std::clamp(c.accumulator.value(ch), -1.0, 1.0);
+      continue;
     }
-    return false;
-  };
-  for (std::size_t d = 0; d < n_drives; ++d) {
-    if (needy(d) && actionable(d)) best_priority = std::min(best_priority, params_.drives[d].priority);
+    double& x = state_.emotion[ch];
+    x = std::clamp(c.accumulator.value(ch), 0.0, 1.0);
+    // a set stimulus won: a new episode, decay waits until its behaviour dominates again
+    if (top >= 0 && c.behaviors[static_cast<std::size_t>(top)].rule == R::kStimulusSet) {
+      state_.decay_on[ch] = false;
+    }
+    if (x <= 0.0) state_.decay_on[ch] = false;
   }
-  for (std::size_t d = 0; d < n_drives; ++d) {
-    const auto& dp = params_.drives[d];
-    GainTrend trend = GainTrend::kHolding;
-    if (needy(d)) {
-      const bool yields = actionable(d) && dp.priority != best_priority;
-      trend = yields ? GainTrend::kFalling : GainTrend::kRising;
-    } else if (sated(d)) {
-      trend = GainTrend::kFalling;
+}
+
+// needy: at/above upper (and not at/below lower); sated: the reverse
+GainTrend EmotionEngine::TrendOf(std::size_t d, int winner, const BehaviorFeedback& feedback) const {
+  const auto& dp = params_.drives[d];
+  const double x = state_.drive[d];
+  const bool above = x >= dp.upper_threshold - kEps;
+  const bool below = x <= dp.lower_threshold + kEps;
+  bool actionable = false;
+  for (std::size_t b : drive_behaviors_[d]) {
+    actionable = actionable || (b < feedback.max_vote.size() && feedback.max_vote[b] > 0.0);
+  }
+  if (above && !below) {
+    // a needy drive that lost the conflict yields: its gains fall
+    const bool yields = actionable && winner >= 0 && static_cast<std::size_t>(winner) != d;
+    return yields ? GainTrend::kFalling : GainTrend::kRising;
+  }
+  if (below && !above) return GainTrend::kFalling;
+  return GainTrend::kHolding;
+}
+
+void EmotionEngine::RunConflictAndConfiguration(double dt_s, const BehaviorFeedback& feedback,
+                                                std::span<double> gains) {
+  using R = ComponentRule;
+  // conflict: needy drives with something to act on claim the one channel by priority
+  EngineComponent& k = *conflict_;
+  k.accumulator.ClearVotes();
+  for (std::size_t b = 0; b < k.behaviors.size(); ++b) {
+    const std::size_t d = k.behaviors[b].source;
+    bool actionable = false;
+    for (std::size_t x : drive_behaviors_[d]) {
+      actionable = actionable || (x < feedback.max_vote.size() && feedback.max_vote[x] > 0.0);
     }
-    state_.trend[d] = trend;
-    for (std::size_t b : drive_behaviors_[d]) {
-      if (trend == GainTrend::kRising) gains[b] = std::min(1.0, gains[b] + dp.gain_rise_per_s * dt_s);
-      if (trend == GainTrend::kFalling) gains[b] = std::max(0.0, gains[b] - dp.gain_fall_per_s * dt_s);
+    // TrendOf without a winner: rising exactly when needy
+    const bool claims = actionable && TrendOf(d, -1, feedback) == GainTrend::kRising;
+    k.accumulator.Vote(0, b, static_cast<double>(d), claims ? 1.0 / params_.drives[d].priority : 0.0,
+                       VoteMode::kCompetitive);
+  }
+  k.accumulator.Accumulate(k.gains);
+  const int winner = k.accumulator.top(0) < 0
+                         ? -1
+                         : static_cast<int>(k.behaviors[static_cast<std::size_t>(k.accumulator.top(0))].source);
+  for (std::size_t d = 0; d < params_.drives.size(); ++d) state_.trend[d] = TrendOf(d, winner, feedback);
+
+  EngineComponent& c = *configuration_;
+  c.accumulator.ClearVotes();
+  for (std::size_t b = 0; b < c.behaviors.size(); ++b) {
+    const ComponentBehavior& cb = c.behaviors[b];
+    const std::size_t s = cb.source;
+    switch (cb.rule) {
+      case R::kEmotionShows:
+      case R::kEmotionFades: {
+        const auto& ep = params_.emotions[s];
+        const bool shown = state_.emotion[s] >= ep.threshold - kEps;
+        if (cb.rule == R::kEmotionShows) {
+          c.accumulator.Vote(cb.channel, b, ep.gain_on, shown ? 1.0 : 0.0, VoteMode::kCompetitive);
+        } else {
+          c.accumulator.Vote(cb.channel, b, 0.0, shown ? 0.0 : 1.0, VoteMode::kCooperative,
+                             ep.gain_fall_per_s);
+        }
+        break;
+      }
+      case R::kDriveRaises:
+        c.accumulator.Vote(cb.channel, b, 1.0, state_.trend[s] == GainTrend::kRising ? 1.0 : 0.0,
+                           VoteMode::kCooperative, params_.drives[s].gain_rise_per_s);
+        break;
+      case R::kDriveLowers:
+        c.accumulator.Vote(cb.channel, b, 0.0, state_.trend[s] == GainTrend::kFalling ? 1.0 : 0.0,
+                           VoteMode::kCooperative, params_.drives[s].gain_fall_per_s);
+        break;
+      case R::kExplorationHolds:
+        c.accumulator.Vote(cb.channel, b, params_.exploration.gain, 1.0, VoteMode::kCompetitive);
+        break;
+      default:
+        break;
     }
   }
-  for (std::size_t b : exploration_behaviors_) gains[b] = params_.exploration.gain;
+  c.accumulator.Accumulate(c.gains);
+  // like Action Control with a servo: the gain moves to the merged target at the merged
+  // velocity (0 = at once); a channel nobody voted on holds
+  for (std::size_t ch = 0; ch < configured_.size(); ++ch) {
+    const ChannelResult& r = c.accumulator.result(ch);
+    if (r.top < 0) continue;
+    double& g = gains[configured_[ch]];
+    if (r.velocity <= 0.0) {
+      g = r.value;
+    } else if (r.value > g) {
+      g = std::min(r.value, g + r.velocity * dt_s);
+    } else {
+      g = std::max(r.value, g - r.velocity * dt_s);
+    }
+  }
+}
+
+void EmotionEngine::Update(double t_s, double dt_s, const PerceptFrame& percepts,
+                           const BehaviorFeedback& feedback, std::span<double> gains) {
+  EvaluateDominance(t_s, feedback);
+  UpdateStimuli(t_s, dt_s, percepts);
+  RunExcitation();
+  RunEvaluation(dt_s);
+  RunConflictAndConfiguration(dt_s, feedback, gains);
 }
 
 }  // namespace mexi

@@ -2,22 +2,33 @@
 // The Emotion Engine (SPEC §6, paper §5): emotions and drives, and the feedback loop that
 // configures the Behavior System's gains from them and evaluates the influence vector.
 //
-// One Update per tick, in this order (all from the start-of-tick state, so the result does
-// not depend on the order of the config lists):
-//   1. Evaluation    influence vector -> which behaviours dominate; drive satisfaction;
-//                    emotion decay switched on; dominance-start events
-//   2. Excitation    rates: drives +excitation -satisfaction, emotions -decay +stimuli
-//                    +interdependencies; summed (cooperative), events set values
-//   3. integration   strength += rate * dt, clamped; sets applied
-//   4. Configuration gains: emotions at/above threshold -> gain_on, else fall; drives
-//                    at/above upper -> rise, at/below lower -> fall; conflicts by priority
+// Paper §5.2: "the Excitation, Configuration and Evaluation components are realized like the
+// Behavior System". So here each component is a set of behaviours that vote on channels,
+// merged by a ChannelAccumulator (src/behavior/vote_channel.h, the motor accumulator's rule).
+// Its behaviours are built from the entries of config/emotion.yaml (one or more per entry), so
+// a new drive, emotion or rule is a config entry. One Update per tick, in this order (all from
+// the start-of-tick state, so the result does not depend on the order of the config lists):
+//   0. dominance     influence vector I -> which behaviours dominate (the Evaluation's input)
+//   1. Excitation    channels: one rate per emotion and drive; weighted sum of
+//                    +excitation (drives), -decay (emotions, switched on by Evaluation)
+//   2. Evaluation    channels: one strength per emotion and drive; weighted sum of the held
+//                    strength, the excitation rates, satisfaction while a satisfier dominates,
+//                    stimuli and interdependencies (times dt); competitive "set" stimuli win
+//   3. conflict      one competitive channel: each needy drive with something to act on
+//                    votes 1/priority, so the fixed priority decides (paper §5.2)
+//   4. Configuration channels: one gain per managed behaviour; emotions shown -> gain_on at
+//                    once (competitive), else fall; drives rise/fall at their rates (the
+//                    votes' velocities), the exploration drive holds its gain
 
+#include <cstdint>
+#include <memory>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "behavior/behavior.h"
+#include "behavior/vote_channel.h"
 #include "emotion/emotion_params.h"
 #include "perception/percept.h"
 
@@ -56,6 +67,51 @@ struct EmotionState {
                                           // its latest start (inf for the first)
 };
 
+/// What a behaviour of a component does with its channel (how it votes).
+enum class ComponentRule : std::uint8_t {
+  // excitation (rates)
+  kDriveExcitation,   // drive: +excitation_per_s, always
+  kEmotionBaseDecay,  // emotion: -base_decay_per_s, always
+  kEmotionDecay,      // emotion: -decay_per_s while Evaluation has switched it on
+  // evaluation (strengths)
+  kStimulusSet,       // competitive: set_to when the stimulus starts to hold
+  kHold,              // the strength at the start of the tick
+  kExcite,            // the channel's excitation rate * dt
+  kSatisfy,           // drive: -satisfaction_per_s * dt while a satisfier dominates
+  kStimulusRate,      // rate_per_s * dt while the stimulus holds
+  kInterdependency,   // rate_per_s * dt, vote = strength of `from`
+  // conflict (one channel)
+  kDriveClaim,        // competitive, vote 1 / priority while needy and actionable
+  // configuration (gains)
+  kEmotionShows,      // competitive: gain_on at once while at/above threshold
+  kEmotionFades,      // 0 at gain_fall_per_s while below
+  kDriveRaises,       // 1 at gain_rise_per_s while the drive's gains rise
+  kDriveLowers,       // 0 at gain_fall_per_s while they fall
+  kExplorationHolds,  // competitive: the exploration gain
+};
+
+/// A behaviour of one of the engine's components.
+struct ComponentBehavior {
+  std::string name;      // e.g. "excite.communication", "stimulus.anger.percept"
+  ComponentRule rule = ComponentRule::kHold;
+  std::size_t channel = 0;
+  std::size_t source = 0;  // the emotion, drive or stimulus (index into its config list)
+  double gain = 1.0;
+};
+
+/// One component: its channels, behaviours and accumulator.
+struct EngineComponent {
+  EngineComponent(std::string name, std::vector<std::string> channels,
+                  std::vector<ComponentBehavior> behaviors, CooperativeMerge merge);
+  std::string name;
+  std::vector<std::string> channel_names;
+  std::vector<ComponentBehavior> behaviors;
+  std::vector<double> gains;  // g per behaviour
+  ChannelAccumulator accumulator;
+  /// Index of a behaviour by name, or -1.
+  int Find(std::string_view behavior) const;
+};
+
 class EmotionEngine {
  public:
   /// Resolves every name of `params` against `behaviors`. @throws InputError (file and
@@ -74,6 +130,13 @@ class EmotionEngine {
               const BehaviorFeedback& feedback, std::span<double> gains);
 
   const EmotionParams& params() const { return params_; }
+  /// The components (for tests and docs): their behaviours and last accumulator outputs.
+  const EngineComponent& excitation() const { return *excitation_; }
+  const EngineComponent& evaluation() const { return *evaluation_; }
+  const EngineComponent& conflict() const { return *conflict_; }
+  const EngineComponent& configuration() const { return *configuration_; }
+  /// The Behavior System behaviour behind configuration channel c.
+  std::size_t configured_behavior(std::size_t c) const { return configured_[c]; }
   const EmotionState& state() const { return state_; }
 
   std::size_t emotion_count() const { return params_.emotions.size(); }
@@ -99,6 +162,14 @@ class EmotionEngine {
     std::size_t target;  // behaviour (dominance_start) or drive (drive_*)
   };
   bool Condition(std::size_t k, const PerceptFrame& percepts) const;
+  void BuildComponents();
+  void EvaluateDominance(double t_s, const BehaviorFeedback& feedback);
+  void UpdateStimuli(double t_s, double dt_s, const PerceptFrame& percepts);
+  void RunExcitation();
+  void RunEvaluation(double dt_s);
+  void RunConflictAndConfiguration(double dt_s, const BehaviorFeedback& feedback,
+                                   std::span<double> gains);
+  GainTrend TrendOf(std::size_t d, int winner, const BehaviorFeedback& feedback) const;
 
   EmotionParams params_;
   std::vector<BehaviorInfo> behaviors_;
@@ -111,9 +182,11 @@ class EmotionEngine {
   std::vector<std::string> signal_names_;
 
   EmotionState state_;
+  std::vector<std::size_t> configured_;  // configuration channel -> Behavior System index
+  std::unique_ptr<EngineComponent> excitation_, evaluation_, conflict_, configuration_;
   // scratch, sized at construction
-  std::vector<double> rate_;
-  std::vector<double> set_;
+  std::vector<bool> stimulus_active_;   // per stimulus: it holds (and has held after_s)
+  std::vector<bool> stimulus_started_;  // per stimulus: it started to hold this tick
   std::vector<bool> started_;
   std::vector<bool> prev_dominates_;
 };

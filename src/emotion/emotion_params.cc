@@ -81,7 +81,7 @@ EmotionParams::Drive ReadDrive(const std::string& file, const YAML::Node& n) {
 EmotionParams::Stimulus ReadStimulus(const std::string& file, const YAML::Node& n) {
   y::CheckKeys(file, n, "a stimulus",
                {"emotion", "on", "percept", "min_strength", "max_distance_m", "behavior", "drive", "level",
-                "after_s", "rate_per_s", "set_to", "rearm_s"});
+                "after_s", "rate_per_s", "set_to", "rearm_s", "gain", "enabled"});
   EmotionParams::Stimulus s;
   s.line = y::LineOf(n);
   s.emotion = RequiredString(file, n, "emotion", "a stimulus");
@@ -112,6 +112,13 @@ EmotionParams::Stimulus ReadStimulus(const std::string& file, const YAML::Node& 
   } else {
     s.drive = RequiredString(file, n, "drive", "a stimulus");
     s.level = RequiredNumber(file, n, "level", "a stimulus", -1.0, 1.0);
+    // optional: the drive's state only counts while a percept is present
+    if (n["percept"]) {
+      s.with_percept = true;
+      s.percept = ReadPerceptType(file, n);
+      y::Get(file, n, "min_strength", &s.min_strength, 0.0, 1.0);
+      y::Get(file, n, "max_distance_m", &s.max_distance_m, 0.0, 1e6);
+    }
   }
   y::Get(file, n, "after_s", &s.after_s, 0.0, 1e9);
   const bool has_rate = n["rate_per_s"].IsDefined();
@@ -122,6 +129,8 @@ EmotionParams::Stimulus ReadStimulus(const std::string& file, const YAML::Node& 
   }
   if (has_rate) s.rate_per_s = RequiredNumber(file, n, "rate_per_s", "a stimulus", -1e6, 1e6);
   if (has_set) s.set_to = RequiredNumber(file, n, "set_to", "a stimulus", 0.0, 1.0);
+  y::Get(file, n, "gain", &s.gain, 0.0, 1.0);
+  y::Get(file, n, "enabled", &s.enabled);
   return s;
 }
 

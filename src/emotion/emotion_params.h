@@ -65,10 +65,13 @@ struct EmotionParams {
     double rearm_s = 0.0;   // dominance_start: only after this long without dominating
                             // (a one-frame perception dropout is no new encounter)
     std::string drive;      // drive_above / drive_below
+    bool with_percept = false;  // drive_*: and the percept above is present (e.g. forced on)
     double level = 0.0;     // drive_above: drive >= level; drive_below: drive <= level
     double after_s = 0.0;   // the condition must have held this long
     double rate_per_s = 0.0;                                  // while it holds, or
     double set_to = std::numeric_limits<double>::quiet_NaN();  // once when it starts to hold
+    double gain = 1.0;      // g of its Evaluation behaviour (rate stimuli; sets always win)
+    bool enabled = true;    // false: parsed and checked, but not built
     int line = 0;
   };
 

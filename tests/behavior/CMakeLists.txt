@@ -7,4 +7,5 @@ mexi_add_test(behavior_test
     behaviors/expression_behavior_test.cc
     behaviors/look_around_test.cc
     behaviors/tracking_behavior_test.cc
+    vote_channel_test.cc
   DEPS mexi_behavior)

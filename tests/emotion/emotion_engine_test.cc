@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
+#include "common/input_error.h"
 #include "common/yaml_fields.h"
 
 namespace mexi {
@@ -306,6 +308,86 @@ stimuli:
   EXPECT_EQ(rig.dut.emotion(0), 0.7);
   rig.Step();
   EXPECT_EQ(rig.dut.emotion(0), 0.7);  // set once, not every tick
+}
+
+// a third drive, declared in config alone, takes part: it gets its behaviours in every
+// component, its excitation shows, it wins the conflict by its priority, and its satisfier
+// lowers it
+GTEST_TEST(EmotionEngine, ANewDriveFromConfigAloneTakesPart) {
+  std::string yaml = kTwoDrives;
+  yaml += R"(  - {name: curiosity, initial: 0.5, excitation_per_s: 0.05, satisfaction_per_s: 0.4,
+     gain_rise_per_s: 0.2, gain_fall_per_s: 0.3, priority: 0, satisfied_by: [LookSad]}
+)";
+  // priority 0 is out of range: the config reader says so
+  EXPECT_THROW(Rig bad(yaml), InputError);
+  yaml.replace(yaml.find("priority: 0"), 11, "priority: 3");
+  yaml.replace(yaml.find("priority: 1"), 11, "priority: 4");  // communication now last
+  Rig rig(yaml);
+  EXPECT_GE(rig.dut.excitation().Find("excite.curiosity"), 0);
+  EXPECT_GE(rig.dut.evaluation().Find("satisfy.curiosity"), 0);
+  EXPECT_GE(rig.dut.conflict().Find("claim.curiosity"), 0);
+  EXPECT_GE(rig.dut.configuration().Find("raises.curiosity.LookSad"), 0);
+  ASSERT_EQ(rig.dut.drive_count(), 3u);
+  EXPECT_EQ(rig.dut.drive_name(2), "curiosity");
+  // excitation: 0.5 + 0.05 dt
+  rig.Step();
+  EXPECT_NEAR(rig.dut.drive(2), 0.5 + 0.05 * kDt, kTol);
+  // a face and LookSad vote: curiosity (3) beats communication (4): its gain rises, the other yields
+  rig.vote[1] = 0.6;
+  rig.vote[4] = 0.6;
+  const double g_face = rig.gains[1], g_sad = rig.gains[4];
+  rig.Step();
+  EXPECT_NEAR(rig.gains[4], g_sad + 0.2 * kDt, kTol);
+  EXPECT_NEAR(rig.gains[1], g_face - 0.3 * kDt, kTol);
+  EXPECT_EQ(rig.dut.conflict().accumulator.top(0), rig.dut.conflict().Find("claim.curiosity"));
+  // LookSad (cooperative) dominating satisfies it: -0.4 + 0.05 per second
+  rig.influence[4] = 0.8;
+  const double before = rig.dut.drive(2);
+  rig.Step();
+  EXPECT_NEAR(rig.dut.drive(2), before + (0.05 - 0.4) * kDt, kTol);
+  EXPECT_TRUE(rig.dut.state().drive_satisfied[2]);
+  // and the trace has it
+  const auto& names = rig.dut.signal_names();
+  EXPECT_NE(std::find(names.begin(), names.end(), "drive.curiosity"), names.end());
+}
+
+GTEST_TEST(EmotionEngine, ADisabledStimulusIsCheckedButHasNoEffect) {
+  const char* yaml = R"(
+emotions: [{name: anger}]
+stimuli:
+  - {emotion: anger, on: percept, percept: face, min_strength: 0.5, rate_per_s: 1.0, enabled: false}
+  - {emotion: anger, on: percept, percept: face, min_strength: 0.5, rate_per_s: 0.5, gain: 0.5}
+)";
+  Rig rig(yaml);
+  rig.frame.percepts.push_back({.type = PerceptType::kFace, .strength = 0.9});
+  rig.Step(10);
+  // only the enabled rule, weighed by its gain
+  EXPECT_NEAR(rig.dut.emotion(0), 10 * 0.5 * 0.5 * kDt, kTol);
+  EXPECT_EQ(rig.dut.evaluation().Find("stimulus0.anger.percept"), -1);
+  EXPECT_GE(rig.dut.evaluation().Find("stimulus1.anger.percept"), 0);
+  // an unknown emotion in a disabled rule is still an error
+  std::string bad = yaml;
+  bad.replace(bad.find("{emotion: anger, on: percept, percept: face, min_strength: 0.5, rate_per_s: 1.0"), 16,
+              "{emotion: angr, ");
+  EXPECT_THROW(Rig r(bad), InputError);
+}
+
+GTEST_TEST(EmotionEngine, AnOversatisfiedDriveWithTheFaceStillThereRaisesAnger) {
+  Rig rig(R"(
+emotions: [{name: anger}]
+drives:
+  - {name: communication, initial: -0.5, excitation_per_s: 0.0, priority: 1, satisfied_by: [FollowFace]}
+stimuli:
+  - {emotion: anger, on: drive_below, drive: communication, level: -0.25, percept: face,
+     min_strength: 0.95, rate_per_s: 0.6}
+)");
+  rig.frame.percepts.push_back({.type = PerceptType::kFace, .strength = 0.9});  // not forced: too weak
+  rig.Step(5);
+  EXPECT_EQ(rig.dut.emotion(0), 0.0);
+  rig.frame = PerceptFrame{};
+  rig.frame.percepts.push_back({.type = PerceptType::kFace, .strength = 0.97});
+  rig.Step(5);
+  EXPECT_NEAR(rig.dut.emotion(0), 5 * 0.6 * kDt, kTol);
 }
 
 GTEST_TEST(EmotionEngine, ResetRestoresTheInitialState) {
