@@ -1,7 +1,8 @@
 # The paper's example session (§6, Figure 6), through rendered images and the real perception
 # pipeline: nobody is there at first and MEXI looks around; from t0 = 4 s a person (the
-# astronaut photograph) walks up and stands in front of it. The expectations assert the
-# Figure 6 events in order (SPEC §6); the run fails (exit 1) when one does not happen.
+# astronaut photograph) walks up from MEXI's right, where LookAround's sweep is
+# looking at that time, so its face is seen all the way, and stands in front of MEXI. The expectations assert the Figure 6 events in order and the shape of the
+# curves between them (docs/model-tower.md §5); the run fails (exit 1) when one does not hold.
 name: example_session
 duration: 60
 seed: 1
@@ -11,29 +12,39 @@ actors:
     texture: photo:astronaut
     interpolation: smooth
     path:
-      - {t: 0,  pos: [3.6, 0.5, 0.47]}
-      - {t: 4,  pos: [3.6, 0.5, 0.47]}
+      - {t: 0, pos: [3.0, -1.1, 0.47]}
+      - {t: 4, pos: [3.0, -1.1, 0.47]}
       - {t: 14, pos: [0.85, 0.0, 0.47]}
       - {t: 60, pos: [0.85, 0.0, 0.47]}
 expect:
-  - {event: "truth.visitor.distance < 3.4", name: t0_walks_up}
+  # t0: the visitor starts to walk up; it stays within LookAround's sweep, so its face is seen
+  # while it approaches and FollowFace's vote (= face strength) rises with it
+  - {event: "truth.visitor.distance < 3.05", name: t0_walks_up}
+  - {event: "behavior.FollowFace.weight > 0.2", name: ff_rising, after: t0_walks_up}
   # t1: FollowFace outweighs LookAround and wins; its influence goes to 1
   - {event: "behavior.FollowFace.weight > behavior.LookAround.weight", name: t1, after: t0_walks_up}
   - {event: "behavior.FollowFace.influence >= 1", name: t1_influence, after: t0_walks_up}
+  # ... its weight rose over the seconds before t1 and crossed LookAround's without a jump > 0.2
+  - {range: behavior.FollowFace.weight, between: [ff_rising, t1], trend: rising, min_change: 0.2, slack: 0.2, max_step: 0.2, name: t1_weight_rises}
   # joy goes to 1 as FollowFace's influence rises, and Smile's gain follows
   - {event: "emotion.joy >= 1", name: joy_1, after: t1_influence}
   - {event: "behavior.Smile.gain >= 1", name: smile_1, after: joy_1}
-  # t2: the communication drive, falling while FollowFace dominates, goes below 0 ...
+  # t2: the communication drive falls after t1 and crosses 0 (lower threshold) ...
   - {event: "drive.communication < 0", name: t2, after: t1}
-  # ... and FollowFace's gain starts falling
-  - {event: "behavior.FollowFace.gain < 0.95", name: t2_gain_falls, after: t2}
-  # t3: LookAround's weight is the highest again: MEXI looks around
+  - {range: drive.communication, between: [t1, t2], trend: falling, min_change: 0.05, slack: 0.002, name: t2_drive_falls}
+  # ... and FollowFace's gain falls steadily from there, until LookAround wins at t3 (weight
+  # highest again) while the face is still seen
+  - {event: "behavior.FollowFace.gain < 1", name: t2_gain_falls, after: t2}
   - {event: "behavior.LookAround.weight > behavior.FollowFace.weight", name: t3, after: t2_gain_falls}
-  # t4: the drive rises above 0 again and FollowFace's gain rises
+  - {range: behavior.FollowFace.gain, between: [t2_gain_falls, t3], trend: falling, min_change: 0.2, name: t3_gain_falls_steadily}
+  - {range: percept.face.strength, between: [t3, t3], min: 0.3, name: t3_face_still_seen}
+  # t4: the drive rises after t3 and crosses 0 (upper threshold); FollowFace's gain rises
   - {event: "drive.communication > 0", name: t4, after: t3}
-  - {event: "behavior.FollowFace.gain > 0.1", name: t4_gain_rises, after: t4}
+  - {range: drive.communication, between: [t3, t4], trend: rising, min_change: 0.1, slack: 0.002, name: t4_drive_rises}
+  - {event: "behavior.FollowFace.gain > 0.05", name: t4_gain_rises, after: t4}
   # t5: FollowFace wins again: MEXI looks at the person again, and joy is set again
   - {event: "behavior.FollowFace.weight > behavior.LookAround.weight", name: t5, after: t4}
+  - {range: behavior.FollowFace.gain, between: [t4_gain_rises, t5], trend: rising, min_change: 0.2, name: t5_gain_rises_steadily}
   - {event: "emotion.joy >= 1", name: joy_2, after: t5}
   - {order: [t0_walks_up, t1, t2, t3, t4, t5]}
   - {order: [t1, t2_gain_falls, t3, t4_gain_rises, t5]}

@@ -33,6 +33,67 @@ bool Holds(const Condition& c, double lhs, double rhs) {
   return lhs <= rhs;
 }
 
+using EventTimes = std::map<std::string, std::optional<double>>;
+
+// the shape of a range: steps no larger than max_step, and the trend with its slack
+std::string ShapeProblem(const Expectation& e, const std::vector<double>& t, const std::vector<double>& v,
+                         double from, double to) {
+  std::optional<std::size_t> first, last, prev;
+  double worst_step = 0.0, worst_back = 0.0;
+  std::optional<double> step_at, back_at;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i] < from || t[i] > to || std::isnan(v[i])) continue;
+    if (!first) first = i;
+    last = i;
+    if (prev) {
+      const double step = v[i] - v[*prev];
+      if (std::abs(step) > e.max_step && std::abs(step) > worst_step) { worst_step = std::abs(step); step_at = t[i]; }
+      const double back = e.trend == Expectation::Trend::kRising ? -step : step;
+      if (e.trend != Expectation::Trend::kNone && back > e.slack && back > worst_back) { worst_back = back; back_at = t[i]; }
+    }
+    prev = i;
+  }
+  if (!first) return "";
+  std::string problem;
+  if (step_at) problem += fmt::format("; a step of {:.4g} at t = {:.2f} s (max_step {:.4g})", worst_step, *step_at, e.max_step);
+  if (back_at) problem += fmt::format("; steps back by {:.4g} at t = {:.2f} s (slack {:.4g})", worst_back, *back_at, e.slack);
+  if (e.trend != Expectation::Trend::kNone) {
+    const double change = (v[*last] - v[*first]) * (e.trend == Expectation::Trend::kRising ? 1.0 : -1.0);
+    if (!(change > e.min_change)) {
+      problem += fmt::format("; net change {:.4g} in the trend's direction (wanted > {:.4g})", change, e.min_change);
+    }
+  }
+  return problem;
+}
+
+void EvaluateRange(const Expectation& e, const std::vector<double>& t, const std::vector<double>& v,
+                   EventTimes& event_time, ExpectationResult* r) {
+  double from = e.within_from_s, to = e.within_to_s;
+  for (const auto* ev : {&e.from_event, &e.to_event}) {
+    if (!*ev) continue;
+    const auto& at = event_time[**ev];
+    if (!at) {
+      r->passed = false;
+      r->detail = fmt::format("not looked at: '{}' never happened", **ev);
+      return;
+    }
+    (ev == &e.from_event ? from : to) = *at;
+  }
+  double lo = 1e300, hi = -1e300;
+  std::optional<double> first_bad;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i] < from || t[i] > to || std::isnan(v[i])) continue;
+    lo = std::min(lo, v[i]);
+    hi = std::max(hi, v[i]);
+    if (!first_bad && (v[i] < e.min || v[i] > e.max)) first_bad = t[i];
+  }
+  const std::string shape = ShapeProblem(e, t, v, from, to);
+  r->passed = !first_bad && lo <= hi && shape.empty();
+  r->detail = lo > hi ? "no samples in the window"
+                      : fmt::format("values in [{:.4g}, {:.4g}]{}{}", lo, hi,
+                                    first_bad ? fmt::format(", first outside at t = {:.2f} s", *first_bad) : "", shape);
+}
+
 }  // namespace
 
 std::vector<std::string> ExpectationSignals(const Scenario& s) {
@@ -94,23 +155,10 @@ std::vector<ExpectationResult> EvaluateExpectations(const Scenario& s, const Tra
         event_time[e.name] = r.time_s;
         break;
       }
-      case Expectation::Kind::kRange: {
+      case Expectation::Kind::kRange:
         r.kind = "range";
-        const auto& v = trace.Column(e.signal);
-        double lo = 1e300, hi = -1e300;
-        std::optional<double> first_bad;
-        for (std::size_t i = 0; i < t.size(); ++i) {
-          if (t[i] < e.within_from_s || t[i] > e.within_to_s || std::isnan(v[i])) continue;
-          lo = std::min(lo, v[i]);
-          hi = std::max(hi, v[i]);
-          if (!first_bad && (v[i] < e.min || v[i] > e.max)) first_bad = t[i];
-        }
-        r.passed = !first_bad && lo <= hi;
-        r.detail = lo > hi ? "no samples in the window"
-                           : fmt::format("values in [{:.4g}, {:.4g}]{}", lo, hi,
-                                         first_bad ? fmt::format(", first outside at t = {:.2f} s", *first_bad) : "");
+        EvaluateRange(e, t, trace.Column(e.signal), event_time, &r);
         break;
-      }
       case Expectation::Kind::kOrder: {
         r.kind = "order";
         r.passed = true;

@@ -164,6 +164,31 @@ std::pair<double, double> ParseWindow(const std::string& file, const YAML::Node&
   return {w[0], w[1]};
 }
 
+// the shape fields of a range expectation (docs/scenario-format.md)
+void ParseRangeShape(const std::string& file, const YAML::Node& node, Expectation* e) {
+  if (auto b = y::Field(node, "between"); b.IsDefined()) {
+    if (!b.IsSequence() || b.size() != 2) y::Fail(file, b, "between: expected [from_event, to_event]");
+    e->from_event = y::String(file, b[0], "between");
+    e->to_event = y::String(file, b[1], "between");
+  }
+  if (auto m = y::Field(node, "max_step"); m.IsDefined()) e->max_step = y::NumberIn(file, m, "max_step", 0.0, 1e9);
+  if (auto t = y::Field(node, "trend"); t.IsDefined()) {
+    const std::string trend = y::String(file, t, "trend");
+    if (trend == "rising") {
+      e->trend = Expectation::Trend::kRising;
+    } else if (trend == "falling") {
+      e->trend = Expectation::Trend::kFalling;
+    } else {
+      y::Fail(file, t, fmt::format("trend: '{}' is neither 'rising' nor 'falling'", trend));
+    }
+  }
+  y::Get(file, node, "min_change", &e->min_change, 0.0, 1e9);
+  y::Get(file, node, "slack", &e->slack, 0.0, 1e9);
+  if (e->trend == Expectation::Trend::kNone && (node["min_change"] || node["slack"])) {
+    y::Fail(file, node, "range: min_change and slack need a trend");
+  }
+}
+
 Expectation ParseExpectation(const std::string& file, const YAML::Node& node) {
   if (!node.IsMap()) y::Fail(file, node, "expectation: expected a mapping with event, range or order");
   Expectation e;
@@ -178,13 +203,15 @@ Expectation ParseExpectation(const std::string& file, const YAML::Node& node) {
     e.condition = *c;
     e.name = text;
   } else if (auto r = y::Field(node, "range"); r.IsDefined()) {
-    y::CheckKeys(file, node, "range expectation", {"range", "name", "min", "max", "within"});
+    y::CheckKeys(file, node, "range expectation",
+                 {"range", "name", "min", "max", "within", "between", "max_step", "trend", "min_change", "slack"});
     e.kind = Expectation::Kind::kRange;
     e.signal = y::String(file, r, "range");
     e.name = "range " + e.signal;
     if (auto mn = y::Field(node, "min"); mn.IsDefined()) e.min = y::Number(file, mn, "min");
     if (auto mx = y::Field(node, "max"); mx.IsDefined()) e.max = y::Number(file, mx, "max");
     if (e.min > e.max) y::Fail(file, node, "range: min is above max");
+    ParseRangeShape(file, node, &e);
   } else if (auto o = y::Field(node, "order"); o.IsDefined()) {
     y::CheckKeys(file, node, "order expectation", {"order", "name"});
     e.kind = Expectation::Kind::kOrder;
@@ -249,6 +276,9 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& file) {
       Expectation e = ParseExpectation(file, n);
       if (e.after_event && !events.count(*e.after_event)) {
         y::Fail(file, n, fmt::format("after: '{}' is not an event declared above", *e.after_event));
+      }
+      for (const auto& ev : {e.from_event, e.to_event}) {
+        if (ev && !events.count(*ev)) y::Fail(file, n, fmt::format("between: '{}' is not an event declared above", *ev));
       }
       if (e.kind == Expectation::Kind::kOrder) {
         for (const auto& name : e.order) {

@@ -47,6 +47,34 @@ TEST(ExpectationsTest, OccurrenceWindowAndAfter) {
   EXPECT_FALSE(r[3].passed);
 }
 
+TEST(ExpectationsTest, RangeBetweenEventsWithItsShape) {
+  // a rises by 1 per tick; pulse steps 0 -> 1 -> 0
+  const auto r = Evaluate(
+      "  - {event: 'pulse >= 1', name: p1}\n"
+      "  - {event: 'pulse >= 1', name: p2, occurrence: 2}\n"
+      "  - {event: 'a > 100', name: never}\n"
+      "  - {range: a, between: [p1, p2], min: 2, max: 6, trend: rising, min_change: 3.5}\n"
+      "  - {range: a, between: [p1, p2], trend: rising, min_change: 4}\n"
+      "  - {range: a, between: [p1, p2], trend: falling}\n"
+      "  - {range: a, between: [p1, p2], max_step: 1}\n"
+      "  - {range: a, between: [p1, p2], max_step: 0.5}\n"
+      "  - {range: pulse, within: [1, 7], trend: rising, slack: 0.9}\n"
+      "  - {range: pulse, within: [1, 7], max_step: 1, trend: rising, slack: 1}\n"
+      "  - {range: a, between: [p1, never]}\n"
+      "  - {range: a, between: [p2, p2], min: 6, max: 6}\n");
+  EXPECT_TRUE(r[3].passed) << r[3].detail;   // a: 2..6, +4 net
+  EXPECT_FALSE(r[4].passed) << "net change 4 is not > 4";
+  EXPECT_FALSE(r[5].passed);
+  EXPECT_TRUE(r[6].passed);
+  EXPECT_FALSE(r[7].passed);
+  EXPECT_NE(r[7].detail.find("a step of 1 at t = 3.00 s"), std::string::npos) << r[7].detail;
+  EXPECT_FALSE(r[8].passed) << "pulse steps back by 1 > slack 0.9 (and the net change is 0)";
+  EXPECT_FALSE(r[9].passed) << "net change 0 is not > 0";
+  EXPECT_FALSE(r[10].passed);
+  EXPECT_NE(r[10].detail.find("not looked at"), std::string::npos);
+  EXPECT_TRUE(r[11].passed) << r[11].detail;
+}
+
 TEST(ExpectationsTest, OrderAndRange) {
   const auto r = Evaluate(
       "  - {event: 'pulse >= 1', name: p1}\n"
