@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "behavior/behavior_system.h"
 #include "common/input_error.h"
 #include "common/yaml_fields.h"
 
@@ -400,6 +401,82 @@ GTEST_TEST(EmotionEngine, ResetRestoresTheInitialState) {
   std::vector<double> signals(rig.dut.signal_names().size());
   rig.dut.ReadSignals(signals);
   EXPECT_EQ(signals, std::vector<double>({0.0, 0.0, 0.0}));
+}
+
+}  // namespace
+}  // namespace mexi
+
+namespace mexi {
+namespace {
+
+// the shipped config/emotion.yaml with scripted influences: each of the three drive rules
+// raises its emotion, and the percept-only rules that are switched off do not
+struct ShippedRig {
+  ShippedRig() : behaviors(LoadBehaviorSystemConfig(MEXI_SOURCE_DIR "/config/behavior.yaml")),
+                 dut(LoadEmotionParams(MEXI_SOURCE_DIR "/config/emotion.yaml"), behaviors) {
+    gains.assign(behaviors.gains().begin(), behaviors.gains().end());
+    influence.assign(behaviors.size(), 0.0);
+    vote.assign(behaviors.size(), 0.0);
+  }
+  std::size_t B(const char* name) const { return *behaviors.Find(name); }
+  double E(const char* name) const { return dut.Strength(name); }
+  void Step(int ticks = 1) {
+    for (int k = 0; k < ticks; ++k) {
+      t_s += kDt;
+      dut.Update(t_s, kDt, frame, BehaviorFeedback{influence, vote}, gains);
+    }
+  }
+  void Face(double strength) {
+    frame = PerceptFrame{};
+    frame.percepts.push_back({.type = PerceptType::kFace, .strength = strength});
+    vote[B("FollowFace")] = strength;
+  }
+  BehaviorSystem behaviors;
+  EmotionEngine dut;
+  double t_s = 0.0;
+  std::vector<double> gains, influence, vote;
+  PerceptFrame frame;
+};
+
+GTEST_TEST(ShippedEmotionConfig, UnsatisfiedCommunicationMakesSad) {
+  ShippedRig rig;
+  rig.Step(static_cast<int>(29.9 / kDt));
+  EXPECT_EQ(rig.E("sadness"), 0.0);
+  EXPECT_GT(rig.E("communication"), 0.5);
+  rig.Step(static_cast<int>(1.0 / kDt));
+  EXPECT_GT(rig.E("sadness"), 0.02);
+}
+
+GTEST_TEST(ShippedEmotionConfig, FulfilledCommunicationSetsJoyAgain) {
+  ShippedRig rig;
+  rig.Step(static_cast<int>(5.0 / kDt));  // drive 0.1
+  rig.Face(0.8);
+  rig.influence[rig.B("FollowFace")] = 1.0;
+  rig.Step();
+  EXPECT_EQ(rig.E("joy"), 1.0);  // paper §6: FollowFace starts to satisfy the drive
+  rig.influence[rig.B("Smile")] = 0.6;  // Smile shows it: decay switched on
+  rig.Step(static_cast<int>(1.0 / kDt));
+  EXPECT_LT(rig.E("joy"), 0.95);
+  EXPECT_GT(rig.E("communication"), 0.0);
+  while (rig.E("communication") > -0.01 - 1e-9) rig.Step();
+  EXPECT_LT(rig.E("joy"), 0.95);  // the rule reads the start-of-tick drive
+  rig.Step();
+  EXPECT_EQ(rig.E("joy"), 1.0);  // back to homeostasis: fulfilled
+}
+
+GTEST_TEST(ShippedEmotionConfig, OversatisfiedCommunicationWithTheFaceForcedMakesAngry) {
+  for (const double strength : {0.9, 0.97}) {
+    ShippedRig rig;
+    rig.Face(strength);
+    rig.influence[rig.B("FollowFace")] = 1.0;
+    rig.Step(static_cast<int>(6.0 / kDt));  // 0 - 0.08 * 6 = -0.48
+    EXPECT_LT(rig.E("communication"), -0.4);
+    if (strength < 0.95) {
+      EXPECT_EQ(rig.E("anger"), 0.0) << "a face that is not forced on MEXI makes no anger";
+    } else {
+      EXPECT_GT(rig.E("anger"), 0.3);
+    }
+  }
 }
 
 }  // namespace
