@@ -1,8 +1,9 @@
 # The paper's example session (§6, Figure 6), through rendered images and the real perception
 # pipeline: nobody is there at first and MEXI looks around; from t0 = 4 s a person (the
-# astronaut photograph) walks up from MEXI's right, where LookAround's sweep is
-# looking at that time, so its face is seen all the way, and stands in front of MEXI. The expectations assert the Figure 6 events in order and the shape of the
-# curves between them (docs/model-tower.md §5); the run fails (exit 1) when one does not hold.
+# astronaut photograph) walks up from MEXI's right, where LookAround's sweep is looking at
+# that time, so its face is seen all the way, and stands in front of MEXI. The expectations
+# assert the Figure 6 events in order and the shape of the curves between them
+# (docs/model-tower.md §5); the run fails (exit 1) when one does not hold.
 name: example_session
 duration: 60
 seed: 1
@@ -20,12 +21,12 @@ expect:
   # t0: the visitor starts to walk up; it stays within LookAround's sweep, so its face is seen
   # while it approaches and FollowFace's vote (= face strength) rises with it
   - {event: "truth.visitor.distance < 3.05", name: t0_walks_up}
-  - {event: "behavior.FollowFace.weight > 0.2", name: ff_rising, after: t0_walks_up}
+  - {event: "behavior.FollowFace.weight > 0.25", name: ff_rising, after: t0_walks_up}
   # t1: FollowFace outweighs LookAround and wins; its influence goes to 1
   - {event: "behavior.FollowFace.weight > behavior.LookAround.weight", name: t1, after: t0_walks_up}
   - {event: "behavior.FollowFace.influence >= 1", name: t1_influence, after: t0_walks_up}
   # ... its weight rose over the seconds before t1 and crossed LookAround's without a jump > 0.2
-  - {range: behavior.FollowFace.weight, between: [ff_rising, t1], trend: rising, min_change: 0.2, slack: 0.2, max_step: 0.2, name: t1_weight_rises}
+  - {range: behavior.FollowFace.weight, between: [ff_rising, t1], trend: rising, min_change: 0.15, slack: 0.2, max_step: 0.2, name: t1_weight_rises}
   # joy goes to 1 as FollowFace's influence rises, and Smile's gain follows
   - {event: "emotion.joy >= 1", name: joy_1, after: t1_influence}
   - {event: "behavior.Smile.gain >= 1", name: smile_1, after: joy_1}

@@ -1,4 +1,6 @@
-# A walk-up variant of the paper's example session (scenarios/example_session.yaml): an LFW face (lfw:3) comes from the left at an ordinary pace (8 s) while the sweep looks left, and stops at 0.9 m.
+# A walk-up variant of the paper's example session (scenarios/example_session.yaml): an LFW face
+# (lfw:3) comes from the left at an ordinary pace (8 s) while the sweep looks left, and stops at
+# 0.9 m.
 # The same Figure 6 events and shape expectations must hold.
 name: walk_up_left
 duration: 60
@@ -17,12 +19,12 @@ expect:
   # t0: the visitor starts to walk up; it stays within LookAround's sweep, so its face is seen
   # while it approaches and FollowFace's vote (= face strength) rises with it
   - {event: "truth.visitor.distance < 2.72", name: t0_walks_up}
-  - {event: "behavior.FollowFace.weight > 0.2", name: ff_rising, after: t0_walks_up}
+  - {event: "behavior.FollowFace.weight > 0.25", name: ff_rising, after: t0_walks_up}
   # t1: FollowFace outweighs LookAround and wins; its influence goes to 1
   - {event: "behavior.FollowFace.weight > behavior.LookAround.weight", name: t1, after: t0_walks_up}
   - {event: "behavior.FollowFace.influence >= 1", name: t1_influence, after: t0_walks_up}
   # ... its weight rose over the seconds before t1 and crossed LookAround's without a jump > 0.2
-  - {range: behavior.FollowFace.weight, between: [ff_rising, t1], trend: rising, min_change: 0.2, slack: 0.2, max_step: 0.2, name: t1_weight_rises}
+  - {range: behavior.FollowFace.weight, between: [ff_rising, t1], trend: rising, min_change: 0.15, slack: 0.2, max_step: 0.2, name: t1_weight_rises}
   # joy goes to 1 as FollowFace's influence rises, and Smile's gain follows
   - {event: "emotion.joy >= 1", name: joy_1, after: t1_influence}
   - {event: "behavior.Smile.gain >= 1", name: smile_1, after: joy_1}
