@@ -74,23 +74,6 @@ void EvaluateEvent(const EventExpectation& e, const Trace& trace, EventTimes& ev
   event_time[r->name] = r->time_s;
 }
 
-void EvaluateRange(const RangeExpectation& e, const Trace& trace, ExpectationResult* r) {
-  const auto& t = trace.Column("t");
-  const auto& v = trace.Column(e.signal);
-  double lo = 1e300, hi = -1e300;
-  std::optional<double> first_bad;
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    if (!e.within.Contains(t[i]) || std::isnan(v[i])) continue;
-    lo = std::min(lo, v[i]);
-    hi = std::max(hi, v[i]);
-    if (!first_bad && (v[i] < e.min || v[i] > e.max)) first_bad = t[i];
-  }
-  r->passed = !first_bad && lo <= hi;
-  r->detail = lo > hi ? "no samples in the window"
-                      : fmt::format("values in [{:.4g}, {:.4g}]{}", lo, hi,
-                                    first_bad ? fmt::format(", first outside at t = {:.2f} s", *first_bad) : "");
-}
-
 void EvaluateOrder(const OrderExpectation& e, EventTimes& event_time, ExpectationResult* r) {
   r->passed = true;
   double last = -1e300;
@@ -108,6 +91,66 @@ void EvaluateOrder(const OrderExpectation& e, EventTimes& event_time, Expectatio
     last = std::max(last, *at);
   }
   if (r->passed) r->detail = "in order";
+}
+
+// the shape of a range: steps no larger than max_step, and the trend with its slack
+std::string ShapeProblem(const RangeExpectation& e, const std::vector<double>& t, const std::vector<double>& v,
+                         double from, double to) {
+  std::optional<std::size_t> first, last, prev;
+  double worst_step = 0.0, worst_back = 0.0;
+  std::optional<double> step_at, back_at;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i] < from || t[i] > to || std::isnan(v[i])) continue;
+    if (!first) first = i;
+    last = i;
+    if (prev) {
+      const double step = v[i] - v[*prev];
+      if (std::abs(step) > e.max_step && std::abs(step) > worst_step) { worst_step = std::abs(step); step_at = t[i]; }
+      const double back = e.trend == RangeExpectation::Trend::kRising ? -step : step;
+      if (e.trend != RangeExpectation::Trend::kNone && back > e.slack && back > worst_back) { worst_back = back; back_at = t[i]; }
+    }
+    prev = i;
+  }
+  if (!first) return "";
+  std::string problem;
+  if (step_at) problem += fmt::format("; a step of {:.4g} at t = {:.2f} s (max_step {:.4g})", worst_step, *step_at, e.max_step);
+  if (back_at) problem += fmt::format("; steps back by {:.4g} at t = {:.2f} s (slack {:.4g})", worst_back, *back_at, e.slack);
+  if (e.trend != RangeExpectation::Trend::kNone) {
+    const double change = (v[*last] - v[*first]) * (e.trend == RangeExpectation::Trend::kRising ? 1.0 : -1.0);
+    if (!(change > e.min_change)) {
+      problem += fmt::format("; net change {:.4g} in the trend's direction (wanted > {:.4g})", change, e.min_change);
+    }
+  }
+  return problem;
+}
+
+void EvaluateRange(const RangeExpectation& e, const Trace& trace, EventTimes& event_time, ExpectationResult* r) {
+  const auto& t = trace.Column("t");
+  const auto& v = trace.Column(e.signal);
+  double from = e.within.from_s, to = e.within.to_s;
+  for (const auto* ev : {&e.from_event, &e.to_event}) {
+    if (!*ev) continue;
+    const auto& at = event_time[**ev];
+    if (!at) {
+      r->passed = false;
+      r->detail = fmt::format("not looked at: '{}' never happened", **ev);
+      return;
+    }
+    (ev == &e.from_event ? from : to) = *at;
+  }
+  double lo = 1e300, hi = -1e300;
+  std::optional<double> first_bad;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i] < from || t[i] > to || std::isnan(v[i])) continue;
+    lo = std::min(lo, v[i]);
+    hi = std::max(hi, v[i]);
+    if (!first_bad && (v[i] < e.min || v[i] > e.max)) first_bad = t[i];
+  }
+  const std::string shape = ShapeProblem(e, t, v, from, to);
+  r->passed = !first_bad && lo <= hi && shape.empty();
+  r->detail = lo > hi ? "no samples in the window"
+                      : fmt::format("values in [{:.4g}, {:.4g}]{}{}", lo, hi,
+                                    first_bad ? fmt::format(", first outside at t = {:.2f} s", *first_bad) : "", shape);
 }
 
 }  // namespace
@@ -137,7 +180,7 @@ std::vector<ExpectationResult> EvaluateExpectations(const Scenario& s, const Tra
         [&](const auto& check) {
           using T = std::decay_t<decltype(check)>;
           if constexpr (std::is_same_v<T, EventExpectation>) EvaluateEvent(check, trace, event_time, &r);
-          if constexpr (std::is_same_v<T, RangeExpectation>) EvaluateRange(check, trace, &r);
+          if constexpr (std::is_same_v<T, RangeExpectation>) EvaluateRange(check, trace, event_time, &r);
           if constexpr (std::is_same_v<T, OrderExpectation>) EvaluateOrder(check, event_time, &r);
         },
         e.check);

@@ -179,8 +179,34 @@ EventExpectation ParseEvent(const std::string& file, const YAML::Node& node, con
   return e;
 }
 
+// the shape fields of a range expectation (docs/scenario-format.md)
+void ParseRangeShape(const std::string& file, const YAML::Node& node, RangeExpectation* e) {
+  if (auto b = y::Field(node, "between"); b.IsDefined()) {
+    if (!b.IsSequence() || b.size() != 2) y::Fail(file, b, "between: expected [from_event, to_event]");
+    e->from_event = y::String(file, b[0], "between");
+    e->to_event = y::String(file, b[1], "between");
+  }
+  if (auto m = y::Field(node, "max_step"); m.IsDefined()) e->max_step = y::NumberIn(file, m, "max_step", 0.0, 1e9);
+  if (auto t = y::Field(node, "trend"); t.IsDefined()) {
+    const std::string trend = y::String(file, t, "trend");
+    if (trend == "rising") {
+      e->trend = RangeExpectation::Trend::kRising;
+    } else if (trend == "falling") {
+      e->trend = RangeExpectation::Trend::kFalling;
+    } else {
+      y::Fail(file, t, fmt::format("trend: '{}' is neither 'rising' nor 'falling'", trend));
+    }
+  }
+  y::Get(file, node, "min_change", &e->min_change, 0.0, 1e9);
+  y::Get(file, node, "slack", &e->slack, 0.0, 1e9);
+  if (e->trend == RangeExpectation::Trend::kNone && (node["min_change"] || node["slack"])) {
+    y::Fail(file, node, "range: min_change and slack need a trend");
+  }
+}
+
 RangeExpectation ParseRange(const std::string& file, const YAML::Node& node, const YAML::Node& r, std::string* name) {
-  y::CheckKeys(file, node, "range expectation", {"range", "name", "min", "max", "within"});
+  y::CheckKeys(file, node, "range expectation",
+               {"range", "name", "min", "max", "within", "between", "max_step", "trend", "min_change", "slack"});
   RangeExpectation e;
   e.signal = y::String(file, r, "range");
   *name = "range " + e.signal;
@@ -188,6 +214,7 @@ RangeExpectation ParseRange(const std::string& file, const YAML::Node& node, con
   if (auto mx = y::Field(node, "max"); mx.IsDefined()) e.max = y::Number(file, mx, "max");
   if (e.min > e.max) y::Fail(file, node, "range: min is above max");
   if (auto w = y::Field(node, "within"); w.IsDefined()) std::tie(e.within.from_s, e.within.to_s) = ParseWindow(file, w);
+  ParseRangeShape(file, node, &e);
   return e;
 }
 
@@ -262,6 +289,11 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& file) {
       const EventExpectation* event = e.event();
       if (event && event->after_event && !events.count(*event->after_event)) {
         y::Fail(file, n, fmt::format("after: '{}' is not an event declared above", *event->after_event));
+      }
+      if (const RangeExpectation* range = e.range()) {
+        for (const auto& ev : {range->from_event, range->to_event}) {
+          if (ev && !events.count(*ev)) y::Fail(file, n, fmt::format("between: '{}' is not an event declared above", *ev));
+        }
       }
       if (const OrderExpectation* order = e.order()) {
         for (const auto& name : order->events) {

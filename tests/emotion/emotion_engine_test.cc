@@ -2,8 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
+#include "behavior/behavior_system.h"
+#include "common/input_error.h"
 #include "common/yaml_fields.h"
 
 namespace mexi {
@@ -308,6 +311,86 @@ stimuli:
   EXPECT_EQ(rig.dut.emotion(0), 0.7);  // set once, not every tick
 }
 
+// a third drive, declared in config alone, takes part: it gets its behaviours in every
+// component, its excitation shows, it wins the conflict by its priority, and its satisfier
+// lowers it
+GTEST_TEST(EmotionEngine, ANewDriveFromConfigAloneTakesPart) {
+  std::string yaml = kTwoDrives;
+  yaml += R"(  - {name: curiosity, initial: 0.5, excitation_per_s: 0.05, satisfaction_per_s: 0.4,
+     gain_rise_per_s: 0.2, gain_fall_per_s: 0.3, priority: 0, satisfied_by: [LookSad]}
+)";
+  // priority 0 is out of range: the config reader says so
+  EXPECT_THROW(Rig bad(yaml), InputError);
+  yaml.replace(yaml.find("priority: 0"), 11, "priority: 3");
+  yaml.replace(yaml.find("priority: 1"), 11, "priority: 4");  // communication now last
+  Rig rig(yaml);
+  EXPECT_GE(rig.dut.excitation().Find("excite.curiosity"), 0);
+  EXPECT_GE(rig.dut.evaluation().Find("satisfy.curiosity"), 0);
+  EXPECT_GE(rig.dut.conflict().Find("claim.curiosity"), 0);
+  EXPECT_GE(rig.dut.configuration().Find("raises.curiosity.LookSad"), 0);
+  ASSERT_EQ(rig.dut.drive_count(), 3u);
+  EXPECT_EQ(rig.dut.drive_name(2), "curiosity");
+  // excitation: 0.5 + 0.05 dt
+  rig.Step();
+  EXPECT_NEAR(rig.dut.drive(2), 0.5 + 0.05 * kDt, kTol);
+  // a face and LookSad vote: curiosity (3) beats communication (4): its gain rises, the other yields
+  rig.vote[1] = 0.6;
+  rig.vote[4] = 0.6;
+  const double g_face = rig.gains[1], g_sad = rig.gains[4];
+  rig.Step();
+  EXPECT_NEAR(rig.gains[4], g_sad + 0.2 * kDt, kTol);
+  EXPECT_NEAR(rig.gains[1], g_face - 0.3 * kDt, kTol);
+  EXPECT_EQ(rig.dut.conflict().accumulator.top(0), rig.dut.conflict().Find("claim.curiosity"));
+  // LookSad (cooperative) dominating satisfies it: -0.4 + 0.05 per second
+  rig.influence[4] = 0.8;
+  const double before = rig.dut.drive(2);
+  rig.Step();
+  EXPECT_NEAR(rig.dut.drive(2), before + (0.05 - 0.4) * kDt, kTol);
+  EXPECT_TRUE(rig.dut.state().drive_satisfied[2]);
+  // and the trace has it
+  const auto& names = rig.dut.signal_names();
+  EXPECT_NE(std::find(names.begin(), names.end(), "drive.curiosity"), names.end());
+}
+
+GTEST_TEST(EmotionEngine, ADisabledStimulusIsCheckedButHasNoEffect) {
+  const char* yaml = R"(
+emotions: [{name: anger}]
+stimuli:
+  - {emotion: anger, on: percept, percept: face, min_strength: 0.5, rate_per_s: 1.0, enabled: false}
+  - {emotion: anger, on: percept, percept: face, min_strength: 0.5, rate_per_s: 0.5, gain: 0.5}
+)";
+  Rig rig(yaml);
+  rig.frame.percepts.push_back({.type = PerceptType::kFace, .strength = 0.9});
+  rig.Step(10);
+  // only the enabled rule, weighed by its gain
+  EXPECT_NEAR(rig.dut.emotion(0), 10 * 0.5 * 0.5 * kDt, kTol);
+  EXPECT_EQ(rig.dut.evaluation().Find("stimulus0.anger.percept"), -1);
+  EXPECT_GE(rig.dut.evaluation().Find("stimulus1.anger.percept"), 0);
+  // an unknown emotion in a disabled rule is still an error
+  std::string bad = yaml;
+  bad.replace(bad.find("{emotion: anger, on: percept, percept: face, min_strength: 0.5, rate_per_s: 1.0"), 16,
+              "{emotion: angr, ");
+  EXPECT_THROW(Rig r(bad), InputError);
+}
+
+GTEST_TEST(EmotionEngine, AnOversatisfiedDriveWithTheFaceStillThereRaisesAnger) {
+  Rig rig(R"(
+emotions: [{name: anger}]
+drives:
+  - {name: communication, initial: -0.5, excitation_per_s: 0.0, priority: 1, satisfied_by: [FollowFace]}
+stimuli:
+  - {emotion: anger, on: drive_below, drive: communication, level: -0.25, percept: face,
+     min_strength: 0.95, rate_per_s: 0.6}
+)");
+  rig.frame.percepts.push_back({.type = PerceptType::kFace, .strength = 0.9});  // not forced: too weak
+  rig.Step(5);
+  EXPECT_EQ(rig.dut.emotion(0), 0.0);
+  rig.frame = PerceptFrame{};
+  rig.frame.percepts.push_back({.type = PerceptType::kFace, .strength = 0.97});
+  rig.Step(5);
+  EXPECT_NEAR(rig.dut.emotion(0), 5 * 0.6 * kDt, kTol);
+}
+
 GTEST_TEST(EmotionEngine, ResetRestoresTheInitialState) {
   Rig rig(kOneDrive);
   rig.influence[1] = 1.0;
@@ -318,6 +401,82 @@ GTEST_TEST(EmotionEngine, ResetRestoresTheInitialState) {
   std::vector<double> signals(rig.dut.signal_names().size());
   rig.dut.ReadSignals(signals);
   EXPECT_EQ(signals, std::vector<double>({0.0, 0.0, 0.0}));
+}
+
+}  // namespace
+}  // namespace mexi
+
+namespace mexi {
+namespace {
+
+// the shipped config/emotion.yaml with scripted influences: each of the three drive rules
+// raises its emotion, and the percept-only rules that are switched off do not
+struct ShippedRig {
+  ShippedRig() : behaviors(LoadBehaviorSystemConfig(MEXI_SOURCE_DIR "/config/behavior.yaml")),
+                 dut(LoadEmotionParams(MEXI_SOURCE_DIR "/config/emotion.yaml"), behaviors) {
+    gains.assign(behaviors.gains().begin(), behaviors.gains().end());
+    influence.assign(behaviors.size(), 0.0);
+    vote.assign(behaviors.size(), 0.0);
+  }
+  std::size_t B(const char* name) const { return *behaviors.Find(name); }
+  double E(const char* name) const { return dut.Strength(name); }
+  void Step(int ticks = 1) {
+    for (int k = 0; k < ticks; ++k) {
+      t_s += kDt;
+      dut.Update(t_s, kDt, frame, BehaviorFeedback{influence, vote}, gains);
+    }
+  }
+  void Face(double strength) {
+    frame = PerceptFrame{};
+    frame.percepts.push_back({.type = PerceptType::kFace, .strength = strength});
+    vote[B("FollowFace")] = strength;
+  }
+  BehaviorSystem behaviors;
+  EmotionEngine dut;
+  double t_s = 0.0;
+  std::vector<double> gains, influence, vote;
+  PerceptFrame frame;
+};
+
+GTEST_TEST(ShippedEmotionConfig, UnsatisfiedCommunicationMakesSad) {
+  ShippedRig rig;
+  rig.Step(static_cast<int>(29.9 / kDt));
+  EXPECT_EQ(rig.E("sadness"), 0.0);
+  EXPECT_GT(rig.E("communication"), 0.5);
+  rig.Step(static_cast<int>(1.0 / kDt));
+  EXPECT_GT(rig.E("sadness"), 0.02);
+}
+
+GTEST_TEST(ShippedEmotionConfig, FulfilledCommunicationSetsJoyAgain) {
+  ShippedRig rig;
+  rig.Step(static_cast<int>(5.0 / kDt));  // drive 0.1
+  rig.Face(0.8);
+  rig.influence[rig.B("FollowFace")] = 1.0;
+  rig.Step();
+  EXPECT_EQ(rig.E("joy"), 1.0);  // paper §6: FollowFace starts to satisfy the drive
+  rig.influence[rig.B("Smile")] = 0.6;  // Smile shows it: decay switched on
+  rig.Step(static_cast<int>(1.0 / kDt));
+  EXPECT_LT(rig.E("joy"), 0.95);
+  EXPECT_GT(rig.E("communication"), 0.0);
+  while (rig.E("communication") > -0.01 - 1e-9) rig.Step();
+  EXPECT_LT(rig.E("joy"), 0.95);  // the rule reads the start-of-tick drive
+  rig.Step();
+  EXPECT_EQ(rig.E("joy"), 1.0);  // back to homeostasis: fulfilled
+}
+
+GTEST_TEST(ShippedEmotionConfig, OversatisfiedCommunicationWithTheFaceForcedMakesAngry) {
+  for (const double strength : {0.9, 0.97}) {
+    ShippedRig rig;
+    rig.Face(strength);
+    rig.influence[rig.B("FollowFace")] = 1.0;
+    rig.Step(static_cast<int>(6.0 / kDt));  // 0 - 0.08 * 6 = -0.48
+    EXPECT_LT(rig.E("communication"), -0.4);
+    if (strength < 0.95) {
+      EXPECT_EQ(rig.E("anger"), 0.0) << "a face that is not forced on MEXI makes no anger";
+    } else {
+      EXPECT_GT(rig.E("anger"), 0.3);
+    }
+  }
 }
 
 }  // namespace
