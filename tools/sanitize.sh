@@ -4,11 +4,11 @@
 # test executable; no benchmarks) and runs the unit and integration tests under the sanitizers,
 # and every shipped scenario's `mexi run` (label scenario), leak checks on for every test and
 # every `mexi` they start; any report fails its test. The fuzz replays (label regression) run.
-# Left out: the fuzzing (label fuzz, only in the fuzz build: tools/fuzz.sh), the cluster test
-# (label cluster: Slurm's job array against mexi batch; the batch and scenario tests run the same
-# code) and the soak (label soak: a simulated hour, over twice the whole run's test time; the code
-# it runs is the scenario runs', and what it checks, memory over an hour, is measured in the
-# ordinary build).
+# Left out: the fuzzing (label fuzz, only in the fuzz build: tools/fuzz.sh), the cluster and
+# browser tests (labels cluster, browser: Slurm's job array and Chromium's rendering of the
+# report; the batch, report and scenario tests run the same project code) and the soak (label
+# soak: a simulated hour, over twice the whole run's test time; the code it runs is the scenario
+# runs', and what it checks, memory over an hour, is measured in the ordinary build).
 #   tools/sanitize.sh --ci            # what CI runs (.ci/run)
 #   tools/sanitize.sh                 # the same
 #   tools/sanitize.sh -R Batch        # extra arguments pass through to ctest
@@ -17,7 +17,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 [ "${1:-}" = "--ci" ] && shift
 jobs=${MEXI_JOBS:-$(nproc)}
-exclude=${MEXI_SANITIZE_EXCLUDE:-fuzz|soak|cluster}
+exclude=${MEXI_SANITIZE_EXCLUDE:-fuzz|soak|cluster|browser}
 start=$(date +%s)
 # intercept_tls_get_addr=0: gcc 12's LeakSanitizer misreads some dynamic TLS blocks (a library
 # dlopen()ed with thread-locals, e.g. OpenCV's libOpenCL.so.1) as a glibc 2.19 block with a header,
