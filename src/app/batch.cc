@@ -145,22 +145,33 @@ std::vector<BatchRun> ExpandRuns(const BatchPlan& plan) {
   return runs;
 }
 
+std::vector<std::size_t> LongestFirst(const std::vector<BatchRun>& runs) {
+  std::vector<std::size_t> order(runs.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return runs[a].duration_s > runs[b].duration_s; });
+  return order;
+}
+
 std::vector<BatchResult> RunBatch(const std::vector<BatchRun>& runs, const BatchOptions& options) {
   std::vector<BatchResult> results(runs.size());
   std::map<pid_t, std::pair<std::size_t, Clock::time_point>> running;
+  // the longest first, so that the batch does not end waiting for one long run on one core
+  const std::vector<std::size_t> order = LongestFirst(runs);
   std::size_t next = 0;
   const std::size_t jobs = static_cast<std::size_t>(std::max(1, options.jobs));
   while (next < runs.size() || !running.empty()) {
     while (next < runs.size() && running.size() < jobs) {
-      BatchResult& r = results[next];
-      r.run = runs[next];
+      const std::size_t k = order[next];
+      BatchResult& r = results[k];
+      r.run = runs[k];
       std::string error;
       const pid_t pid = Spawn(r.run, options, &error);
       if (pid < 0) {
         r.outcome = RunOutcome::kError;
         std::fprintf(stderr, "error: %s\n", error.c_str());
       } else {
-        running.emplace(pid, std::make_pair(next, Clock::now()));
+        running.emplace(pid, std::make_pair(k, Clock::now()));
       }
       ++next;
     }

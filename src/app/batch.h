@@ -59,7 +59,11 @@ struct BatchOptions {
   std::vector<std::string> extra_args;  // passed to every `mexi run` (e.g. --config FILE)
 };
 
-/// Runs every run as a child process, at most options.jobs at a time; results in run order.
+/// The order runs are started in: the longest (simulated) first, ties in run order.
+std::vector<std::size_t> LongestFirst(const std::vector<BatchRun>& runs);
+
+/// Runs every run as a child process, at most options.jobs at a time, the longest first;
+/// results in run order.
 /// A child's stdout and stderr go to <run out_dir>/run.log.
 std::vector<BatchResult> RunBatch(const std::vector<BatchRun>& runs, const BatchOptions& options);
 

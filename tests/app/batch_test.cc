@@ -14,6 +14,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "test_utils/run_mexi.h"
 
@@ -106,6 +107,13 @@ TEST(BatchTest, ShardsPartitionTheRuns) {
   // more shards than runs: the extra shards are empty, not an error
   plan.shard = {7, 8};
   EXPECT_TRUE(ExpandRuns(plan).empty());
+}
+
+TEST(BatchTest, LongestRunsStartFirstTiesInRunOrder) {
+  std::vector<BatchRun> runs(5);
+  const double durations_s[] = {10, 60, 10, 70, 60};
+  for (std::size_t i = 0; i < runs.size(); ++i) runs[i].duration_s = durations_s[i];
+  EXPECT_EQ(LongestFirst(runs), (std::vector<std::size_t>{3, 1, 4, 0, 2}));
 }
 
 TEST(BatchTest, DefaultSeedIsTheScenarios) {

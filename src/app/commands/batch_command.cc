@@ -94,6 +94,11 @@ int Batch(BatchArgs& a) {
   options.jobs = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   if (!a.config.empty()) options.extra_args = {"--config", a.config};
   if (a.record) options.extra_args.push_back("--record");
+  // the eyes' helper thread speeds up a run alone, but contends when the runs already fill the cores
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (std::min<std::size_t>(options.jobs, runs.size()) >= static_cast<std::size_t>(cores)) {
+    options.extra_args.push_back("--serial-eyes");
+  }
   std::fprintf(stderr, "mexi batch: %zu runs (shard %d/%d), %d at a time, outputs in %s\n", runs.size(),
                a.plan.shard.index, a.plan.shard.count, options.jobs, a.plan.out_dir.c_str());
 

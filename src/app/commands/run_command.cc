@@ -23,6 +23,7 @@ struct RunArgs {
   std::string junit;  // JUnit XML file, or ""
   bool quiet = false;
   bool no_speech = false;
+  bool serial_eyes = false;
   bool viewer = false;
   ViewerOptions viewer_options;
   double speed = 1.0;
@@ -70,6 +71,7 @@ int RunAndReport(RunArgs& a) {
   const Scenario scenario = LoadScenario(a.scenario);
   RunConfig config = a.config.empty() ? DefaultRunConfig() : LoadRunConfig(a.config);
   if (a.no_speech) config.speech = false;
+  if (a.serial_eyes) config.parallel_eyes = false;
   if (a.viewer) {
     // checked before the scene is built: a headless machine gets a clear answer at once
     const char* display = std::getenv("DISPLAY");
@@ -109,6 +111,8 @@ Command AddRunCommand(CLI::App& mexi) {
   run->add_flag("--quiet", args->quiet, "no progress bar");
   run->add_option("--junit", args->junit, "also write the result as JUnit XML (one case per expectation and check)");
   run->add_flag("--no-speech", args->no_speech, "MEXI stays silent (no espeak-ng)");
+  run->add_flag("--serial-eyes", args->serial_eyes,
+                "perceive both eyes on the loop's thread (same percepts; mexi batch passes it when its jobs fill the cores)");
   run->add_option_function<std::string>(
         "--backend", [args](const std::string& name) { args->options.bus.backend = *ParseServoBackend(name); },
         "servo backend: sim (firmware emulated), serial, mock")
