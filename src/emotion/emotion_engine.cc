@@ -157,7 +157,8 @@ std::string StimulusName(const EmotionParams::Stimulus& s, std::size_t k) {
 }
 }  // namespace
 
-// builds the behaviours of the four components from the config entries (see the header)
+// builds the behaviours of the four components from the config entries (see the header);
+// one function, so that each component's listing order (which decides ties) reads in one place
 void EmotionEngine::BuildComponents() {
   using R = ComponentRule;
   const std::size_t n_emotions = params_.emotions.size();
@@ -451,10 +452,9 @@ GainTrend EmotionEngine::TrendOf(std::size_t d, int winner, const BehaviorFeedba
   return GainTrend::kHolding;
 }
 
-void EmotionEngine::RunConflictAndConfiguration(double dt_s, const BehaviorFeedback& feedback,
-                                                std::span<double> gains) {
-  using R = ComponentRule;
-  // conflict: needy drives with something to act on claim the one channel by priority
+// conflict: needy drives with something to act on claim the one channel by priority; returns
+// the winning drive or -1
+int EmotionEngine::RunConflict(const BehaviorFeedback& feedback) {
   EngineComponent& k = *conflict_;
   k.accumulator.ClearVotes();
   for (std::size_t b = 0; b < k.behaviors.size(); ++b) {
@@ -469,9 +469,14 @@ void EmotionEngine::RunConflictAndConfiguration(double dt_s, const BehaviorFeedb
                        VoteMode::kCompetitive);
   }
   k.accumulator.Accumulate(k.gains);
-  const int winner = k.accumulator.top(0) < 0
-                         ? -1
-                         : static_cast<int>(k.behaviors[static_cast<std::size_t>(k.accumulator.top(0))].source);
+  const int top = k.accumulator.top(0);
+  return top < 0 ? -1 : static_cast<int>(k.behaviors[static_cast<std::size_t>(top)].source);
+}
+
+void EmotionEngine::RunConflictAndConfiguration(double dt_s, const BehaviorFeedback& feedback,
+                                                std::span<double> gains) {
+  using R = ComponentRule;
+  const int winner = RunConflict(feedback);
   for (std::size_t d = 0; d < params_.drives.size(); ++d) state_.trend[d] = TrendOf(d, winner, feedback);
 
   EngineComponent& c = *configuration_;

@@ -167,6 +167,7 @@ class EmotionEngine {
   void UpdateStimuli(double t_s, double dt_s, const PerceptFrame& percepts);
   void RunExcitation();
   void RunEvaluation(double dt_s);
+  int RunConflict(const BehaviorFeedback& feedback);
   void RunConflictAndConfiguration(double dt_s, const BehaviorFeedback& feedback,
                                    std::span<double> gains);
   GainTrend TrendOf(std::size_t d, int winner, const BehaviorFeedback& feedback) const;
