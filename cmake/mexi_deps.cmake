@@ -5,7 +5,7 @@ find_package(Threads REQUIRED)
 # MuJoCo 2.2.2 (libmujoco-dev); its config needs libqhull-dev for an include path
 find_package(mujoco 2.2.2 REQUIRED CONFIG)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs videoio objdetect)
+find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs videoio objdetect video dnn)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)

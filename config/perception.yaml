@@ -50,7 +50,8 @@ segmentation:
 face:
   width_m: 0.15         # real face width, cheek to cheek (the twin's face pictures)
   window_fraction: 0.62 # template window width / face width, measured on the astronaut crop
-  distance_from: skin   # skin: the skin region's width gives the distance; window: the template's
+  distance_from: window # window: the template's matching scale gives the distance (the paper's);
+                        # skin: the skin region's width
   skin_fraction: 0.98   # skin region width / face width, measured on rendered faces (astronaut,
                         # LFW and drawn faces 0.88-1.0); the window's share varies 0.45-0.68
   off_axis_correction: true  # size-based depth -> range along the ray, for faces facing the eye
@@ -71,6 +72,8 @@ face:
                         # window off the chin/neck, where a bright smile over a dark post fits
     border_margin_px: 1 # a region whose bbox comes this close to the image edge is no candidate:
                         # a face cut by the edge (its centre may lie outside) matched falsely
+    part_width_ratio: 1.5 # a face inside or beside one 1.5x as wide is a part of it (two eyes
+                        # are not two faces); 0 = off
   template:
     ratio_threshold: 1.1
     accept_score: 0.8   # weighted fraction of satisfied relations
@@ -123,6 +126,11 @@ tux:
   max_white_offset: 0.35
   yellow_margin: 0.25
   min_yellow_area_px: 4
+  min_belly_inside: 0.8 # parts in their places: the belly's box 80 % inside the body's, no wider,
+  min_belly_width: 0.35 # at least 0.35 of the body's width (white spots on dark bark are no belly)
+  min_belly_height: 0.3 # its centre in the lower 70 %; a yellow part is the beak (above the
+                        # belly's centre, near the body's column) or a foot (bottom quarter)
+  min_distance_m: 0.25  # plausible size: a Tux nearer than this (taller in the image) is none
   strength: {near_m: 0.5, far_m: 3.5}
 
 sound:                  # head frame: +x forward, +y left, +z up
@@ -135,3 +143,18 @@ sound:                  # head frame: +x forward, +y left, +z up
 
 fusion:
   max_angle_deg: 10     # one object when the eyes' directions differ less
+
+tracking:               # one track per object across ticks (docs/perception.md#tracks)
+  enabled: true
+  tick_s: 0.04          # the run's tick (25 Hz)
+  gate_deg: 8           # a detection joins the track predicted this close to it ...
+  max_distance_ratio: 1.6   # ... at a distance within this factor
+  max_missed_ticks: 8   # a track (seen at least twice) lives on 8 ticks (0.32 s) unseen
+  miss_decay: 0.85      # its strength x 0.85 per missed tick
+  strength_alpha: 0.5   # strength and distance: s += 0.5 (detected - s)
+  measurement_noise_deg: 0.6      # a detection's direction noise (1 sigma, ~2 px)
+  acceleration_noise_deg_s2: 150  # the constant-velocity filter's process noise (1 sigma)
+  coast_velocity_decay: 0.5       # a missed tick halves the track's rate
+  smooth_direction: false         # detected: the detection's direction (no lag in the head's loop);
+                                  # true: the filter's (a 3 deg step within 10 % in 3 ticks)
+  max_tracks: 8         # per type

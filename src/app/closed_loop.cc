@@ -161,6 +161,7 @@ void ClosedLoop::Tick(int k, TickMode mode) {
   const auto c1 = Clock::now();
   perception_->SetEyePoses({positions_[Index(Servo::kEyeLeftPan)], positions_[Index(Servo::kEyeLeftTilt)]},
                            {positions_[Index(Servo::kEyeRightPan)], positions_[Index(Servo::kEyeRightTilt)]});
+  perception_->SetHeadPose({positions_[Index(Servo::kNeckPan)], positions_[Index(Servo::kNeckTilt)]});
   perception_->Process(left_, right_, sound_, &percepts_);
   percepts_.t_s = t;
   const auto c2 = Clock::now();

@@ -72,7 +72,8 @@ class TraceLayout {
     for (PerceptType type : kPerceptTypes) {
       percept_.push_back({trace->AddColumn(fmt::format("percept.{}.strength", Name(type))),
                           trace->AddColumn(fmt::format("percept.{}.distance", Name(type))),
-                          trace->AddColumn(fmt::format("percept.{}.azimuth", Name(type)))});
+                          trace->AddColumn(fmt::format("percept.{}.azimuth", Name(type))),
+                          trace->AddColumn(fmt::format("percept.{}.track", Name(type)))});
     }
     for (const auto& a : loop.scene().actors) {
       const auto c = [&](const char* what) { return trace->AddColumn(fmt::format("truth.{}.{}", a.name, what)); };
@@ -107,6 +108,7 @@ class TraceLayout {
       if (p) {
         trace_.Set(percept_[i][1], p->distance_m);
         trace_.Set(percept_[i][2], p->azimuth_rad);
+        trace_.Set(percept_[i][3], p->track_id);
       }
     }
     for (std::size_t i = 0; i < truth_.size(); ++i) {
@@ -142,7 +144,7 @@ class TraceLayout {
  private:
   Trace& trace_;
   int t_, bus_ok_, speech_opening_, speech_speaking_;
-  std::vector<std::array<int, 3>> percept_;
+  std::vector<std::array<int, 4>> percept_;
   std::vector<std::array<int, 9>> truth_;
   std::vector<std::array<int, 4>> behavior_;
   std::vector<int> signal_;

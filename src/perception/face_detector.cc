@@ -98,7 +98,7 @@ void FaceDetector::Detect(const cv::Mat& bgr, const std::vector<Region>& regions
     if (c.match.valid) {
       // the skin region spans the face board; the window spans a share that depends on the
       // face's proportions (astronaut 0.62, LFW crops 0.5, drawn faces 0.5-0.7)
-      c.distance_m = config_.distance_from == "skin" ? DistanceFromSkinM(r.width_px(), focal_px)
+      c.distance_m = config_.distance_from == DistanceSource::kSkin ? DistanceFromSkinM(r.width_px(), focal_px)
                                                      : DistanceM(c.match.width_px(), focal_px);
       if (config_.off_axis_correction) {
         c.distance_m = OffAxisRange(c.distance_m, c.match.x_px + 0.5 * c.match.width_px(),
@@ -140,6 +140,29 @@ void FaceDetector::Detect(const cv::Mat& bgr, const std::vector<Region>& regions
       c.strength = 0;
     } else {
       ++kept;
+    }
+  }
+  DropPartsOfBiggerFaces(candidates);
+}
+
+// two eyes are not two faces: a face whose centre lies inside or beside (within half a width
+// of) a face at least min_width_ratio as wide is a part of it
+void FaceDetector::DropPartsOfBiggerFaces(std::vector<FaceCandidate>* candidates) const {
+  const double ratio = config_.candidate.part_width_ratio;
+  if (ratio <= 0) return;
+  for (FaceCandidate& c : *candidates) {
+    if (c.verdict != CandidateVerdict::kFace) continue;
+    const double cx = c.match.x_px + 0.5 * c.match.width_px(), cy = c.match.y_px + 0.5 * c.match.height_px();
+    for (const FaceCandidate& big : *candidates) {
+      if (&big == &c || big.verdict != CandidateVerdict::kFace) continue;
+      const double w = big.match.width_px(), h = big.match.height_px();
+      if (w < ratio * c.match.width_px()) continue;
+      const bool near = cx >= big.match.x_px - 0.5 * w && cx <= big.match.x_px + 1.5 * w &&
+                        cy >= big.match.y_px - 0.5 * h && cy <= big.match.y_px + 1.5 * h;
+      if (!near) continue;
+      c.verdict = CandidateVerdict::kDuplicate;
+      c.strength = 0;
+      break;
     }
   }
 }

@@ -55,6 +55,10 @@ class FaceDetector {
   static double OffAxisRange(double depth_m, double u_px, double v_px, const cv::Size& size,
                              double focal_px);
 
+  /// Two eyes are not two faces: a face whose centre lies inside or beside (within half a
+  /// width of) a face at least candidate.part_width_ratio as wide becomes kDuplicate.
+  void DropPartsOfBiggerFaces(std::vector<FaceCandidate>* candidates) const;
+
   /// Shape checks only.
   bool ShapeOk(const Region& r) const;
 

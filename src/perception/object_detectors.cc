@@ -59,6 +59,30 @@ void DetectToys(const std::vector<Region>& regions, int toy_a_id, int toy_b_id, 
   }
 }
 
+namespace {
+
+// Tux's parts in their places: the white belly lies inside the black body (no wider, mostly
+// within its box) and in its lower part
+bool BellyInPlace(const Region& body, const Region& belly, const TuxConfig& c) {
+  if (c.min_belly_inside <= 0) return true;
+  const cv::Rect inside = belly.box() & body.box();
+  const double share = static_cast<double>(inside.area()) / std::max(1, belly.box().area());
+  const bool no_wider = belly.width_px() <= body.width_px();
+  const bool wide_enough = belly.width_px() >= c.min_belly_width * body.width_px();
+  const bool low = belly.cy_px >= body.y_min + c.min_belly_height * body.height_px();
+  return share >= c.min_belly_inside && no_wider && wide_enough && low;
+}
+
+// the beak sits above the belly's middle near the body's column; the feet at the body's bottom
+bool YellowInPlace(const Region& body, const Region& belly, const Region& y, const TuxConfig& c) {
+  if (c.min_belly_inside <= 0) return true;
+  const bool beak = y.cy_px <= belly.cy_px && std::abs(y.cx_px - body.cx_px) <= c.max_white_offset * body.width_px();
+  const bool foot = y.cy_px >= body.y_min + 0.75 * body.height_px();
+  return beak || foot;
+}
+
+}  // namespace
+
 void DetectTux(const std::vector<Region>& regions, int black_id, int white_id, int yellow_id,
                const TuxConfig& config, double focal_px, ObjectDetectorScratch* scratch,
                std::vector<ObjectDetection>* out) {
@@ -100,11 +124,12 @@ void DetectTux(const std::vector<Region>& regions, int black_id, int white_id, i
       const Region& y = regions[j];
       if (y.color != yellow_id || used[j] || y.area_px < config.min_yellow_area_px) continue;
       if (y.cx_px >= body.x_min - mx && y.cx_px <= body.x_max + mx &&
-          y.cy_px >= body.y_min - my && y.cy_px <= body.y_max + my) {
+          y.cy_px >= body.y_min - my && y.cy_px <= body.y_max + my &&
+          YellowInPlace(body, regions[belly], y, config)) {
         yellow.push_back(j);
       }
     }
-    if (yellow.empty()) continue;
+    if (yellow.empty() || !BellyInPlace(body, regions[belly], config)) continue;
 
     ObjectDetection t;
     t.box = body.box() | regions[belly].box();
@@ -122,6 +147,8 @@ void DetectTux(const std::vector<Region>& regions, int black_id, int white_id, i
     t.size_px = t.box.height;
     for (int j : yellow) t.box |= regions[j].box();
     t.distance_m = focal_px * config.height_m / t.size_px;
+    // a plausible size: not nearer than a Tux could stand to the eye
+    if (t.distance_m < config.min_distance_m) continue;
     t.strength = config.strength.Strength(t.distance_m);
     // one yellow part is enough; beak plus feet fit better
     t.confidence = std::min(1.0, 0.7 + 0.1 * static_cast<double>(yellow.size()));

@@ -8,8 +8,53 @@
 
 namespace mexi {
 
-void DrawOverlay(cv::Mat& bgr, const EyeResult& r) {
+namespace {
+
+void DrawLabel(cv::Mat& bgr, const char* text, cv::Point at, double font, const cv::Scalar& color) {
+  // a dark outline keeps the text readable on any background
+  cv::putText(bgr, text, at, cv::FONT_HERSHEY_SIMPLEX, font, cv::Scalar(0, 0, 0), 3, cv::LINE_AA);
+  cv::putText(bgr, text, at, cv::FONT_HERSHEY_SIMPLEX, font, color, 1, cv::LINE_AA);
+}
+
+cv::Scalar PerceptColor(PerceptType type) {
+  switch (type) {
+    case PerceptType::kFace: return {0, 255, 0};
+    case PerceptType::kToy: return {255, 0, 255};
+    case PerceptType::kTux: return {255, 255, 0};
+    case PerceptType::kNoise: return {255, 255, 255};
+  }
+  return {255, 255, 255};
+}
+
+}  // namespace
+
+void DrawPercepts(cv::Mat& bgr, const std::vector<Percept>& percepts) {
   if (bgr.empty()) return;
+  const double font = std::max(0.35, bgr.rows / 600.0);
+  char text[96];
+  for (const Percept& p : percepts) {
+    if (p.box_w <= 0 || p.box_h <= 0) continue;
+    const cv::Scalar color = PerceptColor(p.type);
+    const cv::Rect box(p.box_x, p.box_y, p.box_w, p.box_h);
+    cv::rectangle(bgr, box, color, p.missed_ticks > 0 ? 1 : 2, cv::LINE_8);
+    if (p.track_id >= 0) {
+      std::snprintf(text, sizeof(text), "%s #%d %.2f %.2fm", std::string(Name(p.type)).c_str(), p.track_id,
+                    p.strength, p.distance_m);
+    } else {
+      std::snprintf(text, sizeof(text), "%s %.2f %.2fm", std::string(Name(p.type)).c_str(), p.strength,
+                    p.distance_m);
+    }
+    const int y = box.y > 20 ? box.y - 7 : box.y + box.height + static_cast<int>(18 * font);
+    DrawLabel(bgr, text, cv::Point(box.x, y), font, color);
+  }
+}
+
+void DrawOverlay(cv::Mat& bgr, const EyeResult& r, OverlayDetail detail) {
+  if (bgr.empty()) return;
+  if (detail == OverlayDetail::kPercepts) {
+    DrawPercepts(bgr, r.percepts);
+    return;
+  }
   const double font = std::max(0.3, bgr.rows / 600.0);
   const int thin = 1;
 

@@ -33,6 +33,8 @@ struct Percept {
   double azimuth_rad = 0.0, elevation_rad = 0.0;
   double distance_m = std::numeric_limits<double>::quiet_NaN();  // NaN where unknown
   Eye eye = Eye::kNone;
+  int track_id = -1;  // the track this percept is (docs/perception.md#tracks); -1: untracked
+  int missed_ticks = 0;  // ticks since the track's last detection (0: detected this tick)
 };
 
 // all percepts of one tick; reused from tick to tick (clear() keeps capacity)

@@ -41,7 +41,17 @@ Perception::Perception(const PerceptionConfig& config, const CameraIntrinsics& c
       toy_b_id_(config_.ClassId("toy_b")),
       black_id_(config_.ClassId("tux_black")),
       white_id_(config_.ClassId("tux_white")),
-      yellow_id_(config_.ClassId("tux_yellow")) {
+      yellow_id_(config_.ClassId("tux_yellow")),
+      tracker_(config_.tracking) {
+  fused_.reserve(32);
+  if (config_.face.detector == FaceDetectorKind::kBlazeFace) {
+    for (EyePipeline* p : {&left_pipeline_, &right_pipeline_}) {
+      p->blazeface = std::make_unique<BlazeFaceDetector>(config_.face.blazeface_model, config_.face.blazeface_min_score);
+      if (!p->blazeface->loaded()) {
+        throw InputError(config_.face.blazeface_model, 0, "face.detector is blazeface: " + p->blazeface->error());
+      }
+    }
+  }
   class_colors_.push_back(cv::Scalar(128, 128, 128));
   for (const auto& c : config_.color_classes) {
     class_colors_.push_back(cv::Scalar(c.draw_bgr[0], c.draw_bgr[1], c.draw_bgr[2]));
@@ -152,7 +162,11 @@ void Perception::Look(const cv::Mat& bgr, Eye eye, EyePipeline* pipeline, EyeRes
   pipeline->segmenter.Segment(bgr);
   r->regions = pipeline->segmenter.regions();
 
-  pipeline->faces.Detect(bgr, r->regions, skin_id_, r->focal_px, &r->face_candidates);
+  if (pipeline->blazeface) {
+    LookForBlazeFaces(bgr, eye, pipeline, r);
+  } else {
+    pipeline->faces.Detect(bgr, r->regions, skin_id_, r->focal_px, &r->face_candidates);
+  }
   for (const auto& c : r->face_candidates) {
     if (c.verdict != CandidateVerdict::kFace) continue;
     Percept p;
@@ -191,6 +205,27 @@ void Perception::Look(const cv::Mat& bgr, Eye eye, EyePipeline* pipeline, EyeRes
   for (const auto& t : r->tuxes) add_object(PerceptType::kTux, t);
 }
 
+// hardware mode's optional detector: its boxes as face candidates, the distance from the box
+void Perception::LookForBlazeFaces(const cv::Mat& bgr, Eye eye, EyePipeline* pipeline, EyeResult* r) {
+  (void)eye;
+  const FaceConfig& f = config_.face;
+  for (const BlazeFaceDetection& d : pipeline->blazeface->Detect(bgr)) {
+    FaceCandidate c;
+    c.region_box = cv::Rect(d.box) & cv::Rect(0, 0, bgr.cols, bgr.rows);
+    c.search_roi = c.region_box;
+    c.match.valid = c.match.accepted = true;
+    c.match.score = d.score;
+    c.match.x_px = d.box.x;
+    c.match.y_px = d.box.y;
+    c.match.cell_px = d.box.width / kTemplateCols;
+    c.distance_m = r->focal_px * f.width_m * f.blazeface_box_fraction / std::max(1.0, d.box.width);
+    const bool face = c.distance_m <= f.max_distance_m && static_cast<int>(r->face_candidates.size()) < f.max_faces;
+    c.verdict = face ? CandidateVerdict::kFace : CandidateVerdict::kRejected;
+    c.strength = face ? f.strength.Strength(c.distance_m) : 0.0;
+    r->face_candidates.push_back(c);
+  }
+}
+
 void Perception::LookAtLeftEye(void* job) {
   const auto* j = static_cast<const EyeJob*>(job);
   j->perception->Examine(*j->bgr, Eye::kLeft, &j->perception->left_);
@@ -215,16 +250,21 @@ void Perception::Process(const cv::Mat& left_bgr, const cv::Mat& right_bgr,
   }
   if (left_.fault != FrameFault::kNone) CountRefusal(left_bgr, left_);
   if (right_.fault != FrameFault::kNone) CountRefusal(right_bgr, right_);
-  out->percepts.clear();
+  fused_.clear();
   for (PerceptType type : {PerceptType::kFace, PerceptType::kToy, PerceptType::kTux}) {
-    Fuse(type, out);
+    Fuse(type, &fused_);
   }
   mic_levels_ = ComputeMicLevels(sound, config_.sound);
   Percept noise;
-  if (MakeNoisePercept(mic_levels_, config_.sound, &noise)) out->percepts.push_back(noise);
+  if (MakeNoisePercept(mic_levels_, config_.sound, &noise)) fused_.push_back(noise);
+  if (config_.tracking.enabled) {
+    tracker_.Update(fused_, &out->percepts);
+  } else {
+    out->percepts.assign(fused_.begin(), fused_.end());
+  }
 }
 
-void Perception::Fuse(PerceptType type, PerceptFrame* out) {
+void Perception::Fuse(PerceptType type, std::vector<Percept>* out) {
   // greedy: the closest left/right pair in direction first; both within max_angle_deg
   const double max_angle = config_.fusion.max_angle_deg * kDegToRad;
   using Match = FusionScratch::Match;
@@ -263,13 +303,13 @@ void Perception::Fuse(PerceptType type, PerceptFrame* out) {
     f.elevation_rad = 0.5 * (a.elevation_rad + b.elevation_rad);
     f.distance_m = 0.5 * (a.distance_m + b.distance_m);
     f.eye = Eye::kBoth;
-    out->percepts.push_back(f);
+    out->push_back(f);
   }
   for (size_t i = 0; i < ls.size(); ++i) {
-    if (!lused[i]) out->percepts.push_back(*ls[i]);
+    if (!lused[i]) out->push_back(*ls[i]);
   }
   for (size_t j = 0; j < rs.size(); ++j) {
-    if (!rused[j]) out->percepts.push_back(*rs[j]);
+    if (!rused[j]) out->push_back(*rs[j]);
   }
 }
 

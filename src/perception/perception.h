@@ -12,10 +12,12 @@
 #include <opencv2/core.hpp>
 
 #include "common/helper_thread.h"
+#include "perception/blazeface_detector.h"
 #include "perception/color_segmenter.h"
 #include "perception/face_detector.h"
 #include "perception/object_detectors.h"
 #include "perception/percept.h"
+#include "perception/percept_tracker.h"
 #include "perception/perception_config.h"
 #include "perception/sound.h"
 
@@ -84,8 +86,14 @@ class Perception {
     left_pose_ = left;
     right_pose_ = right;
   }
+  /// The neck's pose: tracks are kept in the neck base's frame, so that one that coasts through
+  /// missed detections stays on its object while the head turns (unset: the head is still).
+  void SetHeadPose(const HeadPose& pose) { tracker_.SetHeadPose(pose); }
+  /// Forgets every track (tracking.enabled): the next tick starts afresh.
+  void ResetTracks() { tracker_.Reset(); }
 
-  /// One tick: both eyes and the microphones. `out->percepts` is refilled (capacity kept);
+  /// One tick: both eyes and the microphones. `out->percepts` is refilled (capacity kept) with
+  /// the tracks (tracking.enabled; otherwise this tick's fused detections) and the noise;
   /// `out->t_s` is left to the caller. Directions are head-relative through the eye poses
   /// (zero poses: eye-camera-relative). An eye image that is empty, black, too small or not
   /// 8-bit BGR gives no percepts (see FrameFault); nothing throws.
@@ -105,6 +113,9 @@ class Perception {
   const EyeResult& left() const { return left_; }
   const EyeResult& right() const { return right_; }
   const MicLevels& mic_levels() const { return mic_levels_; }
+  /// This tick's detections, the two eyes fused, before tracking.
+  const std::vector<Percept>& detections() const { return fused_; }
+  const PerceptTracker& tracker() const { return tracker_; }
   const PerceptionConfig& config() const { return config_; }
   const ColorLut& lut() const { return lut_; }
 
@@ -115,7 +126,9 @@ class Perception {
     FaceDetector faces;
     ObjectDetectorScratch objects;
     std::string fault_detail;  // OpenCV's message when it threw
+    std::unique_ptr<BlazeFaceDetector> blazeface;  // face.detector: blazeface
   };
+  void LookForBlazeFaces(const cv::Mat& bgr, Eye eye, EyePipeline* pipeline, EyeResult* r);
   // the fusion's working lists, kept so that a tick allocates nothing
   struct FusionScratch {
     struct Match {
@@ -133,7 +146,7 @@ class Perception {
   };
   static void LookAtLeftEye(void* job);
 
-  void Fuse(PerceptType type, PerceptFrame* out);
+  void Fuse(PerceptType type, std::vector<Percept>* out);
   // looks at one image with the eye's pipeline; touches nothing the other eye uses
   void Examine(const cv::Mat& bgr, Eye eye, EyeResult* result);
   void Look(const cv::Mat& bgr, Eye eye, EyePipeline* pipeline, EyeResult* result);
@@ -149,15 +162,24 @@ class Perception {
   EyePose left_pose_, right_pose_;
   EyeResult left_, right_;
   FusionScratch fusion_;
+  std::vector<Percept> fused_;  // this tick's detections
+  PerceptTracker tracker_;
   MicLevels mic_levels_;
   std::vector<cv::Scalar> class_colors_;
   std::array<std::uint64_t, kFrameFaultCount> rejected_{};
   std::array<std::uint64_t, kFrameFaultCount> next_log_{};  // log when the count reaches it
 };
 
-/// Draws region ellipses (class colours), face candidate boxes (grey: rejected by shape,
-/// orange: rejected by the template), the template match (green, with its score), toy and
-/// Tux boxes, and every percept's type and strength.
-void DrawOverlay(cv::Mat& bgr, const EyeResult& result);
+/// What an overlay shows: the accepted percepts only (the default), or everything looked at.
+enum class OverlayDetail : std::uint8_t { kPercepts, kDebug };
+
+/// kPercepts: each accepted percept's box with its type, track id, strength and distance.
+/// kDebug: also the region ellipses (class colours), face candidate boxes (grey: rejected by
+/// shape, orange: rejected by the template), the template match (green, with its score), toy
+/// and Tux boxes, and every percept's type and strength.
+void DrawOverlay(cv::Mat& bgr, const EyeResult& result, OverlayDetail detail = OverlayDetail::kPercepts);
+
+/// Boxes and labels of percepts (an eye's, or the tracks when their boxes are in this image).
+void DrawPercepts(cv::Mat& bgr, const std::vector<Percept>& percepts);
 
 }  // namespace mexi

@@ -137,10 +137,23 @@ void ReadFace(const Reader& r, const YAML::Node& n, FaceConfig* f) {
   const std::string& file = r.file;
   y::CheckKeys(file, n, "face", {"candidate", "template", "width_m", "window_fraction", "strength",
                                  "max_faces", "max_distance_m", "distance_from", "skin_fraction",
-                                 "off_axis_correction"});
-  y::Get(file, n, "distance_from", &f->distance_from);
-  r.Check(f->distance_from == "skin" || f->distance_from == "window", n["distance_from"],
-          "distance_from must be 'skin' or 'window'");
+                                 "off_axis_correction", "detector", "blazeface_model", "blazeface_min_score",
+                                 "blazeface_box_fraction"});
+  if (const YAML::Node d = n["detector"]; d.IsDefined()) {
+    std::string kind;
+    y::Get(file, n, "detector", &kind);
+    r.Check(kind == "ratio_template" || kind == "blazeface", d, "detector must be 'ratio_template' or 'blazeface'");
+    f->detector = kind == "blazeface" ? FaceDetectorKind::kBlazeFace : FaceDetectorKind::kRatioTemplate;
+  }
+  y::Get(file, n, "blazeface_model", &f->blazeface_model);
+  y::Get(file, n, "blazeface_min_score", &f->blazeface_min_score, 0.01, 0.99);
+  y::Get(file, n, "blazeface_box_fraction", &f->blazeface_box_fraction, 0.1, 5.0);
+  if (const YAML::Node d = n["distance_from"]; d.IsDefined()) {
+    std::string source;
+    y::Get(file, n, "distance_from", &source);
+    r.Check(source == "skin" || source == "window", d, "distance_from must be 'window' or 'skin'");
+    f->distance_from = source == "skin" ? DistanceSource::kSkin : DistanceSource::kWindow;
+  }
   y::Get(file, n, "skin_fraction", &f->skin_fraction, 1e-3, 2.0);
   y::Get(file, n, "off_axis_correction", &f->off_axis_correction);
   y::Get(file, n, "max_distance_m", &f->max_distance_m, 1e-3, 1000.0);
@@ -151,9 +164,11 @@ void ReadFace(const Reader& r, const YAML::Node& n, FaceConfig* f) {
   if (const YAML::Node c = n["candidate"]; c.IsDefined()) {
     y::CheckKeys(file, c, "face.candidate",
                  {"min_area_px", "min_width_px", "max_axis_ratio", "min_fill", "min_aspect",
-                  "max_aspect", "slack", "upsample_to_px", "min_window_inside", "border_margin_px"});
+                  "max_aspect", "slack", "upsample_to_px", "min_window_inside", "border_margin_px",
+                  "part_width_ratio"});
     auto& k = f->candidate;
     y::Get(file, c, "border_margin_px", &k.border_margin_px, 0, 10000);
+    y::Get(file, c, "part_width_ratio", &k.part_width_ratio, 0.0, 100.0);
     y::Get(file, c, "min_area_px", &k.min_area_px, 0, kMaxPx);
     y::Get(file, c, "min_width_px", &k.min_width_px, 0, 1 << 20);
     y::Get(file, c, "max_axis_ratio", &k.max_axis_ratio, 1.0, 1000.0);
@@ -195,10 +210,29 @@ void ReadFace(const Reader& r, const YAML::Node& n, FaceConfig* f) {
   }
 }
 
+void ReadTracking(const Reader& r, const YAML::Node& n, TrackingConfig* t) {
+  const std::string& file = r.file;
+  y::CheckKeys(file, n, "tracking", {"enabled", "tick_s", "gate_deg", "max_distance_ratio", "max_missed_ticks",
+                                     "miss_decay", "strength_alpha", "measurement_noise_deg",
+                                     "acceleration_noise_deg_s2", "coast_velocity_decay", "smooth_direction", "max_tracks"});
+  y::Get(file, n, "enabled", &t->enabled);
+  y::Get(file, n, "tick_s", &t->tick_s, 1e-4, 10.0);
+  y::Get(file, n, "gate_deg", &t->gate_deg, 1e-3, 180.0);
+  y::Get(file, n, "max_distance_ratio", &t->max_distance_ratio, 1.0, 100.0);
+  y::Get(file, n, "max_missed_ticks", &t->max_missed_ticks, 0, 1000);
+  y::Get(file, n, "miss_decay", &t->miss_decay, 0.0, 1.0);
+  y::Get(file, n, "strength_alpha", &t->strength_alpha, 1e-3, 1.0);
+  y::Get(file, n, "measurement_noise_deg", &t->measurement_noise_deg, 1e-4, 90.0);
+  y::Get(file, n, "acceleration_noise_deg_s2", &t->acceleration_noise_deg_s2, 1e-4, 1e6);
+  y::Get(file, n, "coast_velocity_decay", &t->coast_velocity_decay, 0.0, 1.0);
+  y::Get(file, n, "smooth_direction", &t->smooth_direction);
+  y::Get(file, n, "max_tracks", &t->max_tracks, 1, 256);
+}
+
 void Parse(const Reader& r, const YAML::Node& root, PerceptionConfig* c) {
   const std::string& file = r.file;
   y::CheckKeys(file, root, "the perception config",
-               {"camera", "color_classes", "segmentation", "face", "toy", "tux", "sound", "fusion"});
+               {"camera", "color_classes", "segmentation", "face", "toy", "tux", "sound", "fusion", "tracking"});
   if (const YAML::Node n = root["camera"]; n.IsDefined()) {
     y::CheckKeys(file, n, "camera", {"width_px", "height_px", "fovy_deg"});
     y::Get(file, n, "width_px", &c->camera.width_px, 1, 16384);
@@ -228,7 +262,8 @@ void Parse(const Reader& r, const YAML::Node& root, PerceptionConfig* c) {
   }
   if (const YAML::Node n = root["tux"]; n.IsDefined()) {
     y::CheckKeys(file, n, "tux", {"height_m", "min_black_area_px", "min_white_fraction", "max_white_fraction",
-                                  "max_white_offset", "yellow_margin", "min_yellow_area_px", "strength"});
+                                  "max_white_offset", "yellow_margin", "min_yellow_area_px", "min_belly_inside",
+                                  "min_belly_height", "min_belly_width", "min_distance_m", "strength"});
     auto& t = c->tux;
     y::Get(file, n, "height_m", &t.height_m, 1e-3, 10.0);
     y::Get(file, n, "min_black_area_px", &t.min_black_area_px, 0, kMaxPx);
@@ -238,6 +273,10 @@ void Parse(const Reader& r, const YAML::Node& root, PerceptionConfig* c) {
     y::Get(file, n, "max_white_offset", &t.max_white_offset, 0.0, 1000.0);
     y::Get(file, n, "yellow_margin", &t.yellow_margin, 0.0, 1000.0);
     y::Get(file, n, "min_yellow_area_px", &t.min_yellow_area_px, 0, kMaxPx);
+    y::Get(file, n, "min_belly_inside", &t.min_belly_inside, 0.0, 1.0);
+    y::Get(file, n, "min_belly_height", &t.min_belly_height, 0.0, 1.0);
+    y::Get(file, n, "min_belly_width", &t.min_belly_width, 0.0, 1.0);
+    y::Get(file, n, "min_distance_m", &t.min_distance_m, 0.0, 100.0);
     ReadStrength(r, n["strength"], &t.strength);
   }
   if (const YAML::Node n = root["sound"]; n.IsDefined()) {
@@ -256,6 +295,7 @@ void Parse(const Reader& r, const YAML::Node& root, PerceptionConfig* c) {
     y::CheckKeys(file, n, "fusion", {"max_angle_deg"});
     y::Get(file, n, "max_angle_deg", &c->fusion.max_angle_deg, 1e-3, 180.0);
   }
+  if (const YAML::Node n = root["tracking"]; n.IsDefined()) ReadTracking(r, n, &c->tracking);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // at load time (InputError with the file and line) and again by Perception's constructor.
 
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,8 @@ struct FaceCandidateConfig {
   double min_window_inside = 0.8;   // window area share inside the skin bbox (a face is skin)
   int border_margin_px = 1;      // a region whose bbox comes this close to the image edge is cut
                                  // by it: no candidate (0 = border regions are candidates)
+  double part_width_ratio = 1.5; // a face inside or beside one this much wider is a part of it
+                                 // (two eyes are not two faces; 0 = off)
 };
 
 /// A relation of the ratio template: mean(bright) > ratio_threshold * mean(dark).
@@ -87,12 +90,24 @@ struct StrengthMapping {
   double Strength(double distance_m) const;
 };
 
+/// Where a face's distance comes from: the ratio template's matching window (the paper's
+/// scale, the default) or the width of the skin region the window was found in.
+enum class DistanceSource : std::uint8_t { kWindow, kSkin };
+
+/// Which detector finds faces: the paper's skin + ratio template (the default, and the one every
+/// scenario uses), or BlazeFace through OpenCV's DNN (for a real camera with real people).
+enum class FaceDetectorKind : std::uint8_t { kRatioTemplate, kBlazeFace };
+
 struct FaceConfig {
+  FaceDetectorKind detector = FaceDetectorKind::kRatioTemplate;
+  std::string blazeface_model = "data/blazeface/face_detection_front_128x128_barracuda.onnx";
+  double blazeface_min_score = 0.5;
+  double blazeface_box_fraction = 1.0;  // BlazeFace box width / face width
   FaceCandidateConfig candidate;
   RatioTemplateConfig ratio_template;
   double width_m = 0.15;  // real face width (cheek to cheek; the twin's face pictures)
   double window_fraction = 0.62;  // template window width / face width (measured)
-  std::string distance_from = "skin";  // "skin": the skin region's width; "window": the template window
+  DistanceSource distance_from = DistanceSource::kWindow;
   double skin_fraction = 0.98;    // skin region width / face width (measured on rendered faces)
   bool off_axis_correction = true;  // size-based depth -> range along the ray (faces facing the eye)
   StrengthMapping strength{0.5, 3.0};
@@ -117,6 +132,10 @@ struct TuxConfig {
   double max_white_offset = 0.35;  // |white cx - black cx| / black width
   double yellow_margin = 0.25;     // yellow centre within the black bbox grown by this fraction
   int min_yellow_area_px = 4;
+  double min_belly_inside = 0.8;   // share of the belly's box inside the body's (0 = no part checks)
+  double min_belly_height = 0.3;
+  double min_belly_width = 0.35;   // the belly spans at least this share of the body's width   // belly centre at least this far down the body (of its height)
+  double min_distance_m = 0.25;    // nearer (larger) is no Tux
   StrengthMapping strength{0.5, 3.5};
 };
 
@@ -134,6 +153,23 @@ struct FusionConfig {
   double max_angle_deg = 10.0;  // left/right detections of a type closer than this are one object
 };
 
+/// Tracks (docs/perception.md#tracks): one per object, kept across ticks by a constant-velocity
+/// Kalman filter on its direction; the percepts the behaviours read are the tracks.
+struct TrackingConfig {
+  bool enabled = true;
+  double tick_s = 0.04;             // the filter's time step (the run's tick)
+  double gate_deg = 8.0;            // a detection joins a track whose predicted direction is this close
+  double max_distance_ratio = 1.6;  // ... and whose distance is within this factor (size)
+  int max_missed_ticks = 8;         // a track lives on this many ticks without a detection
+  double miss_decay = 0.85;         // its strength is multiplied by this each missed tick
+  double strength_alpha = 0.5;      // strength and distance: s += alpha * (detected - s)
+  double measurement_noise_deg = 0.6;  // direction noise of one detection (1 sigma)
+  double acceleration_noise_deg_s2 = 150;  // the filter's process noise (1 sigma)
+  double coast_velocity_decay = 0.5;  // a missed tick damps the track's velocity by this
+  bool smooth_direction = false;    // detected ticks give the filtered direction (lag) or the detection's
+  int max_tracks = 8;               // per type
+};
+
 struct PerceptionConfig {
   CameraIntrinsics camera;
   std::vector<ColorClassConfig> color_classes;
@@ -143,6 +179,7 @@ struct PerceptionConfig {
   TuxConfig tux;
   SoundConfig sound;
   FusionConfig fusion;
+  TrackingConfig tracking;
 
   /// Index (1-based class id) of a class by name, 0 when absent.
   int ClassId(const std::string& name) const;

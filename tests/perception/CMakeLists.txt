@@ -9,5 +9,14 @@ mexi_add_test(perception_test
     perception_test.cc
     bad_frames_test.cc
     perception_alloc_test.cc
+    percept_tracker_test.cc
+    photo_test.cc
   DEPS mexi_perception
   LABELS perception)
+
+# the flicker case of issue 13 on a rendered scene (runs `mexi`)
+mexi_add_test(perception_scene_test
+  SOURCES tracking_scene_test.cc
+  DEPS nlohmann_json::nlohmann_json
+  LABELS perception integration)
+add_dependencies(perception_scene_test mexi)

@@ -201,3 +201,38 @@ TEST(FaceDetectorTest, DistanceOfAScaledFacePicture) {
 
 }  // namespace
 }  // namespace mexi
+
+namespace mexi {
+namespace {
+
+FaceCandidate AcceptedAt(double x, double y, double width) {
+  FaceCandidate c;
+  c.verdict = CandidateVerdict::kFace;
+  c.strength = 0.7;
+  c.match.valid = c.match.accepted = true;
+  c.match.x_px = x;
+  c.match.y_px = y;
+  c.match.cell_px = width / kTemplateCols;
+  return c;
+}
+
+TEST(FaceDetectorTest, TwoEyesAreNotTwoFaces) {
+  FaceDetector detector(DefaultPerceptionConfig().face);
+  std::vector<FaceCandidate> c = {
+      AcceptedAt(100, 100, 98),   // the face
+      AcceptedAt(115, 125, 28),   // its left eye, inside it
+      AcceptedAt(205, 120, 28),   // beside it, within half its width
+      AcceptedAt(400, 100, 28),   // far away: another (small) face
+      AcceptedAt(10, 100, 84),    // a neighbour about as big: another face
+  };
+  detector.DropPartsOfBiggerFaces(&c);
+  EXPECT_EQ(c[0].verdict, CandidateVerdict::kFace);
+  EXPECT_EQ(c[1].verdict, CandidateVerdict::kDuplicate);
+  EXPECT_EQ(c[1].strength, 0.0);
+  EXPECT_EQ(c[2].verdict, CandidateVerdict::kDuplicate);
+  EXPECT_EQ(c[3].verdict, CandidateVerdict::kFace);
+  EXPECT_EQ(c[4].verdict, CandidateVerdict::kFace);
+}
+
+}  // namespace
+}  // namespace mexi

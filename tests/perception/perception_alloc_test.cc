@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "common/allocation_counter.h"
+#include "perception/percept_tracker.h"
 #include "perception/perception.h"
 #include "perception/test_util.h"
 
@@ -73,6 +74,31 @@ TEST_P(PerceptionAllocations, OnlyOpenCvsResizeAllocatesInAWarmTick) {
   EXPECT_EQ(allocations, scaled_up) << "heap allocations in 8 ticks: one per scaled-up candidate (cv::resize's)";
   EXPECT_GE(faces, 4) << "the test means something only when the face is searched and found";
   EXPECT_GE(scaled_up, 8) << "and the faces are far enough to be scaled up";
+}
+
+Percept Detection(PerceptType type, double azimuth_rad) {
+  Percept p;
+  p.type = type;
+  p.azimuth_rad = azimuth_rad;
+  p.strength = 0.8;
+  p.distance_m = 1.0;
+  return p;
+}
+
+TEST(PerceptTrackerAllocations, UpdatesAllocateNothing) {
+  PerceptTracker tracker{TrackingConfig{}};
+  std::vector<Percept> out, in = {Detection(PerceptType::kFace, 0.1), Detection(PerceptType::kToy, -0.1)};
+  const std::vector<Percept> none;
+  out.reserve(32);
+  for (int k = 0; k < 5; ++k) tracker.Update(in, &out);
+  testing::CountAllocations counting;
+  for (int k = 0; k < 20; ++k) {
+    in[0].azimuth_rad += 0.002;
+    tracker.Update(k % 3 == 0 ? none : in, &out);
+  }
+  const long allocations = counting.Stop();
+  // every heap allocation counted is the tracker's (the inputs exist before counting)
+  EXPECT_EQ(allocations, 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Eyes, PerceptionAllocations, ::testing::Values(false, true),

@@ -122,6 +122,13 @@ TEST(PerceptionTest, OverlayDrawsOnTheImage) {
   const auto& toy = perception.left().toys.at(0).box;
   EXPECT_EQ(drawn.at<cv::Vec3b>(toy.y, toy.x + toy.width / 2), cv::Vec3b(255, 0, 255));
   cv::imwrite(std::string(MEXI_BINARY_DIR) + "/perception_overlay.png", drawn);
+  // --debug adds the regions and candidates: far more drawn than the percepts alone
+  cv::Mat debug = img.clone();
+  DrawOverlay(debug, perception.left(), OverlayDetail::kDebug);
+  cv::Mat debug_diff;
+  cv::absdiff(debug, img, debug_diff);
+  cv::cvtColor(debug_diff, debug_diff, cv::COLOR_BGR2GRAY);
+  EXPECT_GT(cv::countNonZero(debug_diff), cv::countNonZero(diff) + 200);
 }
 
 TEST(PerceptionTest, ParallelEyesGiveTheSamePerceptsAsOneAfterTheOther) {
