@@ -1,7 +1,17 @@
 #include "app/perception_eval.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <filesystem>
+#include <memory>
+
+#include "app/closed_loop.h"
+#include "common/input_error.h"
+#include "perception/blazeface_detector.h"
+#include "perception/haar_face_detector.h"
 
 namespace mexi {
 
@@ -59,6 +69,164 @@ std::vector<ImageDetection> FaceDetections(const std::vector<Percept>& percepts)
     out.push_back({cv::Rect(p.box_x, p.box_y, p.box_w, p.box_h), std::isnan(p.distance_m) ? -1.0 : p.distance_m});
   }
   return out;
+}
+
+}  // namespace mexi
+
+// ---- the face protocol -----------------------------------------------------------------------
+
+namespace mexi {
+
+namespace {
+
+// the eyes' cameras at rest (models/mexi.xml): their midpoint is where the truth measures from
+const Eigen::Vector3d kEyesMidpoint_m(0.109, 0.0, 0.479);
+constexpr double kEyeHalfBaseline_m = 0.045;
+constexpr double kEyeFovyDeg = 60.0;
+constexpr double kPi = 3.14159265358979323846;
+
+struct Segment {
+  Eigen::Vector3d from, to;
+  int ticks = 0;
+  FacePlacement placement = FacePlacement::kCentred;
+  FaceMotion motion = FaceMotion::kStanding;
+  int distance_index = 0;
+};
+
+// where a face at distance d stands: centred, or near the left border of the left eye
+// (side +1) or the right border of the right eye (side -1), its outer edge margin inside
+Eigen::Vector3d PlaceFace(double d, FacePlacement placement, int side, double half_hfov_rad, double margin_rad) {
+  if (placement == FacePlacement::kCentred) return kEyesMidpoint_m + Eigen::Vector3d(d, 0, 0);
+  const Eigen::Vector3d eye = kEyesMidpoint_m + Eigen::Vector3d(0, side * kEyeHalfBaseline_m, 0);
+  const double half_face = std::atan2(0.5 * kFaceWidth_m, d);
+  const double theta = side * (half_hfov_rad - half_face - margin_rad);
+  return eye + Eigen::Vector3d(d * std::cos(theta), d * std::sin(theta), 0);
+}
+
+std::vector<Segment> ProtocolSegments(const FaceProtocolOptions& o, double tick_s, double eye_aspect) {
+  const double half_hfov = std::atan(std::tan(0.5 * kEyeFovyDeg * kPi / 180) * eye_aspect);
+  const double margin = o.border_margin_deg * kPi / 180;
+  const double walk_m = o.walk_speed_m_s * tick_s * (o.walking_ticks - 1);
+  std::vector<Segment> segments;
+  int side = 1;
+  for (int di = 0; di < static_cast<int>(o.distances_m.size()); ++di) {
+    const double d = o.distances_m[di];
+    for (FacePlacement pl : {FacePlacement::kCentred, FacePlacement::kBorder}) {
+      const Eigen::Vector3d at = PlaceFace(d, pl, side, half_hfov, margin);
+      segments.push_back({at, at, o.standing_ticks, pl, FaceMotion::kStanding, di});
+      // walking: centred from one side of the middle to the other; at the border inwards
+      const double dir = pl == FacePlacement::kCentred ? 1.0 : -side;
+      const Eigen::Vector3d from = pl == FacePlacement::kCentred ? at - Eigen::Vector3d(0, 0.5 * walk_m, 0) : at;
+      segments.push_back(
+          {from, from + Eigen::Vector3d(0, dir * walk_m, 0), o.walking_ticks, pl, FaceMotion::kWalking, di});
+      if (pl == FacePlacement::kBorder) side = -side;
+    }
+  }
+  return segments;
+}
+
+}  // namespace
+
+Scenario FaceProtocolScenario(int face, const FaceProtocolOptions& o, double tick_s, double eye_aspect,
+                              std::vector<FaceProtocolTick>* kinds) {
+  if (o.standing_ticks < 2 || o.walking_ticks < 2) {
+    throw InputError("face protocol", 0, "segments need at least 2 ticks each");
+  }
+  Scenario s;
+  s.name = fmt::format("face_protocol_{:03d}", face);
+  s.file = s.name;
+  ActorSpec a;
+  a.name = "visitor";
+  a.type = ActorType::kFace;
+  a.texture = fmt::format("lfw:{}", face);
+  kinds->clear();
+  int k = 0;
+  for (const Segment& seg : ProtocolSegments(o, tick_s, eye_aspect)) {
+    a.path.push_back({k * tick_s, seg.from, std::nullopt});
+    a.path.push_back({(k + seg.ticks - 1) * tick_s, seg.to, std::nullopt});
+    for (int i = 0; i < seg.ticks; ++i) kinds->push_back({seg.placement, seg.motion, seg.distance_index});
+    k += seg.ticks;
+  }
+  s.actors.push_back(a);
+  s.duration_s = k * tick_s;
+  // an empty servo keyframe: commands come from the script, so the head stays at rest
+  s.servo_script.push_back(ServoKeyframe{});
+  return s;
+}
+
+FaceProtocolResult RunFaceProtocol(const FaceProtocolOptions& o, const RunConfig& config,
+                                   const std::string& model_path, const std::string& data_dir,
+                                   const std::string& out_dir) {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  FaceProtocolResult result;
+  HaarFaceDetector haar;
+  if (o.haar && !haar.loaded()) {
+    throw InputError(kDefaultHaarCascadePath, 0, "cannot load the Haar cascade (Debian's opencv-data)");
+  }
+  std::unique_ptr<BlazeFaceDetector> blaze;
+  if (!o.blazeface_model.empty()) {
+    blaze = std::make_unique<BlazeFaceDetector>(o.blazeface_model);
+    if (!blaze->loaded()) blaze.reset();
+  }
+  result.blazeface = blaze != nullptr;
+  double blaze_s = 0;
+  FaceScoreConfig score;
+  score.min_distance_m = 0.45;  // the nearest segment stands at 0.5 m
+  double perception_s = 0, haar_s = 0;
+  int haar_frames = 0;
+  const double tick_s = 1.0 / config.tick_rate_hz;
+  const double aspect = static_cast<double>(config.render.eye_width_px) / config.render.eye_height_px;
+  for (int face : o.faces) {
+    std::vector<FaceProtocolTick> kinds;
+    const Scenario scenario = FaceProtocolScenario(face, o, tick_s, aspect, &kinds);
+    const std::string dir = (std::filesystem::path(out_dir) / scenario.name).string();
+    std::filesystem::create_directories(dir);
+    ServoBusOptions bus;
+    ClosedLoop loop(scenario, config, bus, model_path, data_dir, dir);
+    FaceProtocolRow row;
+    row.face = face;
+    row.tuned = face < o.tuned_faces_below;
+    row.ours_by_distance.resize(o.distances_m.size());
+    for (int k = 0; k < static_cast<int>(kinds.size()); ++k) {
+      loop.Tick(k);
+      const FaceProtocolTick& kind = kinds[k];
+      DetectionCounts& by = row.ours_by[static_cast<int>(kind.placement)][static_cast<int>(kind.motion)];
+      DetectionCounts& by_distance = row.ours_by_distance[kind.distance_index];
+      const cv::Size size = loop.left_eye().size();
+      for (int eye = 0; eye < 2; ++eye) {
+        const EyeResult& r = eye == 0 ? loop.perception().left() : loop.perception().right();
+        const auto dets = FaceDetections(r.percepts);
+        ScoreFaces(loop.scene().actors, loop.truth(), eye, size, dets, score, &row.ours);
+        ScoreFaces(loop.scene().actors, loop.truth(), eye, size, dets, score, &by);
+        ScoreFaces(loop.scene().actors, loop.truth(), eye, size, dets, score, &by_distance);
+        const cv::Mat& image = eye == 0 ? loop.left_eye() : loop.right_eye();
+        if (blaze) {
+          const auto b0 = Clock::now();
+          std::vector<ImageDetection> bd;
+          for (const auto& f : blaze->Detect(image)) bd.push_back({cv::Rect(f.box), -1});
+          blaze_s += std::chrono::duration<double>(Clock::now() - b0).count();
+          ScoreFaces(loop.scene().actors, loop.truth(), eye, size, bd, score, &row.blazeface);
+        }
+        if (!o.haar) continue;
+        const auto h0 = Clock::now();
+        const std::vector<cv::Rect> faces = haar.Detect(eye == 0 ? loop.left_eye() : loop.right_eye(), score.haar_min_size_px);
+        haar_s += std::chrono::duration<double>(Clock::now() - h0).count();
+        ++haar_frames;
+        std::vector<ImageDetection> haar_dets;
+        for (const auto& f : faces) haar_dets.push_back({f, -1});
+        ScoreFaces(loop.scene().actors, loop.truth(), eye, size, haar_dets, score, &row.haar);
+      }
+    }
+    perception_s += loop.times().perception_s;
+    result.frames += static_cast<int>(kinds.size());
+    result.rows.push_back(std::move(row));
+  }
+  result.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  result.ours_ms = result.frames ? 1000 * perception_s / result.frames : 0;
+  result.haar_ms = haar_frames ? 1000 * haar_s / haar_frames : 0;
+  result.blazeface_ms = result.frames ? 1000 * blaze_s / (2 * result.frames) : 0;
+  return result;
 }
 
 }  // namespace mexi

@@ -5,7 +5,11 @@
 // box; a detection is correct when its centre lies inside any face actor's true box.
 
 #include <opencv2/core.hpp>
+#include <string>
 #include <vector>
+
+#include "app/run_config.h"
+#include "scenario/scenario.h"
 
 #include "perception/percept.h"
 #include "sim/ground_truth.h"
@@ -47,5 +51,62 @@ void ScoreFaces(const std::vector<BuiltActor>& actors, const std::vector<ActorTr
 
 /// The face percepts of one eye as detections.
 std::vector<ImageDetection> FaceDetections(const std::vector<Percept>& percepts);
+
+// ---- the face protocol (issue 13, docs/perception.md#the-face-protocol) ----------------------
+// Every LFW face, one scene each, the head held still: at each distance the face stands still
+// and then walks sideways, once centred in front of the eyes and once near the border of one
+// eye's image (left and right borders in turn). Every frame of both eyes is scored.
+
+enum class FacePlacement : std::uint8_t { kCentred, kBorder };
+enum class FaceMotion : std::uint8_t { kStanding, kWalking };
+
+struct FaceProtocolOptions {
+  std::vector<double> distances_m{0.5, 1.0, 1.5, 2.0};  // from the eyes' midpoint (the truth's)
+  int standing_ticks = 4;         // ticks per standing segment
+  int walking_ticks = 8;          // ticks per walking segment
+  double walk_speed_m_s = 0.6;    // sideways
+  double border_margin_deg = 2.0; // the face's outer edge this far inside the image's edge
+  std::vector<int> faces;         // LFW indices (0-99)
+  bool haar = true;               // run the Haar peer on the same frames (both eyes)
+  std::string blazeface_model;    // run the BlazeFace peer too (empty: not)
+  int tuned_faces_below = 50;     // faces [0, this) are the half the detector was tuned on
+};
+
+/// Detection counts per segment kind: [placement][motion].
+struct FaceProtocolRow {
+  int face = 0;
+  bool tuned = false;  // in the half that was tuned on
+  DetectionCounts ours, haar, blazeface;
+  DetectionCounts ours_by[2][2];
+  std::vector<DetectionCounts> ours_by_distance;  // per options.distances_m
+};
+
+struct FaceProtocolResult {
+  std::vector<FaceProtocolRow> rows;
+  int frames = 0;            // ticks (each with two eye images)
+  double wall_s = 0;         // the whole protocol
+  double ours_ms = 0;        // perception per tick (both eyes)
+  double haar_ms = 0;        // Haar per eye image
+  double blazeface_ms = 0;   // BlazeFace per eye image
+  bool blazeface = false;    // the BlazeFace peer ran
+};
+
+/// The protocol's scene for one face: keyframes so that every tick lands on a segment's
+/// position exactly; the servo script holds the head still.
+/// What one tick of the protocol shows: where the face stands and how it moves.
+struct FaceProtocolTick {
+  FacePlacement placement = FacePlacement::kCentred;
+  FaceMotion motion = FaceMotion::kStanding;
+  int distance_index = 0;  // into options.distances_m
+};
+
+/// `ticks` gets each tick's segment kind.
+Scenario FaceProtocolScenario(int face, const FaceProtocolOptions& options, double tick_s, double eye_aspect,
+                              std::vector<FaceProtocolTick>* ticks);
+
+/// Runs the protocol; `out_dir` receives the scenes' files (one folder per face).
+FaceProtocolResult RunFaceProtocol(const FaceProtocolOptions& options, const RunConfig& config,
+                                   const std::string& model_path, const std::string& data_dir,
+                                   const std::string& out_dir);
 
 }  // namespace mexi

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <memory>
@@ -14,6 +15,7 @@
 #include "app/perception_eval.h"
 #include "app/run_config.h"
 #include "common/input_error.h"
+#include "perception/blazeface_detector.h"
 #include "perception/haar_face_detector.h"
 #include "scenario/scenario.h"
 
@@ -25,9 +27,144 @@ using Clock = std::chrono::steady_clock;
 struct EvalArgs {
   std::string scenario, config, out_dir;
   bool json = false, check = false;
+  bool faces = false;     // the face protocol instead of a scenario
+  int face_stride = 1;    // every n-th LFW face (a reduced protocol)
+  bool no_haar = false;
 };
 
+struct HalfSummary {
+  double mean = 0, worst = 1, precision = 1, haar_mean = 0, blaze_mean = 0, distance_error = 0;
+  int worst_face = -1, below_haar = 0, faces = 0;
+};
+
+HalfSummary Summarise(const std::vector<const FaceProtocolRow*>& rows) {
+  HalfSummary h;
+  DetectionCounts all;
+  for (const FaceProtocolRow* r : rows) {
+    h.mean += r->ours.recall();
+    h.haar_mean += r->haar.recall();
+    h.blaze_mean += r->blazeface.recall();
+    if (r->ours.recall() < h.worst) {
+      h.worst = r->ours.recall();
+      h.worst_face = r->face;
+    }
+    h.below_haar += r->ours.recall() < r->haar.recall() ? 1 : 0;
+    all.detections += r->ours.detections;
+    all.correct += r->ours.correct;
+    all.distance_rel_errors.insert(all.distance_rel_errors.end(), r->ours.distance_rel_errors.begin(),
+                                   r->ours.distance_rel_errors.end());
+  }
+  h.faces = static_cast<int>(rows.size());
+  if (h.faces > 0) {
+    h.mean /= h.faces;
+    h.haar_mean /= h.faces;
+    h.blaze_mean /= h.faces;
+  }
+  h.precision = all.precision();
+  h.distance_error = all.median_distance_rel_error();
+  return h;
+}
+
+nlohmann::json HalfJson(const HalfSummary& h) {
+  return {{"faces", h.faces},           {"mean_recall", h.mean},       {"worst_recall", h.worst},
+          {"worst_face", h.worst_face}, {"precision", h.precision},    {"haar_mean_recall", h.haar_mean}, {"blazeface_mean_recall", h.blaze_mean},
+          {"faces_below_haar", h.below_haar}, {"median_distance_rel_error", h.distance_error}};
+}
+
+// the face protocol's targets (issue 13): per face >= 0.90, mean >= 0.98, precision >= 0.99,
+// no face below Haar; the distance (issue 14) within 15 % median
+bool TargetsMet(const HalfSummary& h) {
+  return h.faces > 0 && h.worst >= 0.90 && h.mean >= 0.98 && h.precision >= 0.99 && h.below_haar == 0 &&
+         h.distance_error <= 0.15;
+}
+
+void PrintHalf(const char* label, const HalfSummary& h) {
+  std::printf("  %-10s %3d faces  mean %.3f  worst %.3f (face %d)  precision %.4f  Haar mean %.3f  "
+              "BlazeFace mean %.3f  below Haar %d  distance error %.1f %%\n",
+              label, h.faces, h.mean, h.worst, h.worst_face, h.precision, h.haar_mean, h.blaze_mean, h.below_haar,
+              100 * h.distance_error);
+}
+
+int EvaluateFaces(const EvalArgs& a) {
+  const RunConfig config = a.config.empty() ? DefaultRunConfig() : LoadRunConfig(a.config);
+  const std::string out = a.out_dir.empty() ? "out/face_protocol" : a.out_dir;
+  FaceProtocolOptions o;
+  for (int f = 0; f < 100; f += std::max(1, a.face_stride)) o.faces.push_back(f);
+  o.haar = !a.no_haar;
+  o.blazeface_model = ProjectRoot() + "/" + kBlazeFaceModelRelPath;
+  const FaceProtocolResult r =
+      RunFaceProtocol(o, config, ProjectRoot() + "/models/mexi.xml", ProjectRoot() + "/data", out);
+
+  std::vector<const FaceProtocolRow*> tuned, held, all;
+  for (const auto& row : r.rows) {
+    all.push_back(&row);
+    (row.tuned ? tuned : held).push_back(&row);
+  }
+  std::vector<const FaceProtocolRow*> worst = all;
+  std::sort(worst.begin(), worst.end(), [](const FaceProtocolRow* x, const FaceProtocolRow* y) {
+    return x->ours.recall() != y->ours.recall() ? x->ours.recall() < y->ours.recall() : x->face < y->face;
+  });
+  worst.resize(std::min<std::size_t>(5, worst.size()));
+  const HalfSummary ht = Summarise(tuned), hh = Summarise(held), ha = Summarise(all);
+  const bool met = TargetsMet(ht) && TargetsMet(hh);
+
+  nlohmann::json j;
+  j["frames"] = r.frames;
+  j["wall_s"] = r.wall_s;
+  j["ours_ms_per_tick"] = r.ours_ms;
+  j["haar_ms_per_image"] = r.haar_ms;
+  j["blazeface_ms_per_image"] = r.blazeface ? nlohmann::json(r.blazeface_ms) : nlohmann::json(nullptr);
+  if (!r.blazeface) j["blazeface_note"] = std::string("skipped: no model at ") + kBlazeFaceModelRelPath;
+  j["tuned"] = HalfJson(ht);
+  j["held_out"] = HalfJson(hh);
+  j["all"] = HalfJson(ha);
+  for (const auto* w : worst) j["worst_five"].push_back({{"face", w->face}, {"recall", w->ours.recall()}});
+  for (const auto& row : r.rows) {
+    nlohmann::json f = {{"face", row.face},
+                        {"tuned", row.tuned},
+                        {"recall", row.ours.recall()},
+                        {"haar_recall", row.haar.recall()},
+                        {"blazeface_recall", row.blazeface.recall()},
+                        {"expected", row.ours.expected},
+                        {"detections", row.ours.detections},
+                        {"correct", row.ours.correct}};
+    const char* names[2][2] = {{"centred_standing", "centred_walking"}, {"border_standing", "border_walking"}};
+    for (int p = 0; p < 2; ++p) {
+      for (int m = 0; m < 2; ++m) f[names[p][m]] = row.ours_by[p][m].recall();
+    }
+    for (std::size_t d = 0; d < row.ours_by_distance.size(); ++d) {
+      f["by_distance"].push_back({{"distance_m", o.distances_m[d]}, {"recall", row.ours_by_distance[d].recall()}});
+    }
+    j["faces"].push_back(f);
+  }
+  j["targets_met"] = met;
+  if (a.json) {
+    std::printf("%s\n", j.dump(2).c_str());
+  } else {
+    std::printf("face protocol: %zu faces, %d ticks (2 eye images each), %.1f s wall; ours %.2f ms/tick, "
+                "Haar %.2f ms/image, BlazeFace %.2f ms/image%s\n", r.rows.size(), r.frames, r.wall_s, r.ours_ms,
+                r.haar_ms, r.blazeface_ms, r.blazeface ? "" : " (skipped: no model; tools/setup.sh fetches it)");
+    for (const auto& row : r.rows) {
+      std::string by_d;
+      for (const auto& d : row.ours_by_distance) by_d += fmt::format(" {:.2f}", d.recall());
+      std::printf("    face %3d %s recall %.3f  Haar %.3f  BlazeFace %.3f  (c/s %.2f c/w %.2f b/s %.2f b/w %.2f; by distance%s)  precision %.3f\n",
+                  row.face, row.tuned ? "T" : "H", row.ours.recall(), row.haar.recall(), row.blazeface.recall(),
+                  row.ours_by[0][0].recall(), row.ours_by[0][1].recall(), row.ours_by[1][0].recall(),
+                  row.ours_by[1][1].recall(), by_d.c_str(), row.ours.precision());
+    }
+    PrintHalf("tuned", ht);
+    PrintHalf("held-out", hh);
+    PrintHalf("all", ha);
+    std::printf("  worst five:");
+    for (const auto* w : worst) std::printf(" %d (%.3f)", w->face, w->ours.recall());
+    std::printf("\n  targets %s\n", met ? "met" : "NOT met");
+  }
+  return a.check && !met ? kExitFailed : kExitOk;
+}
+
 int Evaluate(const EvalArgs& a) {
+  if (a.faces) return EvaluateFaces(a);
+  if (a.scenario.empty()) throw InputError("eval-perception", 0, "give a scenario file, or --faces");
   const Scenario scenario = LoadScenario(a.scenario);
   const RunConfig config = a.config.empty() ? DefaultRunConfig() : LoadRunConfig(a.config);
   const std::string out = a.out_dir.empty() ? (std::filesystem::path("out") / scenario.name / "eval").string() : a.out_dir;
@@ -106,7 +243,12 @@ int Evaluate(const EvalArgs& a) {
 Command AddEvalPerceptionCommand(CLI::App& mexi) {
   auto args = std::make_shared<EvalArgs>();
   auto* c = mexi.add_subcommand("eval-perception", "measure perception against ground truth and OpenCV's Haar detector");
-  c->add_option("scenario", args->scenario, "scenario file")->required();
+  c->add_option("scenario", args->scenario, "scenario file (not with --faces)");
+  c->add_flag("--faces", args->faces, "the face protocol: every LFW face at 0.5-2.0 m, centred and at the border, "
+              "standing and walking (docs/perception.md#the-face-protocol)");
+  c->add_option("--face-stride", args->face_stride, "with --faces: every n-th face only (a reduced protocol)")
+      ->check(CLI::Range(1, 100));
+  c->add_flag("--no-haar", args->no_haar, "with --faces: leave the Haar peer out");
   c->add_option("--config", args->config, "run settings (YAML)");
   c->add_option("--out", args->out_dir, "folder for the scene files (default out/<scenario>/eval)");
   c->add_flag("--json", args->json, "print one JSON object");

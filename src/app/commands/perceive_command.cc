@@ -26,6 +26,7 @@ struct PerceiveArgs {
   std::string input, out_dir = "out/perceive", config;
   double fovy_deg = 60.0;
   int max_frames = 0;
+  bool debug = false;  // overlays show candidates and regions too
 };
 
 bool IsImageFile(const std::string& path) {
@@ -62,7 +63,7 @@ int Perceive(const PerceiveArgs& a) {
     EyeResult result;
     perception.ProcessEye(image, Eye::kLeft, &result);
     frames.push_back(FrameJson(0, 0.0, result));
-    DrawOverlay(image, result);
+    DrawOverlay(image, result, a.debug ? OverlayDetail::kDebug : OverlayDetail::kPercepts);
     const std::string annotated = (out / (fs::path(a.input).stem().string() + "_annotated.png")).string();
     if (!cv::imwrite(annotated, image)) throw InputError(annotated, 0, "cannot write the annotated image");
   } else {
@@ -83,7 +84,7 @@ int Perceive(const PerceiveArgs& a) {
     for (int i = 0; !frame.empty() && (a.max_frames == 0 || i < a.max_frames); ++i) {
       perception.ProcessEye(frame, Eye::kLeft, &result);
       frames.push_back(FrameJson(i, i / fps, result));
-      DrawOverlay(frame, result);
+      DrawOverlay(frame, result, a.debug ? OverlayDetail::kDebug : OverlayDetail::kPercepts);
       cv::copyMakeBorder(frame, even, 0, size.height - frame.rows, 0, size.width - frame.cols, cv::BORDER_REPLICATE);
       video.Write(even);
       if (!capture.read(frame)) break;
@@ -101,6 +102,7 @@ Command AddPerceiveCommand(CLI::App& mexi) {
   auto* c = mexi.add_subcommand("perceive", "run the perception pipeline on a photograph, a video or a camera");
   c->add_option("input", args->input, "image file, video file, camera device path or index")->required();
   c->add_option("--out", args->out_dir, "output folder (default out/perceive)");
+  c->add_flag("--debug", args->debug, "overlays show the colour regions and every face candidate too");
   c->add_option("--config", args->config, "perception config (default config/perception.yaml)");
   c->add_option("--fovy", args->fovy_deg, "the camera's vertical field of view in degrees (for distances)")
       ->check(CLI::Range(5.0, 170.0));
