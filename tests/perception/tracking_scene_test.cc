@@ -49,7 +49,7 @@ Columns ReadTrace(const std::filesystem::path& csv) {
   return c;
 }
 
-TEST(TrackingSceneTest, AStillVisitorIsHeldWithoutFlickerOrHeadShake) {
+TEST(TrackingSceneTest, AStillVisitorIsHeldWithoutFlicker) {
   const auto out = testing::FreshDir("mexi_perception", "standing_visitor");
   const auto r = testing::RunMexi("run " + std::string(MEXI_SOURCE_DIR) + "/scenarios/standing_visitor.yaml --out " +
                                   out.string());
