@@ -28,7 +28,9 @@ TickSignals::TickSignals(const std::vector<std::string>& actor_names,
     : actor_count_(actor_names.size()) {
   names_.push_back("t");
   for (PerceptType type : kPerceptTypes) {
-    for (const char* what : {"strength", "distance", "azimuth"}) names_.push_back(fmt::format("percept.{}.{}", Name(type), what));
+    for (const char* what : {"strength", "distance", "azimuth", "track"}) {
+      names_.push_back(fmt::format("percept.{}.{}", Name(type), what));
+    }
   }
   for (const auto& actor : actor_names) {
     for (const char* what : kTruthFields) names_.push_back(fmt::format("truth.{}.{}", actor, what));
@@ -55,6 +57,7 @@ void TickSignals::Fill(const TickRecord& r, std::span<double> values) const {
     values[k++] = p ? p->strength : 0.0;
     values[k++] = p ? p->distance_m : kNaN;
     values[k++] = p ? p->azimuth_rad : kNaN;
+    values[k++] = p ? static_cast<double>(p->track_id) : kNaN;
   }
   for (std::size_t i = 0; i < actor_count_; ++i) {
     const ActorTruth& a = r.truth[i];
