@@ -70,7 +70,7 @@ void Loop::Perceive(TickRecord& r) {
   const auto& p = r.position_rad;
   parts_.perception->SetEyePoses({p[Index(Servo::kEyeLeftPan)], p[Index(Servo::kEyeLeftTilt)]},
                                  {p[Index(Servo::kEyeRightPan)], p[Index(Servo::kEyeRightTilt)]});
-  parts_.perception->SetHeadPose({p[Index(Servo::kNeckPan)], p[Index(Servo::kNeckTilt)]});
+  parts_.perception->SetNeckPose({p[Index(Servo::kNeckPan)], p[Index(Servo::kNeckTilt)]});
   parts_.perception->Process(r.left_eye, r.right_eye, sound_, &r.percepts);
   r.percepts.t_s = r.t_s;
   r.left_seen = &parts_.perception->left();

@@ -52,8 +52,8 @@ void PerceptTracker::Start(Track& t, const Percept& d) {
   t.hits = 1;
   t.missed = 0;
   const double sm = config_.measurement_noise_deg * kDegToRad;
-  t.kf.statePost.at<double>(0) = static_cast<double>(d.azimuth_rad + head_.pan_rad);
-  t.kf.statePost.at<double>(1) = static_cast<double>(d.elevation_rad + head_.tilt_rad);
+  t.kf.statePost.at<double>(0) = static_cast<double>(d.azimuth_rad + neck_.pan_rad);
+  t.kf.statePost.at<double>(1) = static_cast<double>(d.elevation_rad + neck_.tilt_rad);
   t.kf.statePost.at<double>(2) = 0;
   t.kf.statePost.at<double>(3) = 0;
   // the first rate is unknown: up to about 1 rad/s
@@ -62,8 +62,8 @@ void PerceptTracker::Start(Track& t, const Percept& d) {
 }
 
 void PerceptTracker::Join(Track& t, const Percept& d) {
-  t.measurement.at<double>(0) = static_cast<double>(d.azimuth_rad + head_.pan_rad);
-  t.measurement.at<double>(1) = static_cast<double>(d.elevation_rad + head_.tilt_rad);
+  t.measurement.at<double>(0) = static_cast<double>(d.azimuth_rad + neck_.pan_rad);
+  t.measurement.at<double>(1) = static_cast<double>(d.elevation_rad + neck_.tilt_rad);
   t.kf.correct(t.measurement);
   t.last = d;
   const double a = config_.strength_alpha;
@@ -98,8 +98,8 @@ void PerceptTracker::Emit(const Track& t, std::vector<Percept>* out) const {
   // detected this tick: the filtered direction, or the detection's own (smooth_direction off:
   // no lag in the head's control loop); coasting: the filter's prediction
   if (config_.smooth_direction || t.missed > 0) {
-    p.azimuth_rad = t.kf.statePost.at<double>(0) - head_.pan_rad;
-    p.elevation_rad = t.kf.statePost.at<double>(1) - head_.tilt_rad;
+    p.azimuth_rad = t.kf.statePost.at<double>(0) - neck_.pan_rad;
+    p.elevation_rad = t.kf.statePost.at<double>(1) - neck_.tilt_rad;
   }
   out->push_back(p);
 }
@@ -136,7 +136,7 @@ void PerceptTracker::Update(const std::vector<Percept>& detections, std::vector<
     for (int j = 0; j < static_cast<int>(detections.size()); ++j) {
       const Percept& d = detections[j];
       if (d.type != t.type) continue;
-      const double angle = std::hypot(d.azimuth_rad + head_.pan_rad - az, d.elevation_rad + head_.tilt_rad - el);
+      const double angle = std::hypot(d.azimuth_rad + neck_.pan_rad - az, d.elevation_rad + neck_.tilt_rad - el);
       if (angle > gate) continue;
       if (!std::isnan(d.distance_m) && !std::isnan(t.distance_m) && d.distance_m > 0 && t.distance_m > 0) {
         const double ratio = std::max(d.distance_m / t.distance_m, t.distance_m / d.distance_m);

@@ -16,7 +16,7 @@
 namespace mexi {
 
 /// The neck's pose relative to its base (small-angle: yaw and pitch add to directions).
-struct HeadPose {
+struct NeckPose {
   double pan_rad = 0.0;   // > 0 turns the head to its left
   double tilt_rad = 0.0;  // > 0 turns the head up
 };
@@ -29,7 +29,7 @@ class PerceptTracker {
 
   explicit PerceptTracker(const TrackingConfig& config);
 
-  void SetHeadPose(const HeadPose& pose) { head_ = pose; }
+  void SetNeckPose(const NeckPose& pose) { neck_ = pose; }
 
   /// One tick: `detections` (this tick's fused percepts) update the tracks; `out` is refilled
   /// with one percept per live track (head-relative, smoothed, with its track id) and the
@@ -65,7 +65,7 @@ class PerceptTracker {
   Track* FreeSlot(PerceptType type, double strength);
 
   TrackingConfig config_;
-  HeadPose head_;
+  NeckPose neck_;
   std::vector<Track> tracks_;  // kTrackedTypes.size() * max_tracks slots
   std::vector<Pair> pairs_;
   std::vector<std::uint8_t> joined_, used_;

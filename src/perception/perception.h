@@ -88,7 +88,7 @@ class Perception {
   }
   /// The neck's pose: tracks are kept in the neck base's frame, so that one that coasts through
   /// missed detections stays on its object while the head turns (unset: the head is still).
-  void SetHeadPose(const HeadPose& pose) { tracker_.SetHeadPose(pose); }
+  void SetNeckPose(const NeckPose& pose) { tracker_.SetNeckPose(pose); }
   /// Forgets every track (tracking.enabled): the next tick starts afresh.
   void ResetTracks() { tracker_.Reset(); }
 
