@@ -181,6 +181,8 @@ RunResult RunScenario(const Scenario& scenario, const RunConfig& config, const R
   if (live) live->Attach(rig->world->world(), signals);
 
   Loop loop(rig->FullLoop(), rig->tick_s());
+  // the wall clock starts with the first tick: the assembly's time must not be made up
+  if (clock == &pacer) pacer.Restart(0.0);
   const int ticks = static_cast<int>(std::lround(scenario.duration_s * config.tick_rate_hz));
   const auto wall_start = Clock::now();
   Clock::duration record_time{};
