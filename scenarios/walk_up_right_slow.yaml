@@ -38,7 +38,8 @@ expect:
   - {range: percept.face.strength, between: [t3, t3], min: 0.3, name: t3_face_still_seen}
   # t4: the drive rises after t3 and crosses 0 (upper threshold); FollowFace's gain rises
   - {event: "drive.communication > 0", name: t4, after: t3}
-  - {range: drive.communication, between: [t3, t4], trend: rising, min_change: 0.1, slack: 0.002, name: t4_drive_rises}
+  # (slack: one tick's fall at t3 itself, 0.0032: the drive follows the previous tick's influence)
+  - {range: drive.communication, between: [t3, t4], trend: rising, min_change: 0.1, slack: 0.004, name: t4_drive_rises}
   - {event: "behavior.FollowFace.gain > 0.05", name: t4_gain_rises, after: t4}
   # t5: FollowFace wins again: MEXI looks at the person again, and joy is set again
   - {event: "behavior.FollowFace.weight > behavior.LookAround.weight", name: t5, after: t4}

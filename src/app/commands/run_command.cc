@@ -38,7 +38,7 @@ void WriteReports(const RunArgs& a, const Scenario& scenario, const RunResult& r
   report.out_dir = r.out_dir;
   report.wall_s = r.wall_s;
   report.ok = r.passed && r.stop_signal == 0;
-  report.result = r.stop_signal != 0 ? r.ended : (r.passed ? "ok" : "FAIL");
+  report.result = r.stop_signal != 0 ? r.ended() : (r.passed ? "ok" : "FAIL");
   ReadSummary(report);
   WriteWholeFile(report.out_dir / "report.html", RunHtml(report));
   if (!a.junit.empty()) WriteWholeFile(a.junit, JUnitXml({report}));
