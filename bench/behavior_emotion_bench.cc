@@ -24,8 +24,7 @@ void BM_Accumulator10x15(benchmark::State& state) {
   for (std::size_t b = 0; b < kBehaviors; ++b) {
     gains[b] = unit(rng);
     for (auto& sv : outputs[b].servo) {
-      sv = {unit(rng) - 0.5, unit(rng), b % 3 == 0 ? VoteMode::kCompetitive : VoteMode::kCooperative,
-            unit(rng)};
+      sv = {unit(rng) - 0.5, unit(rng), b % 3 == 0 ? VoteMode::kCompetitive : VoteMode::kCooperative, unit(rng)};
     }
     outputs[b].led_vote = unit(rng);
   }
@@ -38,14 +37,13 @@ void BM_Accumulator10x15(benchmark::State& state) {
 BENCHMARK(BM_Accumulator10x15);
 
 std::unique_ptr<ModelTower> Tower() {
-  return ModelTower::FromFiles(MEXI_SOURCE_DIR "/config/behavior.yaml",
-                               MEXI_SOURCE_DIR "/config/emotion.yaml");
+  return ModelTower::FromFiles(MEXI_SOURCE_DIR "/config/behavior.yaml", MEXI_SOURCE_DIR "/config/emotion.yaml");
 }
 
 PerceptFrame Frame() {
   PerceptFrame frame;
-  frame.percepts.push_back({.type = PerceptType::kFace, .strength = 0.7, .azimuth_rad = 0.2,
-                            .elevation_rad = 0.05, .distance_m = 0.9});
+  frame.percepts.push_back(
+      {.type = PerceptType::kFace, .strength = 0.7, .azimuth_rad = 0.2, .elevation_rad = 0.05, .distance_m = 0.9});
   frame.percepts.push_back({.type = PerceptType::kToy, .strength = 0.3, .azimuth_rad = -0.3});
   frame.percepts.push_back({.type = PerceptType::kNoise, .strength = 0.1, .azimuth_rad = 0.5});
   return frame;

@@ -56,8 +56,7 @@ void BM_FirmwareTick15Channels(benchmark::State& state) {
   const auto high = AllTargets(true);
   const auto low = AllTargets(false);
   for (std::uint8_t ch = 0; ch < 15; ++ch) {
-    for (std::uint8_t b : {kCmdSetSpeed, ch, Lo7(30), Hi7(30), kCmdSetAcceleration, ch, Lo7(6),
-                           Hi7(6)}) {
+    for (std::uint8_t b : {kCmdSetSpeed, ch, Lo7(30), Hi7(30), kCmdSetAcceleration, ch, Lo7(6), Hi7(6)}) {
       fw.ReceiveByte(b, t);
     }
   }

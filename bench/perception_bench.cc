@@ -23,12 +23,9 @@ cv::Mat EyeFrame(int shift_px) {
   cv::GaussianBlur(img, img, cv::Size(5, 5), 0);
   cv::circle(img, cv::Point(60 + shift_px, 150), 10, cv::Scalar(50, 190, 25), cv::FILLED);
   cv::circle(img, cv::Point(60 + shift_px, 170), 10, cv::Scalar(205, 25, 205), cv::FILLED);
-  cv::ellipse(img, cv::Point(250 + shift_px, 160), cv::Size(21, 35), 0, 0, 360,
-              cv::Scalar(20, 20, 20), cv::FILLED);
-  cv::ellipse(img, cv::Point(250 + shift_px, 167), cv::Size(14, 21), 0, 0, 360,
-              cv::Scalar(245, 245, 245), cv::FILLED);
-  cv::ellipse(img, cv::Point(250 + shift_px, 139), cv::Size(6, 3), 0, 0, 360,
-              cv::Scalar(0, 220, 240), cv::FILLED);
+  cv::ellipse(img, cv::Point(250 + shift_px, 160), cv::Size(21, 35), 0, 0, 360, cv::Scalar(20, 20, 20), cv::FILLED);
+  cv::ellipse(img, cv::Point(250 + shift_px, 167), cv::Size(14, 21), 0, 0, 360, cv::Scalar(245, 245, 245), cv::FILLED);
+  cv::ellipse(img, cv::Point(250 + shift_px, 139), cv::Size(6, 3), 0, 0, 360, cv::Scalar(0, 220, 240), cv::FILLED);
   const cv::Mat photo = cv::imread(kAstronaut, cv::IMREAD_COLOR);
   if (!photo.empty()) {
     cv::Mat face;
@@ -93,8 +90,7 @@ void BM_PerceptionFaceSearchOneCandidate(benchmark::State& state) {
     faces.Detect(img, skin, config.ClassId("skin"), config.camera.FocalPx(), &candidates);
     benchmark::DoNotOptimize(candidates.data());
   }
-  state.counters["accepted"] =
-      !candidates.empty() && candidates[0].verdict == CandidateVerdict::kFace ? 1 : 0;
+  state.counters["accepted"] = !candidates.empty() && candidates[0].verdict == CandidateVerdict::kFace ? 1 : 0;
 }
 BENCHMARK(BM_PerceptionFaceSearchOneCandidate)->Unit(benchmark::kMicrosecond);
 
@@ -112,7 +108,12 @@ void BM_PerceptionProcessTwoEyes(benchmark::State& state) {
   }
   state.counters["percepts"] = static_cast<double>(frame.percepts.size());
 }
-BENCHMARK(BM_PerceptionProcessTwoEyes)->ArgName("parallel_eyes")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_PerceptionProcessTwoEyes)
+    ->ArgName("parallel_eyes")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime();
 
 void BM_PerceptionHaarOneEye(benchmark::State& state) {
   HaarFaceDetector haar;

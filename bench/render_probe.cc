@@ -68,35 +68,56 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const auto next = [&]() -> const char* { return i + 1 < argc ? argv[++i] : ""; };
-    if (a == "--frames") o.frames = std::atoi(next());
-    else if (a == "--scenario") o.scenario = next();
-    else if (a == "--t") o.t = std::atof(next());
-    else if (a == "--w") o.w = std::atoi(next());
-    else if (a == "--h") o.h = std::atoi(next());
-    else if (a == "--no-cull") o.cull = false;
-    else if (a == "--floor-grid") o.floor_grid = std::atof(next());
-    else if (a == "--trilinear") o.trilinear = true;
-    else if (a == "--lights") o.lights = std::atoi(next());
-    else if (a == "--no-headlight") o.headlight = false;
-    else if (a == "--no-walls") o.walls = false;
-    else if (a == "--no-floor") o.floor = false;
-    else if (a == "--no-floor-texture") o.floor_texture = false;
-    else if (a == "--slices") o.slices = std::atoi(next());
-    else if (a == "--stacks") o.stacks = std::atoi(next());
-    else if (a == "--one-eye") o.one_eye = true;
-    else if (a == "--per-eye-read") o.per_eye_read = true;
-    else if (a == "--flush") o.flush = true;
-    else if (a == "--finish") o.finish = true;
-    else if (a == "--save") o.save = next();
-    else return Usage(("unknown option " + a).c_str());
+    if (a == "--frames")
+      o.frames = std::atoi(next());
+    else if (a == "--scenario")
+      o.scenario = next();
+    else if (a == "--t")
+      o.t = std::atof(next());
+    else if (a == "--w")
+      o.w = std::atoi(next());
+    else if (a == "--h")
+      o.h = std::atoi(next());
+    else if (a == "--no-cull")
+      o.cull = false;
+    else if (a == "--floor-grid")
+      o.floor_grid = std::atof(next());
+    else if (a == "--trilinear")
+      o.trilinear = true;
+    else if (a == "--lights")
+      o.lights = std::atoi(next());
+    else if (a == "--no-headlight")
+      o.headlight = false;
+    else if (a == "--no-walls")
+      o.walls = false;
+    else if (a == "--no-floor")
+      o.floor = false;
+    else if (a == "--no-floor-texture")
+      o.floor_texture = false;
+    else if (a == "--slices")
+      o.slices = std::atoi(next());
+    else if (a == "--stacks")
+      o.stacks = std::atoi(next());
+    else if (a == "--one-eye")
+      o.one_eye = true;
+    else if (a == "--per-eye-read")
+      o.per_eye_read = true;
+    else if (a == "--flush")
+      o.flush = true;
+    else if (a == "--finish")
+      o.finish = true;
+    else if (a == "--save")
+      o.save = next();
+    else
+      return Usage(("unknown option " + a).c_str());
   }
   if (o.frames < 1 || o.w < 16 || o.h < 16) return Usage("bad --frames, --w or --h");
 
   // the scene as ClosedLoop builds it, the actors where the scenario has them at t
   const Scenario s = LoadScenario(o.scenario);
   const std::string out = (std::filesystem::temp_directory_path() / "mexi_render_probe").string();
-  const BuiltScene built = BuildScene(s, {std::string(MEXI_SOURCE_DIR) + "/models/mexi.xml",
-                                          std::string(MEXI_SOURCE_DIR) + "/data", out});
+  const BuiltScene built =
+      BuildScene(s, {std::string(MEXI_SOURCE_DIR) + "/models/mexi.xml", std::string(MEXI_SOURCE_DIR) + "/data", out});
   MujocoWorld world(LoadModel(built.xml_path));
   for (std::size_t i = 0; i < s.actors.size(); ++i) {
     const Eigen::Vector3d p = PositionAt(s.actors[i], o.t);
@@ -209,10 +230,11 @@ int main(int argc, char** argv) {
   const char* lp = std::getenv("LP_NUM_THREADS");
   double load[1] = {-1};
   getloadavg(load, 1);
-  std::printf("ms/frame: total %.3f  submit %.3f  finish %.3f  read %.3f  cpu %.3f  | geoms/eye %.1f  lights %d  "
-              "LP_NUM_THREADS=%s  load %.2f\n",
-              (submit + raster + read) / n, submit / n, raster / n, read / n, (CpuMs() - cpu0) / n,
-              geoms_drawn / n / (o.one_eye ? 1 : 2), scn.nlight, lp ? lp : "(unset)", load[0]);
+  std::printf(
+      "ms/frame: total %.3f  submit %.3f  finish %.3f  read %.3f  cpu %.3f  | geoms/eye %.1f  lights %d  "
+      "LP_NUM_THREADS=%s  load %.2f\n",
+      (submit + raster + read) / n, submit / n, raster / n, read / n, (CpuMs() - cpu0) / n,
+      geoms_drawn / n / (o.one_eye ? 1 : 2), scn.nlight, lp ? lp : "(unset)", load[0]);
   if (!o.save.empty()) {
     cv::Mat img(h, 2 * w, CV_8UC3, rgb.data()), bgr;
     cv::flip(img, bgr, 0);

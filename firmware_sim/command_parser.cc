@@ -10,16 +10,42 @@ constexpr std::uint8_t kVariable = 0xFF;
 // returns false for bytes that are no command of ours
 bool DataLength(std::uint8_t cmd, CommandType* type, std::uint8_t* length) {
   switch (cmd) {
-    case kCmdSetTarget: *type = CommandType::kSetTarget; *length = 3; return true;
-    case kCmdSetSpeed: *type = CommandType::kSetSpeed; *length = 3; return true;
-    case kCmdSetAcceleration: *type = CommandType::kSetAcceleration; *length = 3; return true;
-    case kCmdGetPosition: *type = CommandType::kGetPosition; *length = 1; return true;
-    case kCmdGetMovingState: *type = CommandType::kGetMovingState; *length = 0; return true;
+    case kCmdSetTarget:
+      *type = CommandType::kSetTarget;
+      *length = 3;
+      return true;
+    case kCmdSetSpeed:
+      *type = CommandType::kSetSpeed;
+      *length = 3;
+      return true;
+    case kCmdSetAcceleration:
+      *type = CommandType::kSetAcceleration;
+      *length = 3;
+      return true;
+    case kCmdGetPosition:
+      *type = CommandType::kGetPosition;
+      *length = 1;
+      return true;
+    case kCmdGetMovingState:
+      *type = CommandType::kGetMovingState;
+      *length = 0;
+      return true;
     case kCmdSetMultipleTargets:
-      *type = CommandType::kSetMultipleTargets; *length = kVariable; return true;
-    case kCmdGetErrors: *type = CommandType::kGetErrors; *length = 0; return true;
-    case kCmdGoHome: *type = CommandType::kGoHome; *length = 0; return true;
-    case kCmdSetLedLevels: *type = CommandType::kSetLedLevels; *length = kVariable; return true;
+      *type = CommandType::kSetMultipleTargets;
+      *length = kVariable;
+      return true;
+    case kCmdGetErrors:
+      *type = CommandType::kGetErrors;
+      *length = 0;
+      return true;
+    case kCmdGoHome:
+      *type = CommandType::kGoHome;
+      *length = 0;
+      return true;
+    case kCmdSetLedLevels:
+      *type = CommandType::kSetLedLevels;
+      *length = kVariable;
+      return true;
     default: return false;
   }
 }
@@ -27,8 +53,7 @@ bool DataLength(std::uint8_t cmd, CommandType* type, std::uint8_t* length) {
 }  // namespace
 
 CommandParser::CommandParser(std::uint8_t channel_count, std::uint8_t device_number)
-    : channel_count_(channel_count > kMaxChannels ? static_cast<std::uint8_t>(kMaxChannels)
-                                                  : channel_count),
+    : channel_count_(channel_count > kMaxChannels ? static_cast<std::uint8_t>(kMaxChannels) : channel_count),
       device_number_(device_number) {}
 
 void CommandParser::Reset() {
@@ -173,8 +198,7 @@ ParseResult CommandParser::DataByte(std::uint8_t byte) {
       }
       return ParseResult{};
 
-    default:
-      return Fail();
+    default: return Fail();
   }
 }
 

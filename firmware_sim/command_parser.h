@@ -26,22 +26,21 @@ enum class CommandType : std::uint8_t {
 /// One complete, validated command. values[i] belongs to channel (or LED block) first + i.
 struct Command {
   CommandType type{CommandType::kNone};
-  std::uint8_t first{0};   // channel or LED block
-  std::uint8_t count{0};   // number of values
+  std::uint8_t first{0};  // channel or LED block
+  std::uint8_t count{0};  // number of values
   std::array<std::uint16_t, kMaxChannels> values{};
 };
 
 /// What one byte did.
 struct ParseResult {
-  bool command_ready{false};  // command() holds a complete command
+  bool command_ready{false};    // command() holds a complete command
   std::uint16_t error_bits{0};  // Maestro error bits this byte raised (kErrSerialProtocol)
 };
 
 class CommandParser {
  public:
   /// channel_count: channels that exist; device_number: for the Pololu protocol form.
-  explicit CommandParser(std::uint8_t channel_count = kMaxChannels,
-                         std::uint8_t device_number = kDefaultDeviceNumber);
+  explicit CommandParser(std::uint8_t channel_count = kMaxChannels, std::uint8_t device_number = kDefaultDeviceNumber);
 
   /// Consumes one byte.
   ParseResult Feed(std::uint8_t byte);

@@ -2,8 +2,7 @@
 
 namespace mexi::fw {
 
-EmulatedBoard::EmulatedBoard(const FirmwareConfig& config, std::uint32_t baud)
-    : firmware_(config), uart_(baud) {}
+EmulatedBoard::EmulatedBoard(const FirmwareConfig& config, std::uint32_t baud) : firmware_(config), uart_(baud) {}
 
 void EmulatedBoard::Reset(std::uint64_t now_us) {
   firmware_.Reset(now_us);
@@ -11,8 +10,7 @@ void EmulatedBoard::Reset(std::uint64_t now_us) {
   uart_.to_host.Clear();
 }
 
-std::size_t EmulatedBoard::HostWrite(std::uint64_t now_us, const std::uint8_t* data,
-                                     std::size_t n) {
+std::size_t EmulatedBoard::HostWrite(std::uint64_t now_us, const std::uint8_t* data, std::size_t n) {
   const std::size_t accepted = uart_.to_device.Write(now_us, data, n);
   if (accepted < n) firmware_.ReportRxOverflow();
   return accepted;

@@ -11,7 +11,7 @@ namespace mexi::fw {
 
 /// Limits and home of one channel, in quarter-microseconds (6000 = 1500 us).
 struct ChannelConfig {
-  std::uint16_t min_qus{3968};   // Maestro default range 992..2000 us
+  std::uint16_t min_qus{3968};  // Maestro default range 992..2000 us
   std::uint16_t max_qus{8000};
   std::uint16_t home_qus{6000};
 };
@@ -39,8 +39,8 @@ struct FirmwareConfig {
 enum class ConfigStatus : std::uint8_t {
   kOk,
   kBadChannelCount,
-  kBadChannelRange,   // not min <= home <= max, or max above 14 bits, or min == 0
-  kBadCoupledLimit,   // channel out of range, sign not +-1, or same channel twice
+  kBadChannelRange,  // not min <= home <= max, or max above 14 bits, or min == 0
+  kBadCoupledLimit,  // channel out of range, sign not +-1, or same channel twice
   kBadDeviceNumber,
 };
 

@@ -30,18 +30,18 @@ inline constexpr std::uint8_t kCmdSetLedLevels = 0xC0;
 inline constexpr std::uint8_t kDefaultDeviceNumber = 12;
 
 // Get Errors bits, numbered as on a Maestro (user's guide §4.b)
-inline constexpr std::uint16_t kErrSerialSignal = 1u << 0;      // framing (never set here)
-inline constexpr std::uint16_t kErrSerialOverrun = 1u << 1;     // UART overrun (never set here)
+inline constexpr std::uint16_t kErrSerialSignal = 1u << 0;   // framing (never set here)
+inline constexpr std::uint16_t kErrSerialOverrun = 1u << 1;  // UART overrun (never set here)
 inline constexpr std::uint16_t kErrSerialRxBufferFull = 1u << 2;
-inline constexpr std::uint16_t kErrSerialCrc = 1u << 3;         // CRC disabled: never set
-inline constexpr std::uint16_t kErrSerialProtocol = 1u << 4;    // malformed packet
-inline constexpr std::uint16_t kErrSerialTimeout = 1u << 5;     // watchdog fired
+inline constexpr std::uint16_t kErrSerialCrc = 1u << 3;       // CRC disabled: never set
+inline constexpr std::uint16_t kErrSerialProtocol = 1u << 4;  // malformed packet
+inline constexpr std::uint16_t kErrSerialTimeout = 1u << 5;   // watchdog fired
 
 // units
-inline constexpr std::uint32_t kSpeedPeriodUs = 10000;   // speed: qus per 10 ms
-inline constexpr std::uint32_t kAccelPeriodUs = 80000;   // accel: speed units per 80 ms
-inline constexpr std::uint32_t kPwmPeriodUs = 20000;     // 50 Hz servo frames
-inline constexpr std::uint16_t kMaxTargetQus = 0x3FFF;   // 14 bits
+inline constexpr std::uint32_t kSpeedPeriodUs = 10000;  // speed: qus per 10 ms
+inline constexpr std::uint32_t kAccelPeriodUs = 80000;  // accel: speed units per 80 ms
+inline constexpr std::uint32_t kPwmPeriodUs = 20000;    // 50 Hz servo frames
+inline constexpr std::uint16_t kMaxTargetQus = 0x3FFF;  // 14 bits
 
 /// Splits a 14-bit value into the two 7-bit data bytes (low first).
 constexpr std::uint8_t Lo7(std::uint16_t v) { return static_cast<std::uint8_t>(v & 0x7F); }

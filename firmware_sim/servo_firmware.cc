@@ -17,8 +17,7 @@ std::int64_t Max(std::int64_t a, std::int64_t b) { return a > b ? a : b; }
 ServoFirmware::ServoFirmware(const FirmwareConfig& config)
     : config_(config),
       config_status_(ValidateConfig(config)),
-      parser_(config_status_ == ConfigStatus::kOk ? config.channel_count : 0,
-              config.device_number) {
+      parser_(config_status_ == ConfigStatus::kOk ? config.channel_count : 0, config.device_number) {
   Reset(0);
 }
 
@@ -168,8 +167,7 @@ std::int32_t ServoFirmware::StepChannel(std::size_t ch, std::int32_t* next_vel_f
   return static_cast<std::int32_t>(pos + Sign(d) * step);
 }
 
-std::int32_t ServoFirmware::HoldCoupled(std::size_t ch, std::int32_t candidate_fx,
-                                        bool from_off) const {
+std::int32_t ServoFirmware::HoldCoupled(std::size_t ch, std::int32_t candidate_fx, bool from_off) const {
   std::int64_t cand = candidate_fx;
   const std::int64_t old = channels_[ch].pos_fx;
   for (std::size_t i = 0; i < config_.coupled_limit_count; ++i) {
@@ -270,8 +268,7 @@ void ServoFirmware::Execute(const Command& cmd) {
       channels_[cmd.first].safe_home = false;
       break;
     case CommandType::kSetAcceleration:
-      channels_[cmd.first].accel =
-          cmd.values[0] > kMaxAcceleration ? kMaxAcceleration : cmd.values[0];
+      channels_[cmd.first].accel = cmd.values[0] > kMaxAcceleration ? kMaxAcceleration : cmd.values[0];
       break;
     case CommandType::kGetPosition: {
       const std::uint16_t p = position_qus(cmd.first);
@@ -279,24 +276,19 @@ void ServoFirmware::Execute(const Command& cmd) {
       Reply(static_cast<std::uint8_t>(p >> 8));
       break;
     }
-    case CommandType::kGetMovingState:
-      Reply(moving() ? 1 : 0);
-      break;
+    case CommandType::kGetMovingState: Reply(moving() ? 1 : 0); break;
     case CommandType::kGetErrors:
       Reply(static_cast<std::uint8_t>(errors_ & 0xFF));
       Reply(static_cast<std::uint8_t>(errors_ >> 8));
       errors_ = 0;
       break;
-    case CommandType::kGoHome:
-      GoHome(/*safe=*/false);
-      break;
+    case CommandType::kGoHome: GoHome(/*safe=*/false); break;
     case CommandType::kSetLedLevels:
       for (std::size_t i = 0; i < cmd.count; ++i) {
         led_levels_[cmd.first + i] = static_cast<std::uint8_t>(cmd.values[i]);
       }
       break;
-    case CommandType::kNone:
-      break;
+    case CommandType::kNone: break;
   }
 }
 

@@ -76,13 +76,13 @@ class ServoFirmware {
  private:
   struct Channel {
     bool on{false};
-    bool safe_home{false};      // going home after the watchdog: speed capped
-    bool held{false};           // stopped short of its target by a coupled limit
+    bool safe_home{false};  // going home after the watchdog: speed capped
+    bool held{false};       // stopped short of its target by a coupled limit
     std::uint16_t target_qus{0};
-    std::uint16_t speed{0};     // qus per 10 ms, 0 = unlimited
-    std::uint16_t accel{0};     // speed units per 80 ms, 0 = unlimited
+    std::uint16_t speed{0};  // qus per 10 ms, 0 = unlimited
+    std::uint16_t accel{0};  // speed units per 80 ms, 0 = unlimited
     std::int32_t pos_fx{0};
-    std::int32_t vel_fx{0};     // signed, fx per tick
+    std::int32_t vel_fx{0};  // signed, fx per tick
   };
 
   void Execute(const Command& cmd);

@@ -11,7 +11,7 @@ namespace mexi::fw {
 /// One direction of a serial line.
 class SerialLine {
  public:
-  static constexpr std::size_t kCapacity = 1024;  // bytes in flight
+  static constexpr std::size_t kCapacity = 1024;     // bytes in flight
   static constexpr std::uint32_t kBitsPerByte = 10;  // start + 8 data + stop
 
   explicit SerialLine(std::uint32_t baud = 115200);

@@ -49,7 +49,7 @@ void BuildServoPlant(const RigSpec& spec, Rig* rig) {
   const int steps_per_tick = static_cast<int>(std::lround(rig->tick_s() / world.timestep_s()));
   const int frames_per_tick = static_cast<int>(std::lround(rig->tick_s() / spec.config.pwm_frame_s));
   rig->plant = std::make_unique<ReadBackPlant>(*rig->bus, rig->calibration, world, steps_per_tick / frames_per_tick,
-                                              spec.wait_until);
+                                               spec.wait_until);
 }
 
 }  // namespace
@@ -83,8 +83,8 @@ std::unique_ptr<Rig> AssembleRig(const RigSpec& spec) {
   PerceptionConfig perception_config = LoadPerceptionConfig(config.perception_config);
   perception_config.sound.left_mic_m = rig->head.left_mic_m;
   perception_config.sound.right_mic_m = rig->head.right_mic_m;
-  rig->perception = std::make_unique<Perception>(perception_config, rig->head.eye,
-                                                 PerceptionExecution{config.parallel_eyes});
+  rig->perception =
+      std::make_unique<Perception>(perception_config, rig->head.eye, PerceptionExecution{config.parallel_eyes});
 
   rig->tower = ModelTower::FromFiles(config.behavior_config, config.emotion_config);
   // scripted runs show poses as scripted; the model tower's runs speak
@@ -101,7 +101,8 @@ std::unique_ptr<Rig> AssembleRig(const RigSpec& spec) {
   if (spec.camera.empty()) {
     rig->eyes = std::make_unique<RenderedEyes>(world, *rig->renderer);
   } else {
-    rig->eyes = std::make_unique<CameraEyes>(spec.camera, cv::Size(config.render.eye_width_px, config.render.eye_height_px));
+    rig->eyes =
+        std::make_unique<CameraEyes>(spec.camera, cv::Size(config.render.eye_width_px, config.render.eye_height_px));
   }
   return rig;
 }

@@ -51,8 +51,8 @@ struct RigSpec {
 
 /// The head as the model has it, in the head frame (+x forward, +y left, +z up).
 struct HeadGeometry {
-  CameraIntrinsics eye;                    // both eye cameras
-  std::array<double, 3> left_mic_m{};      // microphone sites
+  CameraIntrinsics eye;                // both eye cameras
+  std::array<double, 3> left_mic_m{};  // microphone sites
   std::array<double, 3> right_mic_m{};
 };
 HeadGeometry ResolveHeadGeometry(const MujocoWorld& world, const RenderSettings& render);

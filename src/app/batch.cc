@@ -82,8 +82,8 @@ pid_t Spawn(const BatchRun& run, const BatchOptions& options, std::string* error
     *error = fmt::format("cannot create {}: {}", run.out_dir, ec.message());
     return -1;
   }
-  std::vector<std::string> args = {options.mexi_binary, "run", run.scenario_file, "--seed", std::to_string(run.seed),
-                                   "--out", run.out_dir, "--quiet"};
+  std::vector<std::string> args = {options.mexi_binary,      "run",   run.scenario_file, "--seed",
+                                   std::to_string(run.seed), "--out", run.out_dir,       "--quiet"};
   args.insert(args.end(), options.extra_args.begin(), options.extra_args.end());
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
@@ -127,15 +127,17 @@ std::vector<BatchRun> ExpandRuns(const BatchPlan& plan) {
   std::size_t k = 0;
   for (const auto& file : plan.scenario_files) {
     const Scenario scenario = LoadScenario(file);
-    const std::vector<std::uint64_t> seeds = plan.seeds.empty() ? std::vector<std::uint64_t>{scenario.seed} : plan.seeds;
+    const std::vector<std::uint64_t> seeds =
+        plan.seeds.empty() ? std::vector<std::uint64_t>{scenario.seed} : plan.seeds;
     for (const std::uint64_t seed : seeds) {
       BatchRun run{file, scenario.name, seed, scenario.duration_s,
                    (fs::path(plan.out_dir) / fmt::format("{}_s{}", scenario.name, seed)).string()};
       // checked on every run, not only the shard's, so all shards agree on what is bad input
       const auto [it, inserted] = folder_owner.emplace(run.out_dir, file);
       if (!inserted) {
-        throw InputError(file, 0, fmt::format("scenario '{}' seed {} is also run from {}: both would write {}",
-                                              scenario.name, seed, it->second, run.out_dir));
+        throw InputError(file, 0,
+                         fmt::format("scenario '{}' seed {} is also run from {}: both would write {}", scenario.name,
+                                     seed, it->second, run.out_dir));
       }
       if (k++ % static_cast<std::size_t>(plan.shard.count) == static_cast<std::size_t>(plan.shard.index)) {
         runs.push_back(std::move(run));
@@ -219,8 +221,7 @@ std::string FormatBatchTable(const std::vector<BatchResult>& results, double bat
     simulated_total_s += sim_s;
     ok += r.outcome == RunOutcome::kOk;
     const std::string rtf = r.simulated_s && r.wall_s > 0 ? fmt::format("{:.1f}", sim_s / r.wall_s) : "-";
-    const std::string expect =
-        r.has_summary ? fmt::format("{}/{}", r.expectations_passed, r.expectations_total) : "-";
+    const std::string expect = r.has_summary ? fmt::format("{}/{}", r.expectations_passed, r.expectations_total) : "-";
     out += fmt::format("{:<{}}  {:>6}  {:<16} {:>8} {:>8.2f} {:>7}  {}\n", r.run.scenario_name, name_width, r.run.seed,
                        OutcomeText(r), r.simulated_s ? fmt::format("{:.2f}", sim_s) : "-", r.wall_s, rtf, expect);
   }

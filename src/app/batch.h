@@ -44,9 +44,9 @@ enum class RunOutcome { kOk, kFailed, kBadInput, kCrashed, kError };
 struct BatchResult {
   BatchRun run;
   RunOutcome outcome = RunOutcome::kError;
-  int exit_code = -1;        // when it exited
-  int signal = 0;            // when it was killed by a signal
-  double wall_s = 0;         // the child process, start to exit (includes loading the model)
+  int exit_code = -1;                 // when it exited
+  int signal = 0;                     // when it was killed by a signal
+  double wall_s = 0;                  // the child process, start to exit (includes loading the model)
   std::optional<double> simulated_s;  // from summary.json (ticks / 25 Hz is not assumed)
   int expectations_passed = 0;
   int expectations_total = 0;

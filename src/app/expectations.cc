@@ -26,8 +26,9 @@ void RequireSignal(const Scenario& s, const std::vector<std::string>& signals, c
       similar += (similar.empty() ? "" : ", ") + c;
     }
   }
-  throw InputError(s.file, e.line,
-                   fmt::format("unknown signal '{}'{}", name, similar.empty() ? "" : " (the trace has: " + similar + ")"));
+  throw InputError(
+      s.file, e.line,
+      fmt::format("unknown signal '{}'{}", name, similar.empty() ? "" : " (the trace has: " + similar + ")"));
 }
 
 // the signals one expectation reads
@@ -68,9 +69,10 @@ void EvaluateEvent(const EventExpectation& e, const Trace& trace, EventTimes& ev
     previous = now;
   }
   r->passed = r->time_s.has_value();
-  r->detail = r->passed ? fmt::format("at t = {:.2f} s", *r->time_s)
-                        : (!after_known ? fmt::format("not looked for: '{}' never happened", *e.after_event)
-                                        : fmt::format("never happened (occurrence {} wanted, {} seen)", e.occurrence, seen));
+  r->detail = r->passed
+                  ? fmt::format("at t = {:.2f} s", *r->time_s)
+                  : (!after_known ? fmt::format("not looked for: '{}' never happened", *e.after_event)
+                                  : fmt::format("never happened (occurrence {} wanted, {} seen)", e.occurrence, seen));
   event_time[r->name] = r->time_s;
 }
 
@@ -105,16 +107,24 @@ std::string ShapeProblem(const RangeExpectation& e, const std::vector<double>& t
     last = i;
     if (prev) {
       const double step = v[i] - v[*prev];
-      if (std::abs(step) > e.max_step && std::abs(step) > worst_step) { worst_step = std::abs(step); step_at = t[i]; }
+      if (std::abs(step) > e.max_step && std::abs(step) > worst_step) {
+        worst_step = std::abs(step);
+        step_at = t[i];
+      }
       const double back = e.trend == RangeExpectation::Trend::kRising ? -step : step;
-      if (e.trend != RangeExpectation::Trend::kNone && back > e.slack && back > worst_back) { worst_back = back; back_at = t[i]; }
+      if (e.trend != RangeExpectation::Trend::kNone && back > e.slack && back > worst_back) {
+        worst_back = back;
+        back_at = t[i];
+      }
     }
     prev = i;
   }
   if (!first) return "";
   std::string problem;
-  if (step_at) problem += fmt::format("; a step of {:.4g} at t = {:.2f} s (max_step {:.4g})", worst_step, *step_at, e.max_step);
-  if (back_at) problem += fmt::format("; steps back by {:.4g} at t = {:.2f} s (slack {:.4g})", worst_back, *back_at, e.slack);
+  if (step_at)
+    problem += fmt::format("; a step of {:.4g} at t = {:.2f} s (max_step {:.4g})", worst_step, *step_at, e.max_step);
+  if (back_at)
+    problem += fmt::format("; steps back by {:.4g} at t = {:.2f} s (slack {:.4g})", worst_back, *back_at, e.slack);
   if (e.trend != RangeExpectation::Trend::kNone) {
     const double change = (v[*last] - v[*first]) * (e.trend == RangeExpectation::Trend::kRising ? 1.0 : -1.0);
     if (!(change > e.min_change)) {

@@ -12,10 +12,10 @@ namespace mexi {
 
 struct ExpectationResult {
   std::string name;
-  std::string kind;        // as summary.json names it: event | range | order (a run's checks: physics | limits)
+  std::string kind;  // as summary.json names it: event | range | order (a run's checks: physics | limits)
   bool passed = false;
   std::optional<double> time_s;  // events: when it happened
-  std::string detail;      // what was found, in words
+  std::string detail;            // what was found, in words
 };
 
 /// The signals the scenario's expectations read.

@@ -13,8 +13,12 @@ bool RenderedEyes::Capture(cv::Mat* left, cv::Mat* right) {
 }
 
 CameraEyes::CameraEyes(const std::string& camera, cv::Size eye_size) : eye_size_(eye_size) {
-  const bool index = !camera.empty() && std::all_of(camera.begin(), camera.end(), [](char c) { return c >= '0' && c <= '9'; });
-  if (index) capture_.open(std::stoi(camera)); else capture_.open(camera);
+  const bool index =
+      !camera.empty() && std::all_of(camera.begin(), camera.end(), [](char c) { return c >= '0' && c <= '9'; });
+  if (index)
+    capture_.open(std::stoi(camera));
+  else
+    capture_.open(camera);
   if (!capture_.isOpened()) throw InputError(camera, 0, "cannot open the camera or video");
 }
 

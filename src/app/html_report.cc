@@ -22,9 +22,10 @@ pre { background: #f7f7f7; padding: 0.5em; white-space: pre-wrap; }
 </style>)";
 
 std::string Page(const std::string& title, const std::string& body) {
-  return fmt::format("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{}</title>\n{}\n"
-                     "</head>\n<body>\n{}</body>\n</html>\n",
-                     EscapeMarkup(title), kStyle, body);
+  return fmt::format(
+      "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{}</title>\n{}\n"
+      "</head>\n<body>\n{}</body>\n</html>\n",
+      EscapeMarkup(title), kStyle, body);
 }
 
 // a link or an embed, relative to the page, only for a file that exists
@@ -59,9 +60,10 @@ std::string CaseTable(const RunReport& r, const char* list, const char* heading)
                         EscapeMarkup(e.value("name", "")), EscapeMarkup(e.value("kind", "")), passed ? "ok" : "fail",
                         passed ? "ok" : "FAIL", t, EscapeMarkup(e.value("detail", "")));
   }
-  return fmt::format("<h3>{}</h3>\n<table class=\"cases\">\n<tr><th>name</th><th>kind</th><th>result</th>"
-                     "<th>t (s)</th><th>detail</th></tr>\n{}</table>\n",
-                     heading, rows);
+  return fmt::format(
+      "<h3>{}</h3>\n<table class=\"cases\">\n<tr><th>name</th><th>kind</th><th>result</th>"
+      "<th>t (s)</th><th>detail</th></tr>\n{}</table>\n",
+      heading, rows);
 }
 
 // a run's section; `prefix` leads from the page to the run's folder ("" or "walk_up_s1/")
@@ -72,9 +74,9 @@ std::string RunSection(const RunReport& r, const std::string& id, const std::str
     const std::string href = Href(r.out_dir, prefix, file);
     if (!href.empty()) links += fmt::format("{}<a href=\"{}\">{}</a>", links.empty() ? "" : " · ", href, file);
   }
-  std::string html = fmt::format("<section class=\"run {}\" id=\"{}\">\n<h2>{}, seed {}: {}</h2>\n<p>{}</p>\n",
-                                 r.ok ? "ok" : "fail", id, EscapeMarkup(r.scenario), r.seed,
-                                 EscapeMarkup(r.result), links);
+  std::string html =
+      fmt::format("<section class=\"run {}\" id=\"{}\">\n<h2>{}, seed {}: {}</h2>\n<p>{}</p>\n", r.ok ? "ok" : "fail",
+                  id, EscapeMarkup(r.scenario), r.seed, EscapeMarkup(r.result), links);
   if (!r.message.empty()) html += fmt::format("<pre class=\"message\">{}</pre>\n", EscapeMarkup(r.message));
   if (const std::string png = Href(r.out_dir, prefix, "state.png"); !png.empty()) {
     html += fmt::format("<img src=\"{}\" alt=\"the internal state over time\">\n", png);
@@ -100,18 +102,20 @@ std::string BatchHtml(const std::vector<RunReport>& reports, const fs::path& dir
     const RunReport& r = *order[i];
     const std::string id = fmt::format("run-{}", i);
     const std::string prefix = fs::relative(r.out_dir, dir).generic_string() + "/";
-    rows += fmt::format("<tr class=\"{}\"><td><a href=\"#{}\">{}</a></td><td>{}</td><td class=\"result\">{}</td>"
-                        "<td>{}</td><td>{}</td></tr>\n",
-                        r.ok ? "ok" : "fail", id, EscapeMarkup(r.scenario), r.seed, EscapeMarkup(r.result),
-                        RealtimeFactor(r), ExpectationsPassed(r));
+    rows += fmt::format(
+        "<tr class=\"{}\"><td><a href=\"#{}\">{}</a></td><td>{}</td><td class=\"result\">{}</td>"
+        "<td>{}</td><td>{}</td></tr>\n",
+        r.ok ? "ok" : "fail", id, EscapeMarkup(r.scenario), r.seed, EscapeMarkup(r.result), RealtimeFactor(r),
+        ExpectationsPassed(r));
     sections += RunSection(r, id, prefix);
   }
   const std::string title = fmt::format("MEXI batch: {} of {} runs ok", ok, reports.size());
   const std::string body =
-      fmt::format("<h1>{}</h1>\n<p>{:.1f} s wall; failures first.</p>\n<table id=\"runs\">\n<thead><tr>"
-                  "<th>scenario</th><th>seed</th><th>result</th><th>real-time factor</th><th>expectations</th>"
-                  "</tr></thead>\n<tbody>\n{}</tbody>\n</table>\n",
-                  EscapeMarkup(title), wall_s, rows) +
+      fmt::format(
+          "<h1>{}</h1>\n<p>{:.1f} s wall; failures first.</p>\n<table id=\"runs\">\n<thead><tr>"
+          "<th>scenario</th><th>seed</th><th>result</th><th>real-time factor</th><th>expectations</th>"
+          "</tr></thead>\n<tbody>\n{}</tbody>\n</table>\n",
+          EscapeMarkup(title), wall_s, rows) +
       sections;
   return Page(title, body);
 }

@@ -10,13 +10,12 @@ struct Counts {
 };
 
 std::string TestCase(const std::string& classname, const std::string& name, const std::string& problem) {
-  std::string xml = fmt::format(R"(    <testcase classname="{}" name="{}" time="0")", EscapeMarkup(classname),
-                                EscapeMarkup(name));
+  std::string xml =
+      fmt::format(R"(    <testcase classname="{}" name="{}" time="0")", EscapeMarkup(classname), EscapeMarkup(name));
   return xml + (problem.empty() ? "/>\n" : ">\n" + problem + "    </testcase>\n");
 }
 
-std::string Problem(const char* element, const std::string& type, const std::string& message,
-                    const std::string& text) {
+std::string Problem(const char* element, const std::string& type, const std::string& message, const std::string& text) {
   return fmt::format("      <{0} type=\"{1}\" message=\"{2}\">{3}</{0}>\n", element, EscapeMarkup(type),
                      EscapeMarkup(message), EscapeMarkup(text));
 }
@@ -76,9 +75,10 @@ std::string JUnitXml(const std::vector<RunReport>& reports) {
     suites += Suite(r, total);
     wall_s += r.wall_s;
   }
-  return fmt::format("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-                     "<testsuites name=\"mexi\" tests=\"{}\" failures=\"{}\" errors=\"{}\" time=\"{:.3f}\">\n",
-                     total.tests, total.failures, total.errors, wall_s) +
+  return fmt::format(
+             "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+             "<testsuites name=\"mexi\" tests=\"{}\" failures=\"{}\" errors=\"{}\" time=\"{:.3f}\">\n",
+             total.tests, total.failures, total.errors, wall_s) +
          suites + "</testsuites>\n";
 }
 

@@ -13,9 +13,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   spdlog::set_pattern("%^%l%$: %v");
   using namespace mexi::cli;
-  const std::vector<Command> commands = {AddRunCommand(app), AddFirmwareCommand(app), AddBatchCommand(app),
+  const std::vector<Command> commands = {AddRunCommand(app),      AddFirmwareCommand(app),       AddBatchCommand(app),
                                          AddPerceiveCommand(app), AddEvalPerceptionCommand(app), AddBenchCommand(app),
-                                         AddLiveCommand(app), AddGalleryCommand(app)};
+                                         AddLiveCommand(app),     AddGalleryCommand(app)};
 
   try {
     app.parse(argc, argv);

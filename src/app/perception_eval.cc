@@ -54,7 +54,8 @@ void ScoreFaces(const std::vector<BuiltActor>& actors, const std::vector<ActorTr
   for (const auto& det : detections) {
     ++counts->detections;
     for (std::size_t a = 0; a < actors.size(); ++a) {
-      if (actors[a].type == ActorType::kFace && truth[a].eye[eye].visible && Contains(truth[a].eye[eye], Centre(det.box))) {
+      if (actors[a].type == ActorType::kFace && truth[a].eye[eye].visible &&
+          Contains(truth[a].eye[eye], Centre(det.box))) {
         ++counts->correct;
         break;
       }
@@ -154,9 +155,8 @@ Scenario FaceProtocolScenario(int face, const FaceProtocolOptions& o, double tic
   return s;
 }
 
-FaceProtocolResult RunFaceProtocol(const FaceProtocolOptions& o, const RunConfig& config,
-                                   const std::string& model_path, const std::string& data_dir,
-                                   const std::string& out_dir) {
+FaceProtocolResult RunFaceProtocol(const FaceProtocolOptions& o, const RunConfig& config, const std::string& model_path,
+                                   const std::string& data_dir, const std::string& out_dir) {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   FaceProtocolResult result;
@@ -210,7 +210,8 @@ FaceProtocolResult RunFaceProtocol(const FaceProtocolOptions& o, const RunConfig
         }
         if (!o.haar) continue;
         const auto h0 = Clock::now();
-        const std::vector<cv::Rect> faces = haar.Detect(eye == 0 ? loop.left_eye() : loop.right_eye(), score.haar_min_size_px);
+        const std::vector<cv::Rect> faces =
+            haar.Detect(eye == 0 ? loop.left_eye() : loop.right_eye(), score.haar_min_size_px);
         haar_s += std::chrono::duration<double>(Clock::now() - h0).count();
         ++haar_frames;
         std::vector<ImageDetection> haar_dets;

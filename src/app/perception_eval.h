@@ -17,18 +17,18 @@
 namespace mexi {
 
 struct FaceScoreConfig {
-  double min_distance_m = 0.5;   // faces counted for recall: this close ...
-  double max_distance_m = 2.0;   // ... to this far
-  int haar_min_size_px = 24;     // Haar's smallest window: "faces it can see" are this wide
+  double min_distance_m = 0.5;  // faces counted for recall: this close ...
+  double max_distance_m = 2.0;  // ... to this far
+  int haar_min_size_px = 24;    // Haar's smallest window: "faces it can see" are this wide
 };
 
 struct DetectionCounts {
-  int expected = 0;        // faces that should have been found
-  int hits = 0;            // of those, found
+  int expected = 0;                                            // faces that should have been found
+  int hits = 0;                                                // of those, found
   int expected_visible_to_haar = 0, hits_visible_to_haar = 0;  // faces at least the Haar window wide
-  int detections = 0;      // everything reported as a face
-  int correct = 0;         // of those, on a real face
-  std::vector<double> distance_rel_errors;  // |estimate - truth| / truth, per hit with a distance
+  int detections = 0;                                          // everything reported as a face
+  int correct = 0;                                             // of those, on a real face
+  std::vector<double> distance_rel_errors;                     // |estimate - truth| / truth, per hit with a distance
 
   double recall() const { return expected ? static_cast<double>(hits) / expected : 0.0; }
   double precision() const { return detections ? static_cast<double>(correct) / detections : 1.0; }
@@ -61,14 +61,14 @@ enum class FaceMotion : std::uint8_t { kStanding, kWalking };
 
 struct FaceProtocolOptions {
   std::vector<double> distances_m{0.5, 1.0, 1.5, 2.0};  // from the eyes' midpoint (the truth's)
-  int standing_ticks = 4;         // ticks per standing segment
-  int walking_ticks = 8;          // ticks per walking segment
-  double walk_speed_m_s = 0.6;    // sideways
-  double border_margin_deg = 2.0; // the face's outer edge this far inside the image's edge
-  std::vector<int> faces;         // LFW indices (0-99)
-  bool haar = true;               // run the Haar peer on the same frames (both eyes)
-  std::string blazeface_model;    // run the BlazeFace peer too (empty: not)
-  int tuned_faces_below = 50;     // faces [0, this) are the half the detector was tuned on
+  int standing_ticks = 4;                               // ticks per standing segment
+  int walking_ticks = 8;                                // ticks per walking segment
+  double walk_speed_m_s = 0.6;                          // sideways
+  double border_margin_deg = 2.0;                       // the face's outer edge this far inside the image's edge
+  std::vector<int> faces;                               // LFW indices (0-99)
+  bool haar = true;                                     // run the Haar peer on the same frames (both eyes)
+  std::string blazeface_model;                          // run the BlazeFace peer too (empty: not)
+  int tuned_faces_below = 50;                           // faces [0, this) are the half the detector was tuned on
 };
 
 /// Detection counts per segment kind: [placement][motion].
@@ -82,12 +82,12 @@ struct FaceProtocolRow {
 
 struct FaceProtocolResult {
   std::vector<FaceProtocolRow> rows;
-  int frames = 0;            // ticks (each with two eye images)
-  double wall_s = 0;         // the whole protocol
-  double ours_ms = 0;        // perception per tick (both eyes)
-  double haar_ms = 0;        // Haar per eye image
-  double blazeface_ms = 0;   // BlazeFace per eye image
-  bool blazeface = false;    // the BlazeFace peer ran
+  int frames = 0;           // ticks (each with two eye images)
+  double wall_s = 0;        // the whole protocol
+  double ours_ms = 0;       // perception per tick (both eyes)
+  double haar_ms = 0;       // Haar per eye image
+  double blazeface_ms = 0;  // BlazeFace per eye image
+  bool blazeface = false;   // the BlazeFace peer ran
 };
 
 /// The protocol's scene for one face: keyframes so that every tick lands on a segment's

@@ -31,15 +31,25 @@ bool WritePlot(const Trace& trace, const std::vector<PlotPanel>& panels, const s
     const int y0 = kTop + static_cast<int>(p) * (kPanelHeight + kGap);
     double lo = panel.y_min, hi = panel.y_max;
     if (lo == hi) {
-      lo = 1e300; hi = -1e300;
+      lo = 1e300;
+      hi = -1e300;
       for (const auto& s : panel.series) {
         if (trace.ColumnIndex(s.column) < 0) continue;
         for (double v : trace.Column(s.column)) {
-          if (!std::isnan(v)) { lo = std::min(lo, v); hi = std::max(hi, v); }
+          if (!std::isnan(v)) {
+            lo = std::min(lo, v);
+            hi = std::max(hi, v);
+          }
         }
       }
-      if (lo > hi) { lo = 0; hi = 1; }
-      if (hi - lo < 1e-9) { lo -= 0.5; hi += 0.5; }
+      if (lo > hi) {
+        lo = 0;
+        hi = 1;
+      }
+      if (hi - lo < 1e-9) {
+        lo -= 0.5;
+        hi += 0.5;
+      }
     }
     const auto to_px = [&](double tt, double v) {
       return cv::Point(kLeft + static_cast<int>(std::lround(tt / t_end * plot_w)),
@@ -60,7 +70,10 @@ bool WritePlot(const Trace& trace, const std::vector<PlotPanel>& panels, const s
         line.clear();
       };
       for (std::size_t i = 0; i < v.size(); ++i) {
-        if (std::isnan(v[i])) { flush(); continue; }
+        if (std::isnan(v[i])) {
+          flush();
+          continue;
+        }
         line.push_back(to_px(t[i], std::clamp(v[i], lo, hi)));
       }
       flush();

@@ -11,8 +11,8 @@
 namespace mexi {
 
 struct PlotSeries {
-  std::string column;   // trace column
-  std::string label;    // legend text (the column if empty)
+  std::string column;  // trace column
+  std::string label;   // legend text (the column if empty)
   cv::Scalar color_bgr;
 };
 

@@ -18,8 +18,8 @@ std::string UnderRoot(const std::string& p) {
   return std::filesystem::path(p).is_absolute() ? p : (std::filesystem::path(ProjectRoot()) / p).string();
 }
 void MakeAbsolute(RunConfig* c) {
-  for (std::string* p : {&c->servo_config, &c->perception_config, &c->behavior_config, &c->emotion_config,
-                         &c->speech_config}) {
+  for (std::string* p :
+       {&c->servo_config, &c->perception_config, &c->behavior_config, &c->emotion_config, &c->speech_config}) {
     *p = UnderRoot(*p);
   }
 }
@@ -38,12 +38,14 @@ RunConfig DefaultRunConfig() {
 
 RunConfig LoadRunConfig(const std::string& path) {
   const YAML::Node root = y::LoadFile(path);
-  y::CheckKeys(path, root, "run config", {"tick_rate_hz", "pwm_frame_s", "render", "video_camera", "servo_config",
-                                          "perception_config", "behavior_config", "emotion_config",
-                                          "speech_config", "speech", "parallel_eyes"});
+  y::CheckKeys(path, root, "run config",
+               {"tick_rate_hz", "pwm_frame_s", "render", "video_camera", "servo_config", "perception_config",
+                "behavior_config", "emotion_config", "speech_config", "speech", "parallel_eyes"});
   RunConfig c;
-  for (auto [key, value] : {std::pair{"servo_config", &c.servo_config}, {"perception_config", &c.perception_config},
-                            {"behavior_config", &c.behavior_config}, {"emotion_config", &c.emotion_config},
+  for (auto [key, value] : {std::pair{"servo_config", &c.servo_config},
+                            {"perception_config", &c.perception_config},
+                            {"behavior_config", &c.behavior_config},
+                            {"emotion_config", &c.emotion_config},
                             {"speech_config", &c.speech_config}}) {
     y::Get(path, root, key, value);
   }
@@ -54,12 +56,15 @@ RunConfig LoadRunConfig(const std::string& path) {
   y::Get(path, root, "pwm_frame_s", &c.pwm_frame_s, 0.002, 0.1);
   y::Get(path, root, "video_camera", &c.video_camera);
   if (auto r = y::Field(root, "render"); r.IsDefined()) {
-    y::CheckKeys(path, r, "render", {"eye_width_px", "eye_height_px", "view_width_px", "view_height_px", "shadows",
-                                     "reflections", "multisamples", "frustum_culling", "plane_grid_m",
-                                     "plane_textures_trilinear", "eye_geom_slices", "eye_geom_stacks"});
+    y::CheckKeys(
+        path, r, "render",
+        {"eye_width_px", "eye_height_px", "view_width_px", "view_height_px", "shadows", "reflections", "multisamples",
+         "frustum_culling", "plane_grid_m", "plane_textures_trilinear", "eye_geom_slices", "eye_geom_stacks"});
     auto& s = c.render;
-    for (auto [key, value] : {std::pair{"eye_width_px", &s.eye_width_px}, {"eye_height_px", &s.eye_height_px},
-                              {"view_width_px", &s.view_width_px}, {"view_height_px", &s.view_height_px}}) {
+    for (auto [key, value] : {std::pair{"eye_width_px", &s.eye_width_px},
+                              {"eye_height_px", &s.eye_height_px},
+                              {"view_width_px", &s.view_width_px},
+                              {"view_height_px", &s.view_height_px}}) {
       y::Get(path, r, key, value, 16, 4096);
     }
     y::Get(path, r, "shadows", &s.shadows);
@@ -69,8 +74,8 @@ RunConfig LoadRunConfig(const std::string& path) {
     y::Get(path, r, "plane_grid_m", &s.plane_grid_m, 0.0, 100.0);
     y::Get(path, r, "plane_textures_trilinear", &s.plane_textures_trilinear);
     // the eyes' tessellation of round geoms; 0 keeps the model's
-    for (auto [key, value, least] : {std::tuple{"eye_geom_slices", &s.eye_geom_slices, 3},
-                                     {"eye_geom_stacks", &s.eye_geom_stacks, 2}}) {
+    for (auto [key, value, least] :
+         {std::tuple{"eye_geom_slices", &s.eye_geom_slices, 3}, {"eye_geom_stacks", &s.eye_geom_stacks, 2}}) {
       if (y::Get(path, r, key, value, 0, 256) && *value != 0 && *value < least) {
         throw InputError(path, y::LineOf(y::Field(r, key)),
                          std::string(key) + ": 0 (the model's) or at least " + std::to_string(least));

@@ -14,15 +14,15 @@
 namespace mexi {
 
 struct RunReport {
-  std::string scenario;       // the scenario's name (the file's stem when it could not be read)
-  std::string file;           // the scenario file
+  std::string scenario;  // the scenario's name (the file's stem when it could not be read)
+  std::string file;      // the scenario file
   std::uint64_t seed = 0;
   std::filesystem::path out_dir;
-  std::string result;         // ok, FAIL, bad input, crashed (SIGSEGV), interrupted, exit N
-  bool ok = false;            // exit 0
-  bool verdict = false;       // the run got as far as judging its expectations (else: an error)
+  std::string result;    // ok, FAIL, bad input, crashed (SIGSEGV), interrupted, exit N
+  bool ok = false;       // exit 0
+  bool verdict = false;  // the run got as far as judging its expectations (else: an error)
   double wall_s = 0;
-  std::string message;        // why there is no verdict (an error line, the log's last lines)
+  std::string message;                    // why there is no verdict (an error line, the log's last lines)
   std::optional<nlohmann::json> summary;  // summary.json, when the run wrote one
 };
 

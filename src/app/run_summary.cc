@@ -33,14 +33,15 @@ nlohmann::json MemoryJson(const SummaryContext& c, const RunResult& result) {
   const SpeechDirector* speech = c.rig.speech.get();
   const double speech_mb =
       speech ? static_cast<double>(speech->speaker().track().stored_samples() * sizeof(int16_t)) / kMb : 0.0;
-  return {{"peak", result.peak_rss_mb},
-          {"resident_each_minute_and_end", result.rss_mb},
-          {"recorded_in_memory", {{"trace", static_cast<double>(c.trace.InMemoryBytes()) / kMb}, {"speech", speech_mb}}}};
+  return {
+      {"peak", result.peak_rss_mb},
+      {"resident_each_minute_and_end", result.rss_mb},
+      {"recorded_in_memory", {{"trace", static_cast<double>(c.trace.InMemoryBytes()) / kMb}, {"speech", speech_mb}}}};
 }
 
 nlohmann::json StageJson(const StageTimes& st) {
-  return {{"render", st.render_ms},     {"perception", st.perception_ms}, {"behavior_emotion", st.behavior_emotion_ms},
-          {"speech", st.speech_ms},     {"firmware", st.firmware_ms},     {"physics", st.physics_ms},
+  return {{"render", st.render_ms}, {"perception", st.perception_ms}, {"behavior_emotion", st.behavior_emotion_ms},
+          {"speech", st.speech_ms}, {"firmware", st.firmware_ms},     {"physics", st.physics_ms},
           {"record", st.record_ms}};
 }
 
@@ -67,15 +68,28 @@ std::string RunResult::ended() const {
 std::vector<PlotPanel> Figure6Panels() {
   return {
       {"face percept strength", {{"percept.face.strength", "face strength", {40, 40, 200}}}, 0, 1},
-      {"weights", {{"behavior.FollowFace.weight", "FollowFace weight", {200, 80, 30}},
-                   {"behavior.LookAround.weight", "LookAround weight", {30, 150, 30}}}, 0, 1},
-      {"FollowFace", {{"behavior.FollowFace.gain", "FollowFace gain", {200, 80, 30}},
-                      {"behavior.FollowFace.influence", "FollowFace influence", {160, 30, 160}}}, 0, 1},
+      {"weights",
+       {{"behavior.FollowFace.weight", "FollowFace weight", {200, 80, 30}},
+        {"behavior.LookAround.weight", "LookAround weight", {30, 150, 30}}},
+       0,
+       1},
+      {"FollowFace",
+       {{"behavior.FollowFace.gain", "FollowFace gain", {200, 80, 30}},
+        {"behavior.FollowFace.influence", "FollowFace influence", {160, 30, 160}}},
+       0,
+       1},
       {"communication drive", {{"drive.communication", "communication", {20, 120, 220}}}, -1, 1},
       {"joy", {{"emotion.joy", "joy", {0, 170, 240}}, {"behavior.Smile.gain", "Smile gain", {120, 60, 20}}}, 0, 1},
-      {"other emotions", {{"emotion.sadness", "sadness", {160, 60, 20}}, {"emotion.anger", "anger", {30, 30, 200}},
-                          {"emotion.disgust", "disgust", {40, 140, 40}}}, 0, 1},
-      {"neck (rad)", {{"servo.neck_pan.position", "pan", {200, 80, 30}}, {"servo.neck_tilt.position", "tilt", {30, 150, 30}}}, 0, 0},
+      {"other emotions",
+       {{"emotion.sadness", "sadness", {160, 60, 20}},
+        {"emotion.anger", "anger", {30, 30, 200}},
+        {"emotion.disgust", "disgust", {40, 140, 40}}},
+       0,
+       1},
+      {"neck (rad)",
+       {{"servo.neck_pan.position", "pan", {200, 80, 30}}, {"servo.neck_tilt.position", "tilt", {30, 150, 30}}},
+       0,
+       0},
   };
 }
 
@@ -102,8 +116,8 @@ nlohmann::json WriteSpeechOutputs(const SpeechDirector* speech, const std::strin
   const std::string wav = (out / "speech.wav").string();
   speech->speaker().track().WriteWav(wav);
   for (const auto& s : speech->speaker().said()) {
-    said.push_back({{"t", s.t_s}, {"trigger", s.trigger}, {"emotion", s.emotion}, {"text", s.text},
-                    {"duration_s", s.duration_s}});
+    said.push_back(
+        {{"t", s.t_s}, {"trigger", s.trigger}, {"emotion", s.emotion}, {"text", s.text}, {"duration_s", s.duration_s}});
   }
   if (!video) return said;
   const std::string with_sound = (out / "video.sound.mp4").string();

@@ -64,9 +64,10 @@ Observers MakeObservers(const Scenario& scenario, const RunConfig& config, const
                         const TickSignals& signals, const std::string& out, bool live) {
   Observers o;
   // room for the scenario's ticks, up to two hours' (a longer or open-ended live run grows)
-  const auto rows = static_cast<std::size_t>(
-      std::clamp(std::lround(scenario.duration_s * config.tick_rate_hz) + 1, 1L, std::lround(7200 * config.tick_rate_hz)));
-  o.trace = std::make_unique<TraceRecorder>(signals, KeptSignals(scenario), rows, (fs::path(out) / "trace.csv").string());
+  const auto rows = static_cast<std::size_t>(std::clamp(std::lround(scenario.duration_s * config.tick_rate_hz) + 1, 1L,
+                                                        std::lround(7200 * config.tick_rate_hz)));
+  o.trace =
+      std::make_unique<TraceRecorder>(signals, KeptSignals(scenario), rows, (fs::path(out) / "trace.csv").string());
   o.timed.push_back(o.trace.get());
   if (options.record) {
     MujocoWorld& world = rig.world->world();
@@ -77,8 +78,8 @@ Observers MakeObservers(const Scenario& scenario, const RunConfig& config, const
   }
   o.memory = std::make_unique<MemorySampler>(static_cast<int>(std::lround(60.0 * config.tick_rate_hz)));
   const int ticks = static_cast<int>(std::lround(scenario.duration_s * config.tick_rate_hz));
-  o.progress = std::make_unique<ProgressBar>(options.progress && !live && scenario.duration_s >= config.progress_after_s,
-                                             ticks, rig.tick_s());
+  o.progress = std::make_unique<ProgressBar>(
+      options.progress && !live && scenario.duration_s >= config.progress_after_s, ticks, rig.tick_s());
   o.untimed = {o.memory.get(), o.progress.get()};
   if (options.sound && rig.speech) {
     o.sound = std::make_unique<SoundCard>(*rig.speech, fs::path(out));
@@ -113,8 +114,12 @@ RunEnd RunTicks(Loop& loop, Observers& observers, LiveView* live, const WallCloc
 
 StageTimes MeanStageTimes(const LoopTimes& lt, Clock::duration record_time, int ticks) {
   const double per_tick_ms = 1000.0 / std::max(1, ticks);
-  return {lt.render_s * per_tick_ms,   lt.perception_s * per_tick_ms, lt.model_s * per_tick_ms,
-          lt.speech_s * per_tick_ms,   lt.firmware_s * per_tick_ms,   lt.physics_s * per_tick_ms,
+  return {lt.render_s * per_tick_ms,
+          lt.perception_s * per_tick_ms,
+          lt.model_s * per_tick_ms,
+          lt.speech_s * per_tick_ms,
+          lt.firmware_s * per_tick_ms,
+          lt.physics_s * per_tick_ms,
           std::chrono::duration<double>(record_time).count() * per_tick_ms};
 }
 

@@ -18,17 +18,17 @@
 namespace mexi {
 
 struct RunOptions {
-  std::string out_dir;          // empty: out/<scenario name>
-  bool record = false;          // write video.mp4
-  std::optional<std::uint64_t> seed;  // overrides the scenario's
-  std::string model_path;       // empty: models/mexi.xml
-  std::string data_dir;         // empty: data/ (photographs extracted by setup)
-  bool progress = true;         // progress bar when stderr is a terminal
-  bool realtime = false;        // pace ticks to the wall clock (hardware backends, viewers)
-  ServoBusOptions bus;          // --backend sim|serial|mock and its settings
-  std::string camera;           // mexi live: frames from a camera or video file replace the rendered eyes
+  std::string out_dir;                  // empty: out/<scenario name>
+  bool record = false;                  // write video.mp4
+  std::optional<std::uint64_t> seed;    // overrides the scenario's
+  std::string model_path;               // empty: models/mexi.xml
+  std::string data_dir;                 // empty: data/ (photographs extracted by setup)
+  bool progress = true;                 // progress bar when stderr is a terminal
+  bool realtime = false;                // pace ticks to the wall clock (hardware backends, viewers)
+  ServoBusOptions bus;                  // --backend sim|serial|mock and its settings
+  std::string camera;                   // mexi live: frames from a camera or video file replace the rendered eyes
   std::optional<ViewerOptions> viewer;  // --viewer: a live window, paced to the wall clock
-  bool sound = false;           // play each utterance on the sound card as it starts (hardware mode)
+  bool sound = false;                   // play each utterance on the sound card as it starts (hardware mode)
 };
 
 struct StageTimes {
@@ -47,18 +47,18 @@ struct RunResult {
   StageTimes stage;
   std::vector<ExpectationResult> expectations;  // the scenario's
   std::vector<ExpectationResult> checks;        // every run's own: no MuJoCo warning, servo limits
-  bool passed = true;           // completed, and every expectation and check held
+  bool passed = true;                           // completed, and every expectation and check held
   int video_frames = 0;
   std::string gl_renderer;
-  int mujoco_warnings = 0;      // MuJoCo warnings during this run (each fails it)
+  int mujoco_warnings = 0;  // MuJoCo warnings during this run (each fails it)
   RunEnd end = RunEnd::kCompleted;
-  std::string end_detail;       // kInterrupted: the signal's name (SIGINT); kError: the message
-  int stop_signal = 0;          // the signal that interrupted the run, or 0
+  std::string end_detail;  // kInterrupted: the signal's name (SIGINT); kError: the message
+  int stop_signal = 0;     // the signal that interrupted the run, or 0
   /// As summary.json has it: completed | camera ended | viewer closed | interrupted by SIGINT
   /// | error: <message>.
   std::string ended() const;
   int viewer_frames = 0;
-  std::vector<double> rss_mb;   // resident memory after each simulated minute, and at the end
+  std::vector<double> rss_mb;  // resident memory after each simulated minute, and at the end
   double peak_rss_mb = 0;
 };
 

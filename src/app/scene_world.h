@@ -19,7 +19,8 @@ class SceneWorld {
  public:
   /// `scene`: the actors BuildScene placed into the model (scenario order); `eye_camera`: the
   /// eye cameras as the truth projects into them. The scenario must outlive this object.
-  SceneWorld(const Scenario& scenario, BuiltScene scene, std::unique_ptr<MujocoWorld> world, const CameraModel& eye_camera);
+  SceneWorld(const Scenario& scenario, BuiltScene scene, std::unique_ptr<MujocoWorld> world,
+             const CameraModel& eye_camera);
 
   /// The actors at their pose at t_s (faces turn towards the head unless their path sets a
   /// heading), positions recomputed; time does not advance.

@@ -27,15 +27,16 @@ void FirmwarePlant::ApplyPwmFrame() {
     if (pulse <= 0) continue;
     const ServoChannelCalibration& c = calibration_.servo(s);
     if ((pulse < c.min_us || pulse > c.max_us) && limit_check_.violations++ == 0) {
-      spdlog::error("PWM frame {}: {} pulse {:.2f} us outside [{}, {}] us", last_frame_, c.name, pulse, c.min_us, c.max_us);
+      spdlog::error("PWM frame {}: {} pulse {:.2f} us outside [{}, {}] us", last_frame_, c.name, pulse, c.min_us,
+                    c.max_us);
     }
     world_.SetServoTarget(s, calibration_.AngleFromPulseUs(s, pulse));
   }
   world_.SetLedLevels(bus_.led_levels());
 }
 
-ReadBackPlant::ReadBackPlant(ServoBus& bus, const ServoCalibration& calibration, MujocoWorld& world, int steps_per_frame,
-                             std::function<void(double)> wait_until)
+ReadBackPlant::ReadBackPlant(ServoBus& bus, const ServoCalibration& calibration, MujocoWorld& world,
+                             int steps_per_frame, std::function<void(double)> wait_until)
     : bus_(bus),
       calibration_(calibration),
       world_(world),

@@ -87,7 +87,8 @@ std::vector<std::string> StatePanelLines(const StatePanel& p) {
   for (const auto& e : p.emotions) lines.push_back(fmt::format("{:<14} {:5.2f}", e.name, e.value));
   for (const auto& d : p.drives) lines.push_back(fmt::format("drive {:<8} {:+5.2f}", d.name, d.value));
   for (const auto& b : p.behaviours) {
-    if (b.influence > 0.05) lines.push_back(fmt::format("{:<14} gain {:4.2f} infl {:4.2f}", b.name, b.gain, b.influence));
+    if (b.influence > 0.05)
+      lines.push_back(fmt::format("{:<14} gain {:4.2f} infl {:4.2f}", b.name, b.gain, b.influence));
   }
   return lines;
 }

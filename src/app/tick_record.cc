@@ -8,8 +8,8 @@ namespace mexi {
 
 namespace {
 constexpr PerceptType kPerceptTypes[] = {PerceptType::kFace, PerceptType::kToy, PerceptType::kTux, PerceptType::kNoise};
-constexpr const char* kTruthFields[] = {"visible",      "distance", "azimuth", "left_visible", "left_u",
-                                        "left_v",       "right_visible", "right_u", "right_v"};
+constexpr const char* kTruthFields[] = {"visible", "distance",      "azimuth", "left_visible", "left_u",
+                                        "left_v",  "right_visible", "right_u", "right_v"};
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 }  // namespace
 
@@ -39,7 +39,8 @@ TickSignals::TickSignals(const std::vector<std::string>& actor_names,
   model_count_ = model_signal_names.size();
   names_.insert(names_.end(), model_signal_names.begin(), model_signal_names.end());
   for (std::size_t s = 0; s < kServoCount; ++s) {
-    for (const char* what : {"target", "position", "pulse_us"}) names_.push_back(fmt::format("servo.{}.{}", kServoNames[s], what));
+    for (const char* what : {"target", "position", "pulse_us"})
+      names_.push_back(fmt::format("servo.{}.{}", kServoNames[s], what));
   }
   for (std::size_t i = 0; i < kLedBlockCount; ++i) {
     names_.push_back(fmt::format("led.brow_{}_{}.level", i < kBrowBlocks ? "left" : "right", i % kBrowBlocks));

@@ -47,7 +47,7 @@ class Trace {
   std::vector<std::string> names_;
   std::unordered_map<std::string, int> index_;
   std::vector<std::vector<double>> values_;  // column-major, for expectations and plots
-  std::vector<bool> kept_;                    // which columns values_ holds
+  std::vector<bool> kept_;                   // which columns values_ holds
   std::size_t rows_ = 0;
   std::vector<double> row_;
   std::FILE* file_ = nullptr;

@@ -16,7 +16,8 @@ double WallClockPacer::SecondsUntil(double t_s) const {
 
 void WallClockPacer::WaitUntil(double t_s) const {
   const double due_s = (t_s - anchor_t_s_) / speed_;
-  std::this_thread::sleep_until(anchor_wall_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(due_s)));
+  std::this_thread::sleep_until(anchor_wall_ +
+                                std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(due_s)));
 }
 
 void WallClockPacer::SetSpeed(double speed, double t_s) {

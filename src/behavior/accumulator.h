@@ -61,9 +61,7 @@ class MotorAccumulator {
   /// I[b].
   std::span<const double> influence() const { return influence_; }
   /// i[s,b].
-  double servo_influence(std::size_t s, std::size_t b) const {
-    return servo_influence_[s * behavior_count_ + b];
-  }
+  double servo_influence(std::size_t s, std::size_t b) const { return servo_influence_[s * behavior_count_ + b]; }
   /// max over servos of v[s,b] and of w[s,b] (the trace's `vote` and `weight`).
   std::span<const double> max_vote() const { return max_vote_; }
   std::span<const double> max_weight() const { return max_weight_; }

@@ -18,10 +18,10 @@ enum class VoteMode : std::uint8_t { kCooperative, kCompetitive };
 
 /// One entry of a behaviour's output vector C_b: the triplet (c, v, m) plus a velocity.
 struct ServoVote {
-  double nominal_rad = 0.0;     // c[s,b]
-  double vote = 0.0;            // v[s,b] in [0, 1]; 0 = no say on this servo
+  double nominal_rad = 0.0;                // c[s,b]
+  double vote = 0.0;                       // v[s,b] in [0, 1]; 0 = no say on this servo
   VoteMode mode = VoteMode::kCooperative;  // m[s,b]
-  double velocity_rad_s = 0.0;  // speed for the Action Control; 0 = unlimited
+  double velocity_rad_s = 0.0;             // speed for the Action Control; 0 = unlimited
 };
 
 /// Everything a behaviour emits in one tick.
@@ -34,10 +34,10 @@ struct BehaviorOutput {
 
 /// What a behaviour sees in one tick.
 struct BehaviorInput {
-  double t_s = 0.0;   // simulated time
-  double dt_s = 0.0;  // time since the previous tick
-  const PerceptFrame* percepts = nullptr;               // never null inside Tick
-  std::array<double, kServoCount> position_rad{};       // current servo angles
+  double t_s = 0.0;                                // simulated time
+  double dt_s = 0.0;                               // time since the previous tick
+  const PerceptFrame* percepts = nullptr;          // never null inside Tick
+  std::array<double, kServoCount> position_rad{};  // current servo angles
 };
 
 /// Base of all motor behaviours. A behaviour is built from its config entry by the

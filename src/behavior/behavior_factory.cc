@@ -69,8 +69,9 @@ LedLevels ReadLedLevels(const BehaviorSpec& spec, const char* key) {
   const YAML::Node node = yaml::Field(spec.node, key);
   if (!node.IsDefined()) return levels;
   if (!node.IsSequence() || node.size() != kLedBlockCount) {
-    yaml::Fail(spec.file, node, fmt::format("{}: expected {} LED levels 0..255 (left brow inner..outer, then right)",
-                                            key, kLedBlockCount));
+    yaml::Fail(
+        spec.file, node,
+        fmt::format("{}: expected {} LED levels 0..255 (left brow inner..outer, then right)", key, kLedBlockCount));
   }
   return yaml::Vector<LedLevels>(spec.file, node, key, kLedBlockCount, 0, 255);
 }

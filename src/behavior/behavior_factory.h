@@ -19,11 +19,11 @@ namespace mexi {
 
 /// One `behaviors:` entry of config/behavior.yaml.
 struct BehaviorSpec {
-  std::string name;     // instance name (trace, Emotion Engine)
-  std::string type;     // registered class; defaults to name
-  double gain = 1.0;    // initial gain g[b]
-  YAML::Node node;      // the whole entry; the behaviour reads its own keys (common/yaml_fields.h)
-  std::string file;     // the config file, for errors
+  std::string name;   // instance name (trace, Emotion Engine)
+  std::string type;   // registered class; defaults to name
+  double gain = 1.0;  // initial gain g[b]
+  YAML::Node node;    // the whole entry; the behaviour reads its own keys (common/yaml_fields.h)
+  std::string file;   // the config file, for errors
 
   /// Keys every entry may carry besides the behaviour's own.
   static constexpr std::string_view kCommonKeys[] = {"name", "type", "gain"};

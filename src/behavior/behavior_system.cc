@@ -107,11 +107,13 @@ void BehaviorSystem::AcceptGains(double t_s) {
     if (gain_warnings_[b].Add(1)) {
       const auto& w = gain_warnings_[b];
       if (w.count == 1) {
-        spdlog::warn("behaviour {}: gain {} refused at t = {:.2f} s, it holds {} (further ones are counted, "
-                     "logged at 10, 100, ...)", name(b), bad, t_s, g);
+        spdlog::warn(
+            "behaviour {}: gain {} refused at t = {:.2f} s, it holds {} (further ones are counted, "
+            "logged at 10, 100, ...)",
+            name(b), bad, t_s, g);
       } else {
-        spdlog::warn("behaviour {}: {} NaN or infinite gains refused so far (latest at t = {:.2f} s)", name(b),
-                     w.count, t_s);
+        spdlog::warn("behaviour {}: {} NaN or infinite gains refused so far (latest at t = {:.2f} s)", name(b), w.count,
+                     t_s);
       }
     }
   }
@@ -127,9 +129,10 @@ void BehaviorSystem::Tick(const BehaviorInput& in) {
     const auto& r = accumulator_.first_rejection_last(b);
     const auto& w = value_warnings_[b];
     if (w.count == accumulator_.rejected_last(b)) {
-      spdlog::warn("behaviour {}: {} {} for {} at t = {:.2f} s dropped (that servo follows the other behaviours or "
-                   "holds; further ones are counted, logged at 10, 100, ...)",
-                   name(b), FieldName(r.field), r.value, WhereName(r.servo), in.t_s);
+      spdlog::warn(
+          "behaviour {}: {} {} for {} at t = {:.2f} s dropped (that servo follows the other behaviours or "
+          "holds; further ones are counted, logged at 10, 100, ...)",
+          name(b), FieldName(r.field), r.value, WhereName(r.servo), in.t_s);
     } else {
       spdlog::warn("behaviour {}: {} NaN or infinite values dropped so far (latest: {} {} for {} at t = {:.2f} s)",
                    name(b), w.count, FieldName(r.field), r.value, WhereName(r.servo), in.t_s);

@@ -9,8 +9,7 @@ namespace {
 // a cumulative sum "reaches" half the total up to rounding of the running sum
 constexpr double kHalfTolerance = 1e-12;
 
-double WeightedMedian(std::span<const ChannelVote> votes, const std::vector<std::size_t>& order,
-                      double total) {
+double WeightedMedian(std::span<const ChannelVote> votes, const std::vector<std::size_t>& order, double total) {
   const double half = 0.5 * total * (1.0 - kHalfTolerance);
   double cumulative = 0.0;
   for (std::size_t b : order) {
@@ -21,9 +20,8 @@ double WeightedMedian(std::span<const ChannelVote> votes, const std::vector<std:
 }
 }  // namespace
 
-ChannelResult AccumulateChannel(std::span<const ChannelVote> votes, CooperativeMerge merge,
-                                const ChannelResult& hold, std::span<double> influence,
-                                std::vector<std::size_t>* order) {
+ChannelResult AccumulateChannel(std::span<const ChannelVote> votes, CooperativeMerge merge, const ChannelResult& hold,
+                                std::span<double> influence, std::vector<std::size_t>* order) {
   std::fill(influence.begin(), influence.end(), 0.0);
   // rank: strict '>' keeps the first listed on ties
   int top = -1;
@@ -73,8 +71,7 @@ ChannelResult AccumulateChannel(std::span<const ChannelVote> votes, CooperativeM
   return r;
 }
 
-ChannelAccumulator::ChannelAccumulator(std::size_t channels, std::size_t behaviors,
-                                       CooperativeMerge merge)
+ChannelAccumulator::ChannelAccumulator(std::size_t channels, std::size_t behaviors, CooperativeMerge merge)
     : channels_(channels),
       behaviors_(behaviors),
       merge_(merge),
@@ -87,17 +84,14 @@ ChannelAccumulator::ChannelAccumulator(std::size_t channels, std::size_t behavio
 
 void ChannelAccumulator::ClearVotes() { std::fill(raw_.begin(), raw_.end(), ChannelVote{}); }
 
-void ChannelAccumulator::Vote(std::size_t c, std::size_t b, double value, double vote,
-                              VoteMode mode, double velocity) {
+void ChannelAccumulator::Vote(std::size_t c, std::size_t b, double value, double vote, VoteMode mode, double velocity) {
   // a value that cannot be used is no say, as in the motor accumulator
   const bool usable = std::isfinite(vote) && std::isfinite(value) && std::isfinite(velocity);
   raw_[c * behaviors_ + b] =
       ChannelVote{value, usable ? std::clamp(vote, 0.0, 1.0) : 0.0, mode, std::max(0.0, velocity)};
 }
 
-void ChannelAccumulator::SetHold(std::size_t c, double value) {
-  results_[c] = ChannelResult{value, 0.0, -1};
-}
+void ChannelAccumulator::SetHold(std::size_t c, double value) { results_[c] = ChannelResult{value, 0.0, -1}; }
 
 void ChannelAccumulator::Accumulate(std::span<const double> gains) {
   for (std::size_t c = 0; c < channels_; ++c) {
@@ -108,8 +102,7 @@ void ChannelAccumulator::Accumulate(std::span<const double> gains) {
       weighed_[b] = v;
     }
     results_[c] = AccumulateChannel(weighed_, merge_, results_[c],
-                                    std::span<double>(influence_).subspan(c * behaviors_, behaviors_),
-                                    &order_);
+                                    std::span<double>(influence_).subspan(c * behaviors_, behaviors_), &order_);
   }
 }
 

@@ -40,9 +40,8 @@ struct ChannelResult {
 /// velocity is their weighted mean and influence[b] = w[b] / sum w. No weight > 0: `hold` is
 /// returned with top -1 and all influences 0. `order` is scratch with capacity votes.size();
 /// `influence` has votes.size() entries. No allocation.
-ChannelResult AccumulateChannel(std::span<const ChannelVote> votes, CooperativeMerge merge,
-                                const ChannelResult& hold, std::span<double> influence,
-                                std::vector<std::size_t>* order);
+ChannelResult AccumulateChannel(std::span<const ChannelVote> votes, CooperativeMerge merge, const ChannelResult& hold,
+                                std::span<double> influence, std::vector<std::size_t>* order);
 
 /// An accumulator of C channels and B behaviours: the behaviours write their votes (value,
 /// vote, mode, velocity), Accumulate weighs them with the gains and merges each channel.
@@ -57,8 +56,8 @@ class ChannelAccumulator {
   /// Clears every vote (start of a tick).
   void ClearVotes();
   /// Behaviour b's vote on channel c; vote in [0, 1] (clamped; non-finite = no say).
-  void Vote(std::size_t c, std::size_t b, double value, double vote,
-            VoteMode mode = VoteMode::kCooperative, double velocity = 0.0);
+  void Vote(std::size_t c, std::size_t b, double value, double vote, VoteMode mode = VoteMode::kCooperative,
+            double velocity = 0.0);
   /// Merges with gains g[b] (clamped to [0, 1]); weight = g * vote.
   void Accumulate(std::span<const double> gains);
 
@@ -75,7 +74,7 @@ class ChannelAccumulator {
   std::size_t channels_;
   std::size_t behaviors_;
   CooperativeMerge merge_;
-  std::vector<ChannelVote> raw_;  // C x B, row-major by channel; weight holds the vote here
+  std::vector<ChannelVote> raw_;      // C x B, row-major by channel; weight holds the vote here
   std::vector<ChannelVote> weighed_;  // one channel's votes with weight = g * vote
   std::vector<ChannelResult> results_;
   std::vector<double> influence_;

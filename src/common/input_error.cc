@@ -12,9 +12,6 @@ std::string Format(const std::string& file, int line, const std::string& what) {
 }  // namespace
 
 InputError::InputError(std::string file, int line, const std::string& what)
-    : std::runtime_error(Format(file, line, what)),
-      file_(std::move(file)),
-      line_(line),
-      message_(what) {}
+    : std::runtime_error(Format(file, line, what)), file_(std::move(file)), line_(line), message_(what) {}
 
 }  // namespace mexi

@@ -25,7 +25,7 @@ enum class Eye : std::int8_t { kNone = -1, kLeft = 0, kRight = 1, kBoth = 2 };
 
 struct Percept {
   PerceptType type = PerceptType::kFace;
-  double strength = 0.0;          // [0, 1], 1 = as important as it gets
+  double strength = 0.0;  // [0, 1], 1 = as important as it gets
   // image box in pixels of the eye image it was found in (x, y = top-left)
   int box_x = 0, box_y = 0, box_w = 0, box_h = 0;
   double image_x_px = 0.0, image_y_px = 0.0;  // centre in the image
@@ -33,7 +33,7 @@ struct Percept {
   double azimuth_rad = 0.0, elevation_rad = 0.0;
   double distance_m = std::numeric_limits<double>::quiet_NaN();  // NaN where unknown
   Eye eye = Eye::kNone;
-  int track_id = -1;  // the track this percept is (docs/perception.md#tracks); -1: untracked
+  int track_id = -1;     // the track this percept is (docs/perception.md#tracks); -1: untracked
   int missed_ticks = 0;  // ticks since the track's last detection (0: detected this tick)
 };
 

@@ -30,10 +30,9 @@ enum class Servo : std::size_t {
 };
 
 inline constexpr std::array<std::string_view, kServoCount> kServoNames = {
-    "neck_pan",         "neck_tilt",         "neck_draw",        "eye_left_pan",
-    "eye_left_tilt",    "eye_right_pan",     "eye_right_tilt",   "ear_left_turn",
-    "ear_left_tilt",    "ear_right_turn",    "ear_right_tilt",   "mouth_upper_left",
-    "mouth_upper_right", "mouth_lower_left", "mouth_lower_right",
+    "neck_pan",       "neck_tilt",        "neck_draw",         "eye_left_pan",     "eye_left_tilt",
+    "eye_right_pan",  "eye_right_tilt",   "ear_left_turn",     "ear_left_tilt",    "ear_right_turn",
+    "ear_right_tilt", "mouth_upper_left", "mouth_upper_right", "mouth_lower_left", "mouth_lower_right",
 };
 
 constexpr std::size_t Index(Servo s) { return static_cast<std::size_t>(s); }

@@ -14,8 +14,8 @@ namespace mexi {
 using LedLevels = std::array<std::uint8_t, kLedBlockCount>;
 
 struct ServoCommands {
-  std::array<double, kServoCount> target_rad{};        // nominal value r[s]
-  std::array<double, kServoCount> velocity_rad_s{};    // speed to reach it at; 0 = unlimited
+  std::array<double, kServoCount> target_rad{};      // nominal value r[s]
+  std::array<double, kServoCount> velocity_rad_s{};  // speed to reach it at; 0 = unlimited
   LedLevels led_level{};
 };
 

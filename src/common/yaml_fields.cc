@@ -47,20 +47,19 @@ YAML::Node Field(const YAML::Node& map, std::string_view key) {
   return map[std::string(key)];
 }
 
-YAML::Node Require(const std::string& file, const YAML::Node& map, std::string_view key,
-                   std::string_view where) {
+YAML::Node Require(const std::string& file, const YAML::Node& map, std::string_view key, std::string_view where) {
   if (!map.IsMap()) Fail(file, map, fmt::format("{}: expected a mapping (key: value)", where));
   YAML::Node n = map[std::string(key)];
   if (!n.IsDefined() || n.IsNull()) Fail(file, map, fmt::format("{}: missing field '{}'", where, key));
   return n;
 }
 
-YAML::Node List(const std::string& file, const YAML::Node& node, std::string_view what,
-                std::size_t min_size) {
+YAML::Node List(const std::string& file, const YAML::Node& node, std::string_view what, std::size_t min_size) {
   if (!node.IsSequence() || node.size() < min_size) {
-    Fail(file, node, min_size == 0 ? fmt::format("{}: expected a list", what)
-                     : min_size == 1 ? fmt::format("{}: expected a non-empty list", what)
-                                     : fmt::format("{}: expected a list of at least {} entries", what, min_size));
+    Fail(file, node,
+         min_size == 0   ? fmt::format("{}: expected a list", what)
+         : min_size == 1 ? fmt::format("{}: expected a non-empty list", what)
+                         : fmt::format("{}: expected a list of at least {} entries", what, min_size));
   }
   return node;
 }
@@ -80,15 +79,13 @@ double Number(const std::string& file, const YAML::Node& node, std::string_view 
   return v;
 }
 
-double NumberIn(const std::string& file, const YAML::Node& node, std::string_view what, double lo,
-                double hi) {
+double NumberIn(const std::string& file, const YAML::Node& node, std::string_view what, double lo, double hi) {
   const double v = Number(file, node, what);
   if (v < lo || v > hi) Fail(file, node, fmt::format("{}: {} is outside [{}, {}]", what, node.Scalar(), lo, hi));
   return v;
 }
 
-long long Integer(const std::string& file, const YAML::Node& node, std::string_view what,
-                  long long lo, long long hi) {
+long long Integer(const std::string& file, const YAML::Node& node, std::string_view what, long long lo, long long hi) {
   if (!node.IsScalar()) Fail(file, node, fmt::format("{}: expected an integer", what));
   long long v = 0;
   if (!YAML::convert<long long>::decode(node, v)) {
@@ -122,16 +119,14 @@ std::vector<std::string> Strings(const std::string& file, const YAML::Node& node
   return names;
 }
 
-bool Get(const std::string& file, const YAML::Node& map, std::string_view key, double* value, double lo,
-         double hi) {
+bool Get(const std::string& file, const YAML::Node& map, std::string_view key, double* value, double lo, double hi) {
   const YAML::Node n = Field(map, key);
   if (!n.IsDefined()) return false;
   *value = NumberIn(file, n, key, lo, hi);
   return true;
 }
 
-bool Get(const std::string& file, const YAML::Node& map, std::string_view key, int* value, long long lo,
-         long long hi) {
+bool Get(const std::string& file, const YAML::Node& map, std::string_view key, int* value, long long lo, long long hi) {
   const YAML::Node n = Field(map, key);
   if (!n.IsDefined()) return false;
   *value = static_cast<int>(Integer(file, n, key, lo, hi));

@@ -41,21 +41,17 @@ void CheckKeys(const std::string& file, const YAML::Node& map, std::string_view 
 /// The field, or an undefined node when absent (`map` must be a mapping).
 YAML::Node Field(const YAML::Node& map, std::string_view key);
 /// The field; absent or null: "<where>: missing field 'key'" at the map's line.
-YAML::Node Require(const std::string& file, const YAML::Node& map, std::string_view key,
-                   std::string_view where);
+YAML::Node Require(const std::string& file, const YAML::Node& map, std::string_view key, std::string_view where);
 /// `node` must be a sequence of at least `min_size` entries: "<what>: expected a list".
-YAML::Node List(const std::string& file, const YAML::Node& node, std::string_view what,
-                std::size_t min_size = 0);
+YAML::Node List(const std::string& file, const YAML::Node& node, std::string_view what, std::size_t min_size = 0);
 
 /// A finite number: "<what>: expected a number" (not a scalar), "'x' is not a number",
 /// "'x' is not a finite number" (NaN, inf, out of double's range).
 double Number(const std::string& file, const YAML::Node& node, std::string_view what);
 /// A finite number within [lo, hi]: "<what>: x is outside [lo, hi]".
-double NumberIn(const std::string& file, const YAML::Node& node, std::string_view what, double lo,
-                double hi);
+double NumberIn(const std::string& file, const YAML::Node& node, std::string_view what, double lo, double hi);
 /// A whole number within [lo, hi] ("'1.5' is not an integer").
-long long Integer(const std::string& file, const YAML::Node& node, std::string_view what,
-                  long long lo, long long hi);
+long long Integer(const std::string& file, const YAML::Node& node, std::string_view what, long long lo, long long hi);
 std::string String(const std::string& file, const YAML::Node& node, std::string_view what);
 bool Bool(const std::string& file, const YAML::Node& node, std::string_view what);
 /// A list of names (scalars).
@@ -64,8 +60,7 @@ std::vector<std::string> Strings(const std::string& file, const YAML::Node& node
 /// A sequence of exactly n values within [lo, hi]: numbers, or whole numbers when the
 /// element type is integral (std::array<int, 3>, LedLevels, Eigen::Vector3d, ...).
 template <typename Vec>
-Vec Vector(const std::string& file, const YAML::Node& node, std::string_view what, int n, double lo,
-           double hi) {
+Vec Vector(const std::string& file, const YAML::Node& node, std::string_view what, int n, double lo, double hi) {
   if (!node.IsSequence() || static_cast<int>(node.size()) != n) {
     Fail(file, node, std::string(what) + ": expected a list of " + std::to_string(n) + " numbers");
   }
@@ -83,15 +78,13 @@ Vec Vector(const std::string& file, const YAML::Node& node, std::string_view wha
 
 // Optional fields: read map[key] into *value when the key is present (errors name `key`),
 // leave *value as it is when absent; true when present.
-bool Get(const std::string& file, const YAML::Node& map, std::string_view key, double* value, double lo,
-         double hi);
-bool Get(const std::string& file, const YAML::Node& map, std::string_view key, int* value, long long lo,
-         long long hi);
+bool Get(const std::string& file, const YAML::Node& map, std::string_view key, double* value, double lo, double hi);
+bool Get(const std::string& file, const YAML::Node& map, std::string_view key, int* value, long long lo, long long hi);
 bool Get(const std::string& file, const YAML::Node& map, std::string_view key, bool* value);
 bool Get(const std::string& file, const YAML::Node& map, std::string_view key, std::string* value);
 template <typename T, std::size_t N>
-bool Get(const std::string& file, const YAML::Node& map, std::string_view key, std::array<T, N>* value,
-         double lo, double hi) {
+bool Get(const std::string& file, const YAML::Node& map, std::string_view key, std::array<T, N>* value, double lo,
+         double hi) {
   const YAML::Node n = Field(map, key);
   if (!n.IsDefined()) return false;
   *value = Vector<std::array<T, N>>(file, n, key, static_cast<int>(N), lo, hi);

@@ -87,8 +87,7 @@ EmotionEngine::EmotionEngine(EmotionParams params, std::vector<BehaviorInfo> beh
     drive_behaviors_.push_back(std::move(list));
   }
   for (const auto& name : params_.exploration.behaviors) {
-    exploration_behaviors_.push_back(
-        claim(name, params_.exploration.line, "drive " + params_.exploration.name));
+    exploration_behaviors_.push_back(claim(name, params_.exploration.line, "drive " + params_.exploration.name));
   }
   using K = EmotionParams::StimulusKind;
   for (const auto& s : params_.stimuli) {
@@ -176,8 +175,8 @@ void EmotionEngine::BuildComponents() {
     excite.push_back({"base_decay." + params_.emotions[e].name, R::kEmotionBaseDecay, e, e});
     excite.push_back({"decay." + params_.emotions[e].name, R::kEmotionDecay, e, e});
   }
-  excitation_ = std::make_unique<EngineComponent>("excitation", channels, std::move(excite),
-                                                  CooperativeMerge::kWeightedSum);
+  excitation_ =
+      std::make_unique<EngineComponent>("excitation", channels, std::move(excite), CooperativeMerge::kWeightedSum);
 
   // set stimuli first: on a tie of weights the one listed first wins, so a set beats the hold
   std::vector<ComponentBehavior> eval;
@@ -205,21 +204,20 @@ void EmotionEngine::BuildComponents() {
     const auto& l = params_.interdependencies[k];
     eval.push_back({"link." + l.from + "." + l.to, R::kInterdependency, links_[k].second, k});
   }
-  evaluation_ = std::make_unique<EngineComponent>("evaluation", channels, std::move(eval),
-                                                  CooperativeMerge::kWeightedSum);
+  evaluation_ =
+      std::make_unique<EngineComponent>("evaluation", channels, std::move(eval), CooperativeMerge::kWeightedSum);
 
   std::vector<ComponentBehavior> claims;
   for (std::size_t d = 0; d < n_drives; ++d) {
     claims.push_back({"claim." + params_.drives[d].name, R::kDriveClaim, 0, d});
   }
-  conflict_ = std::make_unique<EngineComponent>("conflict", std::vector<std::string>{"drive"},
-                                                std::move(claims), CooperativeMerge::kWeightedMedian);
+  conflict_ = std::make_unique<EngineComponent>("conflict", std::vector<std::string>{"drive"}, std::move(claims),
+                                                CooperativeMerge::kWeightedMedian);
 
   // configuration: one channel per managed Behavior System gain
   std::vector<std::string> gain_channels;
   const auto channel_of = [&](std::size_t b) {
-    return static_cast<std::size_t>(std::find(configured_.begin(), configured_.end(), b) -
-                                    configured_.begin());
+    return static_cast<std::size_t>(std::find(configured_.begin(), configured_.end(), b) - configured_.begin());
   };
   for (std::size_t b : configured_) gain_channels.push_back("gain." + behaviors_[b].name);
   std::vector<ComponentBehavior> conf;
@@ -238,11 +236,11 @@ void EmotionEngine::BuildComponents() {
     }
   }
   for (std::size_t b : exploration_behaviors_) {
-    conf.push_back({"holds." + params_.exploration.name + "." + behaviors_[b].name,
-                    R::kExplorationHolds, channel_of(b), 0});
+    conf.push_back(
+        {"holds." + params_.exploration.name + "." + behaviors_[b].name, R::kExplorationHolds, channel_of(b), 0});
   }
-  configuration_ = std::make_unique<EngineComponent>("configuration", std::move(gain_channels),
-                                                     std::move(conf), CooperativeMerge::kWeightedMedian);
+  configuration_ = std::make_unique<EngineComponent>("configuration", std::move(gain_channels), std::move(conf),
+                                                     CooperativeMerge::kWeightedMedian);
 }
 
 void EmotionEngine::Reset() {
@@ -285,13 +283,10 @@ bool EmotionEngine::Condition(std::size_t k, const PerceptFrame& percepts) const
   using K = EmotionParams::StimulusKind;
   const EmotionParams::Stimulus& s = params_.stimuli[k];
   switch (s.kind) {
-    case K::kPercept:
-      return Present(s, percepts);
-    case K::kPerceptAbsent:
-      return !Present(s, percepts);
+    case K::kPercept: return Present(s, percepts);
+    case K::kPerceptAbsent: return !Present(s, percepts);
     case K::kDominanceStart:
-      return started_[stimuli_[k].target] &&
-             state_.dominance_gap_s[stimuli_[k].target] >= s.rearm_s - kEps;
+      return started_[stimuli_[k].target] && state_.dominance_gap_s[stimuli_[k].target] >= s.rearm_s - kEps;
     case K::kDriveAbove:
       return state_.drive[stimuli_[k].target] >= s.level - kEps && (!s.with_percept || Present(s, percepts));
     case K::kDriveBelow:
@@ -303,16 +298,14 @@ bool EmotionEngine::Condition(std::size_t k, const PerceptFrame& percepts) const
 // the input of Evaluation: which behaviours dominate the actions performed (paper §5.2)
 void EmotionEngine::EvaluateDominance(double t_s, const BehaviorFeedback& feedback) {
   for (std::size_t b = 0; b < behaviors_.size(); ++b) {
-    const double threshold = behaviors_[b].mode == VoteMode::kCompetitive
-                                 ? params_.dominance.competitive_influence
-                                 : params_.dominance.cooperative_influence;
+    const double threshold = behaviors_[b].mode == VoteMode::kCompetitive ? params_.dominance.competitive_influence
+                                                                          : params_.dominance.cooperative_influence;
     const double influence = b < feedback.influence.size() ? feedback.influence[b] : 0.0;
     const bool dominates = influence > 0.0 && influence >= threshold - kEps;
     started_[b] = dominates && !prev_dominates_[b];
     if (started_[b]) {
       const double last = state_.last_dominated_s[b];
-      state_.dominance_gap_s[b] = std::isnan(last) ? std::numeric_limits<double>::infinity()
-                                                   : t_s - last;
+      state_.dominance_gap_s[b] = std::isnan(last) ? std::numeric_limits<double>::infinity() : t_s - last;
     }
     if (dominates) state_.last_dominated_s[b] = t_s;
     state_.dominates[b] = dominates;
@@ -369,8 +362,7 @@ void EmotionEngine::RunExcitation() {
         c.accumulator.Vote(cb.channel, b, -params_.emotions[cb.source].decay_per_s,
                            state_.decay_on[cb.source] ? 1.0 : 0.0);
         break;
-      default:
-        break;
+      default: break;
     }
   }
   // a channel nobody votes on has no rate
@@ -390,15 +382,11 @@ void EmotionEngine::RunEvaluation(double dt_s) {
     const ComponentBehavior& cb = c.behaviors[b];
     switch (cb.rule) {
       case R::kStimulusSet:
-        c.accumulator.Vote(cb.channel, b, params_.stimuli[cb.source].set_to,
-                           stimulus_started_[cb.source] ? 1.0 : 0.0, VoteMode::kCompetitive);
+        c.accumulator.Vote(cb.channel, b, params_.stimuli[cb.source].set_to, stimulus_started_[cb.source] ? 1.0 : 0.0,
+                           VoteMode::kCompetitive);
         break;
-      case R::kHold:
-        c.accumulator.Vote(cb.channel, b, strength(cb.channel), 1.0);
-        break;
-      case R::kExcite:
-        c.accumulator.Vote(cb.channel, b, excitation_->accumulator.value(cb.channel) * dt_s, 1.0);
-        break;
+      case R::kHold: c.accumulator.Vote(cb.channel, b, strength(cb.channel), 1.0); break;
+      case R::kExcite: c.accumulator.Vote(cb.channel, b, excitation_->accumulator.value(cb.channel) * dt_s, 1.0); break;
       case R::kSatisfy:
         c.accumulator.Vote(cb.channel, b, -params_.drives[cb.source].satisfaction_per_s * dt_s,
                            state_.drive_satisfied[cb.source] ? 1.0 : 0.0);
@@ -412,8 +400,7 @@ void EmotionEngine::RunEvaluation(double dt_s) {
         c.accumulator.Vote(cb.channel, b, params_.interdependencies[cb.source].rate_per_s * dt_s,
                            state_.emotion[links_[cb.source].first]);
         break;
-      default:
-        break;
+      default: break;
     }
   }
   c.accumulator.Accumulate(c.gains);
@@ -492,8 +479,7 @@ void EmotionEngine::RunConflictAndConfiguration(double dt_s, const BehaviorFeedb
         if (cb.rule == R::kEmotionShows) {
           c.accumulator.Vote(cb.channel, b, ep.gain_on, shown ? 1.0 : 0.0, VoteMode::kCompetitive);
         } else {
-          c.accumulator.Vote(cb.channel, b, 0.0, shown ? 0.0 : 1.0, VoteMode::kCooperative,
-                             ep.gain_fall_per_s);
+          c.accumulator.Vote(cb.channel, b, 0.0, shown ? 0.0 : 1.0, VoteMode::kCooperative, ep.gain_fall_per_s);
         }
         break;
       }
@@ -508,8 +494,7 @@ void EmotionEngine::RunConflictAndConfiguration(double dt_s, const BehaviorFeedb
       case R::kExplorationHolds:
         c.accumulator.Vote(cb.channel, b, params_.exploration.gain, 1.0, VoteMode::kCompetitive);
         break;
-      default:
-        break;
+      default: break;
     }
   }
   c.accumulator.Accumulate(c.gains);
@@ -529,8 +514,8 @@ void EmotionEngine::RunConflictAndConfiguration(double dt_s, const BehaviorFeedb
   }
 }
 
-void EmotionEngine::Update(double t_s, double dt_s, const PerceptFrame& percepts,
-                           const BehaviorFeedback& feedback, std::span<double> gains) {
+void EmotionEngine::Update(double t_s, double dt_s, const PerceptFrame& percepts, const BehaviorFeedback& feedback,
+                           std::span<double> gains) {
   EvaluateDominance(t_s, feedback);
   UpdateStimuli(t_s, dt_s, percepts);
   RunExcitation();

@@ -54,13 +54,13 @@ enum class GainTrend : int { kFalling = -1, kHolding = 0, kRising = 1 };
 
 /// The mutable state, separate from the immutable EmotionParams.
 struct EmotionState {
-  std::vector<double> emotion;        // strength per emotion, [0, 1]
-  std::vector<bool> decay_on;         // Evaluation switched the negative excitation on
-  std::vector<double> drive;          // strength per drive, [-1, 1]
-  std::vector<GainTrend> trend;       // per drive
-  std::vector<bool> drive_satisfied;  // a satisfying behaviour dominated this tick
-  double exploration = 0.0;           // 1 while no homeostatic drive is being satisfied
-  std::vector<bool> dominates;        // per behaviour, this tick
+  std::vector<double> emotion;            // strength per emotion, [0, 1]
+  std::vector<bool> decay_on;             // Evaluation switched the negative excitation on
+  std::vector<double> drive;              // strength per drive, [-1, 1]
+  std::vector<GainTrend> trend;           // per drive
+  std::vector<bool> drive_satisfied;      // a satisfying behaviour dominated this tick
+  double exploration = 0.0;               // 1 while no homeostatic drive is being satisfied
+  std::vector<bool> dominates;            // per behaviour, this tick
   std::vector<double> condition_since_s;  // per stimulus; NaN while its condition is false
   std::vector<double> last_dominated_s;   // per behaviour; NaN = never
   std::vector<double> dominance_gap_s;    // per behaviour: time without dominating before
@@ -74,14 +74,14 @@ enum class ComponentRule : std::uint8_t {
   kEmotionBaseDecay,  // emotion: -base_decay_per_s, always
   kEmotionDecay,      // emotion: -decay_per_s while Evaluation has switched it on
   // evaluation (strengths)
-  kStimulusSet,       // competitive: set_to when the stimulus starts to hold
-  kHold,              // the strength at the start of the tick
-  kExcite,            // the channel's excitation rate * dt
-  kSatisfy,           // drive: -satisfaction_per_s * dt while a satisfier dominates
-  kStimulusRate,      // rate_per_s * dt while the stimulus holds
-  kInterdependency,   // rate_per_s * dt, vote = strength of `from`
+  kStimulusSet,      // competitive: set_to when the stimulus starts to hold
+  kHold,             // the strength at the start of the tick
+  kExcite,           // the channel's excitation rate * dt
+  kSatisfy,          // drive: -satisfaction_per_s * dt while a satisfier dominates
+  kStimulusRate,     // rate_per_s * dt while the stimulus holds
+  kInterdependency,  // rate_per_s * dt, vote = strength of `from`
   // conflict (one channel)
-  kDriveClaim,        // competitive, vote 1 / priority while needy and actionable
+  kDriveClaim,  // competitive, vote 1 / priority while needy and actionable
   // configuration (gains)
   kEmotionShows,      // competitive: gain_on at once while at/above threshold
   kEmotionFades,      // 0 at gain_fall_per_s while below
@@ -92,7 +92,7 @@ enum class ComponentRule : std::uint8_t {
 
 /// A behaviour of one of the engine's components.
 struct ComponentBehavior {
-  std::string name;      // e.g. "excite.communication", "stimulus.anger.percept"
+  std::string name;  // e.g. "excite.communication", "stimulus.anger.percept"
   ComponentRule rule = ComponentRule::kHold;
   std::size_t channel = 0;
   std::size_t source = 0;  // the emotion, drive or stimulus (index into its config list)
@@ -101,8 +101,8 @@ struct ComponentBehavior {
 
 /// One component: its channels, behaviours and accumulator.
 struct EngineComponent {
-  EngineComponent(std::string name, std::vector<std::string> channels,
-                  std::vector<ComponentBehavior> behaviors, CooperativeMerge merge);
+  EngineComponent(std::string name, std::vector<std::string> channels, std::vector<ComponentBehavior> behaviors,
+                  CooperativeMerge merge);
   std::string name;
   std::vector<std::string> channel_names;
   std::vector<ComponentBehavior> behaviors;
@@ -126,8 +126,8 @@ class EmotionEngine {
   /// Advances one tick of dt_s ending at t_s and writes the gains of the behaviours it
   /// manages into `gains` (indexed like the behaviour list; others are left alone).
   /// No allocation.
-  void Update(double t_s, double dt_s, const PerceptFrame& percepts,
-              const BehaviorFeedback& feedback, std::span<double> gains);
+  void Update(double t_s, double dt_s, const PerceptFrame& percepts, const BehaviorFeedback& feedback,
+              std::span<double> gains);
 
   const EmotionParams& params() const { return params_; }
   /// The components (for tests and docs): their behaviours and last accumulator outputs.
@@ -168,8 +168,7 @@ class EmotionEngine {
   void RunExcitation();
   void RunEvaluation(double dt_s);
   int RunConflict(const BehaviorFeedback& feedback);
-  void RunConflictAndConfiguration(double dt_s, const BehaviorFeedback& feedback,
-                                   std::span<double> gains);
+  void RunConflictAndConfiguration(double dt_s, const BehaviorFeedback& feedback, std::span<double> gains);
   GainTrend TrendOf(std::size_t d, int winner, const BehaviorFeedback& feedback) const;
 
   EmotionParams params_;

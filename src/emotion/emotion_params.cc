@@ -40,8 +40,9 @@ PerceptType ReadPerceptType(const std::string& file, const YAML::Node& map) {
 }
 
 EmotionParams::Emotion ReadEmotion(const std::string& file, const YAML::Node& n) {
-  y::CheckKeys(file, n, "an emotion", {"name", "initial", "threshold", "gain_on", "gain_fall_per_s", "decay_per_s",
-                                       "base_decay_per_s", "behaviors"});
+  y::CheckKeys(
+      file, n, "an emotion",
+      {"name", "initial", "threshold", "gain_on", "gain_fall_per_s", "decay_per_s", "base_decay_per_s", "behaviors"});
   EmotionParams::Emotion e;
   e.line = y::LineOf(n);
   e.name = RequiredString(file, n, "name", "an emotion");
@@ -71,8 +72,9 @@ EmotionParams::Drive ReadDrive(const std::string& file, const YAML::Node& n) {
   y::Get(file, n, "gain_fall_per_s", &d.gain_fall_per_s, 0.0, 1e6);
   d.priority = static_cast<int>(y::Integer(file, y::Require(file, n, "priority", "a drive"), "priority", 1, 1000));
   if (d.lower_threshold > d.upper_threshold) {
-    y::Fail(file, n, fmt::format("drive '{}': lower_threshold {} is above upper_threshold {}", d.name,
-                                 d.lower_threshold, d.upper_threshold));
+    y::Fail(file, n,
+            fmt::format("drive '{}': lower_threshold {} is above upper_threshold {}", d.name, d.lower_threshold,
+                        d.upper_threshold));
   }
   d.satisfied_by = ReadNames(file, n, "satisfied_by", "a drive", true);
   return d;
@@ -80,8 +82,8 @@ EmotionParams::Drive ReadDrive(const std::string& file, const YAML::Node& n) {
 
 EmotionParams::Stimulus ReadStimulus(const std::string& file, const YAML::Node& n) {
   y::CheckKeys(file, n, "a stimulus",
-               {"emotion", "on", "percept", "min_strength", "max_distance_m", "behavior", "drive", "level",
-                "after_s", "rate_per_s", "set_to", "rearm_s", "gain", "enabled"});
+               {"emotion", "on", "percept", "min_strength", "max_distance_m", "behavior", "drive", "level", "after_s",
+                "rate_per_s", "set_to", "rearm_s", "gain", "enabled"});
   EmotionParams::Stimulus s;
   s.line = y::LineOf(n);
   s.emotion = RequiredString(file, n, "emotion", "a stimulus");
@@ -98,8 +100,10 @@ EmotionParams::Stimulus ReadStimulus(const std::string& file, const YAML::Node& 
   } else if (on == "drive_below") {
     s.kind = K::kDriveBelow;
   } else {
-    y::Fail(file, n["on"], fmt::format("unknown 'on: {}' (percept, percept_absent, dominance_start, "
-                                       "drive_above, drive_below)", on));
+    y::Fail(file, n["on"],
+            fmt::format("unknown 'on: {}' (percept, percept_absent, dominance_start, "
+                        "drive_above, drive_below)",
+                        on));
   }
   if (s.kind == K::kPercept || s.kind == K::kPerceptAbsent) {
     s.percept = ReadPerceptType(file, n);

@@ -18,11 +18,11 @@ struct EmotionParams {
   struct Emotion {
     std::string name;
     double initial = 0.0;
-    double threshold = 1.0;          // at/above: its behaviours' gains are set to gain_on
+    double threshold = 1.0;  // at/above: its behaviours' gains are set to gain_on
     double gain_on = 1.0;
-    double gain_fall_per_s = 0.25;   // below threshold: gains fall to 0 at this rate
-    double decay_per_s = 0.1;        // negative excitation once switched on by Evaluation
-    double base_decay_per_s = 0.0;   // negative excitation that is always on
+    double gain_fall_per_s = 0.25;       // below threshold: gains fall to 0 at this rate
+    double decay_per_s = 0.1;            // negative excitation once switched on by Evaluation
+    double base_decay_per_s = 0.0;       // negative excitation that is always on
     std::vector<std::string> behaviors;  // show it; their dominance switches decay on
     int line = 0;
   };
@@ -31,13 +31,13 @@ struct EmotionParams {
   struct Drive {
     std::string name;
     double initial = 0.0;
-    double excitation_per_s = 0.02;     // positive time-triggered excitation
-    double upper_threshold = 0.0;       // at/above: satisfying gains rise
-    double lower_threshold = 0.0;       // at/below: satisfying gains fall
-    double satisfaction_per_s = 0.1;    // decrease while a satisfying behaviour dominates
+    double excitation_per_s = 0.02;   // positive time-triggered excitation
+    double upper_threshold = 0.0;     // at/above: satisfying gains rise
+    double lower_threshold = 0.0;     // at/below: satisfying gains fall
+    double satisfaction_per_s = 0.1;  // decrease while a satisfying behaviour dominates
     double gain_rise_per_s = 0.1;
     double gain_fall_per_s = 0.1;
-    int priority = 1;                   // 1 = most important; unique
+    int priority = 1;  // 1 = most important; unique
     std::vector<std::string> satisfied_by;
     int line = 0;
   };
@@ -61,17 +61,17 @@ struct EmotionParams {
     PerceptType percept = PerceptType::kFace;
     double min_strength = 0.0;
     double max_distance_m = std::numeric_limits<double>::infinity();
-    std::string behavior;   // dominance_start
-    double rearm_s = 0.0;   // dominance_start: only after this long without dominating
-                            // (a one-frame perception dropout is no new encounter)
-    std::string drive;      // drive_above / drive_below
+    std::string behavior;       // dominance_start
+    double rearm_s = 0.0;       // dominance_start: only after this long without dominating
+                                // (a one-frame perception dropout is no new encounter)
+    std::string drive;          // drive_above / drive_below
     bool with_percept = false;  // drive_*: and the percept above is present (e.g. forced on)
-    double level = 0.0;     // drive_above: drive >= level; drive_below: drive <= level
-    double after_s = 0.0;   // the condition must have held this long
-    double rate_per_s = 0.0;                                  // while it holds, or
+    double level = 0.0;         // drive_above: drive >= level; drive_below: drive <= level
+    double after_s = 0.0;       // the condition must have held this long
+    double rate_per_s = 0.0;    // while it holds, or
     double set_to = std::numeric_limits<double>::quiet_NaN();  // once when it starts to hold
-    double gain = 1.0;      // g of its Evaluation behaviour (rate stimuli; sets always win)
-    bool enabled = true;    // false: parsed and checked, but not built
+    double gain = 1.0;    // g of its Evaluation behaviour (rate stimuli; sets always win)
+    bool enabled = true;  // false: parsed and checked, but not built
     int line = 0;
   };
 

@@ -18,12 +18,10 @@ class ModelTower {
              const BehaviorFactory& factory = MakeDefaultBehaviorFactory());
 
   /// From config/behavior.yaml and config/emotion.yaml. @throws InputError.
-  static std::unique_ptr<ModelTower> FromFiles(const std::string& behavior_yaml,
-                                               const std::string& emotion_yaml);
+  static std::unique_ptr<ModelTower> FromFiles(const std::string& behavior_yaml, const std::string& emotion_yaml);
 
   /// One tick at simulated time t_s (dt_s since the last). No allocation.
-  const ServoCommands& Tick(double t_s, double dt_s, const PerceptFrame& percepts,
-                            const ServoStates& states);
+  const ServoCommands& Tick(double t_s, double dt_s, const PerceptFrame& percepts, const ServoStates& states);
 
   BehaviorSystem& behaviors() { return behaviors_; }
   const BehaviorSystem& behaviors() const { return behaviors_; }

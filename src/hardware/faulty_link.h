@@ -28,8 +28,8 @@ struct FaultyLinkOptions {
   std::string link_path;    // the name the host opens; a symlink to this link's pty
   LinkFaults to_device{};
   LinkFaults to_host{};
-  std::uint64_t seed{1};    // the two directions draw from seed and seed + 1
-  int poll_period_ms{1};    // bytes are relayed at least this often
+  std::uint64_t seed{1};  // the two directions draw from seed and seed + 1
+  int poll_period_ms{1};  // bytes are relayed at least this often
 };
 
 class FaultyLink {

@@ -4,12 +4,9 @@
 
 namespace mexi {
 
-FaultyChannel::FaultyChannel(const LinkFaults& faults, std::uint64_t seed)
-    : faults_(faults), rng_(seed) {}
+FaultyChannel::FaultyChannel(const LinkFaults& faults, std::uint64_t seed) : faults_(faults), rng_(seed) {}
 
-double FaultyChannel::Uniform() {
-  return static_cast<double>(rng_() >> 11) * (1.0 / 9007199254740992.0);
-}
+double FaultyChannel::Uniform() { return static_cast<double>(rng_() >> 11) * (1.0 / 9007199254740992.0); }
 
 void FaultyChannel::Push(double t_s, std::span<const std::uint8_t> bytes) {
   for (std::uint8_t byte : bytes) {

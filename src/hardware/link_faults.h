@@ -16,11 +16,11 @@
 namespace mexi {
 
 struct LinkFaults {
-  double drop_probability{0.0};     // each byte is lost with this probability
-  double corrupt_probability{0.0};  // each byte that is not lost gets one random bit flipped
-  double delay_s{0.0};              // every byte arrives this much later
-  double jitter_s{0.0};             // plus uniform 0..jitter_s, order kept
-  double bytes_per_s{0.0};          // throughput of the wire; 0 = unlimited (9600 baud 8N1 = 960)
+  double drop_probability{0.0};      // each byte is lost with this probability
+  double corrupt_probability{0.0};   // each byte that is not lost gets one random bit flipped
+  double delay_s{0.0};               // every byte arrives this much later
+  double jitter_s{0.0};              // plus uniform 0..jitter_s, order kept
+  double bytes_per_s{0.0};           // throughput of the wire; 0 = unlimited (9600 baud 8N1 = 960)
   std::size_t capacity_bytes{4096};  // bytes in flight the link holds; more are lost (overflow)
 };
 
@@ -31,7 +31,7 @@ struct LinkStats {
   std::uint64_t corrupted{0};   // delivered with a flipped bit
   std::uint64_t overflowed{0};  // lost because capacity_bytes were in flight
   std::size_t max_in_flight_bytes{0};
-  double max_latency_s{0.0};    // longest time a delivered byte spent in the link
+  double max_latency_s{0.0};  // longest time a delivered byte spent in the link
 };
 
 class FaultyChannel {

@@ -13,8 +13,7 @@ void MaestroEncoder::SetTarget(std::uint8_t channel, std::uint16_t target_qus) {
   Put14(target_qus);
 }
 
-void MaestroEncoder::SetMultipleTargets(std::uint8_t first_channel,
-                                        std::span<const std::uint16_t> targets_qus) {
+void MaestroEncoder::SetMultipleTargets(std::uint8_t first_channel, std::span<const std::uint16_t> targets_qus) {
   buffer_.push_back(fw::kCmdSetMultipleTargets);
   buffer_.push_back(static_cast<std::uint8_t>(targets_qus.size() & 0x7F));
   buffer_.push_back(first_channel & 0x7F);

@@ -8,11 +8,8 @@ namespace mexi {
 
 static_assert(fw::kLedBlocks == kLedBlockCount, "firmware and host disagree on LED blocks");
 
-MaestroSession::MaestroSession(const ServoCalibration& calibration, bool send_leds,
-                               bool use_multiple_targets)
-    : calibration_(calibration),
-      send_leds_(send_leds),
-      use_multiple_targets_(use_multiple_targets) {
+MaestroSession::MaestroSession(const ServoCalibration& calibration, bool send_leds, bool use_multiple_targets)
+    : calibration_(calibration), send_leds_(send_leds), use_multiple_targets_(use_multiple_targets) {
   std::iota(by_channel_.begin(), by_channel_.end(), std::size_t{0});
   std::sort(by_channel_.begin(), by_channel_.end(), [&](std::size_t a, std::size_t b) {
     return calibration_.servo(a).channel < calibration_.servo(b).channel;
@@ -33,8 +30,7 @@ void MaestroSession::EncodeCommands(const ServoCommands& commands, MaestroEncode
   while (i < kServoCount) {
     std::size_t j = i + 1;
     while (use_multiple_targets_ && j < kServoCount &&
-           calibration_.servo(by_channel_[j]).channel ==
-               calibration_.servo(by_channel_[j - 1]).channel + 1) {
+           calibration_.servo(by_channel_[j]).channel == calibration_.servo(by_channel_[j - 1]).channel + 1) {
       ++j;
     }
     for (std::size_t k = i; k < j; ++k) {
@@ -73,8 +69,7 @@ bool MaestroSession::RepliesPlausible(std::span<const std::uint8_t> replies) con
   return true;
 }
 
-void MaestroSession::DecodeReplies(std::span<const std::uint8_t> replies,
-                                   ServoStates* states) const {
+void MaestroSession::DecodeReplies(std::span<const std::uint8_t> replies, ServoStates* states) const {
   for (std::size_t s = 0; s < kServoCount && 2 * s + 1 < replies.size(); ++s) {
     const std::uint16_t qus = DecodeReply16(replies[2 * s], replies[2 * s + 1]);
     states->position_rad[s] = calibration_.AngleFromQus(s, qus);

@@ -19,8 +19,7 @@
 
 namespace mexi {
 
-PtyFirmwareServer::PtyFirmwareServer(const fw::FirmwareConfig& config,
-                                     const PtyServerOptions& options)
+PtyFirmwareServer::PtyFirmwareServer(const fw::FirmwareConfig& config, const PtyServerOptions& options)
     : options_(options), board_(config, options.baud) {
   if (!board_.firmware().ok()) {
     throw std::runtime_error(
@@ -129,8 +128,8 @@ void PtyFirmwareServer::Run(const std::atomic<bool>& stop) {
       break;  // EAGAIN: nothing more; EIO: no client right now
     }
     // frame by frame, so that an observer sees every frame even when this thread ran late
-    for (std::uint64_t frame_us = (board_.firmware().now_us() / fw::kPwmPeriodUs + 1) * fw::kPwmPeriodUs;
-         frame_us <= t; frame_us += fw::kPwmPeriodUs) {
+    for (std::uint64_t frame_us = (board_.firmware().now_us() / fw::kPwmPeriodUs + 1) * fw::kPwmPeriodUs; frame_us <= t;
+         frame_us += fw::kPwmPeriodUs) {
       board_.AdvanceTo(frame_us);
       if (observer_ && board_.firmware().pwm_frame().index != observed_frame) {
         observer_(board_.firmware().pwm_frame());

@@ -46,9 +46,10 @@ BusStatus SerialServoBus::Note(double t_s, BusStatus status) {
       counters_at_outage_ = counters();
       // a lost device has its own line (Lost); every other outage begins here
       if (status == BusStatus::kBusy) {
-        spdlog::warn("serial servo bus: {}: line busy at t = {:.3f} s: more bytes than {} baud carries; "
-                     "sending only the newest targets",
-                     options_.port, t_s, options_.baud);
+        spdlog::warn(
+            "serial servo bus: {}: line busy at t = {:.3f} s: more bytes than {} baud carries; "
+            "sending only the newest targets",
+            options_.port, t_s, options_.baud);
       } else if (status != BusStatus::kDisconnected) {
         spdlog::warn("serial servo bus: {}: {} at t = {:.3f} s", options_.port, ToString(status), t_s);
       }
@@ -57,18 +58,19 @@ BusStatus SerialServoBus::Note(double t_s, BusStatus status) {
     in_outage_ = false;
     const SerialLinkCounters c = counters();
     const SerialLinkCounters& a = counters_at_outage_;
-    spdlog::info("serial servo bus: {}: ok again; trouble from t = {:.3f} s to {:.3f} s: {} reconnects, "
-                 "{} writes and {} query batches skipped (line busy), {} reply timeouts, {} bad replies",
-                 options_.port, outage_start_t_s_, last_bad_t_s_, c.reconnects - a.reconnects,
-                 c.writes_skipped - a.writes_skipped, c.queries_skipped - a.queries_skipped,
-                 c.reply_timeouts - a.reply_timeouts, c.bad_replies - a.bad_replies);
+    spdlog::info(
+        "serial servo bus: {}: ok again; trouble from t = {:.3f} s to {:.3f} s: {} reconnects, "
+        "{} writes and {} query batches skipped (line busy), {} reply timeouts, {} bad replies",
+        options_.port, outage_start_t_s_, last_bad_t_s_, c.reconnects - a.reconnects,
+        c.writes_skipped - a.writes_skipped, c.queries_skipped - a.queries_skipped, c.reply_timeouts - a.reply_timeouts,
+        c.bad_replies - a.bad_replies);
   }
   return status;
 }
 
 void SerialServoBus::Lost(double t_s, const char* what) {
-  spdlog::warn("serial servo bus: {} lost ({}) at t = {:.3f} s; retrying every {} s", options_.port,
-               what, t_s, options_.reconnect_period_s);
+  spdlog::warn("serial servo bus: {} lost ({}) at t = {:.3f} s; retrying every {} s", options_.port, what, t_s,
+               options_.reconnect_period_s);
   port_.Close();
   rx_.clear();
   queries_pending_ = false;
@@ -159,8 +161,7 @@ BusStatus SerialServoBus::OnRead(double t_s, ServoStates* states) {
         ++counters_.queries_sent;
         queries_pending_ = true;
         // the answers need the wire both ways; io_timeout_s is what the link may add
-        replies_due_t_s_ =
-            line_free_t_s_ + WireSeconds(MaestroSession::expected_reply_bytes()) + options_.io_timeout_s;
+        replies_due_t_s_ = line_free_t_s_ + WireSeconds(MaestroSession::expected_reply_bytes()) + options_.io_timeout_s;
       } else if (status == BusStatus::kOk) {
         status = r == SerialPort::Result::kTimeout ? BusStatus::kTimeout : BusStatus::kIoError;
       }

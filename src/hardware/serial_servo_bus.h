@@ -30,14 +30,14 @@ namespace mexi {
 
 /// What the serial bus has been through since Configure.
 struct SerialLinkCounters {
-  int outages{0};             // periods of calls that were not kOk
-  int reconnects{0};          // the device came back after it went away
-  int writes_skipped{0};      // Writes not sent because the line was busy (kBusy)
-  int write_waits{0};         // writes that found no room in the port and had to wait
-  int queries_sent{0};        // query batches sent (15 Get Position each)
-  int queries_skipped{0};     // query batches not sent because the line was busy
-  int reply_timeouts{0};      // query batches not answered in time (kTimeout)
-  int bad_replies{0};         // answers dropped as garbled (kBadReply)
+  int outages{0};          // periods of calls that were not kOk
+  int reconnects{0};       // the device came back after it went away
+  int writes_skipped{0};   // Writes not sent because the line was busy (kBusy)
+  int write_waits{0};      // writes that found no room in the port and had to wait
+  int queries_sent{0};     // query batches sent (15 Get Position each)
+  int queries_skipped{0};  // query batches not sent because the line was busy
+  int reply_timeouts{0};   // query batches not answered in time (kTimeout)
+  int bad_replies{0};      // answers dropped as garbled (kBadReply)
 };
 
 class SerialServoBus final : public ServoBus {

@@ -71,8 +71,7 @@ std::optional<ServoBackend> ParseServoBackend(std::string_view name) {
   return std::nullopt;
 }
 
-std::unique_ptr<ServoBus> MakeServoBus(const ServoCalibration& calibration,
-                                       const ServoBusOptions& options) {
+std::unique_ptr<ServoBus> MakeServoBus(const ServoCalibration& calibration, const ServoBusOptions& options) {
   switch (options.backend) {
     case ServoBackend::kSim: return std::make_unique<SimServoBus>(calibration, options);
     case ServoBackend::kSerial: return std::make_unique<SerialServoBus>(calibration, options);

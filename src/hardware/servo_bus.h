@@ -48,15 +48,15 @@ std::optional<ServoBackend> ParseServoBackend(std::string_view name);
 /// Everything a backend may need; each uses what applies to it.
 struct ServoBusOptions {
   ServoBackend backend{ServoBackend::kSim};
-  std::string port{"/dev/ttyACM0"};    // serial
-  int baud{115200};                    // serial, and the emulated wire of sim
-  double io_timeout_s{0.05};           // serial: how long replies may take
-  double reconnect_period_s{1.0};      // serial: how often to retry a lost device
-  double max_backlog_s{0.04};          // serial: bytes not yet on the wire (at baud) beyond this
-                                       // make Write and the queries wait for a later call
-  bool send_leds{true};                // false for a stock Maestro (it does not know 0xC0)
-  bool use_multiple_targets{true};     // false for a Micro Maestro 6 (no 0x9F)
-  FirmwareOptions firmware{};          // sim: the emulated firmware's watchdog and home speed
+  std::string port{"/dev/ttyACM0"};  // serial
+  int baud{115200};                  // serial, and the emulated wire of sim
+  double io_timeout_s{0.05};         // serial: how long replies may take
+  double reconnect_period_s{1.0};    // serial: how often to retry a lost device
+  double max_backlog_s{0.04};        // serial: bytes not yet on the wire (at baud) beyond this
+                                     // make Write and the queries wait for a later call
+  bool send_leds{true};              // false for a stock Maestro (it does not know 0xC0)
+  bool use_multiple_targets{true};   // false for a Micro Maestro 6 (no 0x9F)
+  FirmwareOptions firmware{};        // sim: the emulated firmware's watchdog and home speed
 };
 
 class ServoBus {
@@ -94,7 +94,6 @@ class ServoBus {
 };
 
 /// The backend of options.backend.
-std::unique_ptr<ServoBus> MakeServoBus(const ServoCalibration& calibration,
-                                       const ServoBusOptions& options);
+std::unique_ptr<ServoBus> MakeServoBus(const ServoCalibration& calibration, const ServoBusOptions& options);
 
 }  // namespace mexi

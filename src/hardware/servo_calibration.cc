@@ -29,9 +29,7 @@ std::size_t ServoName(const std::string& file, const YAML::Node& map, const char
 
 }  // namespace
 
-ServoCalibration ServoCalibration::LoadFile(const std::string& path) {
-  return LoadString(y::ReadTextFile(path), path);
-}
+ServoCalibration ServoCalibration::LoadFile(const std::string& path) { return LoadString(y::ReadTextFile(path), path); }
 
 ServoCalibration ServoCalibration::LoadString(const std::string& yaml, const std::string& file) {
   const YAML::Node root = y::LoadText(yaml, file);
@@ -54,8 +52,8 @@ ServoCalibration ServoCalibration::LoadString(const std::string& yaml, const std
     ServoChannelCalibration c;
     c.name = std::string(kServoNames[index]);
     const std::string where = "servo " + c.name;
-    c.channel = static_cast<int>(
-        y::Integer(file, y::Require(file, s, "channel", where), "channel", 0, fw::kMaxChannels - 1));
+    c.channel =
+        static_cast<int>(y::Integer(file, y::Require(file, s, "channel", where), "channel", 0, fw::kMaxChannels - 1));
     if (!channels.insert(c.channel).second) {
       y::Fail(file, s["channel"], fmt::format("channel {} is used twice", c.channel));
     }
@@ -65,9 +63,9 @@ ServoCalibration ServoCalibration::LoadString(const std::string& yaml, const std
     if (!(c.min_us <= c.home_us && c.home_us <= c.max_us)) {
       y::Fail(file, s, fmt::format("servo '{}' needs 1 <= min_us <= home_us <= max_us <= {}", c.name, kMaxPulseUs));
     }
-    const long long direction = y::Integer(file, y::Require(file, s, "direction", where), "direction",
-                                           std::numeric_limits<long long>::min(),
-                                           std::numeric_limits<long long>::max());
+    const long long direction =
+        y::Integer(file, y::Require(file, s, "direction", where), "direction", std::numeric_limits<long long>::min(),
+                   std::numeric_limits<long long>::max());
     if (direction != 1 && direction != -1) y::Fail(file, s["direction"], "'direction' must be 1 or -1");
     c.direction = static_cast<int>(direction);
     cal.servos_[index] = c;
@@ -123,9 +121,7 @@ std::uint16_t ServoCalibration::SpeedFromVelocity(double velocity_rad_s) const {
   return static_cast<std::uint16_t>(std::clamp(std::lround(speed), 1L, 0x3FFFL));
 }
 
-double ServoCalibration::VelocityFromSpeed(std::uint16_t speed) const {
-  return speed / (4.0 * 0.01) * rad_per_us_;
-}
+double ServoCalibration::VelocityFromSpeed(std::uint16_t speed) const { return speed / (4.0 * 0.01) * rad_per_us_; }
 
 fw::FirmwareConfig ServoCalibration::ToFirmwareConfig(const FirmwareOptions& options) const {
   fw::FirmwareConfig config;
@@ -147,11 +143,9 @@ fw::FirmwareConfig ServoCalibration::ToFirmwareConfig(const FirmwareOptions& opt
     f.sign_a = static_cast<std::int8_t>(servos_[l.lower].direction);
     f.ch_b = static_cast<std::uint8_t>(servos_[l.upper].channel);
     f.sign_b = static_cast<std::int8_t>(-servos_[l.upper].direction);
-    f.max_sum_qus =
-        static_cast<std::int32_t>(std::floor(4.0 * l.max_lower_minus_upper_rad / rad_per_us_ + 1e-9));
+    f.max_sum_qus = static_cast<std::int32_t>(std::floor(4.0 * l.max_lower_minus_upper_rad / rad_per_us_ + 1e-9));
   }
-  config.watchdog_timeout_us =
-      static_cast<std::uint32_t>(std::lround(std::max(0.0, options.watchdog_timeout_s) * 1e6));
+  config.watchdog_timeout_us = static_cast<std::uint32_t>(std::lround(std::max(0.0, options.watchdog_timeout_s) * 1e6));
   config.home_speed = SpeedFromVelocity(options.home_speed_rad_s);
   config.start_at_home = options.start_at_home;
   return config;

@@ -22,8 +22,7 @@ std::uint64_t SimServoBus::ToUs(double t_s) {
 
 BusStatus SimServoBus::OnConfigure() {
   if (!board_.firmware().ok()) {
-    spdlog::error("sim servo bus: firmware config rejected: {}",
-                  fw::ToString(board_.firmware().config_status()));
+    spdlog::error("sim servo bus: firmware config rejected: {}", fw::ToString(board_.firmware().config_status()));
     return BusStatus::kIoError;
   }
   board_.Reset(0);

@@ -67,8 +67,8 @@ const std::vector<BlazeFaceDetection>& BlazeFaceDetector::Detect(const cv::Mat& 
   // letterbox to a square, as MediaPipe does, so faces keep their proportions
   const int side = std::max(bgr.cols, bgr.rows);
   const cv::Point pad((side - bgr.cols) / 2, (side - bgr.rows) / 2);
-  cv::copyMakeBorder(bgr, square_, pad.y, side - bgr.rows - pad.y, pad.x, side - bgr.cols - pad.x,
-                     cv::BORDER_CONSTANT, cv::Scalar::all(0));
+  cv::copyMakeBorder(bgr, square_, pad.y, side - bgr.rows - pad.y, pad.x, side - bgr.cols - pad.x, cv::BORDER_CONSTANT,
+                     cv::Scalar::all(0));
   cv::resize(square_, resized_, cv::Size(kInputPx, kInputPx), 0, 0, cv::INTER_AREA);
   cv::cvtColor(resized_, rgb_, cv::COLOR_BGR2RGB);
   // NHWC [1, 128, 128, 3]: the same bytes as the continuous HWC image

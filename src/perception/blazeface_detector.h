@@ -16,8 +16,8 @@ namespace mexi {
 inline constexpr const char* kBlazeFaceModelRelPath = "data/blazeface/face_detection_front_128x128_barracuda.onnx";
 
 struct BlazeFaceDetection {
-  cv::Rect2d box;      // image pixels
-  double score = 0;    // 0..1
+  cv::Rect2d box;    // image pixels
+  double score = 0;  // 0..1
 };
 
 class BlazeFaceDetector {

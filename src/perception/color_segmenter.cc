@@ -13,8 +13,8 @@ inline std::int64_t S1(std::int64_t n) { return n * (n + 1) / 2; }
 inline std::int64_t S2(std::int64_t n) { return n * (n + 1) * (2 * n + 1) / 6; }
 
 bool InBox(const ColorRule& rule, double c0, double c1, double c2) {
-  return c0 >= rule.min[0] && c0 <= rule.max[0] && c1 >= rule.min[1] && c1 <= rule.max[1] &&
-         c2 >= rule.min[2] && c2 <= rule.max[2];
+  return c0 >= rule.min[0] && c0 <= rule.max[0] && c1 >= rule.min[1] && c1 <= rule.max[1] && c2 >= rule.min[2] &&
+         c2 <= rule.max[2];
 }
 
 bool RuleHolds(const ColorRule& rule, double b, double g, double r) {
@@ -45,8 +45,8 @@ bool RuleHolds(const ColorRule& rule, double b, double g, double r) {
     }
     if (h < 0) h += 360.0;
   }
-  const bool hue_ok = rule.min[0] <= rule.max[0] ? (h >= rule.min[0] && h <= rule.max[0])
-                                                 : (h >= rule.min[0] || h <= rule.max[0]);
+  const bool hue_ok =
+      rule.min[0] <= rule.max[0] ? (h >= rule.min[0] && h <= rule.max[0]) : (h >= rule.min[0] || h <= rule.max[0]);
   return hue_ok && s >= rule.min[1] && s <= rule.max[1] && v >= rule.min[2] && v <= rule.max[2];
 }
 
@@ -66,8 +66,7 @@ ColorLut::ColorLut(const std::vector<ColorClassConfig>& classes) {
   for (int bi = 0; bi < kLevels; ++bi) {
     for (int gi = 0; gi < kLevels; ++gi) {
       for (int ri = 0; ri < kLevels; ++ri) {
-        const double b = (bi + 0.5) * kBin - 0.5, g = (gi + 0.5) * kBin - 0.5,
-                     r = (ri + 0.5) * kBin - 0.5;
+        const double b = (bi + 0.5) * kBin - 0.5, g = (gi + 0.5) * kBin - 0.5, r = (ri + 0.5) * kBin - 0.5;
         std::uint8_t id = 0;
         for (size_t k = 0; k < classes.size(); ++k) {
           if (Matches(classes[k], b, g, r)) {
@@ -81,12 +80,9 @@ ColorLut::ColorLut(const std::vector<ColorClassConfig>& classes) {
   }
 }
 
-double Region::equivalent_radius_px() const {
-  return std::sqrt(area_px / std::numbers::pi);
-}
+double Region::equivalent_radius_px() const { return std::sqrt(area_px / std::numbers::pi); }
 
-void FillEllipse(double m00, double m10, double m01, double m20, double m02, double m11,
-                 Region* g) {
+void FillEllipse(double m00, double m10, double m01, double m20, double m02, double m11, Region* g) {
   g->cx_px = m10 / m00;
   g->cy_px = m01 / m00;
   g->mu20 = std::max(0.0, m20 / m00 - g->cx_px * g->cx_px);
@@ -101,8 +97,7 @@ void FillEllipse(double m00, double m10, double m01, double m20, double m02, dou
   g->angle_rad = 0.5 * std::atan2(2.0 * g->mu11, g->mu20 - g->mu02);
 }
 
-ColorSegmenter::ColorSegmenter(const ColorLut* lut, const SegmentationConfig& config)
-    : lut_(lut), config_(config) {}
+ColorSegmenter::ColorSegmenter(const ColorLut* lut, const SegmentationConfig& config) : lut_(lut), config_(config) {}
 
 void ColorSegmenter::Segment(const cv::Mat& bgr) {
   CV_Assert(bgr.type() == CV_8UC3);
@@ -126,8 +121,7 @@ void ColorSegmenter::EncodeRuns(const cv::Mat& bgr) {
     std::uint8_t cur = 0;
     int start = 0;
     for (; x < cols; ++x, p += 3) {
-      const std::uint8_t c =
-          lut[((p[0] >> kShift) << (2 * kB)) | ((p[1] >> kShift) << kB) | (p[2] >> kShift)];
+      const std::uint8_t c = lut[((p[0] >> kShift) << (2 * kB)) | ((p[1] >> kShift) << kB) | (p[2] >> kShift)];
       if (c != cur) {
         // a run ends where the class changes; background is not stored
         if (cur != 0) {
@@ -214,9 +208,8 @@ void ColorSegmenter::ExtractRegions() {
     g.y_min = s.y_min;
     g.x_max = s.x_max;
     g.y_max = s.y_max;
-    FillEllipse(static_cast<double>(s.m00), static_cast<double>(s.m10),
-                static_cast<double>(s.m01), static_cast<double>(s.m20),
-                static_cast<double>(s.m02), static_cast<double>(s.m11), &g);
+    FillEllipse(static_cast<double>(s.m00), static_cast<double>(s.m10), static_cast<double>(s.m01),
+                static_cast<double>(s.m20), static_cast<double>(s.m02), static_cast<double>(s.m11), &g);
     regions_.push_back(g);
   }
   // largest first; ties by position so the order never depends on the sort

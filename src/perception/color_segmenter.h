@@ -52,7 +52,7 @@ struct Region {
   double cx_px = 0, cy_px = 0;                     // centroid
   double mu20 = 0, mu02 = 0, mu11 = 0;             // central second moments / area (px^2)
   double semi_major_px = 0, semi_minor_px = 0;     // ellipse half-axes (exact for filled ellipses)
-  double angle_rad = 0;  // major axis from +x towards +y (image y down), in (-pi/2, pi/2]
+  double angle_rad = 0;                            // major axis from +x towards +y (image y down), in (-pi/2, pi/2]
 
   int width_px() const { return x_max - x_min + 1; }
   int height_px() const { return y_max - y_min + 1; }
@@ -100,7 +100,6 @@ class ColorSegmenter {
 };
 
 /// Ellipse and centroid from raw moment sums (m00 > 0); used by the segmenter and tests.
-void FillEllipse(double m00, double m10, double m01, double m20, double m02, double m11,
-                 Region* region);
+void FillEllipse(double m00, double m10, double m01, double m20, double m02, double m11, Region* region);
 
 }  // namespace mexi

@@ -7,32 +7,29 @@
 
 namespace mexi {
 
-FaceDetector::FaceDetector(const FaceConfig& config)
-    : config_(config), template_(config.ratio_template) {}
+FaceDetector::FaceDetector(const FaceConfig& config) : config_(config), template_(config.ratio_template) {}
 
 bool FaceDetector::ShapeOk(const Region& r) const {
   const auto& c = config_.candidate;
   if (r.semi_minor_px <= 0) return false;
   const double aspect = static_cast<double>(r.height_px()) / r.width_px();
-  return r.semi_major_px / r.semi_minor_px <= c.max_axis_ratio && r.fill() >= c.min_fill &&
-         aspect >= c.min_aspect && aspect <= c.max_aspect;
+  return r.semi_major_px / r.semi_minor_px <= c.max_axis_ratio && r.fill() >= c.min_fill && aspect >= c.min_aspect &&
+         aspect <= c.max_aspect;
 }
 
-double FaceDetector::OffAxisRange(double depth_m, double u_px, double v_px, const cv::Size& size,
-                                  double focal_px) {
+double FaceDetector::OffAxisRange(double depth_m, double u_px, double v_px, const cv::Size& size, double focal_px) {
   const double tx = (u_px - 0.5 * (size.width - 1)) / focal_px;
   const double ty = (v_px - 0.5 * (size.height - 1)) / focal_px;
   return depth_m * (1 + tx * tx) * std::sqrt(1 + ty * ty);
 }
 
-TemplateMatch FaceDetector::SearchGrey(const cv::Mat& grey, const cv::Rect& roi,
-                                       double min_width_px) {
+TemplateMatch FaceDetector::SearchGrey(const cv::Mat& grey, const cv::Rect& roi, double min_width_px) {
   template_.SetImage(grey);
   return template_.Search(roi, min_width_px);
 }
 
-void FaceDetector::Detect(const cv::Mat& bgr, const std::vector<Region>& regions, int skin_id,
-                          double focal_px, std::vector<FaceCandidate>* candidates) {
+void FaceDetector::Detect(const cv::Mat& bgr, const std::vector<Region>& regions, int skin_id, double focal_px,
+                          std::vector<FaceCandidate>* candidates) {
   candidates->clear();
   const auto& cc = config_.candidate;
   const cv::Rect image(0, 0, bgr.cols, bgr.rows);
@@ -55,8 +52,7 @@ void FaceDetector::Detect(const cv::Mat& bgr, const std::vector<Region>& regions
     // a region cut by the image edge is part of a face at best: its shape, template match and
     // width say little, and the face's centre may lie outside the image
     const int m = cc.border_margin_px;
-    if (m > 0 && (r.x_min < m || r.y_min < m || r.x_max > bgr.cols - 1 - m ||
-                  r.y_max > bgr.rows - 1 - m)) {
+    if (m > 0 && (r.x_min < m || r.y_min < m || r.x_max > bgr.cols - 1 - m || r.y_max > bgr.rows - 1 - m)) {
       c.verdict = CandidateVerdict::kAtBorder;
       candidates->push_back(c);
       continue;
@@ -65,9 +61,7 @@ void FaceDetector::Detect(const cv::Mat& bgr, const std::vector<Region>& regions
     // cut out the bbox grown by the slack; the integral image covers only that
     const int gx = static_cast<int>(cc.slack * r.width_px() + 0.5);
     const int gy = static_cast<int>(cc.slack * r.height_px() + 0.5);
-    c.search_roi =
-        cv::Rect(r.x_min - gx, r.y_min - gy, r.width_px() + 2 * gx, r.height_px() + 2 * gy) &
-        image;
+    c.search_roi = cv::Rect(r.x_min - gx, r.y_min - gy, r.width_px() + 2 * gx, r.height_px() + 2 * gy) & image;
     cv::Mat& grey = grey_.Resize(c.search_roi.size(), CV_8UC1);
     cv::cvtColor(bgr(c.search_roi), grey, cv::COLOR_BGR2GRAY);
     // far faces are a few pixels wide: scale the cut-out up so template cells stay >= 1 px
@@ -81,17 +75,16 @@ void FaceDetector::Detect(const cv::Mat& bgr, const std::vector<Region>& regions
       search = &scaled;
     }
     template_.SetImage(*search);
-    const double min_width =
-        std::max(config_.ratio_template.min_window_fraction * r.width_px() * k,
-                 config_.ratio_template.min_cell_px * kTemplateCols);
+    const double min_width = std::max(config_.ratio_template.min_window_fraction * r.width_px() * k,
+                                      config_.ratio_template.min_cell_px * kTemplateCols);
     // the region's bbox in cut-out (scaled) pixels
     const cv::Rect inside(static_cast<int>(std::lround((r.x_min - c.search_roi.x) * k)),
                           static_cast<int>(std::lround((r.y_min - c.search_roi.y) * k)),
                           static_cast<int>(std::lround(r.width_px() * k)),
                           static_cast<int>(std::lround(r.height_px() * k)));
     const double max_width = config_.ratio_template.max_window_fraction * r.width_px() * k;
-    c.match = template_.Search(cv::Rect(0, 0, search->cols, search->rows), min_width, &inside,
-                               cc.min_window_inside, std::max(max_width, min_width));
+    c.match = template_.Search(cv::Rect(0, 0, search->cols, search->rows), min_width, &inside, cc.min_window_inside,
+                               std::max(max_width, min_width));
     c.match.x_px = c.match.x_px / k + c.search_roi.x;
     c.match.y_px = c.match.y_px / k + c.search_roi.y;
     c.match.cell_px /= k;
@@ -99,7 +92,7 @@ void FaceDetector::Detect(const cv::Mat& bgr, const std::vector<Region>& regions
       // the skin region spans the face board; the window spans a share that depends on the
       // face's proportions (astronaut 0.62, LFW crops 0.5, drawn faces 0.5-0.7)
       c.distance_m = config_.distance_from == DistanceSource::kSkin ? DistanceFromSkinM(r.width_px(), focal_px)
-                                                     : DistanceM(c.match.width_px(), focal_px);
+                                                                    : DistanceM(c.match.width_px(), focal_px);
       if (config_.off_axis_correction) {
         c.distance_m = OffAxisRange(c.distance_m, c.match.x_px + 0.5 * c.match.width_px(),
                                     c.match.y_px + 0.5 * c.match.height_px(), bgr.size(), focal_px);

@@ -18,13 +18,13 @@ enum class CandidateVerdict { kTooSmall, kBadShape, kRejected, kFace, kDuplicate
 
 /// A skin region looked at as a face candidate.
 struct FaceCandidate {
-  int region_index = -1;   // into the segmenter's regions
-  cv::Rect region_box;     // the skin region's bbox
-  cv::Rect search_roi;     // where the template was scanned (image pixels)
+  int region_index = -1;  // into the segmenter's regions
+  cv::Rect region_box;    // the skin region's bbox
+  cv::Rect search_roi;    // where the template was scanned (image pixels)
   CandidateVerdict verdict = CandidateVerdict::kTooSmall;
-  TemplateMatch match;     // best window, image coordinates
-  double distance_m = 0;   // from the window width (pinhole)
-  double strength = 0;     // StrengthMapping of distance_m
+  TemplateMatch match;    // best window, image coordinates
+  double distance_m = 0;  // from the window width (pinhole)
+  double strength = 0;    // StrengthMapping of distance_m
 };
 
 class FaceDetector {
@@ -33,8 +33,8 @@ class FaceDetector {
 
   /// Examines every region of class `skin_id`; fills `candidates` (cleared first). Faces are
   /// those with verdict kFace, at most max_faces, best score first.
-  void Detect(const cv::Mat& bgr, const std::vector<Region>& regions, int skin_id,
-              double focal_px, std::vector<FaceCandidate>* candidates);
+  void Detect(const cv::Mat& bgr, const std::vector<Region>& regions, int skin_id, double focal_px,
+              std::vector<FaceCandidate>* candidates);
 
   /// Searches a grey image inside `roi` (no skin step): the best template window.
   TemplateMatch SearchGrey(const cv::Mat& grey, const cv::Rect& roi, double min_width_px);
@@ -52,8 +52,7 @@ class FaceDetector {
 
   /// Size-based depth of a face centred at (u, v) -> range along its ray, for a face turned
   /// towards the eye: its width shrinks by cos^2 of the horizontal angle and cos of the vertical.
-  static double OffAxisRange(double depth_m, double u_px, double v_px, const cv::Size& size,
-                             double focal_px);
+  static double OffAxisRange(double depth_m, double u_px, double v_px, const cv::Size& size, double focal_px);
 
   /// Two eyes are not two faces: a face whose centre lies inside or beside (within half a
   /// width of) a face at least candidate.part_width_ratio as wide becomes kDuplicate.

@@ -4,9 +4,7 @@
 
 namespace mexi {
 
-HaarFaceDetector::HaarFaceDetector(const std::string& cascade_path) {
-  loaded_ = cascade_.load(cascade_path);
-}
+HaarFaceDetector::HaarFaceDetector(const std::string& cascade_path) { loaded_ = cascade_.load(cascade_path); }
 
 std::vector<cv::Rect> HaarFaceDetector::Detect(const cv::Mat& image, int min_size_px) {
   std::vector<cv::Rect> faces;

@@ -19,8 +19,7 @@ void DetectToys(const std::vector<Region>& regions, int toy_a_id, int toy_b_id, 
       if (regions[j].color != toy_b_id || !ball_ok(regions[j])) continue;
       const Region& a = regions[i];
       const Region& b = regions[j];
-      const double area_ratio = static_cast<double>(std::max(a.area_px, b.area_px)) /
-                                std::min(a.area_px, b.area_px);
+      const double area_ratio = static_cast<double>(std::max(a.area_px, b.area_px)) / std::min(a.area_px, b.area_px);
       if (area_ratio > config.max_area_ratio) continue;
       // the semi-major axis is the radius even when the other ball hides part of this one
       const double touch = a.semi_major_px + b.semi_major_px;
@@ -28,8 +27,8 @@ void DetectToys(const std::vector<Region>& regions, int toy_a_id, int toy_b_id, 
       const double err = std::abs(d / touch - 1.0);
       if (err > config.touch_tolerance) continue;
       const double fit = config.touch_tolerance > 0 ? 1.0 - err / config.touch_tolerance : 1.0;
-      pairs.push_back({i, j, std::clamp(0.5 + 0.5 * fit, 0.0, 1.0) *
-                                 std::min(1.0, 0.5 * (a.roundness() + b.roundness()) + 0.1)});
+      pairs.push_back(
+          {i, j, std::clamp(0.5 + 0.5 * fit, 0.0, 1.0) * std::min(1.0, 0.5 * (a.roundness() + b.roundness()) + 0.1)});
     }
   }
   std::sort(pairs.begin(), pairs.end(), [](const Pair& p, const Pair& q) {
@@ -83,9 +82,8 @@ bool YellowInPlace(const Region& body, const Region& belly, const Region& y, con
 
 }  // namespace
 
-void DetectTux(const std::vector<Region>& regions, int black_id, int white_id, int yellow_id,
-               const TuxConfig& config, double focal_px, ObjectDetectorScratch* scratch,
-               std::vector<ObjectDetection>* out) {
+void DetectTux(const std::vector<Region>& regions, int black_id, int white_id, int yellow_id, const TuxConfig& config,
+               double focal_px, ObjectDetectorScratch* scratch, std::vector<ObjectDetection>* out) {
   out->clear();
   std::vector<std::uint8_t>& used = scratch->used;
   used.assign(regions.size(), 0);
@@ -102,14 +100,11 @@ void DetectTux(const std::vector<Region>& regions, int black_id, int white_id, i
       const double fraction = static_cast<double>(w.area_px) / body.area_px;
       if (fraction < config.min_white_fraction || fraction > config.max_white_fraction) continue;
       const bool inside_rows = w.cy_px >= body.y_min && w.cy_px <= body.y_max;
-      const bool near_column =
-          std::abs(w.cx_px - body.cx_px) <= config.max_white_offset * body.width_px();
+      const bool near_column = std::abs(w.cx_px - body.cx_px) <= config.max_white_offset * body.width_px();
       // the belly touches or lies inside the body's box
-      const bool touches = (w.box() & cv::Rect(body.x_min - 1, body.y_min - 1,
-                                               body.width_px() + 2, body.height_px() + 2))
-                               .area() > 0;
-      if (inside_rows && near_column && touches &&
-          (belly < 0 || w.area_px > regions[belly].area_px)) {
+      const bool touches =
+          (w.box() & cv::Rect(body.x_min - 1, body.y_min - 1, body.width_px() + 2, body.height_px() + 2)).area() > 0;
+      if (inside_rows && near_column && touches && (belly < 0 || w.area_px > regions[belly].area_px)) {
         belly = j;
       }
     }
@@ -123,9 +118,8 @@ void DetectTux(const std::vector<Region>& regions, int black_id, int white_id, i
     for (int j = 0; j < static_cast<int>(regions.size()); ++j) {
       const Region& y = regions[j];
       if (y.color != yellow_id || used[j] || y.area_px < config.min_yellow_area_px) continue;
-      if (y.cx_px >= body.x_min - mx && y.cx_px <= body.x_max + mx &&
-          y.cy_px >= body.y_min - my && y.cy_px <= body.y_max + my &&
-          YellowInPlace(body, regions[belly], y, config)) {
+      if (y.cx_px >= body.x_min - mx && y.cx_px <= body.x_max + mx && y.cy_px >= body.y_min - my &&
+          y.cy_px <= body.y_max + my && YellowInPlace(body, regions[belly], y, config)) {
         yellow.push_back(j);
       }
     }
@@ -164,8 +158,8 @@ std::vector<ObjectDetection> DetectToys(const std::vector<Region>& regions, int 
   return out;
 }
 
-std::vector<ObjectDetection> DetectTux(const std::vector<Region>& regions, int black_id, int white_id,
-                                       int yellow_id, const TuxConfig& config, double focal_px) {
+std::vector<ObjectDetection> DetectTux(const std::vector<Region>& regions, int black_id, int white_id, int yellow_id,
+                                       const TuxConfig& config, double focal_px) {
   ObjectDetectorScratch scratch;
   std::vector<ObjectDetection> out;
   DetectTux(regions, black_id, white_id, yellow_id, config, focal_px, &scratch, &out);

@@ -15,12 +15,12 @@ namespace mexi {
 
 /// A detected object in one eye image.
 struct ObjectDetection {
-  cv::Rect box;               // union of its regions' boxes
+  cv::Rect box;                 // union of its regions' boxes
   double cx_px = 0, cy_px = 0;  // image position
-  double size_px = 0;         // ball radius (toy) or body height (tux)
+  double size_px = 0;           // ball radius (toy) or body height (tux)
   double distance_m = 0;
   double strength = 0;
-  double confidence = 0;      // [0, 1], how well the parts fit the model
+  double confidence = 0;  // [0, 1], how well the parts fit the model
   // indices of the parts in the region list (a fixed array: a detection allocates nothing);
   // Tux's yellow parts beyond the array are counted in `confidence` but not listed
   static constexpr int kMaxParts = 8;
@@ -49,15 +49,13 @@ void DetectToys(const std::vector<Region>& regions, int toy_a_id, int toy_b_id, 
 
 /// Tux: a black region with a white region inside or beside it (its centre within the black
 /// box, horizontally near the black centre) and at least one yellow region near it.
-void DetectTux(const std::vector<Region>& regions, int black_id, int white_id, int yellow_id,
-               const TuxConfig& config, double focal_px, ObjectDetectorScratch* scratch,
-               std::vector<ObjectDetection>* out);
+void DetectTux(const std::vector<Region>& regions, int black_id, int white_id, int yellow_id, const TuxConfig& config,
+               double focal_px, ObjectDetectorScratch* scratch, std::vector<ObjectDetection>* out);
 
 /// The same, returning the detections (for one-off use: these allocate).
-std::vector<ObjectDetection> DetectToys(const std::vector<Region>& regions, int toy_a_id,
-                                        int toy_b_id, const ToyConfig& config, double focal_px);
-std::vector<ObjectDetection> DetectTux(const std::vector<Region>& regions, int black_id,
-                                       int white_id, int yellow_id, const TuxConfig& config,
-                                       double focal_px);
+std::vector<ObjectDetection> DetectToys(const std::vector<Region>& regions, int toy_a_id, int toy_b_id,
+                                        const ToyConfig& config, double focal_px);
+std::vector<ObjectDetection> DetectTux(const std::vector<Region>& regions, int black_id, int white_id, int yellow_id,
+                                       const TuxConfig& config, double focal_px);
 
 }  // namespace mexi

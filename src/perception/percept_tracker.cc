@@ -108,8 +108,8 @@ void PerceptTracker::Emit(const Track& t, std::vector<Percept>* out) const {
 // way to a stronger detection
 PerceptTracker::Track* PerceptTracker::FreeSlot(PerceptType type, double strength) {
   const std::size_t n = static_cast<std::size_t>(config_.max_tracks);
-  const std::size_t k = static_cast<std::size_t>(
-      std::find(kTrackedTypes.begin(), kTrackedTypes.end(), type) - kTrackedTypes.begin());
+  const std::size_t k =
+      static_cast<std::size_t>(std::find(kTrackedTypes.begin(), kTrackedTypes.end(), type) - kTrackedTypes.begin());
   Track* weakest = nullptr;
   for (std::size_t i = k * n; i < (k + 1) * n; ++i) {
     Track& t = tracks_[i];

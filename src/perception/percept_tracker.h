@@ -24,8 +24,7 @@ struct NeckPose {
 class PerceptTracker {
  public:
   /// Object types that get tracks; other percepts (noise) pass through untouched.
-  static constexpr std::array<PerceptType, 3> kTrackedTypes{PerceptType::kFace, PerceptType::kToy,
-                                                            PerceptType::kTux};
+  static constexpr std::array<PerceptType, 3> kTrackedTypes{PerceptType::kFace, PerceptType::kToy, PerceptType::kTux};
 
   explicit PerceptTracker(const TrackingConfig& config);
 

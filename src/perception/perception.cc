@@ -15,8 +15,7 @@ namespace {
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 // direction of an image point from the camera's optical axis (+x), azimuth > 0 to the left
-void Direction(double u_px, double v_px, const cv::Size& size, double focal_px,
-               const EyePose& pose, Percept* p) {
+void Direction(double u_px, double v_px, const cv::Size& size, double focal_px, const EyePose& pose, Percept* p) {
   const double cx = 0.5 * (size.width - 1), cy = 0.5 * (size.height - 1);
   p->azimuth_rad = pose.yaw_rad + std::atan2(cx - u_px, focal_px);
   p->elevation_rad = pose.pitch_rad + std::atan2(cy - v_px, focal_px);
@@ -46,7 +45,8 @@ Perception::Perception(const PerceptionConfig& config, const CameraIntrinsics& c
   fused_.reserve(32);
   if (config_.face.detector == FaceDetectorKind::kBlazeFace) {
     for (EyePipeline* p : {&left_pipeline_, &right_pipeline_}) {
-      p->blazeface = std::make_unique<BlazeFaceDetector>(config_.face.blazeface_model, config_.face.blazeface_min_score);
+      p->blazeface =
+          std::make_unique<BlazeFaceDetector>(config_.face.blazeface_model, config_.face.blazeface_min_score);
       if (!p->blazeface->loaded()) {
         throw InputError(config_.face.blazeface_model, 0, "face.detector is blazeface: " + p->blazeface->error());
       }
@@ -102,9 +102,10 @@ void Perception::CountRefusal(const cv::Mat& bgr, const EyeResult& r) {
   const char* side = r.eye == Eye::kRight ? "right" : "left";
   const std::string& detail = PipelineFor(r.eye).fault_detail;
   if (n == 1) {
-    spdlog::warn("perception: {} eye: {} ({}x{}, type {}{}{}): no percepts from it (further ones are counted, "
-                 "logged at 10, 100, ...)", side, Name(r.fault), bgr.cols, bgr.rows, bgr.type(),
-                 detail.empty() ? "" : ": ", detail);
+    spdlog::warn(
+        "perception: {} eye: {} ({}x{}, type {}{}{}): no percepts from it (further ones are counted, "
+        "logged at 10, 100, ...)",
+        side, Name(r.fault), bgr.cols, bgr.rows, bgr.type(), detail.empty() ? "" : ": ", detail);
   } else {
     spdlog::warn("perception: {} eye images refused so far as {} (latest: {} eye)", n, Name(r.fault), side);
   }
@@ -231,8 +232,8 @@ void Perception::LookAtLeftEye(void* job) {
   j->perception->Examine(*j->bgr, Eye::kLeft, &j->perception->left_);
 }
 
-void Perception::Process(const cv::Mat& left_bgr, const cv::Mat& right_bgr,
-                         const SoundInput& sound, PerceptFrame* out) {
+void Perception::Process(const cv::Mat& left_bgr, const cv::Mat& right_bgr, const SoundInput& sound,
+                         PerceptFrame* out) {
   if (helper_) {
     // the left eye on the helper thread, the right one here; each with its own pipeline
     EyeJob left_job{this, &left_bgr};
@@ -280,8 +281,7 @@ void Perception::Fuse(PerceptType type, std::vector<Percept>* out) {
   }
   for (int i = 0; i < static_cast<int>(ls.size()); ++i) {
     for (int j = 0; j < static_cast<int>(rs.size()); ++j) {
-      const double a = std::hypot(ls[i]->azimuth_rad - rs[j]->azimuth_rad,
-                                  ls[i]->elevation_rad - rs[j]->elevation_rad);
+      const double a = std::hypot(ls[i]->azimuth_rad - rs[j]->azimuth_rad, ls[i]->elevation_rad - rs[j]->elevation_rad);
       if (a <= max_angle) matches.push_back({a, i, j});
     }
   }

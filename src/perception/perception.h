@@ -97,8 +97,7 @@ class Perception {
   /// `out->t_s` is left to the caller. Directions are head-relative through the eye poses
   /// (zero poses: eye-camera-relative). An eye image that is empty, black, too small or not
   /// 8-bit BGR gives no percepts (see FrameFault); nothing throws.
-  void Process(const cv::Mat& left_bgr, const cv::Mat& right_bgr, const SoundInput& sound,
-               PerceptFrame* out);
+  void Process(const cv::Mat& left_bgr, const cv::Mat& right_bgr, const SoundInput& sound, PerceptFrame* out);
 
   /// One image (a photo, a video frame): the same pipeline, no fusion, no sound.
   void ProcessEye(const cv::Mat& bgr, Eye eye, EyeResult* result);
@@ -125,7 +124,7 @@ class Perception {
     ColorSegmenter segmenter;
     FaceDetector faces;
     ObjectDetectorScratch objects;
-    std::string fault_detail;  // OpenCV's message when it threw
+    std::string fault_detail;                      // OpenCV's message when it threw
     std::unique_ptr<BlazeFaceDetector> blazeface;  // face.detector: blazeface
   };
   void LookForBlazeFaces(const cv::Mat& bgr, Eye eye, EyePipeline* pipeline, EyeResult* r);

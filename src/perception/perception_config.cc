@@ -34,18 +34,12 @@ int PerceptionConfig::ClassId(const std::string& name) const {
 std::vector<TemplateRelation> DefaultTemplateRelations() {
   // bright > dark; group 4 = most relevant (docs/perception.md, measured on LFW)
   return {
-      {"L_forehead", "L_eye", 4},    {"R_forehead", "R_eye", 4},
-      {"L_temple", "L_eye", 1},      {"R_temple", "R_eye", 1},
-      {"nose_bridge", "L_eye", 3},   {"nose_bridge", "R_eye", 3},
-      {"L_cheek", "L_eye", 2},       {"R_cheek", "R_eye", 2},
-      {"nose_tip", "mouth", 3},      {"L_cheek", "mouth", 2},
-      {"R_cheek", "mouth", 2},       {"M_forehead", "L_eye", 4},
-      {"M_forehead", "R_eye", 4},    {"nose_tip", "L_eye", 2},
-      {"nose_tip", "R_eye", 2},      {"chin", "mouth", 1},
-      {"L_jaw", "mouth", 1},         {"R_jaw", "mouth", 1},
-      {"upper_lip", "mouth", 3},     {"M_forehead", "mouth", 3},
-      {"nose_bridge", "mouth", 3},   {"L_forehead", "mouth", 3},
-      {"R_forehead", "mouth", 3},
+      {"L_forehead", "L_eye", 4},  {"R_forehead", "R_eye", 4},  {"L_temple", "L_eye", 1},   {"R_temple", "R_eye", 1},
+      {"nose_bridge", "L_eye", 3}, {"nose_bridge", "R_eye", 3}, {"L_cheek", "L_eye", 2},    {"R_cheek", "R_eye", 2},
+      {"nose_tip", "mouth", 3},    {"L_cheek", "mouth", 2},     {"R_cheek", "mouth", 2},    {"M_forehead", "L_eye", 4},
+      {"M_forehead", "R_eye", 4},  {"nose_tip", "L_eye", 2},    {"nose_tip", "R_eye", 2},   {"chin", "mouth", 1},
+      {"L_jaw", "mouth", 1},       {"R_jaw", "mouth", 1},       {"upper_lip", "mouth", 3},  {"M_forehead", "mouth", 3},
+      {"nose_bridge", "mouth", 3}, {"L_forehead", "mouth", 3},  {"R_forehead", "mouth", 3},
   };
 }
 
@@ -135,10 +129,10 @@ void ReadColorClasses(const Reader& r, const YAML::Node& n, PerceptionConfig* c)
 
 void ReadFace(const Reader& r, const YAML::Node& n, FaceConfig* f) {
   const std::string& file = r.file;
-  y::CheckKeys(file, n, "face", {"candidate", "template", "width_m", "window_fraction", "strength",
-                                 "max_faces", "max_distance_m", "distance_from", "skin_fraction",
-                                 "off_axis_correction", "detector", "blazeface_model", "blazeface_min_score",
-                                 "blazeface_box_fraction"});
+  y::CheckKeys(file, n, "face",
+               {"candidate", "template", "width_m", "window_fraction", "strength", "max_faces", "max_distance_m",
+                "distance_from", "skin_fraction", "off_axis_correction", "detector", "blazeface_model",
+                "blazeface_min_score", "blazeface_box_fraction"});
   if (const YAML::Node d = n["detector"]; d.IsDefined()) {
     std::string kind;
     y::Get(file, n, "detector", &kind);
@@ -163,9 +157,8 @@ void ReadFace(const Reader& r, const YAML::Node& n, FaceConfig* f) {
   ReadStrength(r, n["strength"], &f->strength);
   if (const YAML::Node c = n["candidate"]; c.IsDefined()) {
     y::CheckKeys(file, c, "face.candidate",
-                 {"min_area_px", "min_width_px", "max_axis_ratio", "min_fill", "min_aspect",
-                  "max_aspect", "slack", "upsample_to_px", "min_window_inside", "border_margin_px",
-                  "part_width_ratio"});
+                 {"min_area_px", "min_width_px", "max_axis_ratio", "min_fill", "min_aspect", "max_aspect", "slack",
+                  "upsample_to_px", "min_window_inside", "border_margin_px", "part_width_ratio"});
     auto& k = f->candidate;
     y::Get(file, c, "border_margin_px", &k.border_margin_px, 0, 10000);
     y::Get(file, c, "part_width_ratio", &k.part_width_ratio, 0.0, 100.0);
@@ -212,9 +205,10 @@ void ReadFace(const Reader& r, const YAML::Node& n, FaceConfig* f) {
 
 void ReadTracking(const Reader& r, const YAML::Node& n, TrackingConfig* t) {
   const std::string& file = r.file;
-  y::CheckKeys(file, n, "tracking", {"enabled", "tick_s", "gate_deg", "max_distance_ratio", "max_missed_ticks",
-                                     "miss_decay", "strength_alpha", "measurement_noise_deg",
-                                     "acceleration_noise_deg_s2", "coast_velocity_decay", "smooth_direction", "max_tracks"});
+  y::CheckKeys(
+      file, n, "tracking",
+      {"enabled", "tick_s", "gate_deg", "max_distance_ratio", "max_missed_ticks", "miss_decay", "strength_alpha",
+       "measurement_noise_deg", "acceleration_noise_deg_s2", "coast_velocity_decay", "smooth_direction", "max_tracks"});
   y::Get(file, n, "enabled", &t->enabled);
   y::Get(file, n, "tick_s", &t->tick_s, 1e-4, 10.0);
   y::Get(file, n, "gate_deg", &t->gate_deg, 1e-3, 180.0);
@@ -250,8 +244,8 @@ void Parse(const Reader& r, const YAML::Node& root, PerceptionConfig* c) {
   }
   if (root["face"].IsDefined()) ReadFace(r, root["face"], &c->face);
   if (const YAML::Node n = root["toy"]; n.IsDefined()) {
-    y::CheckKeys(file, n, "toy", {"ball_diameter_m", "min_roundness", "max_area_ratio", "touch_tolerance",
-                                  "min_area_px", "strength"});
+    y::CheckKeys(file, n, "toy",
+                 {"ball_diameter_m", "min_roundness", "max_area_ratio", "touch_tolerance", "min_area_px", "strength"});
     auto& t = c->toy;
     y::Get(file, n, "ball_diameter_m", &t.ball_diameter_m, 1e-3, 10.0);
     y::Get(file, n, "min_roundness", &t.min_roundness, 0.0, 1.0);
@@ -261,9 +255,10 @@ void Parse(const Reader& r, const YAML::Node& root, PerceptionConfig* c) {
     ReadStrength(r, n["strength"], &t.strength);
   }
   if (const YAML::Node n = root["tux"]; n.IsDefined()) {
-    y::CheckKeys(file, n, "tux", {"height_m", "min_black_area_px", "min_white_fraction", "max_white_fraction",
-                                  "max_white_offset", "yellow_margin", "min_yellow_area_px", "min_belly_inside",
-                                  "min_belly_height", "min_belly_width", "min_distance_m", "strength"});
+    y::CheckKeys(file, n, "tux",
+                 {"height_m", "min_black_area_px", "min_white_fraction", "max_white_fraction", "max_white_offset",
+                  "yellow_margin", "min_yellow_area_px", "min_belly_inside", "min_belly_height", "min_belly_width",
+                  "min_distance_m", "strength"});
     auto& t = c->tux;
     y::Get(file, n, "height_m", &t.height_m, 1e-3, 10.0);
     y::Get(file, n, "min_black_area_px", &t.min_black_area_px, 0, kMaxPx);
@@ -280,8 +275,8 @@ void Parse(const Reader& r, const YAML::Node& root, PerceptionConfig* c) {
     ReadStrength(r, n["strength"], &t.strength);
   }
   if (const YAML::Node n = root["sound"]; n.IsDefined()) {
-    y::CheckKeys(file, n, "sound", {"left_mic_m", "right_mic_m", "min_distance_m", "head_shadow", "full_scale",
-                                    "min_strength"});
+    y::CheckKeys(file, n, "sound",
+                 {"left_mic_m", "right_mic_m", "min_distance_m", "head_shadow", "full_scale", "min_strength"});
     auto& s = c->sound;
     y::Get(file, n, "left_mic_m", &s.left_mic_m, -10.0, 10.0);
     y::Get(file, n, "right_mic_m", &s.right_mic_m, -10.0, 10.0);
@@ -320,8 +315,7 @@ void ValidatePerceptionConfig(const PerceptionConfig& c, const std::string& file
   }
   check(c.camera.width_px > 0 && c.camera.height_px > 0, "camera size must be > 0");
   check(c.camera.fovy_deg > 1 && c.camera.fovy_deg < 179, "fovy_deg must be in (1, 179)");
-  check(c.segmentation.connectivity == 4 || c.segmentation.connectivity == 8,
-        "connectivity must be 4 or 8");
+  check(c.segmentation.connectivity == 4 || c.segmentation.connectivity == 8, "connectivity must be 4 or 8");
   for (const auto& r : c.face.ratio_template.relations) {
     check(TemplateRegionId(r.bright) >= 0 && TemplateRegionId(r.dark) >= 0,
           "unknown template region in relation " + r.bright + " > " + r.dark);

@@ -41,8 +41,8 @@ struct ColorClassConfig {
 };
 
 struct SegmentationConfig {
-  int min_area_px = 12;   // smaller regions are dropped
-  int connectivity = 8;   // 4 or 8
+  int min_area_px = 12;    // smaller regions are dropped
+  int connectivity = 8;    // 4 or 8
   int max_regions = 1024;  // the largest are kept when there are more
 };
 
@@ -50,17 +50,17 @@ struct SegmentationConfig {
 struct FaceCandidateConfig {
   int min_area_px = 40;
   int min_width_px = 10;
-  double max_axis_ratio = 2.2;   // semi-major / semi-minor
-  double min_fill = 0.50;        // area / bbox area
-  double min_aspect = 0.8;       // bbox height / width: faces are about as tall as wide or taller
+  double max_axis_ratio = 2.2;  // semi-major / semi-minor
+  double min_fill = 0.50;       // area / bbox area
+  double min_aspect = 0.8;      // bbox height / width: faces are about as tall as wide or taller
   double max_aspect = 2.0;
-  double slack = 0.25;           // cut-out = bbox grown by this fraction on each side
-  int upsample_to_px = 64;       // smaller skin regions are scaled up to this width first
-  double min_window_inside = 0.8;   // window area share inside the skin bbox (a face is skin)
-  int border_margin_px = 1;      // a region whose bbox comes this close to the image edge is cut
-                                 // by it: no candidate (0 = border regions are candidates)
-  double part_width_ratio = 1.5; // a face inside or beside one this much wider is a part of it
-                                 // (two eyes are not two faces; 0 = off)
+  double slack = 0.25;             // cut-out = bbox grown by this fraction on each side
+  int upsample_to_px = 64;         // smaller skin regions are scaled up to this width first
+  double min_window_inside = 0.8;  // window area share inside the skin bbox (a face is skin)
+  int border_margin_px = 1;        // a region whose bbox comes this close to the image edge is cut
+                                   // by it: no candidate (0 = border regions are candidates)
+  double part_width_ratio = 1.5;   // a face inside or beside one this much wider is a part of it
+                                   // (two eyes are not two faces; 0 = off)
 };
 
 /// A relation of the ratio template: mean(bright) > ratio_threshold * mean(dark).
@@ -72,13 +72,13 @@ struct TemplateRelation {
 
 struct RatioTemplateConfig {
   double ratio_threshold = 1.1;
-  double accept_score = 0.8;   // weighted fraction of satisfied relations
-  double scale_step = 1.1;     // window growth per scale
-  double min_cell_px = 1.0;    // smallest template cell (window 14 x 16 cells)
-  double min_window_fraction = 0.4;  // window width >= this * candidate bbox width
-  double max_window_fraction = 0.85; // and <= this: a window the blob's full width fits its outline
-  int position_steps = 12;     // position step = window width / position_steps (>= 1 px)
-  int refine_top = 3;          // the best coarse windows refined at 1 px and half scale steps (0 = off)
+  double accept_score = 0.8;          // weighted fraction of satisfied relations
+  double scale_step = 1.1;            // window growth per scale
+  double min_cell_px = 1.0;           // smallest template cell (window 14 x 16 cells)
+  double min_window_fraction = 0.4;   // window width >= this * candidate bbox width
+  double max_window_fraction = 0.85;  // and <= this: a window the blob's full width fits its outline
+  int position_steps = 12;            // position step = window width / position_steps (>= 1 px)
+  int refine_top = 3;                 // the best coarse windows refined at 1 px and half scale steps (0 = off)
   std::array<double, 4> group_weights{1, 2, 3, 4};
   std::vector<TemplateRelation> relations;  // empty = the 23 default relations
 };
@@ -105,48 +105,49 @@ struct FaceConfig {
   double blazeface_box_fraction = 1.0;  // BlazeFace box width / face width
   FaceCandidateConfig candidate;
   RatioTemplateConfig ratio_template;
-  double width_m = 0.15;  // real face width (cheek to cheek; the twin's face pictures)
+  double width_m = 0.15;          // real face width (cheek to cheek; the twin's face pictures)
   double window_fraction = 0.62;  // template window width / face width (measured)
   DistanceSource distance_from = DistanceSource::kWindow;
-  double skin_fraction = 0.98;    // skin region width / face width (measured on rendered faces)
+  double skin_fraction = 0.98;      // skin region width / face width (measured on rendered faces)
   bool off_axis_correction = true;  // size-based depth -> range along the ray (faces facing the eye)
   StrengthMapping strength{0.5, 3.0};
-  int max_faces = 4;      // per eye, strongest kept
+  int max_faces = 4;            // per eye, strongest kept
   double max_distance_m = 3.0;  // farther matches are not reported (strength 0 there anyway)
 };
 
 struct ToyConfig {
   double ball_diameter_m = 0.07;
-  double min_roundness = 0.6;     // semi-minor / semi-major of each ball
-  double max_area_ratio = 2.5;    // larger / smaller ball area
-  double touch_tolerance = 0.3;   // centre distance within (rA + rB) * (1 +- tol)
+  double min_roundness = 0.6;    // semi-minor / semi-major of each ball
+  double max_area_ratio = 2.5;   // larger / smaller ball area
+  double touch_tolerance = 0.3;  // centre distance within (rA + rB) * (1 +- tol)
   int min_area_px = 12;
   StrengthMapping strength{0.3, 3.0};
 };
 
 struct TuxConfig {
-  double height_m = 0.35;          // body height the black region spans
+  double height_m = 0.35;  // body height the black region spans
   int min_black_area_px = 40;
   double min_white_fraction = 0.05;  // white area / black area
   double max_white_fraction = 1.2;
   double max_white_offset = 0.35;  // |white cx - black cx| / black width
   double yellow_margin = 0.25;     // yellow centre within the black bbox grown by this fraction
   int min_yellow_area_px = 4;
-  double min_belly_inside = 0.8;   // share of the belly's box inside the body's (0 = no part checks)
+  double min_belly_inside = 0.8;  // share of the belly's box inside the body's (0 = no part checks)
   double min_belly_height = 0.3;
-  double min_belly_width = 0.35;   // the belly spans at least this share of the body's width   // belly centre at least this far down the body (of its height)
-  double min_distance_m = 0.25;    // nearer (larger) is no Tux
+  double min_belly_width = 0.35;  // the belly spans at least this share of the body's width   // belly centre at least
+                                  // this far down the body (of its height)
+  double min_distance_m = 0.25;   // nearer (larger) is no Tux
   StrengthMapping strength{0.5, 3.5};
 };
 
 /// Microphones and hearing: level = loudness * (1 m / max(r, min_distance_m))^2 * shadow gain.
 struct SoundConfig {
-  std::array<double, 3> left_mic_m{0.0, 0.08, 0.0};    // head frame: +x forward, +y left
+  std::array<double, 3> left_mic_m{0.0, 0.08, 0.0};  // head frame: +x forward, +y left
   std::array<double, 3> right_mic_m{0.0, -0.08, 0.0};
   double min_distance_m = 0.1;
-  double head_shadow = 0.5;   // 0 = none; 1 = the far side hears nothing of a source at 90 deg
-  double full_scale = 1.0;    // mic level mapped to strength 1
-  double min_strength = 0.02; // weaker sound gives no percept
+  double head_shadow = 0.5;    // 0 = none; 1 = the far side hears nothing of a source at 90 deg
+  double full_scale = 1.0;     // mic level mapped to strength 1
+  double min_strength = 0.02;  // weaker sound gives no percept
 };
 
 struct FusionConfig {
@@ -157,17 +158,17 @@ struct FusionConfig {
 /// Kalman filter on its direction; the percepts the behaviours read are the tracks.
 struct TrackingConfig {
   bool enabled = true;
-  double tick_s = 0.04;             // the filter's time step (the run's tick)
-  double gate_deg = 8.0;            // a detection joins a track whose predicted direction is this close
-  double max_distance_ratio = 1.6;  // ... and whose distance is within this factor (size)
-  int max_missed_ticks = 8;         // a track lives on this many ticks without a detection
-  double miss_decay = 0.85;         // its strength is multiplied by this each missed tick
-  double strength_alpha = 0.5;      // strength and distance: s += alpha * (detected - s)
-  double measurement_noise_deg = 0.6;  // direction noise of one detection (1 sigma)
+  double tick_s = 0.04;                    // the filter's time step (the run's tick)
+  double gate_deg = 8.0;                   // a detection joins a track whose predicted direction is this close
+  double max_distance_ratio = 1.6;         // ... and whose distance is within this factor (size)
+  int max_missed_ticks = 8;                // a track lives on this many ticks without a detection
+  double miss_decay = 0.85;                // its strength is multiplied by this each missed tick
+  double strength_alpha = 0.5;             // strength and distance: s += alpha * (detected - s)
+  double measurement_noise_deg = 0.6;      // direction noise of one detection (1 sigma)
   double acceleration_noise_deg_s2 = 150;  // the filter's process noise (1 sigma)
-  double coast_velocity_decay = 0.5;  // a missed tick damps the track's velocity by this
-  bool smooth_direction = false;    // detected ticks give the filtered direction (lag) or the detection's
-  int max_tracks = 8;               // per type
+  double coast_velocity_decay = 0.5;       // a missed tick damps the track's velocity by this
+  bool smooth_direction = false;           // detected ticks give the filtered direction (lag) or the detection's
+  int max_tracks = 8;                      // per type
 };
 
 struct PerceptionConfig {

@@ -137,21 +137,19 @@ TemplateMatch RatioTemplate::EvaluateAt(int x, int y, const Offsets& o, double c
 
 TemplateMatch RatioTemplate::Evaluate(double x_px, double y_px, double cell_px) const {
   if (integral_.empty() || integral_.cols < 2 || integral_.rows < 2) return TemplateMatch{};
-  return EvaluateAt(static_cast<int>(std::lround(x_px)), static_cast<int>(std::lround(y_px)),
-                    MakeOffsets(cell_px), cell_px);
+  return EvaluateAt(static_cast<int>(std::lround(x_px)), static_cast<int>(std::lround(y_px)), MakeOffsets(cell_px),
+                    cell_px);
 }
 
-TemplateMatch RatioTemplate::Search(const cv::Rect& roi_in, double min_width_px,
-                                    const cv::Rect* within, double min_inside,
-                                    double max_width_px) const {
+TemplateMatch RatioTemplate::Search(const cv::Rect& roi_in, double min_width_px, const cv::Rect* within,
+                                    double min_inside, double max_width_px) const {
   TemplateMatch best;
   if (integral_.empty()) return best;
   const cv::Rect roi = roi_in & cv::Rect(0, 0, integral_.cols - 1, integral_.rows - 1);
   if (roi.width <= 0 || roi.height <= 0) return best;
 
   const double max_cell = std::min({static_cast<double>(roi.width) / kTemplateCols,
-                                    static_cast<double>(roi.height) / kTemplateRows,
-                                    max_width_px / kTemplateCols});
+                                    static_cast<double>(roi.height) / kTemplateRows, max_width_px / kTemplateCols});
   double cell = std::max(config_.min_cell_px, min_width_px / kTemplateCols);
   if (cell > max_cell) cell = max_cell;  // at least the largest window that fits
   const double min_cell = cell;
@@ -160,8 +158,7 @@ TemplateMatch RatioTemplate::Search(const cv::Rect& roi_in, double min_width_px,
 
   // higher score wins; at equal score the stronger contrast
   auto better = [](const TemplateMatch& m, const TemplateMatch& b) {
-    return !b.valid || m.score > b.score + 1e-12 ||
-           (m.score > b.score - 1e-12 && m.margin > b.margin + 1e-9);
+    return !b.valid || m.score > b.score + 1e-12 || (m.score > b.score - 1e-12 && m.margin > b.margin + 1e-9);
   };
   auto fits = [&](int x, int y, int w, int h) {
     return x >= roi.x && y >= roi.y && x + w <= roi.x + roi.width && y + h <= roi.y + roi.height &&
@@ -184,8 +181,7 @@ TemplateMatch RatioTemplate::Search(const cv::Rect& roi_in, double min_width_px,
     for (double yf = roi.y; yf <= y_end + 1e-9; yf += dp) {
       for (double xf = roi.x; xf <= x_end + 1e-9; xf += dp) {
         const int x = static_cast<int>(xf), y = static_cast<int>(yf);
-        if (within != nullptr &&
-            (cv::Rect(x, y, w, h) & *within).area() < min_inside * w * h) {
+        if (within != nullptr && (cv::Rect(x, y, w, h) & *within).area() < min_inside * w * h) {
           continue;
         }
         // a full list takes only windows that beat its last: its score less 1e-12 at least

@@ -31,12 +31,12 @@ int TemplateRegionId(std::string_view name);
 
 /// A window of the template on an image.
 struct TemplateMatch {
-  bool valid = false;     // a window was evaluated
-  bool accepted = false;  // score >= accept_score
+  bool valid = false;         // a window was evaluated
+  bool accepted = false;      // score >= accept_score
   double x_px = 0, y_px = 0;  // top-left, in the coordinates of the searched image
-  double cell_px = 0;     // scale: pixels per template cell
-  double score = 0;       // weighted fraction of satisfied relations, [0, 1]
-  double margin = 0;      // tie-break: weighted mean of the clipped log ratios
+  double cell_px = 0;         // scale: pixels per template cell
+  double score = 0;           // weighted fraction of satisfied relations, [0, 1]
+  double margin = 0;          // tie-break: weighted mean of the clipped log ratios
   double width_px() const { return cell_px * kTemplateCols; }
   double height_px() const { return cell_px * kTemplateRows; }
 };
@@ -56,9 +56,8 @@ class RatioTemplate {
   /// Best window inside `roi` (in image pixels) with widths from min_width_px up to what
   /// fits; scales grow by scale_step, positions step width / position_steps. With `within`
   /// set, only windows that have at least `min_inside` of their area inside it count.
-  TemplateMatch Search(const cv::Rect& roi, double min_width_px,
-                       const cv::Rect* within = nullptr, double min_inside = 0.0,
-                       double max_width_px = 1e9) const;
+  TemplateMatch Search(const cv::Rect& roi, double min_width_px, const cv::Rect* within = nullptr,
+                       double min_inside = 0.0, double max_width_px = 1e9) const;
 
   const RatioTemplateConfig& config() const { return config_; }
   double total_weight() const { return total_weight_; }
@@ -80,15 +79,14 @@ class RatioTemplate {
   Offsets MakeOffsets(double cell_px) const;
   // the window at (x, y); a window whose score cannot reach `must_reach` is dropped as soon as
   // that is certain (valid stays false), which spares most of the search's windows the rest
-  TemplateMatch EvaluateAt(int x, int y, const Offsets& o, double cell_px,
-                           double must_reach = -1.0) const;
+  TemplateMatch EvaluateAt(int x, int y, const Offsets& o, double cell_px, double must_reach = -1.0) const;
 
   RatioTemplateConfig config_;
   std::vector<Relation> relations_;
   std::vector<double> weight_after_;  // weight of the relations after each one
   double total_weight_ = 0;
   GrowingImage integral_buffer_;
-  cv::Mat integral_;  // CV_32S, (rows + 1) x (cols + 1): a view into integral_buffer_
+  cv::Mat integral_;                        // CV_32S, (rows + 1) x (cols + 1): a view into integral_buffer_
   mutable std::vector<TemplateMatch> top_;  // Search's best coarse windows
 };
 

@@ -7,8 +7,7 @@ namespace mexi {
 
 namespace {
 
-double MicLevel(const SoundSource& s, const std::array<double, 3>& mic, double outward_y,
-                const SoundConfig& c) {
+double MicLevel(const SoundSource& s, const std::array<double, 3>& mic, double outward_y, const SoundConfig& c) {
   const double dx = s.position_m[0] - mic[0];
   const double dy = s.position_m[1] - mic[1];
   const double dz = s.position_m[2] - mic[2];
@@ -45,8 +44,7 @@ bool MakeNoisePercept(const MicLevels& levels, const SoundConfig& config, Percep
   const double loudest = std::max(levels.left, levels.right);
   const double strength = std::clamp(loudest / config.full_scale, 0.0, 1.0);
   if (strength < config.min_strength || loudest <= 0) return false;
-  const double ild_db =
-      10.0 * std::log10(std::max(levels.left, 1e-12) / std::max(levels.right, 1e-12));
+  const double ild_db = 10.0 * std::log10(std::max(levels.left, 1e-12) / std::max(levels.right, 1e-12));
   Percept p;
   p.type = PerceptType::kNoise;
   p.strength = strength;

@@ -16,7 +16,7 @@ namespace mexi {
 /// A sound source as the simulator knows it.
 struct SoundSource {
   std::array<double, 3> position_m{1.0, 0.0, 0.0};  // head frame
-  double loudness = 0.0;  // level at 1 m, 0..1 nominal
+  double loudness = 0.0;                            // level at 1 m, 0..1 nominal
   bool active = false;
 };
 

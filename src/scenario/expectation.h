@@ -44,7 +44,7 @@ struct EventExpectation {
   Condition condition;
   std::optional<std::string> after_event;  // only look after this event's time
   TimeWindow within;
-  int occurrence = 1;                      // the n-th rising edge
+  int occurrence = 1;  // the n-th rising edge
 };
 
 struct RangeExpectation {

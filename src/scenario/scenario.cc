@@ -40,10 +40,8 @@ void CheckTexture(const std::string& file, const YAML::Node& node, const std::st
   const auto colon = texture.find(':');
   const std::string scheme = texture.substr(0, colon);
   const std::string rest = colon == std::string::npos ? "" : texture.substr(colon + 1);
-  if (colon == std::string::npos || rest.empty() ||
-      (scheme != "photo" && scheme != "lfw" && scheme != "drawn")) {
-    y::Fail(file, node,
-            fmt::format("texture '{}': expected photo:<name>, lfw:<0-99> or drawn:<name>", texture));
+  if (colon == std::string::npos || rest.empty() || (scheme != "photo" && scheme != "lfw" && scheme != "drawn")) {
+    y::Fail(file, node, fmt::format("texture '{}': expected photo:<name>, lfw:<0-99> or drawn:<name>", texture));
   }
   if (scheme == "lfw") {
     const bool digits = std::all_of(rest.begin(), rest.end(), [](char c) { return c >= '0' && c <= '9'; });
@@ -57,15 +55,14 @@ Keyframe ParseKeyframe(const std::string& file, const YAML::Node& node) {
   y::CheckKeys(file, node, "keyframe", {"t", "pos", "yaw"});
   Keyframe k;
   k.t_s = y::NumberIn(file, y::Require(file, node, "t", "keyframe"), "keyframe t", 0.0, kMaxDuration_s);
-  k.pos_m = y::Vector<Eigen::Vector3d>(file, y::Require(file, node, "pos", "keyframe"), "keyframe pos",
-                                       3, -kMaxCoordinate_m, kMaxCoordinate_m);
+  k.pos_m = y::Vector<Eigen::Vector3d>(file, y::Require(file, node, "pos", "keyframe"), "keyframe pos", 3,
+                                       -kMaxCoordinate_m, kMaxCoordinate_m);
   if (auto yaw = y::Field(node, "yaw"); yaw.IsDefined()) k.yaw_rad = y::NumberIn(file, yaw, "yaw", -10, 10);
   return k;
 }
 
 ActorSpec ParseActor(const std::string& file, const YAML::Node& node) {
-  y::CheckKeys(file, node, "actor",
-               {"name", "type", "texture", "color", "color2", "size", "path", "interpolation"});
+  y::CheckKeys(file, node, "actor", {"name", "type", "texture", "color", "color2", "size", "path", "interpolation"});
   ActorSpec a;
   a.line = y::LineOf(node);
   a.name = y::String(file, y::Require(file, node, "name", "actor"), "actor name");
@@ -75,11 +72,16 @@ ActorSpec ParseActor(const std::string& file, const YAML::Node& node) {
   }
   const auto type_node = y::Require(file, node, "type", "actor " + a.name);
   const std::string type = y::String(file, type_node, "actor type");
-  if (type == "face") a.type = ActorType::kFace;
-  else if (type == "tux") a.type = ActorType::kTux;
-  else if (type == "toy") a.type = ActorType::kToy;
-  else if (type == "ball") a.type = ActorType::kBall;
-  else y::Fail(file, type_node, fmt::format("unknown actor type '{}' (expected face, tux, toy or ball)", type));
+  if (type == "face")
+    a.type = ActorType::kFace;
+  else if (type == "tux")
+    a.type = ActorType::kTux;
+  else if (type == "toy")
+    a.type = ActorType::kToy;
+  else if (type == "ball")
+    a.type = ActorType::kBall;
+  else
+    y::Fail(file, type_node, fmt::format("unknown actor type '{}' (expected face, tux, toy or ball)", type));
 
   if (auto t = y::Field(node, "texture"); t.IsDefined()) {
     if (a.type != ActorType::kFace) y::Fail(file, t, "only face actors carry a texture");
@@ -89,13 +91,17 @@ ActorSpec ParseActor(const std::string& file, const YAML::Node& node) {
     y::Fail(file, node, fmt::format("face actor '{}': missing field 'texture'", a.name));
   }
   if (auto c = y::Field(node, "color"); c.IsDefined()) a.color = y::Vector<Eigen::Vector3d>(file, c, "color", 3, 0, 1);
-  if (auto c = y::Field(node, "color2"); c.IsDefined()) a.color2 = y::Vector<Eigen::Vector3d>(file, c, "color2", 3, 0, 1);
+  if (auto c = y::Field(node, "color2"); c.IsDefined())
+    a.color2 = y::Vector<Eigen::Vector3d>(file, c, "color2", 3, 0, 1);
   if (auto s = y::Field(node, "size"); s.IsDefined()) a.size_m = y::NumberIn(file, s, "size", 0.01, 2.0);
   if (auto i = y::Field(node, "interpolation"); i.IsDefined()) {
     const std::string v = y::String(file, i, "interpolation");
-    if (v == "linear") a.interpolation = Interpolation::kLinear;
-    else if (v == "smooth") a.interpolation = Interpolation::kSmooth;
-    else y::Fail(file, i, fmt::format("interpolation '{}': expected linear or smooth", v));
+    if (v == "linear")
+      a.interpolation = Interpolation::kLinear;
+    else if (v == "smooth")
+      a.interpolation = Interpolation::kSmooth;
+    else
+      y::Fail(file, i, fmt::format("interpolation '{}': expected linear or smooth", v));
   }
 
   const auto path = y::Require(file, node, "path", "actor " + a.name);
@@ -105,18 +111,23 @@ ActorSpec ParseActor(const std::string& file, const YAML::Node& node) {
   for (const auto& k : path) {
     Keyframe kf = ParseKeyframe(file, k);
     if (!a.path.empty() && kf.t_s <= a.path.back().t_s) {
-      y::Fail(file, k, fmt::format("actor '{}': keyframes out of order (t = {} after t = {})", a.name,
-                                   kf.t_s, a.path.back().t_s));
+      y::Fail(
+          file, k,
+          fmt::format("actor '{}': keyframes out of order (t = {} after t = {})", a.name, kf.t_s, a.path.back().t_s));
     }
     a.path.push_back(kf);
   }
   // a path that sets a yaw anywhere sets it everywhere: keyframes without one hold the
   // previous one's (the first ones take the first given)
-  const auto given = std::find_if(a.path.begin(), a.path.end(), [](const Keyframe& k) { return k.yaw_rad.has_value(); });
+  const auto given =
+      std::find_if(a.path.begin(), a.path.end(), [](const Keyframe& k) { return k.yaw_rad.has_value(); });
   if (given != a.path.end()) {
     double last = *given->yaw_rad;
     for (auto& k : a.path) {
-      if (k.yaw_rad) last = *k.yaw_rad; else k.yaw_rad = last;
+      if (k.yaw_rad)
+        last = *k.yaw_rad;
+      else
+        k.yaw_rad = last;
     }
   }
   return a;
@@ -126,8 +137,8 @@ SoundSpec ParseSound(const std::string& file, const YAML::Node& node) {
   y::CheckKeys(file, node, "sound", {"t", "pos", "loudness", "duration"});
   SoundSpec s;
   s.t_s = y::NumberIn(file, y::Require(file, node, "t", "sound"), "sound t", 0, kMaxDuration_s);
-  s.pos_m = y::Vector<Eigen::Vector3d>(file, y::Require(file, node, "pos", "sound"), "sound pos", 3,
-                                       -kMaxCoordinate_m, kMaxCoordinate_m);
+  s.pos_m = y::Vector<Eigen::Vector3d>(file, y::Require(file, node, "pos", "sound"), "sound pos", 3, -kMaxCoordinate_m,
+                                       kMaxCoordinate_m);
   if (auto l = y::Field(node, "loudness"); l.IsDefined()) s.loudness = y::NumberIn(file, l, "loudness", 0, 10);
   if (auto d = y::Field(node, "duration"); d.IsDefined()) s.duration_s = y::NumberIn(file, d, "duration", 1e-3, 3600);
   return s;
@@ -175,7 +186,8 @@ EventExpectation ParseEvent(const std::string& file, const YAML::Node& node, con
   *name = text;
   if (auto a = y::Field(node, "after"); a.IsDefined()) e.after_event = y::String(file, a, "after");
   if (auto w = y::Field(node, "within"); w.IsDefined()) std::tie(e.within.from_s, e.within.to_s) = ParseWindow(file, w);
-  if (auto oc = y::Field(node, "occurrence"); oc.IsDefined()) e.occurrence = static_cast<int>(y::Integer(file, oc, "occurrence", 1, 100000));
+  if (auto oc = y::Field(node, "occurrence"); oc.IsDefined())
+    e.occurrence = static_cast<int>(y::Integer(file, oc, "occurrence", 1, 100000));
   return e;
 }
 
@@ -275,8 +287,9 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& file) {
     for (const auto& n : script) {
       ServoKeyframe k = ParseServoKeyframe(file, n);
       if (!s.servo_script.empty() && k.t_s < s.servo_script.back().t_s) {
-        y::Fail(file, n, fmt::format("servo_script: keyframes out of order (t = {} after t = {})", k.t_s,
-                                     s.servo_script.back().t_s));
+        y::Fail(file, n,
+                fmt::format("servo_script: keyframes out of order (t = {} after t = {})", k.t_s,
+                            s.servo_script.back().t_s));
       }
       s.servo_script.push_back(k);
     }
@@ -292,7 +305,8 @@ Scenario ParseScenario(const std::string& yaml_text, const std::string& file) {
       }
       if (const RangeExpectation* range = e.range()) {
         for (const auto& ev : {range->from_event, range->to_event}) {
-          if (ev && !events.count(*ev)) y::Fail(file, n, fmt::format("between: '{}' is not an event declared above", *ev));
+          if (ev && !events.count(*ev))
+            y::Fail(file, n, fmt::format("between: '{}' is not an event declared above", *ev));
         }
       }
       if (const OrderExpectation* order = e.order()) {

@@ -24,19 +24,19 @@ std::string_view Name(ActorType type);
 struct Keyframe {
   double t_s = 0.0;
   Eigen::Vector3d pos_m = Eigen::Vector3d::Zero();  // world frame, metres
-  std::optional<double> yaw_rad;  // heading of the actor's front; unset: it faces the head
+  std::optional<double> yaw_rad;                    // heading of the actor's front; unset: it faces the head
 };
 
 struct ActorSpec {
   std::string name;
   ActorType type = ActorType::kBall;
-  std::string texture;                     // faces: photo:<name> | lfw:<0-99> | drawn:<name>
-  std::optional<Eigen::Vector3d> color;    // rgb 0..1 (balls, the toy's first ball)
-  std::optional<Eigen::Vector3d> color2;   // the toy's second ball
-  double size_m = 0.0;                     // 0 = the type's default (docs/scenario-format.md)
+  std::string texture;                    // faces: photo:<name> | lfw:<0-99> | drawn:<name>
+  std::optional<Eigen::Vector3d> color;   // rgb 0..1 (balls, the toy's first ball)
+  std::optional<Eigen::Vector3d> color2;  // the toy's second ball
+  double size_m = 0.0;                    // 0 = the type's default (docs/scenario-format.md)
   Interpolation interpolation = Interpolation::kLinear;
-  std::vector<Keyframe> path;              // sorted by t, at least one
-  int line = 0;                            // where it was declared (for later errors)
+  std::vector<Keyframe> path;  // sorted by t, at least one
+  int line = 0;                // where it was declared (for later errors)
 };
 
 struct SoundSpec {

@@ -91,7 +91,7 @@ struct EglApi {
   PFNEGLDESTROYCONTEXTPROC destroy_context;
   PFNEGLMAKECURRENTPROC make_current;
   PFNEGLGETERRORPROC get_error;
-  PFNEGLQUERYDEVICESEXTPROC query_devices = nullptr;            // EGL_EXT_device_enumeration
+  PFNEGLQUERYDEVICESEXTPROC query_devices = nullptr;               // EGL_EXT_device_enumeration
   PFNEGLGETPLATFORMDISPLAYEXTPROC get_platform_display = nullptr;  // EGL_EXT_platform_base
 };
 
@@ -127,9 +127,23 @@ class EglContext final : public GlContext {
   EglContext() {
     const EglApi& egl = Egl();
     display_ = OpenDisplay();
-    const EGLint config_attribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8,
-                                     EGL_BLUE_SIZE, 8, EGL_ALPHA_SIZE, 8, EGL_DEPTH_SIZE, 24, EGL_STENCIL_SIZE, 8,
-                                     EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+    const EGLint config_attribs[] = {EGL_SURFACE_TYPE,
+                                     EGL_PBUFFER_BIT,
+                                     EGL_RED_SIZE,
+                                     8,
+                                     EGL_GREEN_SIZE,
+                                     8,
+                                     EGL_BLUE_SIZE,
+                                     8,
+                                     EGL_ALPHA_SIZE,
+                                     8,
+                                     EGL_DEPTH_SIZE,
+                                     24,
+                                     EGL_STENCIL_SIZE,
+                                     8,
+                                     EGL_RENDERABLE_TYPE,
+                                     EGL_OPENGL_BIT,
+                                     EGL_NONE};
     EGLConfig config = nullptr;
     EGLint count = 0;
     if (!egl.choose_config(display_, config_attribs, &config, 1, &count) || count < 1) {
@@ -227,8 +241,8 @@ void* FindGlFunction(const char* name) {
 void ClaimGlPlatform(const std::string& platform) {
   std::lock_guard lock(g_platform_mutex);
   if (!g_platform.empty() && g_platform != platform) {
-    throw std::runtime_error("GL platform '" + platform + "' requested, but this process already uses '" +
-                             g_platform + "': MuJoCo 2.2.2 can resolve GL functions of only one platform per process");
+    throw std::runtime_error("GL platform '" + platform + "' requested, but this process already uses '" + g_platform +
+                             "': MuJoCo 2.2.2 can resolve GL functions of only one platform per process");
   }
   g_platform = platform;
 }
@@ -259,7 +273,9 @@ bool GlFunctions::complete() const {
 const GlFunctions& Gl() {
   static const GlFunctions gl = [] {
     GlFunctions f;
-    const auto find = [](auto* fn, const char* name) { *fn = reinterpret_cast<std::remove_pointer_t<decltype(fn)>>(FindGlFunction(name)); };
+    const auto find = [](auto* fn, const char* name) {
+      *fn = reinterpret_cast<std::remove_pointer_t<decltype(fn)>>(FindGlFunction(name));
+    };
     find(&f.get_string, "glGetString");
     find(&f.get_integerv, "glGetIntegerv");
     find(&f.bind_texture, "glBindTexture");

@@ -71,10 +71,21 @@ void ComputeGroundTruth(const MujocoWorld& world, const std::vector<BuiltActor>&
       for (int corner = 0; corner < 4; ++corner) {
         const Eigen::Vector3d local(0.0, (corner & 1 ? 0.5 : -0.5) * a.width_m, (corner & 2 ? 0.5 : -0.5) * a.height_m);
         double cu = 0, cv = 0;
-        if (!Project(eyes[e], camera, pos + rot * local, &cu, &cv)) { all_in_front = false; break; }
-        x0 = std::min(x0, cu); x1 = std::max(x1, cu); y0 = std::min(y0, cv); y1 = std::max(y1, cv);
+        if (!Project(eyes[e], camera, pos + rot * local, &cu, &cv)) {
+          all_in_front = false;
+          break;
+        }
+        x0 = std::min(x0, cu);
+        x1 = std::max(x1, cu);
+        y0 = std::min(y0, cv);
+        y1 = std::max(y1, cv);
       }
-      if (all_in_front) { et.box_x0_px = x0; et.box_y0_px = y0; et.box_x1_px = x1; et.box_y1_px = y1; }
+      if (all_in_front) {
+        et.box_x0_px = x0;
+        et.box_y0_px = y0;
+        et.box_x1_px = x1;
+        et.box_y1_px = y1;
+      }
       const bool in_image = u >= 0 && u < camera.width_px && v >= 0 && v < camera.height_px;
       if (!in_image) continue;
       // occlusion: the first geom on the ray from the eye to the actor must be the actor's own

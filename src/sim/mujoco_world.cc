@@ -27,7 +27,8 @@ void OnMujocoError(const char* msg) {
 
 int RequireId(const mjModel* m, mjtObj type, const std::string& name, const char* what) {
   const int id = mj_name2id(m, type, name.c_str());
-  if (id < 0) throw InputError("model", 0, fmt::format("the model has no {} named '{}' (see docs/model.md)", what, name));
+  if (id < 0)
+    throw InputError("model", 0, fmt::format("the model has no {} named '{}' (see docs/model.md)", what, name));
   return id;
 }
 }  // namespace
@@ -54,7 +55,8 @@ MujocoWorld::MujocoWorld(MjModelPtr model) : model_(std::move(model)) {
     const std::string name(kServoNames[s]);
     actuator_id_[s] = RequireId(m, mjOBJ_ACTUATOR, name, "actuator");
     const int joint = RequireId(m, mjOBJ_JOINT, name, "joint");
-    if (m->jnt_type[joint] != mjJNT_HINGE) throw InputError("model", 0, fmt::format("joint '{}' must be a hinge", name));
+    if (m->jnt_type[joint] != mjJNT_HINGE)
+      throw InputError("model", 0, fmt::format("joint '{}' must be a hinge", name));
     joint_qpos_[s] = m->jnt_qposadr[joint];
     joint_dof_[s] = m->jnt_dofadr[joint];
   }
@@ -63,7 +65,8 @@ MujocoWorld::MujocoWorld(MjModelPtr model) : model_(std::move(model)) {
     const std::string name = fmt::format("brow_{}_{}", left ? "left" : "right", i % kBrowBlocks);
     led_geom_id_[i] = RequireId(m, mjOBJ_GEOM, name, "LED geom");
   }
-  eye_camera_id_ = {RequireId(m, mjOBJ_CAMERA, "eye_left", "camera"), RequireId(m, mjOBJ_CAMERA, "eye_right", "camera")};
+  eye_camera_id_ = {RequireId(m, mjOBJ_CAMERA, "eye_left", "camera"),
+                    RequireId(m, mjOBJ_CAMERA, "eye_right", "camera")};
   mic_site_id_ = {RequireId(m, mjOBJ_SITE, "mic_left", "site"), RequireId(m, mjOBJ_SITE, "mic_right", "site")};
   RequireId(m, mjOBJ_SITE, "speaker", "site");
   data_ = MjDataPtr(mj_makeData(model_.get()));
@@ -103,11 +106,18 @@ int MujocoWorld::MocapIndex(const std::string& body_name) const {
 void MujocoWorld::SetMocapPose(int mocap_index, const Eigen::Vector3d& pos_m, double yaw_rad) {
   double* p = data_->mocap_pos + 3 * mocap_index;
   double* q = data_->mocap_quat + 4 * mocap_index;
-  p[0] = pos_m.x(); p[1] = pos_m.y(); p[2] = pos_m.z();
-  q[0] = std::cos(0.5 * yaw_rad); q[1] = 0.0; q[2] = 0.0; q[3] = std::sin(0.5 * yaw_rad);
+  p[0] = pos_m.x();
+  p[1] = pos_m.y();
+  p[2] = pos_m.z();
+  q[0] = std::cos(0.5 * yaw_rad);
+  q[1] = 0.0;
+  q[2] = 0.0;
+  q[3] = std::sin(0.5 * yaw_rad);
 }
 
-int MujocoWorld::camera_id(const std::string& name) const { return mj_name2id(model_.get(), mjOBJ_CAMERA, name.c_str()); }
+int MujocoWorld::camera_id(const std::string& name) const {
+  return mj_name2id(model_.get(), mjOBJ_CAMERA, name.c_str());
+}
 
 Eigen::Vector3d MujocoWorld::HeadCentre() const {
   const double* l = data_->cam_xpos + 3 * eye_camera_id_[0];

@@ -16,8 +16,12 @@
 
 namespace mexi {
 
-struct MjModelDeleter { void operator()(mjModel* m) const { mj_deleteModel(m); } };
-struct MjDataDeleter { void operator()(mjData* d) const { mj_deleteData(d); } };
+struct MjModelDeleter {
+  void operator()(mjModel* m) const { mj_deleteModel(m); }
+};
+struct MjDataDeleter {
+  void operator()(mjData* d) const { mj_deleteData(d); }
+};
 using MjModelPtr = std::unique_ptr<mjModel, MjModelDeleter>;
 using MjDataPtr = std::unique_ptr<mjData, MjDataDeleter>;
 

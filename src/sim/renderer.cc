@@ -22,7 +22,7 @@ float BoundingRadius(const mjModel* m, const mjvGeom& g) {
     case mjGEOM_BOX: return std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
     case mjGEOM_MESH:
       return g.objtype == mjOBJ_GEOM && g.objid >= 0 && g.objid < m->ngeom ? static_cast<float>(m->geom_rbound[g.objid])
-                                                                            : -1.0f;
+                                                                           : -1.0f;
     default: return -1.0f;
   }
 }
@@ -133,8 +133,8 @@ void CullGeomsOutsideView(const mjModel* model, mjvScene* scene, const mjrRect& 
   const float* u = c.up;
   const float r[3] = {f[1] * u[2] - f[2] * u[1], f[2] * u[0] - f[0] * u[2], f[0] * u[1] - f[1] * u[0]};
   const float near = c.frustum_near, far = c.frustum_far;
-  const float half_width =
-      0.5f * (c.frustum_top - c.frustum_bottom) * static_cast<float>(viewport.width) / static_cast<float>(viewport.height);
+  const float half_width = 0.5f * (c.frustum_top - c.frustum_bottom) * static_cast<float>(viewport.width) /
+                           static_cast<float>(viewport.height);
   const float left = c.frustum_center - half_width, right = c.frustum_center + half_width;
   const float bottom = c.frustum_bottom, top = c.frustum_top;
   // distance of a point (along an image axis `a`, depth z) outside the side plane through the
@@ -154,7 +154,8 @@ void CullGeomsOutsideView(const mjModel* model, mjvScene* scene, const mjrRect& 
       const float y = d[0] * u[0] + d[1] * u[1] + d[2] * u[2];
       const float z = d[0] * f[0] + d[1] * f[1] + d[2] * f[2];
       visible = z > near - margin && z < far + margin && outside(x, z, right, 1) < margin &&
-                outside(x, z, left, -1) < margin && outside(y, z, top, 1) < margin && outside(y, z, bottom, -1) < margin;
+                outside(x, z, left, -1) < margin && outside(y, z, top, 1) < margin &&
+                outside(y, z, bottom, -1) < margin;
     }
     if (visible) scene->geoms[kept++] = g;
   }

@@ -17,11 +17,11 @@ namespace mexi {
 struct RenderSettings {
   int eye_width_px = 320;
   int eye_height_px = 240;
-  int view_width_px = 640;   // outside camera, for videos
+  int view_width_px = 640;  // outside camera, for videos
   int view_height_px = 480;
-  bool shadows = false;      // several times slower in software rendering
+  bool shadows = false;  // several times slower in software rendering
   bool reflections = false;
-  int multisamples = 0;      // MSAA: the eyes do not need it
+  int multisamples = 0;  // MSAA: the eyes do not need it
   // geoms whose bounding sphere lies outside a camera's view are not sent to GL (the same
   // image pixel for pixel); off with shadows or reflections, which can reach into the view
   bool frustum_culling = true;

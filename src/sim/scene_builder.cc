@@ -43,7 +43,8 @@ cv::Mat LoadFacePicture(const Scenario& s, const ActorSpec& a, const std::string
   if (img.empty()) {
     throw InputError(s.file, a.line,
                      fmt::format("texture '{}' of actor '{}' not found at {} (run tools/setup.sh to extract the "
-                                 "photographs from Debian's python3-skimage)", a.texture, a.name, path));
+                                 "photographs from Debian's python3-skimage)",
+                                 a.texture, a.name, path));
   }
   return img;
 }
@@ -61,8 +62,8 @@ void AppendFace(std::string* xml_asset, std::string* xml_body, const BuiltActor&
       "      <geom type=\"cylinder\" size=\"0.035 0.05\" pos=\"-0.04 0 {6:.4f}\" rgba=\"0.2 0.25 0.45 1\"/>\n"
       "      <geom type=\"box\" size=\"0.1 0.19 0.3\" pos=\"-0.05 0 {7:.4f}\" rgba=\"0.18 0.28 0.55 1\"/>\n"
       "    </body>\n",
-      b.body, 0.5 * b.width_m, 0.5 * b.height_m, b.name, 0.48 * b.width_m, 0.5 * b.height_m,
-      -0.5 * b.height_m - 0.04, -0.5 * b.height_m - 0.38);
+      b.body, 0.5 * b.width_m, 0.5 * b.height_m, b.name, 0.48 * b.width_m, 0.5 * b.height_m, -0.5 * b.height_m - 0.04,
+      -0.5 * b.height_m - 0.38);
 }
 
 void AppendTux(std::string* xml, const BuiltActor& b) {
@@ -76,9 +77,12 @@ void AppendTux(std::string* xml, const BuiltActor& b) {
       "      <geom type=\"sphere\" size=\"0.016\" pos=\"0.05 -0.022 0.19\" rgba=\"0.96 0.96 0.94 1\"/>\n"
       "      <geom type=\"ellipsoid\" size=\"0.035 0.03 0.014\" pos=\"0.07 0 0.155\" rgba=\"0.98 0.75 0.05 1\"/>\n"
       "      <geom type=\"ellipsoid\" size=\"0.045 0.03 0.012\" pos=\"0.04 0.045 -0.145\" rgba=\"0.98 0.75 0.05 1\"/>\n"
-      "      <geom type=\"ellipsoid\" size=\"0.045 0.03 0.012\" pos=\"0.04 -0.045 -0.145\" rgba=\"0.98 0.75 0.05 1\"/>\n"
-      "      <geom type=\"ellipsoid\" size=\"0.02 0.015 0.08\" pos=\"0 0.09 0\" euler=\"-0.3 0 0\" rgba=\"0.06 0.06 0.07 1\"/>\n"
-      "      <geom type=\"ellipsoid\" size=\"0.02 0.015 0.08\" pos=\"0 -0.09 0\" euler=\"0.3 0 0\" rgba=\"0.06 0.06 0.07 1\"/>\n"
+      "      <geom type=\"ellipsoid\" size=\"0.045 0.03 0.012\" pos=\"0.04 -0.045 -0.145\" rgba=\"0.98 0.75 0.05 "
+      "1\"/>\n"
+      "      <geom type=\"ellipsoid\" size=\"0.02 0.015 0.08\" pos=\"0 0.09 0\" euler=\"-0.3 0 0\" rgba=\"0.06 0.06 "
+      "0.07 1\"/>\n"
+      "      <geom type=\"ellipsoid\" size=\"0.02 0.015 0.08\" pos=\"0 -0.09 0\" euler=\"0.3 0 0\" rgba=\"0.06 0.06 "
+      "0.07 1\"/>\n"
       "    </body>\n",
       b.body);
 }

@@ -17,21 +17,21 @@ inline constexpr double kFaceWidth_m = 0.15;
 struct BuiltActor {
   std::string name;
   ActorType type = ActorType::kBall;
-  std::string body;          // mocap body name in the model
-  double width_m = 0.0;      // across, as seen from the front
+  std::string body;      // mocap body name in the model
+  double width_m = 0.0;  // across, as seen from the front
   double height_m = 0.0;
-  double radius_m = 0.0;     // bounding sphere, for visibility tests
+  double radius_m = 0.0;  // bounding sphere, for visibility tests
 };
 
 struct BuiltScene {
-  std::string xml_path;      // the scene file (loadable in mujoco-simulate too)
+  std::string xml_path;            // the scene file (loadable in mujoco-simulate too)
   std::vector<BuiltActor> actors;  // in scenario order
 };
 
 struct SceneBuildOptions {
-  std::string head_model_path;   // models/mexi.xml
-  std::string data_dir;          // where setup put the photographs (data/faces, data/lfw)
-  std::string out_dir;           // scene.xml and assets/ go here
+  std::string head_model_path;  // models/mexi.xml
+  std::string data_dir;         // where setup put the photographs (data/faces, data/lfw)
+  std::string out_dir;          // scene.xml and assets/ go here
 };
 
 /// @throws InputError (scenario file and the actor's line) when a texture does not exist.

@@ -64,7 +64,8 @@ std::vector<double> MouthEnvelope::Openings(std::span<const int16_t> pcm, int sa
   MouthEnvelope follower(params_);
   std::vector<double> out;
   out.reserve(pcm.size() / n + 1);
-  for (std::size_t i = 0; i < pcm.size(); i += n) out.push_back(follower.Update(pcm.subspan(i, std::min(n, pcm.size() - i))));
+  for (std::size_t i = 0; i < pcm.size(); i += n)
+    out.push_back(follower.Update(pcm.subspan(i, std::min(n, pcm.size() - i))));
   return out;
 }
 
@@ -76,7 +77,8 @@ MouthAngles MouthPose(double opening, const MouthShape& shape) {
 
 MouthAngles ApplyMouthOffsets(const MouthAngles& base_rad, const MouthAngles& offsets_rad) {
   MouthAngles out;
-  for (std::size_t i = 0; i < 4; ++i) out[i] = std::clamp(base_rad[i] + offsets_rad[i], -kMouthLimitRad, kMouthLimitRad);
+  for (std::size_t i = 0; i < 4; ++i)
+    out[i] = std::clamp(base_rad[i] + offsets_rad[i], -kMouthLimitRad, kMouthLimitRad);
   // per side (0: left, 1: right): the lower corner may not press into the upper one
   for (std::size_t side = 0; side < 2; ++side) {
     out[2 + side] = std::min(out[2 + side], out[side] + kMouthMaxLowerOverUpper);

@@ -54,11 +54,11 @@ using MouthAngles = std::array<double, 4>;
 
 /// How far a fully open mouth moves the corners, per emotion (config/speech.yaml `mouth_shape`).
 struct MouthShape {
-  double upper_rad = 0.12;   // lift of the upper corners at opening 1 (>= 0)
-  double lower_rad = 0.30;   // drop of the lower corners at opening 1 (>= 0)
+  double upper_rad = 0.12;  // lift of the upper corners at opening 1 (>= 0)
+  double lower_rad = 0.30;  // drop of the lower corners at opening 1 (>= 0)
 };
 
-inline constexpr double kMouthLimitRad = 0.6;         // every mouth servo's range is +-0.6 rad
+inline constexpr double kMouthLimitRad = 0.6;            // every mouth servo's range is +-0.6 rad
 inline constexpr double kMouthMaxLowerOverUpper = 0.15;  // lower - upper <= 0.15 rad (firmware)
 
 /// Offsets that open the mouth by `opening` (clamped to [0, 1]): upper corners up by

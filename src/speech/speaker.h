@@ -50,8 +50,8 @@ class Speaker {
   SpeechSynth* synth_;
   SpeechTrack track_;
   MouthEnvelope envelope_;
-  std::map<std::string, double> last_said_s_;     // per trigger
-  std::map<std::string, std::size_t> next_text_;  // per trigger
+  std::map<std::string, double> last_said_s_;                       // per trigger
+  std::map<std::string, std::size_t> next_text_;                    // per trigger
   std::map<std::pair<std::string, std::string>, Utterance> cache_;  // (emotion, text)
   std::vector<Said> said_;
   std::string speaking_emotion_ = "neutral";

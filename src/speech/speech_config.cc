@@ -29,7 +29,8 @@ SpeechConfig::EmotionVoice ReadEmotionVoice(const std::string& file, const YAML:
   e.voice.pitch = static_cast<int>(Integer(file, Require(file, n, "pitch", where), where + ".pitch", 0, 100));
   if (Field(n, "range")) e.voice.range = static_cast<int>(Integer(file, Field(n, "range"), where + ".range", 0, 100));
   e.voice.rate_wpm = static_cast<int>(Integer(file, Require(file, n, "rate_wpm", where), where + ".rate_wpm", 80, 450));
-  if (Field(n, "volume")) e.voice.volume = static_cast<int>(Integer(file, Field(n, "volume"), where + ".volume", 0, 200));
+  if (Field(n, "volume"))
+    e.voice.volume = static_cast<int>(Integer(file, Field(n, "volume"), where + ".volume", 0, 200));
   if (Field(n, "mouth_upper_rad")) {
     e.mouth.upper_rad = NumberIn(file, Field(n, "mouth_upper_rad"), where + ".mouth_upper_rad", 0.0, 0.6);
   }

@@ -105,7 +105,8 @@ SpeechSynth::SpeechSynth(const std::string& data_path) {
   }
   // synchronous: espeak_Synth returns when all samples went through the callback
   const espeak_ng_STATUS out = espeak_ng_InitializeOutput(ENOUTPUT_MODE_SYNCHRONOUS, 0, nullptr);
-  if (out != ENS_OK) throw std::runtime_error("espeak-ng: cannot set up synchronous output (" + StatusMessage(out) + ")");
+  if (out != ENS_OK)
+    throw std::runtime_error("espeak-ng: cannot set up synchronous output (" + StatusMessage(out) + ")");
   espeak_SetSynthCallback(&CollectSamples);
   if (espeak_SetVoiceByName("en") != EE_OK) {
     throw std::runtime_error("espeak-ng: the default voice 'en' is missing from the espeak-ng data");
@@ -155,7 +156,8 @@ Utterance SpeechSynth::Synthesize(const std::string& text, const VoiceSettings& 
     std::memcpy(&status, bytes.data(), sizeof status);
     std::memcpy(&count, bytes.data() + sizeof status, sizeof count);
   }
-  if (status == kChildNoVoice) throw std::runtime_error("espeak-ng: no voice '" + voice.language + "' in the espeak-ng data");
+  if (status == kChildNoVoice)
+    throw std::runtime_error("espeak-ng: no voice '" + voice.language + "' in the espeak-ng data");
   if (status != kChildOk || !WIFEXITED(wstatus) || WEXITSTATUS(wstatus) != 0 ||
       bytes.size() != kHeader + count * sizeof(int16_t)) {
     throw std::runtime_error("espeak-ng: synthesis failed for \"" + text + "\"");

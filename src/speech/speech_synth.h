@@ -11,19 +11,17 @@ namespace mexi {
 /// One espeak-ng voice setting (an emotion's voice, see config/speech.yaml).
 struct VoiceSettings {
   std::string language = "en";  // espeak-ng voice name ("en", "en-us", "de", ...)
-  int pitch = 50;                // base pitch 0..100, 50 = normal
-  int range = 50;                // pitch range 0..100, 0 = monotone
-  int rate_wpm = 175;            // words per minute, 80..450
-  int volume = 100;              // amplitude 0..200, 100 = normal
+  int pitch = 50;               // base pitch 0..100, 50 = normal
+  int range = 50;               // pitch range 0..100, 0 = monotone
+  int rate_wpm = 175;           // words per minute, 80..450
+  int volume = 100;             // amplitude 0..200, 100 = normal
 };
 
 /// Synthesised audio: mono, signed 16 bit.
 struct Utterance {
   std::vector<int16_t> pcm;
   int sample_rate_hz = 0;
-  double duration_s() const {
-    return sample_rate_hz > 0 ? static_cast<double>(pcm.size()) / sample_rate_hz : 0.0;
-  }
+  double duration_s() const { return sample_rate_hz > 0 ? static_cast<double>(pcm.size()) / sample_rate_hz : 0.0; }
 };
 
 /// Wraps espeak-ng's process-wide synthesiser, initialised by the first SpeechSynth and kept

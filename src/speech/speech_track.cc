@@ -76,7 +76,8 @@ void SpeechTrack::CopyInto(std::size_t first, std::span<int16_t> out) const {
   for (; it != pieces_.end() && it->start < last; ++it) {
     const std::size_t a = std::max(first, it->start), b = std::min(last, it->end());
     std::copy(it->pcm.begin() + static_cast<std::ptrdiff_t>(a - it->start),
-              it->pcm.begin() + static_cast<std::ptrdiff_t>(b - it->start), out.begin() + static_cast<std::ptrdiff_t>(a - first));
+              it->pcm.begin() + static_cast<std::ptrdiff_t>(b - it->start),
+              out.begin() + static_cast<std::ptrdiff_t>(a - first));
   }
 }
 
@@ -181,9 +182,9 @@ ToolStatus MuxAudio(const std::string& video_mp4, const std::string& wav, const 
     s.message = "mux: ffmpeg not found in PATH; the video stays silent (apt-get install ffmpeg)";
     return s;
   }
-  ToolStatus s = RunTool({"ffmpeg", "-nostdin", "-y", "-i", video_mp4, "-i", wav, "-c:v", "copy", "-c:a", "aac",
-                          "-shortest", out_mp4},
-                         log_path);
+  ToolStatus s = RunTool(
+      {"ffmpeg", "-nostdin", "-y", "-i", video_mp4, "-i", wav, "-c:v", "copy", "-c:a", "aac", "-shortest", out_mp4},
+      log_path);
   if (!s.ok && !log_path.empty()) s.message += " (see " + log_path + ")";
   return s;
 }

@@ -83,10 +83,10 @@ class SpeechTrack {
 
   int sample_rate_hz_;
   std::size_t sample_count_ = 0;
-  std::vector<Piece> pieces_;                         // sorted by start
+  std::vector<Piece> pieces_;                       // sorted by start
   std::vector<std::pair<double, double>> spans_s_;  // [start, end) of each utterance
   double busy_until_s_ = 0.0;
-  mutable std::vector<int16_t> scratch_;            // Window's buffer across pieces and silence
+  mutable std::vector<int16_t> scratch_;  // Window's buffer across pieces and silence
 };
 
 /// Reads a WAV (any libsndfile format) as mono int16; several channels are averaged.

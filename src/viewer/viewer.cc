@@ -127,26 +127,17 @@ void Viewer::HandleKey(int key) {
       if (controls_.paused) controls_.step_requested = true;
       break;
     case GLFW_KEY_MINUS:
-    case GLFW_KEY_KP_SUBTRACT:
-      controls_.speed = std::max(0.125, controls_.speed / 2.0);
-      break;
+    case GLFW_KEY_KP_SUBTRACT: controls_.speed = std::max(0.125, controls_.speed / 2.0); break;
     case GLFW_KEY_EQUAL:  // '+' is shift + '=' on most layouts
-    case GLFW_KEY_KP_ADD:
-      controls_.speed = std::min(4.0, controls_.speed * 2.0);
-      break;
+    case GLFW_KEY_KP_ADD: controls_.speed = std::min(4.0, controls_.speed * 2.0); break;
     case GLFW_KEY_C:
       // free camera, then every model camera in turn
       SelectCamera(camera_id_ + 1 < model_->ncam ? camera_id_ + 1 : -1);
       break;
-    case GLFW_KEY_O:
-      controls_.overlays = !controls_.overlays;
-      break;
+    case GLFW_KEY_O: controls_.overlays = !controls_.overlays; break;
     case GLFW_KEY_Q:
-    case GLFW_KEY_ESCAPE:
-      controls_.quit = true;
-      break;
-    default:
-      break;
+    case GLFW_KEY_ESCAPE: controls_.quit = true; break;
+    default: break;
   }
 }
 

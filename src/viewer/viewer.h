@@ -25,9 +25,9 @@ struct ViewerOptions {
   int height_px = 800;
   std::string title = "MEXI twin";
   std::string camera = "three_quarter";  // model camera to start with; "" or unknown: free camera
-  bool vsync = false;            // on: Show waits for the display's refresh in glfwSwapBuffers
+  bool vsync = false;                    // on: Show waits for the display's refresh in glfwSwapBuffers
   bool visible = true;
-  double speed = 1.0;            // starting speed (the keys' range: 0.125x .. 4x)
+  double speed = 1.0;                // starting speed (the keys' range: 0.125x .. 4x)
   double eye_width_fraction = 0.25;  // the eye images are scaled down to at most this window width
 };
 

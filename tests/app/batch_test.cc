@@ -189,7 +189,8 @@ TEST(BatchTest, JobsOneJobsTwoAndPlainRunGiveTheSameTraces) {
 
 TEST(BatchTest, ExitCodes) {
   const fs::path dir = TempDir("exit_codes");
-  const std::string failing = Write(dir / "failing.yaml", "duration: 0.4\nexpect:\n  - {event: 't >= 5', name: never}\n");
+  const std::string failing =
+      Write(dir / "failing.yaml", "duration: 0.4\nexpect:\n  - {event: 't >= 5', name: never}\n");
   const Result failed = Mexi("batch " + failing + " --out " + (dir / "out").string());
   EXPECT_EQ(failed.exit_code, 1) << failed.output;
   EXPECT_NE(failed.output.find("FAIL"), std::string::npos) << failed.output;

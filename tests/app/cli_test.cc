@@ -52,8 +52,9 @@ TEST(CliTest, BadScenarioExitsTwoWithFileAndLine) {
 }
 
 TEST(CliTest, MissingTextureExitsTwo) {
-  const auto path = Write("cli_tex.yaml", "duration: 1\nactors:\n  - {name: v, type: face, texture: 'photo:nobody', "
-                                          "path: [{t: 0, pos: [1, 0, 0.5]}]}\n");
+  const auto path = Write("cli_tex.yaml",
+                          "duration: 1\nactors:\n  - {name: v, type: face, texture: 'photo:nobody', "
+                          "path: [{t: 0, pos: [1, 0, 0.5]}]}\n");
   const Result r = Mexi("run " + path + " --out " + (fs::temp_directory_path() / "cli_tex").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find(path + ":3: texture 'photo:nobody'"), std::string::npos) << r.output;
@@ -92,9 +93,9 @@ TEST_P(CliBadConfigNumber, ExitsTwoNamingFileLineAndField) {
   // every name its own: ctest runs the cases side by side
   const auto scenario = Write(std::string("cli_num_scenario_") + c.name + ".yaml", "duration: 0.2\n");
   const std::string broken = Write(std::string("cli_num_") + c.name + ".yaml", c.text);
-  const std::string config = *c.key == '\0' ? broken
-                                             : Write(std::string("cli_num_run_") + c.name + ".yaml",
-                                                     std::string(c.key) + ": " + broken + "\n");
+  const std::string config =
+      *c.key == '\0' ? broken
+                     : Write(std::string("cli_num_run_") + c.name + ".yaml", std::string(c.key) + ": " + broken + "\n");
   const Result r = Mexi("run " + scenario + " --no-speech --config " + config + " --out " +
                         (fs::temp_directory_path() / (std::string("cli_num_out_") + c.name)).string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
@@ -161,7 +162,8 @@ actors:
       - {t: 0, pos: [2.0, 0.1, 0.47]}
       - {t: 6, pos: [0.7, 0.0, 0.47]}
 )");
-  const Result r = Mexi("eval-perception " + path + " --json --out " + (fs::temp_directory_path() / "cli_eval").string());
+  const Result r =
+      Mexi("eval-perception " + path + " --json --out " + (fs::temp_directory_path() / "cli_eval").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto j = nlohmann::json::parse(r.output.substr(r.output.find('{')));
   EXPECT_EQ(j["frames"], 150);

@@ -62,7 +62,7 @@ TEST(ExpectationsTest, RangeBetweenEventsWithItsShape) {
       "  - {range: pulse, within: [1, 7], max_step: 1, trend: rising, slack: 1}\n"
       "  - {range: a, between: [p1, never]}\n"
       "  - {range: a, between: [p2, p2], min: 6, max: 6}\n");
-  EXPECT_TRUE(r[3].passed) << r[3].detail;   // a: 2..6, +4 net
+  EXPECT_TRUE(r[3].passed) << r[3].detail;  // a: 2..6, +4 net
   EXPECT_FALSE(r[4].passed) << "net change 4 is not > 4";
   EXPECT_FALSE(r[5].passed);
   EXPECT_TRUE(r[6].passed);

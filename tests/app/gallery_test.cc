@@ -39,7 +39,8 @@ class GalleryTest : public ::testing::Test {
   static cv::Mat Region(const nlohmann::json& e, const char* key, cv::Size size) {
     const cv::Mat img = cv::imread((*out_ / e["image"].get<std::string>()).string());
     const auto b = e[key];
-    const cv::Rect box(b[0].get<int>(), b[1].get<int>(), b[2].get<int>() - b[0].get<int>(), b[3].get<int>() - b[1].get<int>());
+    const cv::Rect box(b[0].get<int>(), b[1].get<int>(), b[2].get<int>() - b[0].get<int>(),
+                       b[3].get<int>() - b[1].get<int>());
     cv::Mat scaled;
     cv::resize(img(box), scaled, size, 0, 0, cv::INTER_AREA);
     return scaled;
@@ -80,9 +81,12 @@ TEST_F(GalleryTest, EveryPairDiffersInTheMouthAndInTheBrows) {
   std::map<std::string, double> smallest;
   for (std::size_t a = 0; a < expressions.size(); ++a) {
     for (std::size_t b = a + 1; b < expressions.size(); ++b) {
-      const std::string pair = expressions[a]["emotion"].get<std::string>() + "/" + expressions[b]["emotion"].get<std::string>();
-      const double mouth = MeanAbsDiff(Region(expressions[a], "mouth_px", {96, 64}), Region(expressions[b], "mouth_px", {96, 64}));
-      const double brows = MeanAbsDiff(Region(expressions[a], "brows_px", {128, 32}), Region(expressions[b], "brows_px", {128, 32}));
+      const std::string pair =
+          expressions[a]["emotion"].get<std::string>() + "/" + expressions[b]["emotion"].get<std::string>();
+      const double mouth =
+          MeanAbsDiff(Region(expressions[a], "mouth_px", {96, 64}), Region(expressions[b], "mouth_px", {96, 64}));
+      const double brows =
+          MeanAbsDiff(Region(expressions[a], "brows_px", {128, 32}), Region(expressions[b], "brows_px", {128, 32}));
       std::printf("%-18s mouth %5.1f  brows %5.1f\n", pair.c_str(), mouth, brows);
       EXPECT_GT(mouth, 8.0) << pair << ": the mouths look alike";
       EXPECT_GT(brows, 8.0) << pair << ": the brows look alike";

@@ -61,7 +61,9 @@ class FakeCommands final : public CommandSource {
     commands->target_rad[kNeck] = hold_rad ? *hold_rad : 0.1 * static_cast<double>(calls.size());
     return 0.0;
   }
-  void Describe(TickRecord* record) const override { record->model_signals.assign(1, static_cast<double>(calls.size())); }
+  void Describe(TickRecord* record) const override {
+    record->model_signals.assign(1, static_cast<double>(calls.size()));
+  }
   std::vector<Call> calls;
   std::optional<double> hold_rad;  // set: the neck's target from then on
 };

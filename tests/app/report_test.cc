@@ -56,9 +56,9 @@ int Count(const std::string& text, const std::string& pattern) {
 }
 
 TEST(JUnitXmlTest, OneSuitePerRunOneCasePerExpectationAndCheck) {
-  const std::string xml = JUnitXml({Report("ok", true, Summary("completed", true)),
-                                    Report("FAIL", false, Summary("completed", false)),
-                                    Report("bad input", false, std::nullopt)});
+  const std::string xml =
+      JUnitXml({Report("ok", true, Summary("completed", true)), Report("FAIL", false, Summary("completed", false)),
+                Report("bad input", false, std::nullopt)});
   EXPECT_EQ(Count(xml, "<testsuite "), 3);
   // the run itself, two expectations and one check in each run with a summary; the run alone otherwise
   EXPECT_EQ(Count(xml, "<testcase "), 4 + 4 + 1);
@@ -80,16 +80,14 @@ TEST(JUnitXmlTest, ARunThatEndedEarlyIsAnError) {
   EXPECT_EQ(Count(xml, "<failure "), 0);
 }
 
-TEST(JUnitXmlTest, ControlCharactersOfALogAreDropped) {
-  EXPECT_EQ(EscapeMarkup("a\x1b[31mb\tc\n"), "a[31mb\tc\n");
-}
+TEST(JUnitXmlTest, ControlCharactersOfALogAreDropped) { EXPECT_EQ(EscapeMarkup("a\x1b[31mb\tc\n"), "a[31mb\tc\n"); }
 
 TEST(JUnitXmlTest, ValidAgainstTheCommonSchema) {
   if (std::system("command -v xmllint >/dev/null 2>&1") != 0) GTEST_SKIP() << "xmllint not installed (libxml2-utils)";
   const fs::path file = fs::temp_directory_path() / ("mexi_junit_" + std::to_string(getpid()) + ".xml");
-  WriteWholeFile(file, JUnitXml({Report("ok", true, Summary("completed", true)),
-                                 Report("FAIL", false, Summary("completed", false)),
-                                 Report("bad input", false, std::nullopt)}));
+  WriteWholeFile(
+      file, JUnitXml({Report("ok", true, Summary("completed", true)),
+                      Report("FAIL", false, Summary("completed", false)), Report("bad input", false, std::nullopt)}));
   const std::string xsd = std::string(MEXI_SOURCE_DIR) + "/tests/app/data/junit.xsd";
   EXPECT_EQ(std::system(("xmllint --noout --schema " + xsd + " " + file.string() + " 2>/dev/null").c_str()), 0);
   // and a broken document is refused: the check can fail

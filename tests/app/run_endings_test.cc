@@ -106,7 +106,9 @@ TEST_P(InterruptTest, SignalMidRunKeepsTraceVideoAndSummary) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Signals, InterruptTest, ::testing::Values(SIGINT, SIGTERM),
-                         [](const ::testing::TestParamInfo<int>& p) { return std::string(p.param == SIGINT ? "SIGINT" : "SIGTERM"); });
+                         [](const ::testing::TestParamInfo<int>& p) {
+                           return std::string(p.param == SIGINT ? "SIGINT" : "SIGTERM");
+                         });
 
 TEST(RunEndingsTest, CompletedRunChecksEveryPwmFrameAndThePhysics) {
   const fs::path out = FreshDir("completed");
@@ -131,14 +133,15 @@ TEST(RunEndingsTest, MujocoWarningFailsTheRun) {
   std::ifstream in(kSource + "/models/mexi.xml");
   std::string xml((std::istreambuf_iterator<char>(in)), {});
   xml = std::regex_replace(xml, std::regex("integrator=\"implicit\""), "integrator=\"Euler\"");
-  xml = std::regex_replace(xml, std::regex("gainprm=\"5\" biastype=\"affine\" biasprm=\"0 -5 -0.03\"\\s*forcerange=\"[^\"]*\""),
-                           "gainprm=\"1e12\" biastype=\"affine\" biasprm=\"0 -1e12 0\"");
+  xml = std::regex_replace(
+      xml, std::regex("gainprm=\"5\" biastype=\"affine\" biasprm=\"0 -5 -0.03\"\\s*forcerange=\"[^\"]*\""),
+      "gainprm=\"1e12\" biastype=\"affine\" biasprm=\"0 -1e12 0\"");
   ASSERT_NE(xml.find("1e12"), std::string::npos) << "the model's micro servo class changed: update this test";
   const fs::path model = out / "unstable_head.xml";
   std::ofstream(model) << xml;
 
-  const auto r = RunMexi("run " + kSource + "/scenarios/servo_tour.yaml --quiet --model " + model.string() +
-                         " --out " + (out / "run").string());
+  const auto r = RunMexi("run " + kSource + "/scenarios/servo_tour.yaml --quiet --model " + model.string() + " --out " +
+                         (out / "run").string());
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("FAIL  physics no MuJoCo warnings"), std::string::npos) << r.output;
   const nlohmann::json summary = ReadJson(out / "run" / "summary.json");

@@ -193,7 +193,8 @@ TEST(RunnerTest, MexiGreetsAFaceAndTheMouthMovesWithTheAudio) {
 duration: 3
 actors:
   - {name: visitor, type: face, texture: "drawn:bob", path: [{t: 0, pos: [0.8, 0.0, 0.47]}]}
-)", "greeting.yaml");
+)",
+                                   "greeting.yaml");
   const RunResult r = RunScenario(s, DefaultRunConfig(), options);
   const auto summary = nlohmann::json::parse(ReadAll(dir / "summary.json"));
   ASSERT_GE(summary["said"].size(), 1u);
@@ -219,7 +220,8 @@ actors:
   }
   EXPECT_GT(max_opening, 0.3);
   // the video carries the sound
-  FILE* probe = popen(("ffprobe -v error -show_entries stream=codec_type -of csv " + (dir / "video.mp4").string()).c_str(), "r");
+  FILE* probe =
+      popen(("ffprobe -v error -show_entries stream=codec_type -of csv " + (dir / "video.mp4").string()).c_str(), "r");
   std::string streams;
   char buf[256];
   while (fgets(buf, sizeof buf, probe) != nullptr) streams += buf;

@@ -19,8 +19,8 @@ namespace fs = std::filesystem;
 TEST(SoundTest, EachUtteranceIsPlayedAsItsOwnWav) {
   const fs::path out = fs::temp_directory_path() / "mexi_sound";
   fs::remove_all(out);
-  const auto r = mexi::testing::RunMexi("run " + std::string(MEXI_SOURCE_DIR) + "/scenarios/loud_noise.yaml --sound --quiet --out " +
-                                        out.string());
+  const auto r = mexi::testing::RunMexi("run " + std::string(MEXI_SOURCE_DIR) +
+                                        "/scenarios/loud_noise.yaml --sound --quiet --out " + out.string());
   EXPECT_EQ(r.exit_code, 0) << r.output;
   std::ifstream in(out / "summary.json");
   const nlohmann::json summary = nlohmann::json::parse(in);

@@ -152,10 +152,10 @@ GTEST_TEST(MotorAccumulator, InfluenceIsTheMedianOverVotedServos) {
   std::vector<BehaviorOutput> out(5);
   // B0 cooperative on servos 0..3
   for (std::size_t s = 0; s < 4; ++s) SetVote(&out[0], s, 0.0, 0.6, kCoop);
-  SetVote(&out[1], 1, 0.1, 0.8, kComp);   // wins servo 1: i[1,0] = 0
-  SetVote(&out[2], 2, 0.2, 0.6, kCoop);   // shares servo 2: i = 0.5
-  SetVote(&out[3], 3, 0.3, 1.0, kCoop);   // i[3,0] = 0.6 / 1.6
-  SetVote(&out[4], 7, 0.3, 1.0, kCoop);   // gain 0: votes, no weight
+  SetVote(&out[1], 1, 0.1, 0.8, kComp);  // wins servo 1: i[1,0] = 0
+  SetVote(&out[2], 2, 0.2, 0.6, kCoop);  // shares servo 2: i = 0.5
+  SetVote(&out[3], 3, 0.3, 1.0, kCoop);  // i[3,0] = 0.6 / 1.6
+  SetVote(&out[4], 7, 0.3, 1.0, kCoop);  // gain 0: votes, no weight
   MotorAccumulator dut(5);
   dut.Accumulate(out, std::vector<double>{1.0, 1.0, 1.0, 1.0, 0.0});
   EXPECT_EQ(dut.servo_influence(0, 0), 1.0);

@@ -49,7 +49,8 @@ class FaultyBehaviour : public ::testing::TestWithParam<std::tuple<const char*, 
 TEST_P(FaultyBehaviour, IsDroppedCountedLoggedAndTheOthersWin) {
   const auto [field, value] = GetParam();
   BehaviorSystem dut = Build(std::string(R"(behaviors:
-  - {name: Bad, type: Faulty, servos: [neck_pan, eye_left_pan], field: )") + field + ", value: '" + value +
+  - {name: Bad, type: Faulty, servos: [neck_pan, eye_left_pan], field: )") +
+                             field + ", value: '" + value +
                              R"(', vote: 1.0, nominal_rad: 0.9, velocity_rad_s: 2.0, bad_from_s: 0.4, bad_until_s: 1.2}
   - {name: Calm, type: Neutral, vote: 0.5, velocity_rad_s: 0.7, pose: {neck_pan: 0.2, mouth_upper_left: 0.1}}
 )");

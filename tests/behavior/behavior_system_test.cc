@@ -27,9 +27,8 @@ int ErrorLine(F f, std::string* message = nullptr) {
 
 GTEST_TEST(BehaviorSystem, LoadsTheShippedConfig) {
   const BehaviorSystem dut(LoadBehaviorSystemConfig(MEXI_SOURCE_DIR "/config/behavior.yaml"));
-  const std::vector<std::string> expected = {"LookAround", "FollowFace", "FollowToy", "TurnToSound",
-                                             "AvoidTux", "Smile", "LookSad", "LookAngry",
-                                             "LookDisgusted", "Neutral"};
+  const std::vector<std::string> expected = {"LookAround", "FollowFace", "FollowToy", "TurnToSound",   "AvoidTux",
+                                             "Smile",      "LookSad",    "LookAngry", "LookDisgusted", "Neutral"};
   EXPECT_EQ(dut.Names(), expected);
   EXPECT_EQ(dut.gain(*dut.Find("LookAround")), 1.0);
   EXPECT_EQ(dut.behavior(*dut.Find("FollowFace")).primary_mode(), VoteMode::kCompetitive);
@@ -41,22 +40,22 @@ GTEST_TEST(BehaviorSystem, ErrorsNameTheLine) {
   std::string message;
   EXPECT_EQ(ErrorLine([] { BehaviorSystem(Parse("behaviors:\n  - name: Foo\n")); }, &message), 2);
   EXPECT_NE(message.find("unknown behaviour type 'Foo'"), std::string::npos) << message;
-  EXPECT_EQ(ErrorLine([] {
-              Parse("behaviors:\n  - name: Neutral\n    gain: 1.5\n");
-            }, &message), 3);
+  EXPECT_EQ(ErrorLine([] { Parse("behaviors:\n  - name: Neutral\n    gain: 1.5\n"); }, &message), 3);
   EXPECT_NE(message.find("gain"), std::string::npos) << message;
-  EXPECT_EQ(ErrorLine([] {
-              BehaviorSystem(Parse("behaviors:\n  - name: Neutral\n    pose: {mouth_upper_left: 0.1}\n"
-                               "    voet: 0.3\n"));
-            }, &message), 4);
+  EXPECT_EQ(ErrorLine(
+                [] {
+                  BehaviorSystem(
+                      Parse("behaviors:\n  - name: Neutral\n    pose: {mouth_upper_left: 0.1}\n"
+                            "    voet: 0.3\n"));
+                },
+                &message),
+            4);
   EXPECT_NE(message.find("unknown field 'voet'"), std::string::npos) << message;
-  EXPECT_EQ(ErrorLine([] {
-              BehaviorSystem(Parse("behaviors:\n  - name: Neutral\n    pose: {mouth_middle: 0.1}\n"));
-            }, &message), 3);
+  EXPECT_EQ(ErrorLine([] { BehaviorSystem(Parse("behaviors:\n  - name: Neutral\n    pose: {mouth_middle: 0.1}\n")); },
+                      &message),
+            3);
   EXPECT_NE(message.find("unknown servo 'mouth_middle'"), std::string::npos) << message;
-  EXPECT_EQ(ErrorLine([] {
-              Parse("behaviors:\n  - name: Neutral\n  - name: Neutral\n");
-            }, &message), 3);
+  EXPECT_EQ(ErrorLine([] { Parse("behaviors:\n  - name: Neutral\n  - name: Neutral\n"); }, &message), 3);
   EXPECT_EQ(ErrorLine([] { Parse("behaviours: []\n"); }, &message), 1);
 }
 
@@ -71,17 +70,21 @@ TEST_P(BadBehaviorNumber, IsAnInputErrorNamingFileLineAndField) {
 
 INSTANTIATE_TEST_SUITE_P(
     Fields, BadBehaviorNumber,
-    testing::BadNumbers({
-        BadField{"gain", "behaviors:\n  - name: Neutral\n    gain: @\n    pose: {mouth_upper_left: 0.1}\n", 3, "gain"},
-        BadField{"vote", "behaviors:\n  - name: Smile\n    pose: {mouth_upper_left: 0.1}\n    vote: @\n", 4, "vote"},
-        BadField{"pose", "behaviors:\n  - name: Smile\n    pose:\n      mouth_upper_left: @\n", 4,
-                 "pose.mouth_upper_left"},
-        BadField{"leds", "behaviors:\n  - name: Smile\n    pose: {ear_left_tilt: 0}\n"
-                         "    leds: [0, 0, @, 0, 0, 0, 0, 0]\n", 4, "leds"},
-        BadField{"period", "behaviors:\n  - name: LookAround\n    motions:\n"
-                           "      - {servos: [neck_pan], amplitude_rad: 0.5, period_s: @}\n", 4, "period_s"},
-        BadField{"vote_scale", "behaviors:\n  - name: FollowFace\n    vote_scale: @\n", 3, "vote_scale"},
-        BadField{"away", "behaviors:\n  - name: AvoidTux\n    away_rad: @\n", 3, "away_rad"}}),
+    testing::BadNumbers(
+        {BadField{"gain", "behaviors:\n  - name: Neutral\n    gain: @\n    pose: {mouth_upper_left: 0.1}\n", 3, "gain"},
+         BadField{"vote", "behaviors:\n  - name: Smile\n    pose: {mouth_upper_left: 0.1}\n    vote: @\n", 4, "vote"},
+         BadField{"pose", "behaviors:\n  - name: Smile\n    pose:\n      mouth_upper_left: @\n", 4,
+                  "pose.mouth_upper_left"},
+         BadField{"leds",
+                  "behaviors:\n  - name: Smile\n    pose: {ear_left_tilt: 0}\n"
+                  "    leds: [0, 0, @, 0, 0, 0, 0, 0]\n",
+                  4, "leds"},
+         BadField{"period",
+                  "behaviors:\n  - name: LookAround\n    motions:\n"
+                  "      - {servos: [neck_pan], amplitude_rad: 0.5, period_s: @}\n",
+                  4, "period_s"},
+         BadField{"vote_scale", "behaviors:\n  - name: FollowFace\n    vote_scale: @\n", 3, "vote_scale"},
+         BadField{"away", "behaviors:\n  - name: AvoidTux\n    away_rad: @\n", 3, "away_rad"}}),
     testing::BadNumberCaseName);
 
 GTEST_TEST(BehaviorSystem, TwoInstancesOfOneTypeAndGainClamping) {

@@ -20,8 +20,8 @@ namespace mexi::testing {
 class FaultyBehavior final : public Behavior {
  public:
   explicit FaultyBehavior(const BehaviorSpec& spec) : Behavior(spec.name) {
-    CheckBehaviorKeys(spec, {"servos", "field", "value", "mode", "vote", "nominal_rad", "velocity_rad_s",
-                             "bad_from_s", "bad_until_s"});
+    CheckBehaviorKeys(spec, {"servos", "field", "value", "mode", "vote", "nominal_rad", "velocity_rad_s", "bad_from_s",
+                             "bad_until_s"});
     const std::string& f = spec.file;
     for (const auto& s : yaml::List(f, yaml::Require(f, spec.node, "servos", "Faulty"), "servos", 1)) {
       servos_.push_back(ReadServo(f, s));

@@ -48,9 +48,9 @@ inline void ExpectBadNumberError(const InputError& e, const std::string& file, c
   EXPECT_EQ(e.file(), file);
   EXPECT_EQ(e.line(), f.line) << e.what();
   EXPECT_THAT(e.message(), ::testing::HasSubstr(std::string(f.field) + ": ")) << e.what();
-  EXPECT_THAT(e.message(), ::testing::AnyOf(::testing::HasSubstr("is not a finite number"),
-                                            ::testing::HasSubstr("is outside"),
-                                            ::testing::HasSubstr("is not an integer")));
+  EXPECT_THAT(e.message(),
+              ::testing::AnyOf(::testing::HasSubstr("is not a finite number"), ::testing::HasSubstr("is outside"),
+                               ::testing::HasSubstr("is not an integer")));
 }
 
 /// Runs `load` on the case's text: it must throw that InputError.

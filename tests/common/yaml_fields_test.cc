@@ -50,23 +50,22 @@ TEST_P(BadNumberTest, NamesFileLineAndField) {
   EXPECT_EQ(v, 5.0);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Values, BadNumberTest,
-    ::testing::Values(NumberCase{"nan", ".nan", "'.nan' is not a finite number"},
-                      NumberCase{"NaN", ".NaN", "is not a finite number"},
-                      NumberCase{"inf", ".inf", "'.inf' is not a finite number"},
-                      NumberCase{"minus_inf", "-.inf", "is not a finite number"},
-                      NumberCase{"plus_inf", "+.inf", "is not a finite number"},
-                      NumberCase{"overflow", "1e400", "'1e400' is not a finite number"},
-                      NumberCase{"minus_overflow", "-1e400", "is not a finite number"},
-                      NumberCase{"c_nan", "nan", "is not a finite number"},
-                      NumberCase{"huge", "1e308", "1e308 is outside [0, 10]"},
-                      NumberCase{"negative", "-0.5", "-0.5 is outside [0, 10]"},
-                      NumberCase{"text", "ten", "'ten' is not a number"},
-                      NumberCase{"list", "[1, 2]", "expected a number"},
-                      NumberCase{"map", "{v: 1}", "expected a number"},
-                      NumberCase{"null", "~", "expected a number"}),
-    [](const auto& info) { return std::string(info.param.what); });
+INSTANTIATE_TEST_SUITE_P(Values, BadNumberTest,
+                         ::testing::Values(NumberCase{"nan", ".nan", "'.nan' is not a finite number"},
+                                           NumberCase{"NaN", ".NaN", "is not a finite number"},
+                                           NumberCase{"inf", ".inf", "'.inf' is not a finite number"},
+                                           NumberCase{"minus_inf", "-.inf", "is not a finite number"},
+                                           NumberCase{"plus_inf", "+.inf", "is not a finite number"},
+                                           NumberCase{"overflow", "1e400", "'1e400' is not a finite number"},
+                                           NumberCase{"minus_overflow", "-1e400", "is not a finite number"},
+                                           NumberCase{"c_nan", "nan", "is not a finite number"},
+                                           NumberCase{"huge", "1e308", "1e308 is outside [0, 10]"},
+                                           NumberCase{"negative", "-0.5", "-0.5 is outside [0, 10]"},
+                                           NumberCase{"text", "ten", "'ten' is not a number"},
+                                           NumberCase{"list", "[1, 2]", "expected a number"},
+                                           NumberCase{"map", "{v: 1}", "expected a number"},
+                                           NumberCase{"null", "~", "expected a number"}),
+                         [](const auto& info) { return std::string(info.param.what); });
 
 TEST(YamlFieldsTest, IntegersAreWholeNumbersInRange) {
   const YAML::Node root = yaml::LoadText("a: 3\nb: 1.5\nc: .nan\nd: 1e3\ne: 99999999999999999999\nf: 12\n", "i.yaml");

@@ -187,7 +187,7 @@ GTEST_TEST(EmotionEngine, DominanceStartRearmsAfterAGap) {
   rig.influence[1] = 1.0;
   rig.Step();
   EXPECT_EQ(rig.dut.emotion(0), 0.9);  // the first start always counts
-  rig.influence[3] = 1.0;               // Smile shows: decay on
+  rig.influence[3] = 1.0;              // Smile shows: decay on
   rig.Step(5);
   const double decayed = 0.9 - 5 * 0.1 * kDt;
   EXPECT_NEAR(rig.dut.emotion(0), decayed, kTol);
@@ -228,7 +228,7 @@ stimuli:
 
   // sadness: no face for 1 s (since the first tick at 0.04 s) -> rises from t = 1.04 s on
   EXPECT_EQ(rig.dut.emotion(2), 0.0);  // 20 ticks: t = 0.8 s
-  rig.Step(6);  // 26 ticks: t = 1.04
+  rig.Step(6);                         // 26 ticks: t = 1.04
   EXPECT_NEAR(rig.dut.emotion(2), 0.25 * kDt, kTol);
 
   // anger: a strong face without a distance does not count; one at 0.3 m does
@@ -412,8 +412,9 @@ namespace {
 // the shipped config/emotion.yaml with scripted influences: each of the three drive rules
 // raises its emotion, and the percept-only rules that are switched off do not
 struct ShippedRig {
-  ShippedRig() : behaviors(LoadBehaviorSystemConfig(MEXI_SOURCE_DIR "/config/behavior.yaml")),
-                 dut(LoadEmotionParams(MEXI_SOURCE_DIR "/config/emotion.yaml"), behaviors) {
+  ShippedRig()
+      : behaviors(LoadBehaviorSystemConfig(MEXI_SOURCE_DIR "/config/behavior.yaml")),
+        dut(LoadEmotionParams(MEXI_SOURCE_DIR "/config/emotion.yaml"), behaviors) {
     gains.assign(behaviors.gains().begin(), behaviors.gains().end());
     influence.assign(behaviors.size(), 0.0);
     vote.assign(behaviors.size(), 0.0);
@@ -453,7 +454,7 @@ GTEST_TEST(ShippedEmotionConfig, FulfilledCommunicationSetsJoyAgain) {
   rig.Face(0.8);
   rig.influence[rig.B("FollowFace")] = 1.0;
   rig.Step();
-  EXPECT_EQ(rig.E("joy"), 1.0);  // paper §6: FollowFace starts to satisfy the drive
+  EXPECT_EQ(rig.E("joy"), 1.0);         // paper §6: FollowFace starts to satisfy the drive
   rig.influence[rig.B("Smile")] = 0.6;  // Smile shows it: decay switched on
   rig.Step(static_cast<int>(1.0 / kDt));
   EXPECT_LT(rig.E("joy"), 0.95);

@@ -18,8 +18,7 @@ namespace {
 constexpr double kDt = 0.04;  // 25 Hz
 
 std::unique_ptr<ModelTower> ShippedTower() {
-  return ModelTower::FromFiles(MEXI_SOURCE_DIR "/config/behavior.yaml",
-                               MEXI_SOURCE_DIR "/config/emotion.yaml");
+  return ModelTower::FromFiles(MEXI_SOURCE_DIR "/config/behavior.yaml", MEXI_SOURCE_DIR "/config/emotion.yaml");
 }
 
 // a face at a fixed direction of the neck base, seen head-relative; servos follow their
@@ -27,8 +26,8 @@ std::unique_ptr<ModelTower> ShippedTower() {
 struct Scene {
   double face_azimuth_rad = 0.3;
   double face_elevation_rad = 0.05;
-  double t0_s = 2.0;          // the person starts walking up
-  double ramp_s = 10.0;       // ... and stands in front of MEXI after this long
+  double t0_s = 2.0;     // the person starts walking up
+  double ramp_s = 10.0;  // ... and stands in front of MEXI after this long
   double held_strength = 0.8;
 
   double Strength(double t_s) const {
@@ -79,9 +78,8 @@ std::vector<Sample> RunSession(const Scene& scene, double duration_s) {
     scene.Perceive(t_s, states, &frame);
     const ServoCommands& cmd = tower->Tick(t_s, kDt, frame, states);
     Scene::MoveServos(cmd, &states);
-    trace.push_back({t_s, bs.max_weight()[ff], bs.max_weight()[la], bs.influence()[ff], bs.gain(ff),
-                     bs.gain(smile), tower->emotions().Strength("communication"),
-                     tower->emotions().Strength("joy")});
+    trace.push_back({t_s, bs.max_weight()[ff], bs.max_weight()[la], bs.influence()[ff], bs.gain(ff), bs.gain(smile),
+                     tower->emotions().Strength("communication"), tower->emotions().Strength("joy")});
   }
   return trace;
 }
@@ -113,9 +111,7 @@ TEST_P(Figure6, EventsHappenInOrder) {
   EXPECT_EQ(trace[10].la_weight, 0.5);
 
   // t1: FollowFace outweighs LookAround and wins (influence 1); joy 1, Smile's gain 1
-  const int t1 = First(trace, 0, [](const Sample& s) {
-    return s.ff_weight > s.la_weight && s.ff_influence == 1.0;
-  });
+  const int t1 = First(trace, 0, [](const Sample& s) { return s.ff_weight > s.la_weight && s.ff_influence == 1.0; });
   ASSERT_GE(t1, 0);
   EXPECT_EQ(trace[t1].joy, 1.0);
   EXPECT_EQ(trace[t1].smile_gain, 1.0);
@@ -137,9 +133,7 @@ TEST_P(Figure6, EventsHappenInOrder) {
   ASSERT_LT(t4 + 1, n);
   EXPECT_GT(trace[t4 + 1].ff_gain, trace[t4].ff_gain);
   // t5: FollowFace wins again; joy is set again, Smile's gain is 1 again
-  const int t5 = First(trace, t4, [](const Sample& s) {
-    return s.ff_weight > s.la_weight && s.ff_influence == 1.0;
-  });
+  const int t5 = First(trace, t4, [](const Sample& s) { return s.ff_weight > s.la_weight && s.ff_influence == 1.0; });
   ASSERT_GT(t5, t4);
   EXPECT_EQ(trace[t5].joy, 1.0);
   EXPECT_EQ(trace[t5].smile_gain, 1.0);
@@ -149,14 +143,14 @@ TEST_P(Figure6, EventsHappenInOrder) {
   for (int k = t3; k < t5; ++k) ASSERT_LT(trace[k].ff_weight, trace[k].la_weight) << trace[k].t_s;
   RecordProperty("t1_s", std::to_string(trace[t1].t_s));
   RecordProperty("t5_s", std::to_string(trace[t5].t_s));
-  std::printf("t1 %.2f  t2 %.2f  t3 %.2f  t4 %.2f  t5 %.2f s\n", trace[t1].t_s, trace[t2].t_s,
-              trace[t3].t_s, trace[t4].t_s, trace[t5].t_s);
+  std::printf("t1 %.2f  t2 %.2f  t3 %.2f  t4 %.2f  t5 %.2f s\n", trace[t1].t_s, trace[t2].t_s, trace[t3].t_s,
+              trace[t4].t_s, trace[t5].t_s);
 }
 
 INSTANTIATE_TEST_SUITE_P(Sessions, Figure6,
-                         ::testing::Values(Scene{},                                 // paper-like
-                                         Scene{-0.4, 0.0, 5.0, 20.0, 0.8},       // slower, right
-                                         Scene{0.1, -0.1, 1.0, 4.0, 0.95}),      // quick, close
+                         ::testing::Values(Scene{},                            // paper-like
+                                           Scene{-0.4, 0.0, 5.0, 20.0, 0.8},   // slower, right
+                                           Scene{0.1, -0.1, 1.0, 4.0, 0.95}),  // quick, close
                          SessionName);
 
 // runs two towers side by side for 60 s in the walk-up scene; check(k, a's, b's commands)
@@ -205,8 +199,10 @@ GTEST_TEST(ModelTower, ABehaviourEmittingNaNIsDroppedAndAllocatesNothing) {
     if (with_faulty) {
       BehaviorSpec spec;
       spec.file = "test.yaml";
-      spec.node = yaml::LoadText("{servos: [neck_pan, neck_tilt], field: nominal, value: nan, vote: 1.0,"
-                                 " nominal_rad: 0.3, bad_until_s: 40}", "test.yaml");
+      spec.node = yaml::LoadText(
+          "{servos: [neck_pan, neck_tilt], field: nominal, value: nan, vote: 1.0,"
+          " nominal_rad: 0.3, bad_until_s: 40}",
+          "test.yaml");
       spec.name = "Broken";
       spec.type = "Faulty";
       behaviors.behaviors.push_back(spec);
@@ -245,11 +241,11 @@ GTEST_TEST(ModelTower, TraceSignalsAreReadable) {
   tower->Tick(kDt, kDt, frame, ServoStates{});
   std::vector<double> values(names.size(), -1.0);
   tower->ReadSignals(values);
-  EXPECT_EQ(values[0], 0.5);  // LookAround vote
-  EXPECT_EQ(values[1], 1.0);  // gain
-  EXPECT_EQ(values[4], 0.7);  // FollowFace vote
-  EXPECT_EQ(values[6], 0.7);  // weight
-  EXPECT_EQ(values[7], 1.0);  // influence
+  EXPECT_EQ(values[0], 0.5);                 // LookAround vote
+  EXPECT_EQ(values[1], 1.0);                 // gain
+  EXPECT_EQ(values[4], 0.7);                 // FollowFace vote
+  EXPECT_EQ(values[6], 0.7);                 // weight
+  EXPECT_EQ(values[7], 1.0);                 // influence
   EXPECT_EQ(values[names.size() - 7], 1.0);  // emotion.joy: FollowFace started to dominate
 }
 
@@ -310,8 +306,7 @@ void Mark(double* at, bool condition, double t_s) {
 
 GTEST_TEST(ClosedLoop, TheToySatisfiesThePlayingDriveWithJoy) {
   World world;
-  world.actors.push_back({.type = PerceptType::kToy, .azimuth_rad = 0.2, .from_s = 3.0,
-                          .strength = 0.7});
+  world.actors.push_back({.type = PerceptType::kToy, .azimuth_rad = 0.2, .from_s = 3.0, .strength = 0.7});
   double t_follow = kNever, t_joy = kNever, t_sated = kNever;
   RunWorld(world, 30.0, [&](double t_s, const ModelTower& m, const PerceptFrame&) {
     const auto& bs = m.behaviors();
@@ -329,18 +324,16 @@ GTEST_TEST(ClosedLoop, TheToySatisfiesThePlayingDriveWithJoy) {
 
 GTEST_TEST(ClosedLoop, TuxCausesDisgustAndMexiTurnsAway) {
   World world;
-  world.actors.push_back({.type = PerceptType::kTux, .azimuth_rad = 0.1, .from_s = 1.0,
-                          .strength = 0.6});
+  world.actors.push_back({.type = PerceptType::kTux, .azimuth_rad = 0.1, .from_s = 1.0, .strength = 0.6});
   double t_disgust = kNever, t_avoid = kNever, t_gone = kNever, t_relief = kNever;
   std::uint8_t disgusted_led = 0;
   RunWorld(world, 40.0, [&](double t_s, const ModelTower& m, const PerceptFrame& frame) {
     const auto& bs = m.behaviors();
     const double disgust = m.emotions().Strength("disgust");
-    Mark(&t_disgust, disgust >= 0.5 && bs.gain(*bs.Find("AvoidTux")) == 1.0 &&
-                         bs.gain(*bs.Find("LookDisgusted")) == 1.0, t_s);
+    Mark(&t_disgust,
+         disgust >= 0.5 && bs.gain(*bs.Find("AvoidTux")) == 1.0 && bs.gain(*bs.Find("LookDisgusted")) == 1.0, t_s);
     if (t_disgust != kNever) {
-      Mark(&t_avoid, bs.accumulator().top(Index(Servo::kNeckPan)) ==
-                         static_cast<int>(*bs.Find("AvoidTux")), t_s);
+      Mark(&t_avoid, bs.accumulator().top(Index(Servo::kNeckPan)) == static_cast<int>(*bs.Find("AvoidTux")), t_s);
       if (t_avoid != kNever && disgusted_led == 0) disgusted_led = m.commands().led_level[7];
     }
     if (t_avoid != kNever) Mark(&t_gone, frame.Strongest(PerceptType::kTux) == nullptr, t_s);
@@ -352,14 +345,12 @@ GTEST_TEST(ClosedLoop, TuxCausesDisgustAndMexiTurnsAway) {
   EXPECT_GT(t_gone, t_avoid);
   EXPECT_GT(t_relief, t_gone);
   EXPECT_EQ(disgusted_led, 255);  // LookDisgusted's right outer block
-  std::printf("disgust %.2f  avoid %.2f  gone %.2f  relief %.2f s\n", t_disgust, t_avoid, t_gone,
-              t_relief);
+  std::printf("disgust %.2f  avoid %.2f  gone %.2f  relief %.2f s\n", t_disgust, t_avoid, t_gone, t_relief);
 }
 
 GTEST_TEST(ClosedLoop, NobodyForALongTimeMakesMexiSadAndAFaceCheersItUp) {
   World world;
-  world.actors.push_back({.type = PerceptType::kFace, .azimuth_rad = 0.0, .from_s = 50.0,
-                          .strength = 0.8});
+  world.actors.push_back({.type = PerceptType::kFace, .azimuth_rad = 0.0, .from_s = 50.0, .strength = 0.8});
   world.half_fov_rad = 3.2;
   double t_sad = kNever, t_shown = kNever, peak = 0.0, after_face = 1.0;
   RunWorld(world, 56.0, [&](double t_s, const ModelTower& m, const PerceptFrame&) {
@@ -376,14 +367,14 @@ GTEST_TEST(ClosedLoop, NobodyForALongTimeMakesMexiSadAndAFaceCheersItUp) {
   std::printf("sad %.2f  peak %.3f  after the face %.3f\n", t_sad, peak, after_face);
   EXPECT_GT(t_sad, 40.0);
   EXPECT_LT(t_sad, 50.0);
-  EXPECT_EQ(t_shown, t_sad + kDt);  // the drooping ears from the next tick
+  EXPECT_EQ(t_shown, t_sad + kDt);    // the drooping ears from the next tick
   EXPECT_LT(after_face, peak - 0.2);  // joy inhibits sadness
 }
 
 GTEST_TEST(ClosedLoop, AFaceTooCloseForTooLongMakesMexiAngry) {
   World world;
-  world.actors.push_back({.type = PerceptType::kFace, .azimuth_rad = 0.0, .distance_m = 0.25,
-                          .from_s = 1.0, .strength = 0.97});
+  world.actors.push_back(
+      {.type = PerceptType::kFace, .azimuth_rad = 0.0, .distance_m = 0.25, .from_s = 1.0, .strength = 0.97});
   world.half_fov_rad = 3.2;
   double t_angry = kNever;
   bool angry_brows = false;
@@ -393,8 +384,7 @@ GTEST_TEST(ClosedLoop, AFaceTooCloseForTooLongMakesMexiAngry) {
     if (t_s < 3.0) {
       ASSERT_EQ(m.emotions().Strength("anger"), 0.0) << t_s;
     }
-    Mark(&t_angry, m.emotions().Strength("anger") >= 0.6 &&
-                       bs.gain(*bs.Find("LookAngry")) == 1.0, t_s);
+    Mark(&t_angry, m.emotions().Strength("anger") >= 0.6 && bs.gain(*bs.Find("LookAngry")) == 1.0, t_s);
     angry_brows = angry_brows || m.commands().led_level == bs.output(*bs.Find("LookAngry")).led_level;
   });
   std::printf("angry %.2f s\n", t_angry);

@@ -11,8 +11,7 @@ namespace {
 using State = CommandParser::State;
 
 // feeds bytes, returns the completed commands and ORs the error bits into *errors
-std::vector<Command> FeedAll(CommandParser* dut, const std::vector<std::uint8_t>& bytes,
-                             std::uint16_t* errors) {
+std::vector<Command> FeedAll(CommandParser* dut, const std::vector<std::uint8_t>& bytes, std::uint16_t* errors) {
   std::vector<Command> out;
   for (std::uint8_t b : bytes) {
     const ParseResult r = dut->Feed(b);
@@ -37,13 +36,12 @@ GTEST_TEST(CommandParserTest, SetTargetFromSpecExample) {
 GTEST_TEST(CommandParserTest, EveryCommand) {
   CommandParser dut(15);
   std::uint16_t errors = 0;
-  const auto cmds = FeedAll(&dut,
-                            {0x9F, 0x02, 0x03, 0x00, 0x00, 0x70, 0x2E,  // 2 targets from ch 3
-                             0x87, 0x05, 0x0C, 0x01,                    // speed 140 on ch 5
-                             0x89, 0x05, 0x04, 0x00,                    // accel 4 on ch 5
-                             0x90, 0x07, 0x93, 0xA1, 0xA2,
-                             0xC0, 0x03, 0x05, 0x7F, 0x00, 0x40},       // 3 LED blocks from 5
-                            &errors);
+  const auto cmds =
+      FeedAll(&dut, {0x9F, 0x02, 0x03, 0x00, 0x00, 0x70, 0x2E,                           // 2 targets from ch 3
+                     0x87, 0x05, 0x0C, 0x01,                                             // speed 140 on ch 5
+                     0x89, 0x05, 0x04, 0x00,                                             // accel 4 on ch 5
+                     0x90, 0x07, 0x93, 0xA1, 0xA2, 0xC0, 0x03, 0x05, 0x7F, 0x00, 0x40},  // 3 LED blocks from 5
+              &errors);
   EXPECT_EQ(errors, 0);
   ASSERT_EQ(cmds.size(), 8u);
   EXPECT_EQ(cmds[0].type, CommandType::kSetMultipleTargets);

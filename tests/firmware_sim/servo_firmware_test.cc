@@ -250,9 +250,9 @@ GTEST_TEST(ServoFirmwareTest, CoupledLimitHoldsTheMovingChannelAtTheLimit) {
 
 GTEST_TEST(ServoFirmwareTest, MalformedBytesSetErrorsClearedByGetErrors) {
   ServoFirmware dut(MexiLikeConfig());
-  Send(&dut, 0, {0x05, 0x06});                      // data bytes without a command
-  Send(&dut, 0, {kCmdSetTarget, 0x02, 0x70});       // interrupted by the next command
-  Send(&dut, 0, SetTarget(20, 6000));               // bad channel
+  Send(&dut, 0, {0x05, 0x06});                 // data bytes without a command
+  Send(&dut, 0, {kCmdSetTarget, 0x02, 0x70});  // interrupted by the next command
+  Send(&dut, 0, SetTarget(20, 6000));          // bad channel
   EXPECT_EQ(dut.target_qus(2), 6000);
   EXPECT_EQ(dut.errors(), kErrSerialProtocol);
   Send(&dut, 0, {kCmdGetErrors});
@@ -377,8 +377,8 @@ GTEST_TEST(ServoFirmwareTest, TickAndParseDoNotAllocate) {
   FirmwareConfig config = MexiLikeConfig();
   config.watchdog_timeout_us = 200 * kMs;
   ServoFirmware dut(config);
-  const std::uint8_t bytes[] = {kCmdSetSpeed, 0, 10, 0, kCmdSetTarget, 0, 0x40, 0x3E,
-                                kCmdGetPosition, 0, 0x05, kCmdGetErrors};
+  const std::uint8_t bytes[] = {kCmdSetSpeed, 0, 10, 0, kCmdSetTarget, 0, 0x40, 0x3E, kCmdGetPosition, 0, 0x05,
+                                kCmdGetErrors};
   std::uint8_t reply[8];
   const std::size_t before = g_allocations;
   for (std::uint64_t t = 0; t < 2000; ++t) {

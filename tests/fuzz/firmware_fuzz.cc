@@ -82,7 +82,8 @@ void CheckInvariants(const fw::ServoFirmware& f, const fw::FirmwareConfig& c) {
     const int sum = l.sign_a * (pa - c.channels[l.ch_a].home_qus) + l.sign_b * (pb - c.channels[l.ch_b].home_qus);
     Check(sum <= l.max_sum_qus + 2, "coupled limit exceeded", l.ch_a, static_cast<unsigned>(sum));  // qus rounding
   }
-  Check(f.tx_pending() <= fw::ServoFirmware::kTxCapacity, "reply queue overflow", 0, static_cast<unsigned>(f.tx_pending()));
+  Check(f.tx_pending() <= fw::ServoFirmware::kTxCapacity, "reply queue overflow", 0,
+        static_cast<unsigned>(f.tx_pending()));
 }
 
 }  // namespace

@@ -34,8 +34,7 @@ GTEST_TEST(MaestroEncoderTest, OtherCommandsMatchTheMaestroManual) {
   dut.GetMovingState();
   dut.GetErrors();
   dut.GoHome();
-  EXPECT_EQ(Bytes(dut),
-            (std::vector<std::uint8_t>{0x89, 0x05, 0x04, 0x00, 0x90, 0x07, 0x93, 0xA1, 0xA2}));
+  EXPECT_EQ(Bytes(dut), (std::vector<std::uint8_t>{0x89, 0x05, 0x04, 0x00, 0x90, 0x07, 0x93, 0xA1, 0xA2}));
   dut.Clear();
   const std::uint8_t levels[] = {0, 255, 128};
   dut.SetLedLevels(5, levels);

@@ -23,7 +23,7 @@
 namespace mexi {
 namespace {
 
-constexpr std::uint64_t kStepUs = 1000;         // the line and the firmware are looked at every 1 ms
+constexpr std::uint64_t kStepUs = 1000;          // the line and the firmware are looked at every 1 ms
 constexpr std::uint64_t kWritePeriodUs = 40000;  // 25 Hz commands, as the loop sends them
 constexpr std::uint64_t kQueryPeriodUs = 20000;  // Get Position once a PWM frame, as the loop reads
 
@@ -269,9 +269,10 @@ GTEST_TEST(SerialFaultsTest, SilenceSendsTheServosHomeSlowlyAndTheyFollowAgain) 
   for (std::size_t ch = 0; ch < config.channel_count; ++ch) {
     EXPECT_EQ(line.firmware().position_qus(ch), config.channels[ch].home_qus) << "channel " << ch;
   }
-  std::printf("the first frame of the watchdog's way home began %.3f s after the last Write; steepest step home "
-              "%d qus a frame (limit %d)\n",
-              tripped_s - 1.0, worst_step_qus, max_step_qus);
+  std::printf(
+      "the first frame of the watchdog's way home began %.3f s after the last Write; steepest step home "
+      "%d qus a frame (limit %d)\n",
+      tripped_s - 1.0, worst_step_qus, max_step_qus);
 
   line.Replug();
   ExpectFollowsAgain(&line);

@@ -93,9 +93,8 @@ GTEST_TEST(SerialServoBusTest, MovesAServoOverAPtyAndReadsItBack) {
   cmd.target_rad[kPan] = 0.2;
   cmd.velocity_rad_s[kPan] = 2.0;  // 100 ms
   ServoStates states;
-  const bool reached = RunUntil(&dut, cmd, &states, start, 3.0, [&] {
-    return std::abs(states.position_rad[kPan] - 0.2) < 1e-9;
-  });
+  const bool reached =
+      RunUntil(&dut, cmd, &states, start, 3.0, [&] { return std::abs(states.position_rad[kPan] - 0.2) < 1e-9; });
   EXPECT_TRUE(reached) << "position " << states.position_rad[kPan];
   EXPECT_DOUBLE_EQ(states.pulse_us[kPan], 1600.0);
   EXPECT_EQ(pty.server().position_qus(0), 6400);
@@ -164,8 +163,8 @@ GTEST_TEST(SerialServoBusTest, ReconnectsWhenTheDeviceComesBack) {
   ServoCommands cmd;
   cmd.target_rad[kPan] = 0.1;
   ServoStates states;
-  ASSERT_TRUE(RunUntil(&dut, cmd, &states, start, 2.0,
-                       [&] { return std::abs(states.position_rad[kPan] - 0.1) < 1e-9; }));
+  ASSERT_TRUE(
+      RunUntil(&dut, cmd, &states, start, 2.0, [&] { return std::abs(states.position_rad[kPan] - 0.1) < 1e-9; }));
 
   // unplug
   first.reset();
@@ -184,9 +183,8 @@ GTEST_TEST(SerialServoBusTest, ReconnectsWhenTheDeviceComesBack) {
   ServedPty second;
   std::filesystem::create_symlink(second.server().slave_path(), link);
   cmd.target_rad[kPan] = -0.1;
-  const bool back = RunUntil(&dut, cmd, &states, start, 3.0, [&] {
-    return std::abs(states.position_rad[kPan] + 0.1) < 1e-9;
-  });
+  const bool back =
+      RunUntil(&dut, cmd, &states, start, 3.0, [&] { return std::abs(states.position_rad[kPan] + 0.1) < 1e-9; });
   EXPECT_TRUE(back);
   EXPECT_EQ(dut.reconnect_count(), 1);
   EXPECT_EQ(second.server().position_qus(0), 5800);
@@ -236,7 +234,8 @@ GTEST_TEST(SerialServoBusTest, ASlowLineGetsOnlyTheNewestTargetsAndNoCallWaits) 
     worst_call_s = std::max(worst_call_s, Now(c0));
     worst_backlog_s = std::max(worst_backlog_s, dut.backlog_s(t));
     if (w == BusStatus::kBusy) ++busy;
-    if (w == BusStatus::kOk) last_sent_target_qus = test::MexiCalibration().TargetQusFromAngle(kPan, cmd.target_rad[kPan]);
+    if (w == BusStatus::kOk)
+      last_sent_target_qus = test::MexiCalibration().TargetQusFromAngle(kPan, cmd.target_rad[kPan]);
     ASSERT_TRUE(w == BusStatus::kOk || w == BusStatus::kBusy) << ToString(w);
     const std::vector<std::uint8_t> got = device.AnswerQueries(/*wait_for_queries=*/false, 1600.0);
     sent.insert(sent.end(), got.begin(), got.end());

@@ -48,8 +48,8 @@ GTEST_TEST(ServoCalibrationTest, VelocityToMaestroSpeed) {
   // 1 rad/s = 500 us/s = 5 us per 10 ms = 20 qus per 10 ms
   EXPECT_EQ(dut.SpeedFromVelocity(1.0), 20);
   EXPECT_EQ(dut.SpeedFromVelocity(-1.0), 20);
-  EXPECT_EQ(dut.SpeedFromVelocity(0.0), 0);      // unlimited
-  EXPECT_EQ(dut.SpeedFromVelocity(0.001), 1);    // slow, but not unlimited
+  EXPECT_EQ(dut.SpeedFromVelocity(0.0), 0);    // unlimited
+  EXPECT_EQ(dut.SpeedFromVelocity(0.001), 1);  // slow, but not unlimited
   EXPECT_EQ(dut.SpeedFromVelocity(1e9), 16383);
   EXPECT_DOUBLE_EQ(dut.VelocityFromSpeed(20), 1.0);
 }
@@ -125,31 +125,31 @@ void ExpectInputError(const std::string& yaml, int line, const std::string& what
 GTEST_TEST(ServoCalibrationTest, BadInputNamesTheLine) {
   const int tilt = LineOf("name: neck_tilt,");
   ASSERT_GT(tilt, 0);
-  ExpectInputError(
-      WithLine(tilt, "  - {name: neck_tilt, channel: 1, min_us: 1800, max_us: 1700, home_us: 1500, "
-                     "direction: 1}"),
-      tilt, "min_us <= home_us <= max_us");
-  ExpectInputError(
-      WithLine(tilt, "  - {name: neck_tlit, channel: 1, min_us: 1300, max_us: 1700, home_us: 1500, "
-                     "direction: 1}"),
-      tilt, "unknown servo 'neck_tlit'");
-  ExpectInputError(
-      WithLine(tilt, "  - {name: neck_tilt, channel: 0, min_us: 1300, max_us: 1700, home_us: 1500, "
-                     "direction: 1}"),
-      tilt, "channel 0 is used twice");
-  ExpectInputError(
-      WithLine(tilt, "  - {name: neck_tilt, channel: 1, min_us: 1300, max_us: 1700, home_us: 1500, "
-                     "direction: 2}"),
-      tilt, "'direction' must be 1 or -1");
-  ExpectInputError(
-      WithLine(tilt, "  - {name: neck_tilt, channel: 1, min_us: abc, max_us: 1700, home_us: 1500, "
-                     "direction: 1}"),
-      tilt, "min_us: 'abc' is not a number");
-  ExpectInputError(WithLine(tilt, "  - {name: neck_tilt, channel: 1, min_us: 1300}"), tilt,
-                   "missing field 'max_us'");
+  ExpectInputError(WithLine(tilt,
+                            "  - {name: neck_tilt, channel: 1, min_us: 1800, max_us: 1700, home_us: 1500, "
+                            "direction: 1}"),
+                   tilt, "min_us <= home_us <= max_us");
+  ExpectInputError(WithLine(tilt,
+                            "  - {name: neck_tlit, channel: 1, min_us: 1300, max_us: 1700, home_us: 1500, "
+                            "direction: 1}"),
+                   tilt, "unknown servo 'neck_tlit'");
+  ExpectInputError(WithLine(tilt,
+                            "  - {name: neck_tilt, channel: 0, min_us: 1300, max_us: 1700, home_us: 1500, "
+                            "direction: 1}"),
+                   tilt, "channel 0 is used twice");
+  ExpectInputError(WithLine(tilt,
+                            "  - {name: neck_tilt, channel: 1, min_us: 1300, max_us: 1700, home_us: 1500, "
+                            "direction: 2}"),
+                   tilt, "'direction' must be 1 or -1");
+  ExpectInputError(WithLine(tilt,
+                            "  - {name: neck_tilt, channel: 1, min_us: abc, max_us: 1700, home_us: 1500, "
+                            "direction: 1}"),
+                   tilt, "min_us: 'abc' is not a number");
+  ExpectInputError(WithLine(tilt, "  - {name: neck_tilt, channel: 1, min_us: 1300}"), tilt, "missing field 'max_us'");
   const int limit = LineOf("upper: mouth_upper_right");
-  ExpectInputError(WithLine(limit, "  - {upper: mouth_upper_right, lower: mouth_upper_right, "
-                                   "max_lower_minus_upper_rad: 0.15}"),
+  ExpectInputError(WithLine(limit,
+                            "  - {upper: mouth_upper_right, lower: mouth_upper_right, "
+                            "max_lower_minus_upper_rad: 0.15}"),
                    limit, "two different servos");
   // yaml syntax errors carry yaml-cpp's line
   ExpectInputError(WithLine(tilt, "  - {name: neck_tilt, channel: [1"), -tilt, "");
@@ -175,16 +175,17 @@ TEST_P(BadServoNumber, IsAnInputErrorNamingFileLineAndField) {
 
 INSTANTIATE_TEST_SUITE_P(
     Fields, BadServoNumber,
-    testing::BadNumbers({
-        BadField{"rad_per_us", "rad_per_us: @", 0, "rad_per_us"},
-        BadField{"min_us", "  - {name: neck_tilt, channel: 1, min_us: @, max_us: 1700, home_us: 1500, direction: 1}",
-                 0, "min_us"},
-        BadField{"home_us", "  - {name: neck_tilt, channel: 1, min_us: 1300, max_us: 1700, home_us: @, direction: 1}",
-                 0, "home_us"},
-        BadField{"channel", "  - {name: neck_tilt, channel: @, min_us: 1300, max_us: 1700, home_us: 1500, direction: 1}",
-                 0, "channel"},
-        BadField{"coupled", "  - {upper: mouth_upper_left,  lower: mouth_lower_left,  max_lower_minus_upper_rad: @}",
-                 0, "max_lower_minus_upper_rad"}}),
+    testing::BadNumbers(
+        {BadField{"rad_per_us", "rad_per_us: @", 0, "rad_per_us"},
+         BadField{"min_us", "  - {name: neck_tilt, channel: 1, min_us: @, max_us: 1700, home_us: 1500, direction: 1}",
+                  0, "min_us"},
+         BadField{"home_us", "  - {name: neck_tilt, channel: 1, min_us: 1300, max_us: 1700, home_us: @, direction: 1}",
+                  0, "home_us"},
+         BadField{"channel",
+                  "  - {name: neck_tilt, channel: @, min_us: 1300, max_us: 1700, home_us: 1500, direction: 1}", 0,
+                  "channel"},
+         BadField{"coupled", "  - {upper: mouth_upper_left,  lower: mouth_lower_left,  max_lower_minus_upper_rad: @}",
+                  0, "max_lower_minus_upper_rad"}}),
     testing::BadNumberCaseName);
 
 GTEST_TEST(ServoCalibrationTest, MissingFileIsInputError) {

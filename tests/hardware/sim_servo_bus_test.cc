@@ -82,7 +82,7 @@ TEST_F(SimServoBusTest, EndToEndWithinOneFramePlusWireTime) {
   const double decided = 0.2;
   dut_.Read(decided, &states_);  // 30 query bytes go first
   cmd_.target_rad[kPan] = 0.1;
-  dut_.Write(decided, cmd_);     // then 33 target bytes
+  dut_.Write(decided, cmd_);  // then 33 target bytes
   const double wire_s = (30 + 33) * 10.0 / 115200.0;
   double moved_at = -1.0;
   for (double t = decided; t < decided + 0.1; t += 0.0005) {
@@ -120,10 +120,10 @@ TEST_F(SimServoBusTest, CoupledLimitHoldsTheLips) {
   ASSERT_EQ(dut_.Write(0.1, cmd_), BusStatus::kOk);
   dut_.Advance(0.2);
   const auto& cal = test::MexiCalibration();
-  const double upper = cal.AngleFromPulseUs(Index(Servo::kMouthUpperRight),
-                                            dut_.pulse_us(Index(Servo::kMouthUpperRight)));
-  const double lower = cal.AngleFromPulseUs(Index(Servo::kMouthLowerRight),
-                                            dut_.pulse_us(Index(Servo::kMouthLowerRight)));
+  const double upper =
+      cal.AngleFromPulseUs(Index(Servo::kMouthUpperRight), dut_.pulse_us(Index(Servo::kMouthUpperRight)));
+  const double lower =
+      cal.AngleFromPulseUs(Index(Servo::kMouthLowerRight), dut_.pulse_us(Index(Servo::kMouthLowerRight)));
   EXPECT_NEAR(upper, 0.1, 1e-12);
   EXPECT_NEAR(lower - upper, 0.15, 1e-12);
 }

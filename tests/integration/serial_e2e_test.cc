@@ -38,7 +38,6 @@ constexpr bool kSanitized = true;
 constexpr bool kSanitized = false;
 #endif
 
-
 namespace fs = std::filesystem;
 const std::string kMexi = std::string(MEXI_BINARY_DIR) + "/mexi";
 
@@ -133,8 +132,8 @@ TEST(SerialEndToEndTest, ScenarioOverAPseudoTerminalMatchesTheSimBackend) {
     }
     return worst;
   });
-  const int serial_exit = RunMexi("run " + scenario + " --quiet --backend serial --port " + firmware.path() + " --out " +
-                                  (dir / "serial").string());
+  const int serial_exit = RunMexi("run " + scenario + " --quiet --backend serial --port " + firmware.path() +
+                                  " --out " + (dir / "serial").string());
   running = false;
   const double late_s = worst_late_s.get();
   ASSERT_EQ(serial_exit, 0);

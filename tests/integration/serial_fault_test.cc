@@ -98,8 +98,8 @@ class FaultRig {
   // calls the bus at the loop's rhythm until until_s, on the wall clock from the rig's start
   void Run(double until_s) {
     for (double t = next_call_ * kCallPeriodS; t < until_s; t = next_call_ * kCallPeriodS) {
-      std::this_thread::sleep_until(start_ + std::chrono::duration_cast<Clock::duration>(
-                                                 std::chrono::duration<double>(t)));
+      std::this_thread::sleep_until(start_ +
+                                    std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(t)));
       worst_lateness_s_ = std::max(worst_lateness_s_, Now() - t);
       const bool write = next_call_ % 2 == 0;
       ++next_call_;
@@ -183,7 +183,8 @@ class FaultRig {
     return -1.0;
   }
   double worst_target_latency_s() const {
-    return target_latencies_s_.empty() ? -1.0 : *std::max_element(target_latencies_s_.begin(), target_latencies_s_.end());
+    return target_latencies_s_.empty() ? -1.0
+                                       : *std::max_element(target_latencies_s_.begin(), target_latencies_s_.end());
   }
 
   void ExpectLimitsHeld(const char* what) const {
@@ -198,12 +199,13 @@ class FaultRig {
 
   void PrintBus(const char* what) const {
     const SerialLinkCounters c = bus_->counters();
-    std::printf("%s: %zu calls, %d ok, worst call %.2f ms, worst new-target latency %.0f ms; outages %d, "
-                "reconnects %d, writes skipped %d, query batches sent %d, skipped %d, timed out %d, bad %d; "
-                "scheduling: loop up to %.0f ms late, relay stalled up to %.0f ms, firmware server %.0f ms\n",
-                what, calls_.size(), Count(BusStatus::kOk), worst_call_s_ * 1e3, worst_target_latency_s() * 1e3,
-                c.outages, c.reconnects, c.writes_skipped, c.queries_sent, c.queries_skipped, c.reply_timeouts,
-                c.bad_replies, worst_lateness_s_ * 1e3, link_->max_stall_s() * 1e3, server_.max_stall_s() * 1e3);
+    std::printf(
+        "%s: %zu calls, %d ok, worst call %.2f ms, worst new-target latency %.0f ms; outages %d, "
+        "reconnects %d, writes skipped %d, query batches sent %d, skipped %d, timed out %d, bad %d; "
+        "scheduling: loop up to %.0f ms late, relay stalled up to %.0f ms, firmware server %.0f ms\n",
+        what, calls_.size(), Count(BusStatus::kOk), worst_call_s_ * 1e3, worst_target_latency_s() * 1e3, c.outages,
+        c.reconnects, c.writes_skipped, c.queries_sent, c.queries_skipped, c.reply_timeouts, c.bad_replies,
+        worst_lateness_s_ * 1e3, link_->max_stall_s() * 1e3, server_.max_stall_s() * 1e3);
     std::fflush(stdout);
   }
 
@@ -222,8 +224,7 @@ class FaultRig {
   // what is in flight) are checked only then; otherwise a note says they were not
   bool Timely(const char* what) const {
     if (slack_s() <= kTimelyS) return true;
-    std::printf("note: %s not checked: the threads ran up to %.0f ms late (a loaded machine)\n", what,
-                slack_s() * 1e3);
+    std::printf("note: %s not checked: the threads ran up to %.0f ms late (a loaded machine)\n", what, slack_s() * 1e3);
     return false;
   }
   // when the bus said an outage was over (after kRecoveredAfterS of kOk calls)
@@ -299,10 +300,11 @@ TEST(SerialFaultTest, UnpluggedMidRunTheHostReconnectsAndTheServosFollowAgain) {
     EXPECT_GT(rig.outage_ends_s().front(), replugged_s);
   }
   rig.ExpectFollows();
-  std::printf("unplugged 2.5 s: the host saw it after %.0f ms; back %.0f ms after the replug (retry period %.0f ms), "
-              "the firmware following %.0f ms after the replug; the watchdog took every servo home meanwhile\n",
-              (lost_s - unplugged_s) * 1e3, (back_s - replugged_s) * 1e3, rig.options().reconnect_period_s * 1e3,
-              (following_s - replugged_s) * 1e3);
+  std::printf(
+      "unplugged 2.5 s: the host saw it after %.0f ms; back %.0f ms after the replug (retry period %.0f ms), "
+      "the firmware following %.0f ms after the replug; the watchdog took every servo home meanwhile\n",
+      (lost_s - unplugged_s) * 1e3, (back_s - replugged_s) * 1e3, rig.options().reconnect_period_s * 1e3,
+      (following_s - replugged_s) * 1e3);
   rig.PrintBus("unplugged");
   rig.ExpectLimitsHeld("unplugged 2.5 s mid-run");
 }

@@ -69,8 +69,7 @@ TEST_P(BadFrameTest, GivesNoPerceptsAndTheOtherEyeGoesOn) {
   EXPECT_EQ(perception.rejected_frames(), 1u);
   EXPECT_EQ(perception.rejected_frames(bad.fault), 1u);
   EXPECT_EQ(log.lines(), 1) << log.text();
-  EXPECT_NE(log.text().find("perception: left eye: " + std::string(Name(bad.fault))), std::string::npos)
-      << log.text();
+  EXPECT_NE(log.text().find("perception: left eye: " + std::string(Name(bad.fault))), std::string::npos) << log.text();
   // both eyes bad: nothing seen, nothing thrown
   EXPECT_NO_THROW(perception.Process(bad.image, bad.image, quiet, &frame));
   EXPECT_TRUE(frame.percepts.empty());

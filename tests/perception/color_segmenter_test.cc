@@ -56,9 +56,8 @@ TEST_F(SegmenterTest, DrawnEllipsesGiveAreaCentroidAndAxes) {
     cv::Point2d centre;
     double a, b, angle_deg;
   };
-  for (const Case& k : {Case{{160, 120}, 80, 30, 30}, Case{{100, 90}, 40, 25, -60},
-                        Case{{200, 130}, 50, 50, 0}, Case{{150, 110}, 60, 20, 90},
-                        Case{{150.3, 119.6}, 12, 7, 15}}) {
+  for (const Case& k : {Case{{160, 120}, 80, 30, 30}, Case{{100, 90}, 40, 25, -60}, Case{{200, 130}, 50, 50, 0},
+                        Case{{150, 110}, 60, 20, 90}, Case{{150.3, 119.6}, 12, 7, 15}}) {
     // rasterised here (pixel centres inside the true ellipse): cv::ellipse draws about
     // half a pixel wider
     cv::Mat img = Blank(320, 240);
@@ -141,11 +140,11 @@ TEST_F(SegmenterTest, DiagonalTouchDependsOnConnectivity) {
 TEST_F(SegmenterTest, SinglePixelsAndImageBorders) {
   cv::Mat img = Blank(16, 12);
   const cv::Vec3b a(50, 190, 25), b(205, 25, 205);
-  img.at<cv::Vec3b>(0, 0) = a;     // top-left corner
-  img.at<cv::Vec3b>(11, 15) = a;   // bottom-right corner
+  img.at<cv::Vec3b>(0, 0) = a;    // top-left corner
+  img.at<cv::Vec3b>(11, 15) = a;  // bottom-right corner
   img.at<cv::Vec3b>(5, 15) = b;   // right border
   img.at<cv::Vec3b>(5, 0) = b;    // left border, same row: not joined across the wrap
-  img.at<cv::Vec3b>(6, 0) = a;     // below, other class: not joined
+  img.at<cv::Vec3b>(6, 0) = a;    // below, other class: not joined
   const auto regions = Segment(img, 8);
   ASSERT_EQ(regions.size(), 5u);
   for (const Region& g : regions) {
@@ -173,8 +172,8 @@ TEST_F(SegmenterTest, AgreesWithConnectedComponentsOnRandomBlobs) {
     cv::Mat img = Blank(64, 48);
     std::uniform_int_distribution<int> px(0, 63), py(0, 47), pr(1, 6), pc(0, 1);
     for (int k = 0; k < 25; ++k) {
-      cv::circle(img, cv::Point(px(rng), py(rng)), pr(rng), pc(rng) ? test::kToyA : test::kToyB,
-                 cv::FILLED, cv::LINE_8);
+      cv::circle(img, cv::Point(px(rng), py(rng)), pr(rng), pc(rng) ? test::kToyA : test::kToyB, cv::FILLED,
+                 cv::LINE_8);
     }
     for (int conn : {4, 8}) {
       const auto regions = Segment(img, conn);
@@ -183,16 +182,14 @@ TEST_F(SegmenterTest, AgreesWithConnectedComponentsOnRandomBlobs) {
       for (const Region& g : regions) {
         mine.emplace_back(g.color, g.area_px, g.x_min, g.y_min, g.width_px(), g.height_px());
       }
-      for (const auto& [name, color] :
-           {std::pair{"toy_a", test::kToyA}, std::pair{"toy_b", test::kToyB}}) {
+      for (const auto& [name, color] : {std::pair{"toy_a", test::kToyA}, std::pair{"toy_b", test::kToyB}}) {
         cv::Mat mask, labels, stats, centroids;
         cv::inRange(img, color, color, mask);
         const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, conn);
         for (int i = 1; i < n; ++i) {
           ref.emplace_back(config_.ClassId(name), stats.at<int>(i, cv::CC_STAT_AREA),
                            stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP),
-                           stats.at<int>(i, cv::CC_STAT_WIDTH),
-                           stats.at<int>(i, cv::CC_STAT_HEIGHT));
+                           stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));
         }
       }
       std::sort(mine.begin(), mine.end());

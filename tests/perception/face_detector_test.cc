@@ -30,10 +30,9 @@ TEST(FaceDetectorTest, AstronautFaceFoundNearTheHaarBox) {
   int faces = 0;
   for (const auto& c : r.face_candidates) {
     if (c.verdict == CandidateVerdict::kTooSmall) continue;
-    std::printf("candidate box %d,%d %dx%d verdict %d score %.2f window %.0f,%.0f %.0fx%.0f\n",
-                c.region_box.x, c.region_box.y, c.region_box.width, c.region_box.height,
-                static_cast<int>(c.verdict), c.match.score, c.match.x_px, c.match.y_px,
-                c.match.width_px(), c.match.height_px());
+    std::printf("candidate box %d,%d %dx%d verdict %d score %.2f window %.0f,%.0f %.0fx%.0f\n", c.region_box.x,
+                c.region_box.y, c.region_box.width, c.region_box.height, static_cast<int>(c.verdict), c.match.score,
+                c.match.x_px, c.match.y_px, c.match.width_px(), c.match.height_px());
   }
   for (const Percept& p : r.percepts) {
     if (p.type != PerceptType::kFace) continue;
@@ -150,12 +149,12 @@ TEST(FaceDetectorTest, WindowSpansTheConfiguredFractionOfTheFace) {
   cv::cvtColor(face, grey, cv::COLOR_BGR2GRAY);
   FaceConfig config;
   FaceDetector d(config);
-  const TemplateMatch m = d.SearchGrey(grey, cv::Rect(0, 0, grey.cols, grey.rows),
-                                       config.ratio_template.min_window_fraction * grey.cols);
+  const TemplateMatch m =
+      d.SearchGrey(grey, cv::Rect(0, 0, grey.cols, grey.rows), config.ratio_template.min_window_fraction * grey.cols);
   ASSERT_TRUE(m.accepted);
   const double fraction = m.width_px() / face.cols;
-  std::printf("astronaut crop: window %.1f px of %d px = %.3f, score %.2f\n", m.width_px(),
-              face.cols, fraction, m.score);
+  std::printf("astronaut crop: window %.1f px of %d px = %.3f, score %.2f\n", m.width_px(), face.cols, fraction,
+              m.score);
   EXPECT_NEAR(fraction, config.window_fraction, 0.08);
 }
 
@@ -183,19 +182,16 @@ TEST(FaceDetectorTest, DistanceOfAScaledFacePicture) {
     }
     if (best == nullptr) {
       for (const auto& c : r.face_candidates) {
-        std::printf("  candidate %d,%d %dx%d verdict %d score %.2f\n", c.region_box.x,
-                    c.region_box.y, c.region_box.width, c.region_box.height,
-                    static_cast<int>(c.verdict), c.match.score);
+        std::printf("  candidate %d,%d %dx%d verdict %d score %.2f\n", c.region_box.x, c.region_box.y,
+                    c.region_box.width, c.region_box.height, static_cast<int>(c.verdict), c.match.score);
       }
     }
     ASSERT_NE(best, nullptr) << distance_m << " m, face " << w << " px";
-    std::printf("face at %.2f m (%d px): distance %.2f m, strength %.2f\n", distance_m, w,
-                best->distance_m, best->strength);
+    std::printf("face at %.2f m (%d px): distance %.2f m, strength %.2f\n", distance_m, w, best->distance_m,
+                best->strength);
     EXPECT_NEAR(best->distance_m, distance_m, 0.2 * distance_m);
-    EXPECT_TRUE(where.contains(cv::Point(static_cast<int>(best->image_x_px),
-                                         static_cast<int>(best->image_y_px))));
-    EXPECT_NEAR(best->strength, perception.config().face.strength.Strength(best->distance_m),
-                1e-12);
+    EXPECT_TRUE(where.contains(cv::Point(static_cast<int>(best->image_x_px), static_cast<int>(best->image_y_px))));
+    EXPECT_NEAR(best->strength, perception.config().face.strength.Strength(best->distance_m), 1e-12);
   }
 }
 
@@ -219,11 +215,11 @@ FaceCandidate AcceptedAt(double x, double y, double width) {
 TEST(FaceDetectorTest, TwoEyesAreNotTwoFaces) {
   FaceDetector detector(DefaultPerceptionConfig().face);
   std::vector<FaceCandidate> c = {
-      AcceptedAt(100, 100, 98),   // the face
-      AcceptedAt(115, 125, 28),   // its left eye, inside it
-      AcceptedAt(205, 120, 28),   // beside it, within half its width
-      AcceptedAt(400, 100, 28),   // far away: another (small) face
-      AcceptedAt(10, 100, 84),    // a neighbour about as big: another face
+      AcceptedAt(100, 100, 98),  // the face
+      AcceptedAt(115, 125, 28),  // its left eye, inside it
+      AcceptedAt(205, 120, 28),  // beside it, within half its width
+      AcceptedAt(400, 100, 28),  // far away: another (small) face
+      AcceptedAt(10, 100, 84),   // a neighbour about as big: another face
   };
   detector.DropPartsOfBiggerFaces(&c);
   EXPECT_EQ(c[0].verdict, CandidateVerdict::kFace);

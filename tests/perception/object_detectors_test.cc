@@ -10,13 +10,12 @@ namespace {
 
 class ObjectsTest : public testing::Test {
  protected:
-  ObjectsTest() : config_(DefaultPerceptionConfig()), lut_(config_.color_classes),
-                  seg_(&lut_, config_.segmentation) {}
+  ObjectsTest() : config_(DefaultPerceptionConfig()), lut_(config_.color_classes), seg_(&lut_, config_.segmentation) {}
 
   std::vector<ObjectDetection> Toys(const cv::Mat& img) {
     seg_.Segment(img);
-    return DetectToys(seg_.regions(), config_.ClassId("toy_a"), config_.ClassId("toy_b"),
-                      config_.toy, config_.camera.FocalPx());
+    return DetectToys(seg_.regions(), config_.ClassId("toy_a"), config_.ClassId("toy_b"), config_.toy,
+                      config_.camera.FocalPx());
   }
   std::vector<ObjectDetection> Tux(const cv::Mat& img) {
     seg_.Segment(img);
@@ -28,13 +27,11 @@ class ObjectsTest : public testing::Test {
   // Tux as the twin builds it: black ellipsoid body, white belly, yellow beak and feet
   static void DrawTux(cv::Mat& img, cv::Point c, int h) {
     cv::ellipse(img, c, cv::Size(h * 3 / 10, h / 2), 0, 0, 360, test::kBlack, cv::FILLED);
-    cv::ellipse(img, c + cv::Point(0, h / 10), cv::Size(h / 5, h * 3 / 10), 0, 0, 360,
-                test::kWhite, cv::FILLED);
-    cv::ellipse(img, c + cv::Point(0, -h * 3 / 10), cv::Size(h / 12, h / 25 + 1), 0, 0, 360,
-                test::kYellow, cv::FILLED);
+    cv::ellipse(img, c + cv::Point(0, h / 10), cv::Size(h / 5, h * 3 / 10), 0, 0, 360, test::kWhite, cv::FILLED);
+    cv::ellipse(img, c + cv::Point(0, -h * 3 / 10), cv::Size(h / 12, h / 25 + 1), 0, 0, 360, test::kYellow, cv::FILLED);
     for (int side : {-1, 1}) {
-      cv::ellipse(img, c + cv::Point(side * h / 7, h / 2), cv::Size(h / 10, h / 25 + 1), 0, 0,
-                  360, test::kYellow, cv::FILLED);
+      cv::ellipse(img, c + cv::Point(side * h / 7, h / 2), cv::Size(h / 10, h / 25 + 1), 0, 0, 360, test::kYellow,
+                  cv::FILLED);
     }
   }
 

@@ -119,12 +119,14 @@ TEST(PerceptionConfigTest, BadValuesNameTheLine) {
       "  - {name: tux_black, space: hsv, min: [0, 0, 0], max: [360, 1, 0.2]}\n"
       "  - {name: tux_white, space: hsv, min: [0, 0, 0.8], max: [360, 0.1, 1]}\n"
       "  - {name: tux_yellow, space: hsv, min: [40, 0.5, 0.5], max: [70, 1, 1]}\n";
-  EXPECT_EQ(ErrorLine("color_classes:\n" + skin_etc +
-                      "  - {name: skin, space: lab, min: [0, 0, 0], max: [1, 1, 1]}\n", &msg), 7);
+  EXPECT_EQ(
+      ErrorLine("color_classes:\n" + skin_etc + "  - {name: skin, space: lab, min: [0, 0, 0], max: [1, 1, 1]}\n", &msg),
+      7);
   EXPECT_NE(msg.find("lab"), std::string::npos);
   EXPECT_EQ(ErrorLine("color_classes:\n" + skin_etc +
                       "  - name: skin\n    rules:\n      - {space: ycrcb, min: [0, 140, 0], "
-                      "max: [255, 130, 255]}\n"), 9);
+                      "max: [255, 130, 255]}\n"),
+            9);
   // a missing required class has no line of its own
   EXPECT_EQ(ErrorLine("color_classes:\n" + skin_etc, &msg), 0);
   EXPECT_NE(msg.find("skin"), std::string::npos);
@@ -139,27 +141,29 @@ using testing::BadField;
 class BadPerceptionNumber : public ::testing::TestWithParam<testing::BadNumberCase> {};
 
 TEST_P(BadPerceptionNumber, IsAnInputErrorNamingFileLineAndField) {
-  testing::ExpectBadNumberRejected(
-      [](const std::string& text) { ParsePerceptionConfig(text, "perception.yaml"); }, "perception.yaml", GetParam());
+  testing::ExpectBadNumberRejected([](const std::string& text) { ParsePerceptionConfig(text, "perception.yaml"); },
+                                   "perception.yaml", GetParam());
 }
 
 // fields of every section, among them ones that were once read without a range check
 INSTANTIATE_TEST_SUITE_P(
     Fields, BadPerceptionNumber,
-    testing::BadNumbers({
-        BadField{"fovy", "camera:\n  width_px: 320\n  fovy_deg: @\n", 3, "fovy_deg"},
-        BadField{"width_px", "camera:\n  width_px: @\n", 2, "width_px"},
-        BadField{"face_width", "face:\n  width_m: @\n", 2, "width_m"},
-        BadField{"near", "face:\n  strength: {near_m: @, far_m: 3}\n", 2, "near_m"},
-        BadField{"min_fill", "face:\n  candidate:\n    min_fill: @\n", 3, "min_fill"},
-        BadField{"weights", "face:\n  template:\n    group_weights: [1, 2, @, 4]\n", 3, "group_weights"},
-        BadField{"ball", "toy:\n  ball_diameter_m: @\n", 2, "ball_diameter_m"},
-        BadField{"yellow_margin", "tux:\n  yellow_margin: @\n", 2, "yellow_margin"},
-        BadField{"mic", "sound:\n  left_mic_m: [0, @, 0]\n", 2, "left_mic_m"},
-        BadField{"min_strength", "sound:\n  min_strength: @\n", 2, "min_strength"},
-        BadField{"fusion", "fusion:\n  max_angle_deg: @\n", 2, "max_angle_deg"},
-        BadField{"colour_rule", "color_classes:\n  - name: skin\n    rules:\n"
-                                "      - {space: ycrcb, min: [0, @, 0], max: [255, 255, 255]}\n", 4, "min"}}),
+    testing::BadNumbers({BadField{"fovy", "camera:\n  width_px: 320\n  fovy_deg: @\n", 3, "fovy_deg"},
+                         BadField{"width_px", "camera:\n  width_px: @\n", 2, "width_px"},
+                         BadField{"face_width", "face:\n  width_m: @\n", 2, "width_m"},
+                         BadField{"near", "face:\n  strength: {near_m: @, far_m: 3}\n", 2, "near_m"},
+                         BadField{"min_fill", "face:\n  candidate:\n    min_fill: @\n", 3, "min_fill"},
+                         BadField{"weights", "face:\n  template:\n    group_weights: [1, 2, @, 4]\n", 3,
+                                  "group_weights"},
+                         BadField{"ball", "toy:\n  ball_diameter_m: @\n", 2, "ball_diameter_m"},
+                         BadField{"yellow_margin", "tux:\n  yellow_margin: @\n", 2, "yellow_margin"},
+                         BadField{"mic", "sound:\n  left_mic_m: [0, @, 0]\n", 2, "left_mic_m"},
+                         BadField{"min_strength", "sound:\n  min_strength: @\n", 2, "min_strength"},
+                         BadField{"fusion", "fusion:\n  max_angle_deg: @\n", 2, "max_angle_deg"},
+                         BadField{"colour_rule",
+                                  "color_classes:\n  - name: skin\n    rules:\n"
+                                  "      - {space: ycrcb, min: [0, @, 0], max: [255, 255, 255]}\n",
+                                  4, "min"}}),
     testing::BadNumberCaseName);
 
 TEST(PerceptionConfigTest, MissingFileIsAnInputError) {

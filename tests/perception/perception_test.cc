@@ -21,14 +21,11 @@ cv::Mat Scene(int shift_px, const cv::Mat& face_photo) {
   const cv::Point c(250 + shift_px, 160);
   const int h = 70;
   cv::ellipse(img, c, cv::Size(h * 3 / 10, h / 2), 0, 0, 360, test::kBlack, cv::FILLED);
-  cv::ellipse(img, c + cv::Point(0, h / 10), cv::Size(h / 5, h * 3 / 10), 0, 0, 360,
-              test::kWhite, cv::FILLED);
-  cv::ellipse(img, c + cv::Point(0, -h * 3 / 10), cv::Size(6, 3), 0, 0, 360, test::kYellow,
-              cv::FILLED);
+  cv::ellipse(img, c + cv::Point(0, h / 10), cv::Size(h / 5, h * 3 / 10), 0, 0, 360, test::kWhite, cv::FILLED);
+  cv::ellipse(img, c + cv::Point(0, -h * 3 / 10), cv::Size(6, 3), 0, 0, 360, test::kYellow, cv::FILLED);
   if (!face_photo.empty()) {
     cv::Mat face;
-    cv::resize(face_photo(cv::Rect(180, 62, 90, 104)), face, cv::Size(40, 46), 0, 0,
-               cv::INTER_AREA);
+    cv::resize(face_photo(cv::Rect(180, 62, 90, 104)), face, cv::Size(40, 46), 0, 0, cv::INTER_AREA);
     face.copyTo(img(cv::Rect(140 + shift_px, 20, 40, 46)));
   }
   return img;
@@ -67,8 +64,7 @@ TEST(PerceptionTest, BothEyesFuseIntoOnePerceptPerObject) {
   EXPECT_LT(toy->elevation_rad, 0.0);
   // pinhole: azimuth = atan((cx - u) / f), averaged over the eyes (u = 70 and 66)
   const double f = perception.config().camera.FocalPx();
-  EXPECT_NEAR(toy->azimuth_rad,
-              0.5 * (std::atan2(159.5 - 70, f) + std::atan2(159.5 - 66, f)), 0.01);
+  EXPECT_NEAR(toy->azimuth_rad, 0.5 * (std::atan2(159.5 - 70, f) + std::atan2(159.5 - 66, f)), 0.01);
   // the per-eye results stay for overlays
   EXPECT_FALSE(perception.left().regions.empty());
   EXPECT_EQ(perception.left().toys.size(), 1u);

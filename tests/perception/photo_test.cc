@@ -76,8 +76,8 @@ TEST(PhotoTest, EveryColourFaceOf40PxIsFoundAndNothingFalse) {
       const bool false_one = p.type == PerceptType::kFace ? !on_a_face : !Shows(photo, p.type);
       if (false_one) {
         ++false_percepts;
-        ADD_FAILURE() << photo.file << ": a false " << Name(p.type) << " (" << p.strength << ") at " << p.box_x
-                      << "," << p.box_y << " " << p.box_w << "x" << p.box_h;
+        ADD_FAILURE() << photo.file << ": a false " << Name(p.type) << " (" << p.strength << ") at " << p.box_x << ","
+                      << p.box_y << " " << p.box_w << "x" << p.box_h;
       }
     }
     for (std::size_t f = 0; f < photo.faces.size(); ++f) {
@@ -91,8 +91,8 @@ TEST(PhotoTest, EveryColourFaceOf40PxIsFoundAndNothingFalse) {
     }
   }
   if (looked_at == 0) GTEST_SKIP() << "python3-skimage and opencv-doc are not installed";
-  std::printf("%d photographs: %d of %d colour faces >= 40 px found, %d false percepts\n", looked_at, found,
-              required, false_percepts);
+  std::printf("%d photographs: %d of %d colour faces >= 40 px found, %d false percepts\n", looked_at, found, required,
+              false_percepts);
   EXPECT_EQ(false_percepts, 0);
 }
 

@@ -54,8 +54,7 @@ TEST(RatioTemplateTest, SyntheticFaceScoresHighAndFlatScoresZero) {
   cv::Mat face(16 * 5, 14 * 5, CV_8UC1, cv::Scalar(180));
   for (const char* dark : {"L_eye", "R_eye", "mouth"}) {
     const auto& r = TemplateRegions()[TemplateRegionId(dark)];
-    cv::rectangle(face, cv::Rect2d(r.x * s, r.y * s, r.w * s, r.h * s), cv::Scalar(60),
-                  cv::FILLED);
+    cv::rectangle(face, cv::Rect2d(r.x * s, r.y * s, r.w * s, r.h * s), cv::Scalar(60), cv::FILLED);
   }
   RatioTemplateConfig config;
   RatioTemplate t(config);
@@ -85,8 +84,7 @@ TEST(RatioTemplateTest, LfwFacesAcceptedNonFacesRejected) {
   int faces = 0, non_faces = 0;
   for (int i = 0; i < 200; ++i) {
     const TemplateMatch m =
-        detector.SearchGrey(crops[i], cv::Rect(0, 0, 100, 100),
-                            config.ratio_template.min_window_fraction * 100);
+        detector.SearchGrey(crops[i], cv::Rect(0, 0, 100, 100), config.ratio_template.min_window_fraction * 100);
     if (m.accepted) ++(i < 100 ? faces : non_faces);
   }
   std::printf("LFW: %d/100 faces accepted, %d/100 non-faces accepted\n", faces, non_faces);

@@ -76,8 +76,8 @@ TEST(TrackingSceneTest, AStillVisitorIsHeldWithoutFlicker) {
   const double rms = std::sqrt(sum_v2 / std::max(1, n));
   RecordProperty("face_dropouts", dropouts);
   RecordProperty("neck_pan_reversals", reversals);
-  std::printf("standing visitor, %.0f s: %d face dropouts, %d neck pan reversals, RMS %.3f rad/s\n", seconds,
-              dropouts, reversals, rms);
+  std::printf("standing visitor, %.0f s: %d face dropouts, %d neck pan reversals, RMS %.3f rad/s\n", seconds, dropouts,
+              reversals, rms);
   EXPECT_LE(dropouts, static_cast<int>(seconds / 10.0)) << "at most one dropout per 10 s";
 }
 

@@ -128,8 +128,7 @@ TEST_P(BadScenarioTest, NamesLineAndProblem) {
 INSTANTIATE_TEST_SUITE_P(
     Cases, BadScenarioTest,
     ::testing::Values(
-        BadCase{"empty", "", 0, "empty"},
-        BadCase{"syntax", "duration: [1, 2\nseed: 1\n", 2, "YAML syntax error"},
+        BadCase{"empty", "", 0, "empty"}, BadCase{"syntax", "duration: [1, 2\nseed: 1\n", 2, "YAML syntax error"},
         BadCase{"garbage", "\x01\x02\xff\xfe: [{{{", 1, "YAML syntax error"},
         BadCase{"no duration", "seed: 1\n", 1, "missing field 'duration'"},
         BadCase{"duration type", "duration: long\n", 1, "'long' is not a number"},
@@ -142,14 +141,16 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"no texture", "duration: 1\nactors:\n  - name: a\n    type: face\n    path: [{t: 0, pos: [1, 0, 0]}]\n",
                 3, "missing field 'texture'"},
         BadCase{"bad texture",
-                "duration: 1\nactors:\n  - name: a\n    type: face\n    texture: http://x\n    path: [{t: 0, pos: [1, 0, 0]}]\n",
+                "duration: 1\nactors:\n  - name: a\n    type: face\n    texture: http://x\n    path: [{t: 0, pos: [1, "
+                "0, 0]}]\n",
                 5, "expected photo:<name>"},
         BadCase{"out of order",
                 "duration: 1\nactors:\n  - name: a\n    type: ball\n    path:\n      - {t: 2, pos: [1, 0, 0]}\n"
                 "      - {t: 1, pos: [2, 0, 0]}\n",
                 7, "keyframes out of order"},
-        BadCase{"short pos", "duration: 1\nactors:\n  - name: a\n    type: ball\n    path:\n      - {t: 0, pos: [1, 0]}\n",
-                6, "list of 3 numbers"},
+        BadCase{"short pos",
+                "duration: 1\nactors:\n  - name: a\n    type: ball\n    path:\n      - {t: 0, pos: [1, 0]}\n", 6,
+                "list of 3 numbers"},
         BadCase{"missing path", "duration: 1\nactors:\n  - name: a\n    type: ball\n", 3, "missing field 'path'"},
         BadCase{"twice",
                 "duration: 1\nactors:\n  - {name: a, type: ball, path: [{t: 0, pos: [1, 0, 0]}]}\n"
@@ -157,7 +158,8 @@ INSTANTIATE_TEST_SUITE_P(
                 4, "declared twice"},
         BadCase{"bad name", "duration: 1\nactors:\n  - {name: 'a b', type: ball, path: [{t: 0, pos: [1, 0, 0]}]}\n", 3,
                 "letters, digits"},
-        BadCase{"unknown servo", "duration: 1\nservo_script:\n  - {t: 0, targets: {nose: 1}}\n", 3, "unknown servo 'nose'"},
+        BadCase{"unknown servo", "duration: 1\nservo_script:\n  - {t: 0, targets: {nose: 1}}\n", 3,
+                "unknown servo 'nose'"},
         BadCase{"leds", "duration: 1\nservo_script:\n  - {t: 0, leds: [1, 2]}\n", 3, "list of 8 numbers"},
         BadCase{"bad condition", "duration: 1\nexpect:\n  - {event: 'emotion.joy == 1'}\n", 3, "operator '=='"},
         BadCase{"unknown after", "duration: 1\nexpect:\n  - {event: 'a > 1', after: nothing}\n", 3, "not an event"},
@@ -165,7 +167,8 @@ INSTANTIATE_TEST_SUITE_P(
                 "'e2' is not an event"},
         BadCase{"kind", "duration: 1\nexpect:\n  - {between: 1}\n", 3, "needs one of"},
         BadCase{"between unknown", "duration: 1\nexpect:\n  - {range: a, between: [e1, e2]}\n", 3, "not an event"},
-        BadCase{"between shape", "duration: 1\nexpect:\n  - {event: 'a > 1', name: e1}\n  - {range: a, between: [e1]}\n", 4,
+        BadCase{"between shape",
+                "duration: 1\nexpect:\n  - {event: 'a > 1', name: e1}\n  - {range: a, between: [e1]}\n", 4,
                 "between: expected [from_event, to_event]"},
         BadCase{"trend", "duration: 1\nexpect:\n  - {range: a, trend: up}\n", 3, "neither 'rising' nor 'falling'"},
         BadCase{"slack alone", "duration: 1\nexpect:\n  - {range: a, slack: 1}\n", 3, "need a trend"},
@@ -188,21 +191,25 @@ TEST_P(BadScenarioNumber, IsAnInputErrorNamingFileLineAndField) {
 
 INSTANTIATE_TEST_SUITE_P(
     Fields, BadScenarioNumber,
-    testing::BadNumbers({
-        BadField{"duration", "seed: 1\nduration: @\n", 2, "duration"},
-        BadField{"keyframe_t", "duration: 1\nactors:\n  - {name: a, type: ball, path: [{t: @, pos: [1, 0, 0]}]}\n", 3,
-                 "keyframe t"},
-        BadField{"pos", "duration: 1\nactors:\n  - name: a\n    type: ball\n    path:\n      - {t: 0, pos: [1, @, 0]}\n",
-                 6, "keyframe pos"},
-        BadField{"size", "duration: 1\nactors:\n  - {name: a, type: ball, size: @, path: [{t: 0, pos: [1, 0, 0]}]}\n", 3,
-                 "size"},
-        BadField{"loudness", "duration: 1\nsounds:\n  - {t: 1, pos: [1, 0, 0], loudness: @}\n", 3, "loudness"},
-        BadField{"target", "duration: 1\nservo_script:\n  - t: 0\n    targets: {neck_pan: @}\n", 4, "neck_pan"},
-        BadField{"seed", "duration: 1\nseed: @\n", 2, "seed"}}),
+    testing::BadNumbers(
+        {BadField{"duration", "seed: 1\nduration: @\n", 2, "duration"},
+         BadField{"keyframe_t", "duration: 1\nactors:\n  - {name: a, type: ball, path: [{t: @, pos: [1, 0, 0]}]}\n", 3,
+                  "keyframe t"},
+         BadField{"pos",
+                  "duration: 1\nactors:\n  - name: a\n    type: ball\n    path:\n      - {t: 0, pos: [1, @, 0]}\n", 6,
+                  "keyframe pos"},
+         BadField{"size", "duration: 1\nactors:\n  - {name: a, type: ball, size: @, path: [{t: 0, pos: [1, 0, 0]}]}\n",
+                  3, "size"},
+         BadField{"loudness", "duration: 1\nsounds:\n  - {t: 1, pos: [1, 0, 0], loudness: @}\n", 3, "loudness"},
+         BadField{"target", "duration: 1\nservo_script:\n  - t: 0\n    targets: {neck_pan: @}\n", 4, "neck_pan"},
+         BadField{"seed", "duration: 1\nseed: @\n", 2, "seed"}}),
     testing::BadNumberCaseName);
 
 TEST(ScenarioTest, BinaryFileIsAnInputError) {
-  const std::string binary("\x7f" "ELF\x02\x01\x00\x00garbage", 14);
+  const std::string binary(
+      "\x7f"
+      "ELF\x02\x01\x00\x00garbage",
+      14);
   try {
     ParseScenario(binary, "bin.yaml");
     FAIL();

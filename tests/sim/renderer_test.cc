@@ -349,7 +349,8 @@ actors:
   - {name: ball, type: ball, path: [{t: 0, pos: [2.5, 0.0, 0.46]}]}
   - {name: aside, type: ball, path: [{t: 0, pos: [2.5, 1.0, 0.46]}]}
   - {name: behind_head, type: ball, path: [{t: 0, pos: [-1.0, 0.0, 0.46]}]}
-)", "truth_occlusion");
+)",
+                 "truth_occlusion");
   std::vector<ActorTruth> truth;
   ComputeGroundTruth(*f.world, f.scene.actors, CameraModel{}, &truth);
   EXPECT_TRUE(truth[0].visible());

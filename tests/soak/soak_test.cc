@@ -24,13 +24,16 @@ std::string HourScenario() {
   std::string visitor, tux, toy, sounds;
   for (int m = 0; m < kMinutes; ++m) {
     const double t = 60.0 * m;
-    visitor += fmt::format("      - {{t: {}, pos: [3.0, 1.5, 0.47]}}\n      - {{t: {}, pos: [0.9, 0.1, 0.47]}}\n"
-                           "      - {{t: {}, pos: [0.9, 0.1, 0.47]}}\n      - {{t: {}, pos: [3.0, 1.5, 0.47]}}\n",
-                           t, t + 8, t + 20, t + 26);
-    tux += fmt::format("      - {{t: {}, pos: [1.6, -3.5, 0.42]}}\n      - {{t: {}, pos: [1.6, 3.5, 0.42]}}\n", t + 28, t + 38);
-    toy += fmt::format("      - {{t: {}, pos: [3.0, -2.0, 0.45]}}\n      - {{t: {}, pos: [0.7, 0.3, 0.5]}}\n"
-                       "      - {{t: {}, pos: [0.7, -0.3, 0.4]}}\n      - {{t: {}, pos: [3.0, -2.0, 0.45]}}\n",
-                       t + 40, t + 44, t + 50, t + 55);
+    visitor += fmt::format(
+        "      - {{t: {}, pos: [3.0, 1.5, 0.47]}}\n      - {{t: {}, pos: [0.9, 0.1, 0.47]}}\n"
+        "      - {{t: {}, pos: [0.9, 0.1, 0.47]}}\n      - {{t: {}, pos: [3.0, 1.5, 0.47]}}\n",
+        t, t + 8, t + 20, t + 26);
+    tux += fmt::format("      - {{t: {}, pos: [1.6, -3.5, 0.42]}}\n      - {{t: {}, pos: [1.6, 3.5, 0.42]}}\n", t + 28,
+                       t + 38);
+    toy += fmt::format(
+        "      - {{t: {}, pos: [3.0, -2.0, 0.45]}}\n      - {{t: {}, pos: [0.7, 0.3, 0.5]}}\n"
+        "      - {{t: {}, pos: [0.7, -0.3, 0.4]}}\n      - {{t: {}, pos: [3.0, -2.0, 0.45]}}\n",
+        t + 40, t + 44, t + 50, t + 55);
     sounds += fmt::format("  - {{t: {}, pos: [0.5, 2.0, 0.5], loudness: 4.0, duration: 1.0}}\n", t + 57);
   }
   return fmt::format(
@@ -54,7 +57,8 @@ TEST(SoakTest, OneSimulatedHourStaysFlatAndHealthy) {
   fs::create_directories(dir);
   std::ofstream(dir / "soak_hour.yaml") << HourScenario();
 
-  const auto r = mexi::testing::RunMexi("run " + (dir / "soak_hour.yaml").string() + " --quiet --out " + (dir / "run").string());
+  const auto r =
+      mexi::testing::RunMexi("run " + (dir / "soak_hour.yaml").string() + " --quiet --out " + (dir / "run").string());
   EXPECT_EQ(r.exit_code, 0) << r.output;
   std::ifstream in(dir / "run" / "summary.json");
   const nlohmann::json summary = nlohmann::json::parse(in);
@@ -70,11 +74,12 @@ TEST(SoakTest, OneSimulatedHourStaysFlatAndHealthy) {
   const double first = rss[0].get<double>(), last = rss[rss.size() - 1].get<double>();
   double highest = 0;
   for (const auto& v : rss) highest = std::max(highest, v.get<double>());
-  std::printf("soak: %d ticks in %.0f s wall (%.1fx real time); resident %.1f MB after 1 min, %.1f MB at the end, "
-              "highest %.1f MB, peak %.1f MB; %ld PWM frames checked, %d limit violations, %d MuJoCo warnings\n",
-              summary["ticks"].get<int>(), summary["wall_s"].get<double>(), summary["realtime_factor"].get<double>(),
-              first, last, highest, summary["memory_mb"]["peak"].get<double>(), summary["pwm_frames_checked"].get<long>(),
-              summary["limit_violations"].get<int>(), summary["mujoco_warnings"].get<int>());
+  std::printf(
+      "soak: %d ticks in %.0f s wall (%.1fx real time); resident %.1f MB after 1 min, %.1f MB at the end, "
+      "highest %.1f MB, peak %.1f MB; %ld PWM frames checked, %d limit violations, %d MuJoCo warnings\n",
+      summary["ticks"].get<int>(), summary["wall_s"].get<double>(), summary["realtime_factor"].get<double>(), first,
+      last, highest, summary["memory_mb"]["peak"].get<double>(), summary["pwm_frames_checked"].get<long>(),
+      summary["limit_violations"].get<int>(), summary["mujoco_warnings"].get<int>());
   // what grows by design is what the run keeps: the in-memory trace columns the expectations and
   // the plot read (~20 doubles a tick) and the utterances' samples; anything beyond them (and a
   // few MB of allocator slack) would be a leak

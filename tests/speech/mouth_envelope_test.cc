@@ -43,7 +43,8 @@ TEST(MouthEnvelopeTest, ToneOpensWithFastAttackAndClosesWithSlowerRelease) {
   const int rate = 22050;
   // 0.5 s of a loud 200 Hz tone, then 0.5 s of silence
   std::vector<int16_t> pcm(rate, 0);
-  for (int i = 0; i < rate / 2; ++i) pcm[i] = static_cast<int16_t>(20000 * std::sin(2 * std::numbers::pi * 200 * i / rate));
+  for (int i = 0; i < rate / 2; ++i)
+    pcm[i] = static_cast<int16_t>(20000 * std::sin(2 * std::numbers::pi * 200 * i / rate));
   const std::vector<double> o = MouthEnvelope(p).Openings(pcm, rate);
   ASSERT_EQ(o.size(), 25u);
   EXPECT_GT(o[0], 0.8) << "attack: 1 - exp(-2) of full opening after one tick";

@@ -16,7 +16,8 @@ emotions:
 utterances:
   - {trigger: greet_face, emotion: joy, texts: ["Hello!", "Hi there!"], cooldown_s: 10}
   - {trigger: loud_noise, text: "Whoa!", cooldown_s: 1}
-)", "speaker_test.yaml");
+)",
+                           "speaker_test.yaml");
 }
 
 TEST(SpeakerTest, CooldownsTurnsAndNoTalkingOverItself) {
@@ -70,8 +71,10 @@ TEST(SpeakerTest, SameTriggersGiveTheSameTrack) {
     Speaker dut(config, &synth, 4.0);
     dut.Trigger("greet_face", 0.5);
     dut.Trigger("loud_noise", 2.5);
-    if (run == 0) first = dut.track().Samples();
-    else EXPECT_EQ(dut.track().Samples(), first);
+    if (run == 0)
+      first = dut.track().Samples();
+    else
+      EXPECT_EQ(dut.track().Samples(), first);
   }
 }
 

@@ -73,8 +73,10 @@ TEST(SpeechConfigTest, ErrorsNameTheLine) {
   ExpectErrorAtLine("emotions:\n  joy: {pitch: 70, rate_wpm: 190}\nutterances: []\n", 2, "neutral");
   ExpectErrorAtLine("emotions:\n  neutral: {pitch: 50, rate_wpm: 1000}\nutterances: []\n", 2, "rate_wpm");
   ExpectErrorAtLine("emotions:\n  neutral:\n    pitch: 150\n    rate_wpm: 100\nutterances: []\n", 3, "pitch");
-  ExpectErrorAtLine("emotions:\n  neutral: {pitch: 50, rate_wpm: 100}\nmouth: {gate_rms: 0.2, full_open_rms: 0.1}\n"
-                    "utterances: []\n", 3, "gate_rms");
+  ExpectErrorAtLine(
+      "emotions:\n  neutral: {pitch: 50, rate_wpm: 100}\nmouth: {gate_rms: 0.2, full_open_rms: 0.1}\n"
+      "utterances: []\n",
+      3, "gate_rms");
   ExpectErrorAtLine("emotions: {neutral: {pitch: 50, rate_wpm: 100}}\nutterances: [\n", 3, "YAML");
   EXPECT_THROW(LoadSpeechConfig("/nonexistent/speech.yaml"), InputError);
 }

@@ -20,10 +20,10 @@ TEST(SpeechTrackAllocationTest, WindowAllocatesNothingPerTick) {
   Utterance u;
   u.sample_rate_hz = kRate;
   for (int i = 0; i < 3 * kRate; ++i) u.pcm.push_back(static_cast<int16_t>(i % 200 - 100));
-  dut.Add(1.01, u);    // edges off the ticks' grid
-  dut.Add(2.5, u);     // overlaps: one piece [1.01, 5.5)
-  dut.Add(20.0, u);    // on the grid
-  dut.Add(59.0, u);    // cut at the end
+  dut.Add(1.01, u);  // edges off the ticks' grid
+  dut.Add(2.5, u);   // overlaps: one piece [1.01, 5.5)
+  dut.Add(20.0, u);  // on the grid
+  dut.Add(59.0, u);  // cut at the end
   ASSERT_EQ(dut.piece_count(), 3u);
 
   long sum = 0;

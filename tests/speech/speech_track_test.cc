@@ -104,10 +104,10 @@ TEST(SpeechTrackTest, ALongTrackCostsOnlyItsUtterances) {
   const Utterance two_s = Constant(1234, 2 * kRate, kRate);
   dut.Add(60.0, two_s);
   dut.Add(3600.0, two_s);
-  dut.Add(3601.0, two_s);               // overlaps the previous one: one piece [3600, 3603)
+  dut.Add(3601.0, two_s);  // overlaps the previous one: one piece [3600, 3603)
   dut.Add(12 * 3600.0, two_s);
-  dut.Add(24 * 3600.0 - 1.0, two_s);    // cut at the end: 1 s stored
-  dut.Add(24 * 3600.0 + 5.0, two_s);    // past the end: nothing stored
+  dut.Add(24 * 3600.0 - 1.0, two_s);  // cut at the end: 1 s stored
+  dut.Add(24 * 3600.0 + 5.0, two_s);  // past the end: nothing stored
   EXPECT_EQ(dut.stored_samples(), std::size_t{2 + 3 + 2 + 1} * kRate);
   EXPECT_EQ(dut.piece_count(), 4u);
   EXPECT_EQ(dut.Window(3601.5, 0.04)[0], 2468) << "the overlap is summed";
@@ -199,9 +199,9 @@ TEST(SpeechTrackTest, SameSamplesAndFilesAsTheDenseTrack) {
       }
       double start_s = 0.0;
       switch (std::uniform_int_distribution<int>(0, 5)(rng)) {
-        case 0: start_s = uniform(-0.5, 0.01); break;                  // before (or at) 0
+        case 0: start_s = uniform(-0.5, 0.01); break;                        // before (or at) 0
         case 1: start_s = uniform(kDuration - 0.3, kDuration + 0.2); break;  // at the end, or past it
-        case 2: start_s = last_end_s; break;                          // touching the previous one
+        case 2: start_s = last_end_s; break;                                 // touching the previous one
         case 3: start_s = sample_time(0, static_cast<std::size_t>(kDuration * kRate)); break;
         default: start_s = uniform(0.0, kDuration); break;
       }
@@ -217,7 +217,8 @@ TEST(SpeechTrackTest, SameSamplesAndFilesAsTheDenseTrack) {
       for (int w = 0; w < 40; ++w) {
         const double t = uniform(-0.1, kDuration + 0.1), period = w % 2 == 0 ? 0.04 : uniform(0.0, 0.3);
         const auto got = dut.Window(t, period);
-        ASSERT_EQ(std::vector<int16_t>(got.begin(), got.end()), ref.Window(t, period)) << "t " << t << " period " << period;
+        ASSERT_EQ(std::vector<int16_t>(got.begin(), got.end()), ref.Window(t, period))
+            << "t " << t << " period " << period;
       }
     }
     ASSERT_EQ(dut.Samples(), ref.pcm());
@@ -267,8 +268,8 @@ TEST(SpeechTrackTest, MuxGivesAnMp4WithAnAudioStream) {
   const std::string video = (dir / "video.mp4").string(), wav = (dir / "speech.wav").string(),
                     out = (dir / "with_audio.mp4").string(), probe = (dir / "probe.txt").string();
   // a tiny silent test video: 1 s of colour
-  const ToolStatus made = RunTool({"ffmpeg", "-nostdin", "-y", "-f", "lavfi", "-i", "color=c=blue:s=64x48:r=25:d=1",
-                                   "-c:v", "mpeg4", video});
+  const ToolStatus made = RunTool(
+      {"ffmpeg", "-nostdin", "-y", "-f", "lavfi", "-i", "color=c=blue:s=64x48:r=25:d=1", "-c:v", "mpeg4", video});
   ASSERT_TRUE(made.ok) << made.message;
   SpeechTrack track(22050, 1.0);
   Utterance beep;

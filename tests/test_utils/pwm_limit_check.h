@@ -45,8 +45,8 @@ class PwmLimitCheck {
       const double pulse_us = frame.pulse_qus[c.channel] / 4.0;
       ++counts_.pulses;
       if (pulse_us != 0.0 && (pulse_us < c.min_us || pulse_us > c.max_us)) {
-        Violation(fmt::format("frame {}: {} pulse {} us outside [{}, {}] us", frame.index, c.name, pulse_us,
-                              c.min_us, c.max_us));
+        Violation(fmt::format("frame {}: {} pulse {} us outside [{}, {}] us", frame.index, c.name, pulse_us, c.min_us,
+                              c.max_us));
       }
     }
     for (std::size_t ch = 0; ch < fw::kMaxChannels; ++ch) {
@@ -59,11 +59,11 @@ class PwmLimitCheck {
       const int pa = frame.pulse_qus[l.ch_a];
       const int pb = frame.pulse_qus[l.ch_b];
       if (pa == 0 || pb == 0) continue;  // a limp servo is not held
-      const int sum = l.sign_a * (pa - firmware_.channels[l.ch_a].home_qus) +
-                      l.sign_b * (pb - firmware_.channels[l.ch_b].home_qus);
+      const int sum =
+          l.sign_a * (pa - firmware_.channels[l.ch_a].home_qus) + l.sign_b * (pb - firmware_.channels[l.ch_b].home_qus);
       if (sum > l.max_sum_qus + 1) {
-        Violation(fmt::format("frame {}: coupled limit of channels {} and {}: {} qus > {} qus", frame.index,
-                              l.ch_a, l.ch_b, sum, l.max_sum_qus));
+        Violation(fmt::format("frame {}: coupled limit of channels {} and {}: {} qus > {} qus", frame.index, l.ch_a,
+                              l.ch_b, sum, l.max_sum_qus));
       }
     }
   }

@@ -59,7 +59,8 @@ TEST_F(ViewerCliTest, RunsAtTheChosenSpeedAndShowsEveryTick) {
   const fs::path out = FreshDir("speed");
   const fs::path scenario = out / "two_seconds.yaml";
   std::ofstream(scenario) << "duration: 2\n";
-  const auto r = RunMexi("run " + scenario.string() + " --viewer --speed 2 --no-speech --out " + (out / "run").string());
+  const auto r =
+      RunMexi("run " + scenario.string() + " --viewer --speed 2 --no-speech --out " + (out / "run").string());
   EXPECT_EQ(r.exit_code, 0) << r.output;
   const nlohmann::json summary = ReadJson(out / "run" / "summary.json");
   EXPECT_EQ(summary["ended"], "completed");
@@ -81,7 +82,8 @@ TEST_F(ViewerCliTest, KeysPauseStepAndQuit) {
   for (int i = 0; i < 200 && window.empty() && mexi.Running(); ++i) {
     FILE* p = popen("xdotool search --name 'MEXI twin' 2>/dev/null | head -1", "r");
     char buf[64] = "";
-    if (p != nullptr && fgets(buf, sizeof buf, p) != nullptr) window = std::string(buf).substr(0, std::string(buf).find('\n'));
+    if (p != nullptr && fgets(buf, sizeof buf, p) != nullptr)
+      window = std::string(buf).substr(0, std::string(buf).find('\n'));
     if (p != nullptr) pclose(p);
     if (window.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
@@ -119,8 +121,8 @@ TEST_F(ViewerCliTest, KeysPauseStepAndQuit) {
 
 TEST(ViewerCliNoDisplayTest, RefusedWithoutADisplay) {
   unsetenv("DISPLAY");  // the child inherits no display, whatever ran before
-  const auto r = RunMexi("run " + kSource + "/scenarios/servo_tour.yaml --viewer --out " +
-                         FreshDir("nodisplay").string());
+  const auto r =
+      RunMexi("run " + kSource + "/scenarios/servo_tour.yaml --viewer --out " + FreshDir("nodisplay").string());
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("no X display"), std::string::npos) << r.output;
 }

@@ -65,8 +65,12 @@ void WriteBatchJson(const BatchArgs& a, const std::vector<BatchResult>& results,
   j["wall_s"] = wall_s;
   auto& runs = j["runs"] = nlohmann::json::array();
   for (const auto& r : results) {
-    nlohmann::json row = {{"scenario", r.run.scenario_name}, {"file", r.run.scenario_file}, {"seed", r.run.seed},
-                          {"out", r.run.out_dir},           {"result", OutcomeText(r)},   {"wall_s", r.wall_s},
+    nlohmann::json row = {{"scenario", r.run.scenario_name},
+                          {"file", r.run.scenario_file},
+                          {"seed", r.run.seed},
+                          {"out", r.run.out_dir},
+                          {"result", OutcomeText(r)},
+                          {"wall_s", r.wall_s},
                           {"expectations_passed", r.expectations_passed},
                           {"expectations_total", r.expectations_total}};
     if (r.exit_code >= 0) row["exit_code"] = r.exit_code;
@@ -108,7 +112,8 @@ int Batch(BatchArgs& a) {
 
   std::fputs(FormatBatchTable(results, wall_s).c_str(), stdout);
   for (const auto& r : results) {
-    if (r.outcome != RunOutcome::kOk) std::printf("  %s: see %s/run.log\n", OutcomeText(r).c_str(), r.run.out_dir.c_str());
+    if (r.outcome != RunOutcome::kOk)
+      std::printf("  %s: see %s/run.log\n", OutcomeText(r).c_str(), r.run.out_dir.c_str());
   }
   std::error_code ec;
   std::filesystem::create_directories(a.plan.out_dir, ec);
@@ -122,12 +127,15 @@ Command AddBatchCommand(CLI::App& mexi) {
   auto args = std::make_shared<BatchArgs>();
   auto* batch = mexi.add_subcommand("batch", "run scenarios x seeds as parallel processes and print one summary table");
   batch->add_option("scenarios", args->plan.scenario_files, "scenario files (YAML)")->required();
-  auto* seeds = batch->add_option("--seeds", args->seed_count, "run seeds 1..N of every scenario (default: its own seed)")
-                    ->check(CLI::Range(1, 1000000));
+  auto* seeds =
+      batch->add_option("--seeds", args->seed_count, "run seeds 1..N of every scenario (default: its own seed)")
+          ->check(CLI::Range(1, 1000000));
   batch->add_option("--seed", args->seeds, "these seeds of every scenario (repeatable)")->excludes(seeds);
-  batch->add_option("--jobs,-j", args->jobs, "runs at a time (default: the number of cores)")->check(CLI::Range(1, 4096));
+  batch->add_option("--jobs,-j", args->jobs, "runs at a time (default: the number of cores)")
+      ->check(CLI::Range(1, 4096));
   batch->add_option("--shard", args->shard, "keep every N-th run starting at I (0-based), for job arrays: I/N");
-  batch->add_option("--out", args->plan.out_dir, "output folder; run k goes to DIR/<scenario>_s<seed> (default out/batch)");
+  batch->add_option("--out", args->plan.out_dir,
+                    "output folder; run k goes to DIR/<scenario>_s<seed> (default out/batch)");
   batch->add_option("--config", args->config, "run settings passed to every run (YAML)");
   batch->add_flag("--record", args->record, "every run also writes video.mp4");
   batch->add_option("--junit", args->junit, "also write every run's result as JUnit XML (a suite per run)");

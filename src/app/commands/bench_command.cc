@@ -73,27 +73,45 @@ void ApplyRenderOverride(const std::string& kv, RenderSettings* r) {
     if (!(in >> v) || !in.eof()) throw InputError("--render", 0, key + ": expected a number, got '" + value + "'");
     return v;
   };
-  if (key == "eye_width_px") r->eye_width_px = static_cast<int>(as_number());
-  else if (key == "eye_height_px") r->eye_height_px = static_cast<int>(as_number());
-  else if (key == "multisamples") r->multisamples = static_cast<int>(as_number());
-  else if (key == "shadows") r->shadows = as_bool();
-  else if (key == "reflections") r->reflections = as_bool();
-  else if (key == "frustum_culling") r->frustum_culling = as_bool();
-  else if (key == "plane_grid_m") r->plane_grid_m = as_number();
-  else if (key == "plane_textures_trilinear") r->plane_textures_trilinear = as_bool();
-  else if (key == "eye_geom_slices") r->eye_geom_slices = static_cast<int>(as_number());
-  else if (key == "eye_geom_stacks") r->eye_geom_stacks = static_cast<int>(as_number());
+  if (key == "eye_width_px")
+    r->eye_width_px = static_cast<int>(as_number());
+  else if (key == "eye_height_px")
+    r->eye_height_px = static_cast<int>(as_number());
+  else if (key == "multisamples")
+    r->multisamples = static_cast<int>(as_number());
+  else if (key == "shadows")
+    r->shadows = as_bool();
+  else if (key == "reflections")
+    r->reflections = as_bool();
+  else if (key == "frustum_culling")
+    r->frustum_culling = as_bool();
+  else if (key == "plane_grid_m")
+    r->plane_grid_m = as_number();
+  else if (key == "plane_textures_trilinear")
+    r->plane_textures_trilinear = as_bool();
+  else if (key == "eye_geom_slices")
+    r->eye_geom_slices = static_cast<int>(as_number());
+  else if (key == "eye_geom_stacks")
+    r->eye_geom_stacks = static_cast<int>(as_number());
   else {
-    throw InputError("--render", 0, "unknown render setting '" + key + "' (eye_width_px, eye_height_px, multisamples, "
-                                    "shadows, reflections, frustum_culling, plane_grid_m, plane_textures_trilinear, eye_geom_slices, "
-                                    "eye_geom_stacks)");
+    throw InputError(
+        "--render", 0,
+        "unknown render setting '" + key +
+            "' (eye_width_px, eye_height_px, multisamples, "
+            "shadows, reflections, frustum_culling, plane_grid_m, plane_textures_trilinear, eye_geom_slices, "
+            "eye_geom_stacks)");
   }
 }
 
 nlohmann::json RenderJson(const RenderSettings& r) {
-  return {{"eye_px", {r.eye_width_px, r.eye_height_px}}, {"multisamples", r.multisamples}, {"shadows", r.shadows},
-          {"reflections", r.reflections}, {"frustum_culling", r.frustum_culling}, {"plane_grid_m", r.plane_grid_m},
-          {"plane_textures_trilinear", r.plane_textures_trilinear}, {"eye_geom_slices", r.eye_geom_slices},
+  return {{"eye_px", {r.eye_width_px, r.eye_height_px}},
+          {"multisamples", r.multisamples},
+          {"shadows", r.shadows},
+          {"reflections", r.reflections},
+          {"frustum_culling", r.frustum_culling},
+          {"plane_grid_m", r.plane_grid_m},
+          {"plane_textures_trilinear", r.plane_textures_trilinear},
+          {"eye_geom_slices", r.eye_geom_slices},
           {"eye_geom_stacks", r.eye_geom_stacks}};
 }
 
@@ -101,7 +119,8 @@ nlohmann::json RenderJson(const RenderSettings& r) {
 double ProcessCpuS() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
-  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
 struct Pass {
@@ -122,7 +141,7 @@ enum class PassParts { kPhysicsOnly, kRenderOnly, kFull };
 
 LoopParts PartsOf(Rig& rig, PassParts parts) {
   switch (parts) {
-    case PassParts::kPhysicsOnly: return {rig.world.get()};  // the scene and physics
+    case PassParts::kPhysicsOnly: return {rig.world.get()};                 // the scene and physics
     case PassParts::kRenderOnly: return {rig.world.get(), rig.eyes.get()};  // and rendering
     case PassParts::kFull: return rig.FullLoop();
   }
@@ -142,7 +161,8 @@ RigSpec BenchRig(const Scenario& s, const RunConfig& config, const std::string& 
 // one pass: its own rig and loop, run a chunk of ticks at a time so that the passes take turns
 class PassRunner {
  public:
-  PassRunner(const Scenario& s, const RunConfig& config, const std::string& out, PassParts parts, HaarFaceDetector* haar)
+  PassRunner(const Scenario& s, const RunConfig& config, const std::string& out, PassParts parts,
+             HaarFaceDetector* haar)
       : rig_(AssembleRig(BenchRig(s, config, out))), loop_(PartsOf(*rig_, parts), rig_->tick_s()), haar_(haar) {}
 
   const std::string& gl_renderer() { return rig_->renderer->gl_renderer(); }
@@ -223,8 +243,8 @@ void RunPasses(const Scenario& scenario, const RunConfig& config, const std::set
   if (passes.count("physics")) r->physics = run_alone("physics", PassParts::kPhysicsOnly, nullptr);
   std::vector<std::pair<Pass*, std::unique_ptr<PassRunner>>> side_by_side;
   if (passes.count("render")) {
-    side_by_side.emplace_back(&r->render, std::make_unique<PassRunner>(scenario, config, out + "/render",
-                                                                       PassParts::kRenderOnly, nullptr));
+    side_by_side.emplace_back(
+        &r->render, std::make_unique<PassRunner>(scenario, config, out + "/render", PassParts::kRenderOnly, nullptr));
   }
   if (passes.count("full")) {
     side_by_side.emplace_back(&r->full,
@@ -247,8 +267,8 @@ struct StageMs {
   double render, perception, model, speech, firmware, physics;
 };
 StageMs MeanMs(const Pass& p) {
-  return {p.ms(p.times.render_s),   p.ms(p.times.perception_s), p.ms(p.times.model_s),
-          p.ms(p.times.speech_s),   p.ms(p.times.firmware_s),   p.ms(p.times.physics_s)};
+  return {p.ms(p.times.render_s), p.ms(p.times.perception_s), p.ms(p.times.model_s),
+          p.ms(p.times.speech_s), p.ms(p.times.firmware_s),   p.ms(p.times.physics_s)};
 }
 StageMs MedianMs(const Pass& p) {
   return {MedianMs(p.per_tick, &LoopTimes::render_s),   MedianMs(p.per_tick, &LoopTimes::perception_s),
@@ -256,10 +276,12 @@ StageMs MedianMs(const Pass& p) {
           MedianMs(p.per_tick, &LoopTimes::firmware_s), MedianMs(p.per_tick, &LoopTimes::physics_s)};
 }
 nlohmann::json StageJson(const StageMs& s) {
-  return {{"render", s.render},   {"perception", s.perception}, {"behavior_emotion", s.model},
-          {"speech", s.speech},   {"firmware", s.firmware},     {"physics", s.physics}};
+  return {{"render", s.render}, {"perception", s.perception}, {"behavior_emotion", s.model},
+          {"speech", s.speech}, {"firmware", s.firmware},     {"physics", s.physics}};
 }
-double HaarSpeedup(const Pass& p) { return p.times.perception_s > 0 && p.haar_s > 0 ? p.haar_s / p.times.perception_s : 0.0; }
+double HaarSpeedup(const Pass& p) {
+  return p.times.perception_s > 0 && p.haar_s > 0 ? p.haar_s / p.times.perception_s : 0.0;
+}
 double FullOverRender(const BenchResults& r) {
   return r.render.rtf(r.tick_s) > 0 ? r.full.rtf(r.tick_s) / r.render.rtf(r.tick_s) : 0.0;
 }
@@ -280,7 +302,8 @@ nlohmann::json BenchJson(const BenchResults& r, const RunConfig& config) {
   j["rtf_render_only"] = r.render.rtf(r.tick_s);
   j["rtf_physics_only"] = r.physics.rtf(r.tick_s);
   // CPU per tick is steadier than wall time on a loaded machine
-  j["cpu_ms_per_tick"] = {{"full", r.full.ms(r.full.cpu_s)}, {"render_only", r.render.ms(r.render.cpu_s)},
+  j["cpu_ms_per_tick"] = {{"full", r.full.ms(r.full.cpu_s)},
+                          {"render_only", r.render.ms(r.render.cpu_s)},
                           {"physics_only", r.physics.ms(r.physics.cpu_s)}};
   j["full_over_render_only"] = FullOverRender(r);
   j["stage_ms"] = StageJson(MeanMs(r.full));
@@ -298,9 +321,10 @@ nlohmann::json BenchJson(const BenchResults& r, const RunConfig& config) {
 }
 
 void PrintStages(const char* label, const StageMs& s) {
-  std::printf("  %-18s render %.3f   perception %.3f   behaviour+emotion %.4f   speech %.3f   firmware %.3f"
-              "   physics %.3f\n",
-              label, s.render, s.perception, s.model, s.speech, s.firmware, s.physics);
+  std::printf(
+      "  %-18s render %.3f   perception %.3f   behaviour+emotion %.4f   speech %.3f   firmware %.3f"
+      "   physics %.3f\n",
+      label, s.render, s.perception, s.model, s.speech, s.firmware, s.physics);
 }
 
 void PrintBench(const BenchResults& r, const RunConfig& config) {

@@ -27,8 +27,8 @@ using Clock = std::chrono::steady_clock;
 struct EvalArgs {
   std::string scenario, config, out_dir;
   bool json = false, check = false;
-  bool faces = false;     // the face protocol instead of a scenario
-  int face_stride = 1;    // every n-th LFW face (a reduced protocol)
+  bool faces = false;   // the face protocol instead of a scenario
+  int face_stride = 1;  // every n-th LFW face (a reduced protocol)
   bool no_haar = false;
 };
 
@@ -66,9 +66,15 @@ HalfSummary Summarise(const std::vector<const FaceProtocolRow*>& rows) {
 }
 
 nlohmann::json HalfJson(const HalfSummary& h) {
-  return {{"faces", h.faces},           {"mean_recall", h.mean},       {"worst_recall", h.worst},
-          {"worst_face", h.worst_face}, {"precision", h.precision},    {"haar_mean_recall", h.haar_mean}, {"blazeface_mean_recall", h.blaze_mean},
-          {"faces_below_haar", h.below_haar}, {"median_distance_rel_error", h.distance_error}};
+  return {{"faces", h.faces},
+          {"mean_recall", h.mean},
+          {"worst_recall", h.worst},
+          {"worst_face", h.worst_face},
+          {"precision", h.precision},
+          {"haar_mean_recall", h.haar_mean},
+          {"blazeface_mean_recall", h.blaze_mean},
+          {"faces_below_haar", h.below_haar},
+          {"median_distance_rel_error", h.distance_error}};
 }
 
 // the face protocol's targets (issue 13): per face >= 0.90, mean >= 0.98, precision >= 0.99,
@@ -79,10 +85,11 @@ bool TargetsMet(const HalfSummary& h) {
 }
 
 void PrintHalf(const char* label, const HalfSummary& h) {
-  std::printf("  %-10s %3d faces  mean %.3f  worst %.3f (face %d)  precision %.4f  Haar mean %.3f  "
-              "BlazeFace mean %.3f  below Haar %d  distance error %.1f %%\n",
-              label, h.faces, h.mean, h.worst, h.worst_face, h.precision, h.haar_mean, h.blaze_mean, h.below_haar,
-              100 * h.distance_error);
+  std::printf(
+      "  %-10s %3d faces  mean %.3f  worst %.3f (face %d)  precision %.4f  Haar mean %.3f  "
+      "BlazeFace mean %.3f  below Haar %d  distance error %.1f %%\n",
+      label, h.faces, h.mean, h.worst, h.worst_face, h.precision, h.haar_mean, h.blaze_mean, h.below_haar,
+      100 * h.distance_error);
 }
 
 int EvaluateFaces(const EvalArgs& a) {
@@ -141,16 +148,20 @@ int EvaluateFaces(const EvalArgs& a) {
   if (a.json) {
     std::printf("%s\n", j.dump(2).c_str());
   } else {
-    std::printf("face protocol: %zu faces, %d ticks (2 eye images each), %.1f s wall; ours %.2f ms/tick, "
-                "Haar %.2f ms/image, BlazeFace %.2f ms/image%s\n", r.rows.size(), r.frames, r.wall_s, r.ours_ms,
-                r.haar_ms, r.blazeface_ms, r.blazeface ? "" : " (skipped: no model; tools/setup.sh fetches it)");
+    std::printf(
+        "face protocol: %zu faces, %d ticks (2 eye images each), %.1f s wall; ours %.2f ms/tick, "
+        "Haar %.2f ms/image, BlazeFace %.2f ms/image%s\n",
+        r.rows.size(), r.frames, r.wall_s, r.ours_ms, r.haar_ms, r.blazeface_ms,
+        r.blazeface ? "" : " (skipped: no model; tools/setup.sh fetches it)");
     for (const auto& row : r.rows) {
       std::string by_d;
       for (const auto& d : row.ours_by_distance) by_d += fmt::format(" {:.2f}", d.recall());
-      std::printf("    face %3d %s recall %.3f  Haar %.3f  BlazeFace %.3f  (c/s %.2f c/w %.2f b/s %.2f b/w %.2f; by distance%s)  precision %.3f\n",
-                  row.face, row.tuned ? "T" : "H", row.ours.recall(), row.haar.recall(), row.blazeface.recall(),
-                  row.ours_by[0][0].recall(), row.ours_by[0][1].recall(), row.ours_by[1][0].recall(),
-                  row.ours_by[1][1].recall(), by_d.c_str(), row.ours.precision());
+      std::printf(
+          "    face %3d %s recall %.3f  Haar %.3f  BlazeFace %.3f  (c/s %.2f c/w %.2f b/s %.2f b/w %.2f; by "
+          "distance%s)  precision %.3f\n",
+          row.face, row.tuned ? "T" : "H", row.ours.recall(), row.haar.recall(), row.blazeface.recall(),
+          row.ours_by[0][0].recall(), row.ours_by[0][1].recall(), row.ours_by[1][0].recall(),
+          row.ours_by[1][1].recall(), by_d.c_str(), row.ours.precision());
     }
     PrintHalf("tuned", ht);
     PrintHalf("held-out", hh);
@@ -167,12 +178,14 @@ int Evaluate(const EvalArgs& a) {
   if (a.scenario.empty()) throw InputError("eval-perception", 0, "give a scenario file, or --faces");
   const Scenario scenario = LoadScenario(a.scenario);
   const RunConfig config = a.config.empty() ? DefaultRunConfig() : LoadRunConfig(a.config);
-  const std::string out = a.out_dir.empty() ? (std::filesystem::path("out") / scenario.name / "eval").string() : a.out_dir;
+  const std::string out =
+      a.out_dir.empty() ? (std::filesystem::path("out") / scenario.name / "eval").string() : a.out_dir;
   std::filesystem::create_directories(out);
   ServoBusOptions bus;
   ClosedLoop loop(scenario, config, bus, ProjectRoot() + "/models/mexi.xml", ProjectRoot() + "/data", out);
   HaarFaceDetector haar;
-  if (!haar.loaded()) throw InputError(kDefaultHaarCascadePath, 0, "cannot load the Haar cascade (Debian's opencv-data)");
+  if (!haar.loaded())
+    throw InputError(kDefaultHaarCascadePath, 0, "cannot load the Haar cascade (Debian's opencv-data)");
 
   const FaceScoreConfig score;
   DetectionCounts ours, ours_left, peer;
@@ -184,7 +197,8 @@ int Evaluate(const EvalArgs& a) {
     const auto left = FaceDetections(loop.perception().left().percepts);
     ScoreFaces(loop.scene().actors, loop.truth(), 0, size, left, score, &ours);
     ScoreFaces(loop.scene().actors, loop.truth(), 0, size, left, score, &ours_left);
-    ScoreFaces(loop.scene().actors, loop.truth(), 1, size, FaceDetections(loop.perception().right().percepts), score, &ours);
+    ScoreFaces(loop.scene().actors, loop.truth(), 1, size, FaceDetections(loop.perception().right().percepts), score,
+               &ours);
     // the peer on the same left-eye frames
     const auto h0 = Clock::now();
     const std::vector<cv::Rect> faces = haar.Detect(loop.left_eye(), score.haar_min_size_px);
@@ -228,8 +242,8 @@ int Evaluate(const EvalArgs& a) {
     std::printf("%s\n", j.dump(2).c_str());
   } else {
     std::printf("%s: %d frames (%s)\n", scenario.name.c_str(), ticks, j["counted"].get<std::string>().c_str());
-    std::printf("  ours (both eyes): recall %.3f  precision %.3f  distance error %.1f %%  %.2f ms/frame\n", ours.recall(),
-                ours.precision(), 100 * ours.median_distance_rel_error(), ms_per_frame);
+    std::printf("  ours (both eyes): recall %.3f  precision %.3f  distance error %.1f %%  %.2f ms/frame\n",
+                ours.recall(), ours.precision(), 100 * ours.median_distance_rel_error(), ms_per_frame);
     std::printf("  ours (left eye):  recall %.3f  (faces >= %d px: %.3f)\n", ours_left.recall(), score.haar_min_size_px,
                 ours_left.recall_visible_to_haar());
     std::printf("  Haar (left eye):  recall %.3f  (faces >= %d px: %.3f)  precision %.3f  %.2f ms/frame\n",
@@ -242,9 +256,11 @@ int Evaluate(const EvalArgs& a) {
 
 Command AddEvalPerceptionCommand(CLI::App& mexi) {
   auto args = std::make_shared<EvalArgs>();
-  auto* c = mexi.add_subcommand("eval-perception", "measure perception against ground truth and OpenCV's Haar detector");
+  auto* c =
+      mexi.add_subcommand("eval-perception", "measure perception against ground truth and OpenCV's Haar detector");
   c->add_option("scenario", args->scenario, "scenario file (not with --faces)");
-  c->add_flag("--faces", args->faces, "the face protocol: every LFW face at 0.5-2.0 m, centred and at the border, "
+  c->add_flag("--faces", args->faces,
+              "the face protocol: every LFW face at 0.5-2.0 m, centred and at the border, "
               "standing and walking (docs/perception.md#the-face-protocol)");
   c->add_option("--face-stride", args->face_stride, "with --faces: every n-th face only (a reduced protocol)")
       ->check(CLI::Range(1, 100));

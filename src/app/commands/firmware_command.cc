@@ -42,7 +42,8 @@ Command AddFirmwareCommand(CLI::App& mexi) {
   auto args = std::make_shared<FirmwareArgs>();
   auto* fw = mexi.add_subcommand("firmware", "run the emulated Action Control firmware on a pseudo terminal");
   fw->add_flag("--pty", args->pty, "serve the Maestro protocol on a new pseudo terminal")->required();
-  fw->add_option("--timeout-ms", args->timeout_ms, "serial watchdog: no valid command this long sends servos home (0 = off)")
+  fw->add_option("--timeout-ms", args->timeout_ms,
+                 "serial watchdog: no valid command this long sends servos home (0 = off)")
       ->check(CLI::Range(0, 600000));
   fw->add_option("--servos", args->servos, "servo calibration (default config/servos.yaml)");
   return {fw, [args] { return Serve(*args); }};

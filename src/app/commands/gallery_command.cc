@@ -31,8 +31,11 @@ struct Expression {
   const char* emotion;
   const char* behavior;
 };
-constexpr Expression kExpressions[] = {
-    {"neutral", "Neutral"}, {"joy", "Smile"}, {"sadness", "LookSad"}, {"anger", "LookAngry"}, {"disgust", "LookDisgusted"}};
+constexpr Expression kExpressions[] = {{"neutral", "Neutral"},
+                                       {"joy", "Smile"},
+                                       {"sadness", "LookSad"},
+                                       {"anger", "LookAngry"},
+                                       {"disgust", "LookDisgusted"}};
 constexpr double kHold_s = 3.0;    // each expression is held this long
 constexpr double kSettle_s = 2.2;  // ... and photographed once the servos have arrived
 
@@ -56,7 +59,8 @@ ServoCommands PoseOf(const BehaviorSystemConfig& config, const char* behavior) {
 std::array<int, 4> RegionBox(const mjModel* m, const mjData* d, int camera, cv::Size image, const std::string& prefix,
                              mjtObj by) {
   const Eigen::Vector3d cam_pos = Eigen::Map<const Eigen::Vector3d>(d->cam_xpos + 3 * camera);
-  const Eigen::Matrix3d cam_rot = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->cam_xmat + 9 * camera);
+  const Eigen::Matrix3d cam_rot =
+      Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->cam_xmat + 9 * camera);
   const double focal_px = 0.5 * image.height / std::tan(0.5 * m->cam_fovy[camera] * M_PI / 180.0);
   double u0 = image.width, v0 = image.height, u1 = 0, v1 = 0;
   for (int g = 0; g < m->ngeom; ++g) {
@@ -70,7 +74,9 @@ std::array<int, 4> RegionBox(const mjModel* m, const mjData* d, int camera, cv::
     const double r = focal_px * m->geom_rbound[g] / depth;
     u0 = std::min(u0, u - r), v0 = std::min(v0, v - r), u1 = std::max(u1, u + r), v1 = std::max(v1, v + r);
   }
-  const auto clamp = [](double x, int hi) { return static_cast<int>(std::clamp(std::lround(x), 0L, static_cast<long>(hi))); };
+  const auto clamp = [](double x, int hi) {
+    return static_cast<int>(std::clamp(std::lround(x), 0L, static_cast<long>(hi)));
+  };
   return {clamp(u0, image.width), clamp(v0, image.height), clamp(u1, image.width), clamp(v1, image.height)};
 }
 
@@ -99,7 +105,8 @@ void WriteContactSheet(const std::vector<cv::Mat>& stills, const std::string& pa
     cv::Mat tile;
     cv::resize(stills[i], tile, {320, 240});
     cv::putText(tile, kExpressions[i].emotion, {10, 228}, cv::FONT_HERSHEY_SIMPLEX, 0.8, {0, 0, 0}, 3, cv::LINE_AA);
-    cv::putText(tile, kExpressions[i].emotion, {10, 228}, cv::FONT_HERSHEY_SIMPLEX, 0.8, {255, 255, 255}, 1, cv::LINE_AA);
+    cv::putText(tile, kExpressions[i].emotion, {10, 228}, cv::FONT_HERSHEY_SIMPLEX, 0.8, {255, 255, 255}, 1,
+                cv::LINE_AA);
     tiles.push_back(tile);
   }
   cv::Mat sheet;
@@ -117,8 +124,8 @@ int Gallery(const GalleryArgs& a) {
                   a.out_dir);
   const int front = loop.world().camera_id("front");
   if (front < 0) throw InputError("models/mexi.xml", 0, "the model has no camera named 'front'");
-  VideoRecorder video((out / "gallery.mp4").string(),
-                      {config.render.view_width_px, config.render.view_height_px}, config.tick_rate_hz);
+  VideoRecorder video((out / "gallery.mp4").string(), {config.render.view_width_px, config.render.view_height_px},
+                      config.tick_rate_hz);
   std::vector<cv::Mat> stills;
   nlohmann::json regions = nlohmann::json::array();
   cv::Mat view;
@@ -132,7 +139,8 @@ int Gallery(const GalleryArgs& a) {
     if (stills.size() == i && t - i * kHold_s >= kSettle_s) {
       stills.push_back(view.clone());
       const std::string file = fmt::format("{}.png", kExpressions[i].emotion);
-      if (!cv::imwrite((out / file).string(), view)) throw InputError((out / file).string(), 0, "cannot write the picture");
+      if (!cv::imwrite((out / file).string(), view))
+        throw InputError((out / file).string(), 0, "cannot write the picture");
       const mjModel* m = loop.world().model();
       const mjData* d = loop.world().data();
       regions.push_back({{"emotion", kExpressions[i].emotion},
@@ -144,7 +152,8 @@ int Gallery(const GalleryArgs& a) {
   video.Close();
   // where the face's regions are: boxes [left, top, right, bottom] in pixels of each picture
   std::ofstream((out / "gallery.json").string())
-      << nlohmann::json{{"view_px", {view.cols, view.rows}}, {"camera", "front"}, {"expressions", regions}}.dump(2) << "\n";
+      << nlohmann::json{{"view_px", {view.cols, view.rows}}, {"camera", "front"}, {"expressions", regions}}.dump(2)
+      << "\n";
   WriteContactSheet(stills, (out / "contact_sheet.png").string());
   std::printf("gallery: %zu expressions, contact_sheet.png and gallery.mp4 in %s\n", stills.size(), a.out_dir.c_str());
   return kExitOk;

@@ -42,8 +42,8 @@ Command AddLiveCommand(CLI::App& mexi) {
   auto* c = mexi.add_subcommand("live", "hardware mode: a real camera and a real servo controller, in real time");
   c->add_option("--camera", args->options.camera, "camera device (index or /dev/videoN) or a video file")->required();
   c->add_option_function<std::string>(
-        "--backend", [args](const std::string& name) { args->options.bus.backend = *ParseServoBackend(name); },
-        "servo backend: serial (default), sim, mock")
+       "--backend", [args](const std::string& name) { args->options.bus.backend = *ParseServoBackend(name); },
+       "servo backend: serial (default), sim, mock")
       ->check(CLI::IsMember({"sim", "serial", "mock"}));
   c->add_option("--port", args->options.bus.port, "serial device (default /dev/ttyACM0)");
   c->add_option("--baud", args->options.bus.baud, "serial baud rate")->check(CLI::Range(1200, 4000000));

@@ -51,7 +51,8 @@ nlohmann::json FrameJson(int index, double t_s, const EyeResult& r) {
 }
 
 int Perceive(const PerceiveArgs& a) {
-  const PerceptionConfig config = LoadPerceptionConfig(a.config.empty() ? DefaultRunConfig().perception_config : a.config);
+  const PerceptionConfig config =
+      LoadPerceptionConfig(a.config.empty() ? DefaultRunConfig().perception_config : a.config);
   fs::create_directories(a.out_dir);
   nlohmann::json frames = nlohmann::json::array();
   const fs::path out(a.out_dir);
@@ -70,7 +71,10 @@ int Perceive(const PerceiveArgs& a) {
     // a video file, or a camera: a number or a device path
     cv::VideoCapture capture;
     const bool is_index = !a.input.empty() && std::all_of(a.input.begin(), a.input.end(), ::isdigit);
-    if (is_index) capture.open(std::stoi(a.input)); else capture.open(a.input);
+    if (is_index)
+      capture.open(std::stoi(a.input));
+    else
+      capture.open(a.input);
     if (!capture.isOpened()) throw InputError(a.input, 0, "cannot open the video or camera");
     double fps = capture.get(cv::CAP_PROP_FPS);
     if (!(fps > 0 && fps < 1000)) fps = 25.0;
@@ -106,7 +110,8 @@ Command AddPerceiveCommand(CLI::App& mexi) {
   c->add_option("--config", args->config, "perception config (default config/perception.yaml)");
   c->add_option("--fovy", args->fovy_deg, "the camera's vertical field of view in degrees (for distances)")
       ->check(CLI::Range(5.0, 170.0));
-  c->add_option("--max-frames", args->max_frames, "stop after this many frames (0 = all)")->check(CLI::NonNegativeNumber);
+  c->add_option("--max-frames", args->max_frames, "stop after this many frames (0 = all)")
+      ->check(CLI::NonNegativeNumber);
   return {c, [args] { return Perceive(*args); }};
 }
 

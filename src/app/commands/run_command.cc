@@ -111,13 +111,15 @@ Command AddRunCommand(CLI::App& mexi) {
   run->add_flag("--quiet", args->quiet, "no progress bar");
   run->add_option("--junit", args->junit, "also write the result as JUnit XML (one case per expectation and check)");
   run->add_flag("--no-speech", args->no_speech, "MEXI stays silent (no espeak-ng)");
-  run->add_flag("--serial-eyes", args->serial_eyes,
-                "perceive both eyes on the loop's thread (same percepts; mexi batch passes it when its jobs fill the cores)");
+  run->add_flag(
+      "--serial-eyes", args->serial_eyes,
+      "perceive both eyes on the loop's thread (same percepts; mexi batch passes it when its jobs fill the cores)");
   run->add_option_function<std::string>(
-        "--backend", [args](const std::string& name) { args->options.bus.backend = *ParseServoBackend(name); },
-        "servo backend: sim (firmware emulated), serial, mock")
+         "--backend", [args](const std::string& name) { args->options.bus.backend = *ParseServoBackend(name); },
+         "servo backend: sim (firmware emulated), serial, mock")
       ->check(CLI::IsMember({"sim", "serial", "mock"}));
-  run->add_option("--port", args->options.bus.port, "serial device, e.g. /dev/ttyACM0 or a pty from 'mexi firmware --pty'");
+  run->add_option("--port", args->options.bus.port,
+                  "serial device, e.g. /dev/ttyACM0 or a pty from 'mexi firmware --pty'");
   run->add_option("--baud", args->options.bus.baud, "serial baud rate (also the emulated wire's)")
       ->check(CLI::Range(1200, 4000000));
   run->add_flag("--realtime", args->options.realtime, "pace the loop to the wall clock (implied by --backend serial)");

@@ -5,9 +5,8 @@
 namespace mexi {
 
 AvoidTux::AvoidTux(const BehaviorSpec& spec) : Behavior(spec.name) {
-  CheckBehaviorKeys(spec, {"vote_scale", "min_strength", "away_rad", "eye_avert_rad",
-                           "neck_pan_limit_rad", "eye_pan_limit_rad", "neck_velocity_rad_s",
-                           "eye_velocity_rad_s", "mode"});
+  CheckBehaviorKeys(spec, {"vote_scale", "min_strength", "away_rad", "eye_avert_rad", "neck_pan_limit_rad",
+                           "eye_pan_limit_rad", "neck_velocity_rad_s", "eye_velocity_rad_s", "mode"});
   const std::string& file = spec.file;
   const YAML::Node& n = spec.node;
   Params& p = params_;
@@ -38,12 +37,9 @@ void AvoidTux::Compute(const BehaviorInput& in, BehaviorOutput* out) {
     sv.mode = params_.mode;
     sv.velocity_rad_s = velocity_rad_s;
   };
-  set(Servo::kNeckPan, tux_dir_rad - side * params_.away_rad, params_.neck_pan_limit_rad,
-      params_.neck_velocity_rad_s);
-  set(Servo::kEyeLeftPan, -side * params_.eye_avert_rad, params_.eye_pan_limit_rad,
-      params_.eye_velocity_rad_s);
-  set(Servo::kEyeRightPan, -side * params_.eye_avert_rad, params_.eye_pan_limit_rad,
-      params_.eye_velocity_rad_s);
+  set(Servo::kNeckPan, tux_dir_rad - side * params_.away_rad, params_.neck_pan_limit_rad, params_.neck_velocity_rad_s);
+  set(Servo::kEyeLeftPan, -side * params_.eye_avert_rad, params_.eye_pan_limit_rad, params_.eye_velocity_rad_s);
+  set(Servo::kEyeRightPan, -side * params_.eye_avert_rad, params_.eye_pan_limit_rad, params_.eye_velocity_rad_s);
 }
 
 }  // namespace mexi

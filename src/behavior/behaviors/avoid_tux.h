@@ -12,8 +12,8 @@ class AvoidTux final : public Behavior {
   struct Params {
     double vote_scale = 1.0;
     double min_strength = 0.0;
-    double away_rad = 0.9;          // neck target = tux direction -/+ away_rad
-    double eye_avert_rad = 0.3;     // eyes look to the far side by this much
+    double away_rad = 0.9;       // neck target = tux direction -/+ away_rad
+    double eye_avert_rad = 0.3;  // eyes look to the far side by this much
     double neck_pan_limit_rad = 1.0;
     double eye_pan_limit_rad = 0.6;
     double neck_velocity_rad_s = 2.0;

@@ -5,8 +5,7 @@
 namespace mexi {
 
 namespace {
-void ReadPose(const BehaviorSpec& spec, const char* key, std::array<bool, kServoCount>* in,
-              ExpressionParams* p) {
+void ReadPose(const BehaviorSpec& spec, const char* key, std::array<bool, kServoCount>* in, ExpressionParams* p) {
   const YAML::Node node = spec.node[key];
   if (!node) return;
   if (!node.IsMap()) yaml::Fail(spec.file, node, fmt::format("{}: expected a mapping servo_name: angle_rad", key));
@@ -22,8 +21,7 @@ void ReadPose(const BehaviorSpec& spec, const char* key, std::array<bool, kServo
 }  // namespace
 
 ExpressionBehavior::ExpressionBehavior(const BehaviorSpec& spec) : Behavior(spec.name) {
-  CheckBehaviorKeys(spec, {"vote", "posture_vote", "led_vote", "velocity_rad_s", "mode", "pose",
-                           "posture", "leds"});
+  CheckBehaviorKeys(spec, {"vote", "posture_vote", "led_vote", "velocity_rad_s", "mode", "pose", "posture", "leds"});
   const std::string& file = spec.file;
   ExpressionParams& p = params_;
   yaml::Get(file, spec.node, "vote", &p.vote, 0.0, 1.0);

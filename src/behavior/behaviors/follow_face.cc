@@ -4,7 +4,6 @@ namespace mexi {
 
 TrackingParams FollowFace::Defaults() { return TrackingParams{}; }
 
-FollowFace::FollowFace(const BehaviorSpec& spec)
-    : TrackingBehavior(spec, PerceptType::kFace, Defaults()) {}
+FollowFace::FollowFace(const BehaviorSpec& spec) : TrackingBehavior(spec, PerceptType::kFace, Defaults()) {}
 
 }  // namespace mexi

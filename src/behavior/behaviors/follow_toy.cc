@@ -4,7 +4,6 @@ namespace mexi {
 
 TrackingParams FollowToy::Defaults() { return TrackingParams{}; }
 
-FollowToy::FollowToy(const BehaviorSpec& spec)
-    : TrackingBehavior(spec, PerceptType::kToy, Defaults()) {}
+FollowToy::FollowToy(const BehaviorSpec& spec) : TrackingBehavior(spec, PerceptType::kToy, Defaults()) {}
 
 }  // namespace mexi

@@ -17,10 +17,10 @@ LookAround::LookAround(const BehaviorSpec& spec) : Behavior(spec.name) {
     Motion motion;
     const YAML::Node servos = yaml::List(file, yaml::Require(file, m, "servos", "a LookAround motion"), "servos", 1);
     for (const auto& s : servos) motion.servos.push_back(ReadServo(file, s));
-    motion.amplitude_rad = yaml::NumberIn(file, yaml::Require(file, m, "amplitude_rad", "a LookAround motion"),
-                                          "amplitude_rad", 0.0, 3.2);
-    motion.period_s = yaml::NumberIn(file, yaml::Require(file, m, "period_s", "a LookAround motion"), "period_s",
-                                     1e-3, 1e6);
+    motion.amplitude_rad =
+        yaml::NumberIn(file, yaml::Require(file, m, "amplitude_rad", "a LookAround motion"), "amplitude_rad", 0.0, 3.2);
+    motion.period_s =
+        yaml::NumberIn(file, yaml::Require(file, m, "period_s", "a LookAround motion"), "period_s", 1e-3, 1e6);
     yaml::Get(file, m, "phase_rad", &motion.phase_rad, -100.0, 100.0);
     for (std::size_t s : motion.servos) voted_[s] = true;
     params_.motions.push_back(std::move(motion));
@@ -36,8 +36,7 @@ void LookAround::Compute(const BehaviorInput& in, BehaviorOutput* out) {
   }
   // a pure function of time: the same run gives the same gaze path
   for (const Motion& m : params_.motions) {
-    const double value =
-        m.amplitude_rad * std::sin(2.0 * std::numbers::pi * in.t_s / m.period_s + m.phase_rad);
+    const double value = m.amplitude_rad * std::sin(2.0 * std::numbers::pi * in.t_s / m.period_s + m.phase_rad);
     for (std::size_t s : m.servos) out->servo[s].nominal_rad += value;
   }
 }

@@ -5,10 +5,9 @@
 namespace mexi {
 
 TrackingParams ReadTrackingParams(const BehaviorSpec& spec, const TrackingParams& d) {
-  CheckBehaviorKeys(spec, {"vote_scale", "min_strength", "neck_pan_gain", "neck_tilt_gain",
-                           "eye_pan_gain", "eye_tilt_gain", "neck_velocity_rad_s",
-                           "eye_velocity_rad_s", "neck_pan_limit_rad", "neck_tilt_limit_rad",
-                           "eye_pan_limit_rad", "eye_tilt_limit_rad", "mode"});
+  CheckBehaviorKeys(spec, {"vote_scale", "min_strength", "neck_pan_gain", "neck_tilt_gain", "eye_pan_gain",
+                           "eye_tilt_gain", "neck_velocity_rad_s", "eye_velocity_rad_s", "neck_pan_limit_rad",
+                           "neck_tilt_limit_rad", "eye_pan_limit_rad", "eye_tilt_limit_rad", "mode"});
   const std::string& file = spec.file;
   const YAML::Node& n = spec.node;
   TrackingParams p = d;
@@ -28,8 +27,7 @@ TrackingParams ReadTrackingParams(const BehaviorSpec& spec, const TrackingParams
   return p;
 }
 
-TrackingBehavior::TrackingBehavior(const BehaviorSpec& spec, PerceptType type,
-                                   const TrackingParams& defaults)
+TrackingBehavior::TrackingBehavior(const BehaviorSpec& spec, PerceptType type, const TrackingParams& defaults)
     : Behavior(spec.name), type_(type), params_(ReadTrackingParams(spec, defaults)) {}
 
 void TrackingBehavior::Compute(const BehaviorInput& in, BehaviorOutput* out) {
@@ -52,8 +50,7 @@ void TrackingBehavior::Compute(const BehaviorInput& in, BehaviorOutput* out) {
         k.neck_pan_limit_rad, k.neck_velocity_rad_s);
   }
   if (k.neck_tilt_gain > 0.0) {
-    set(Servo::kNeckTilt,
-        in.position_rad[Index(Servo::kNeckTilt)] + k.neck_tilt_gain * p->elevation_rad,
+    set(Servo::kNeckTilt, in.position_rad[Index(Servo::kNeckTilt)] + k.neck_tilt_gain * p->elevation_rad,
         k.neck_tilt_limit_rad, k.neck_velocity_rad_s);
   }
   if (k.eye_pan_gain > 0.0) {

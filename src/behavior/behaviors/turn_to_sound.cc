@@ -10,7 +10,6 @@ TrackingParams TurnToSound::Defaults() {
   return p;
 }
 
-TurnToSound::TurnToSound(const BehaviorSpec& spec)
-    : TrackingBehavior(spec, PerceptType::kNoise, Defaults()) {}
+TurnToSound::TurnToSound(const BehaviorSpec& spec) : TrackingBehavior(spec, PerceptType::kNoise, Defaults()) {}
 
 }  // namespace mexi

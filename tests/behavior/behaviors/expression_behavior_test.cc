@@ -13,7 +13,8 @@ GTEST_TEST(ExpressionBehavior, PoseWithVotePostureWithPostureVoteAndLeds) {
   spec.file = "test.yaml";
   spec.node = yaml::LoadText(R"({vote: 1.0, posture_vote: 0.3, led_vote: 0.8, velocity_rad_s: 1.2,
       pose: {mouth_upper_left: 0.35, ear_left_tilt: -0.3}, posture: {neck_draw: 0.1},
-      leds: [1, 2, 3, 4, 5, 6, 7, 8]})", "test.yaml");
+      leds: [1, 2, 3, 4, 5, 6, 7, 8]})",
+                             "test.yaml");
   spec.name = spec.type = "Smile";
   ExpressionBehavior dut(spec);
   PerceptFrame frame;

@@ -53,8 +53,7 @@ GTEST_TEST(LookAround, ConstantVoteAndASumOfSines) {
 
 GTEST_TEST(LookAround, NeedsMotions) {
   EXPECT_THROW(LookAround(Spec("{vote: 0.5}")), InputError);
-  EXPECT_THROW(LookAround(Spec("{motions: [{servos: [neck_pan], amplitude_rad: 0.1, period_s: 0}]}")),
-               InputError);
+  EXPECT_THROW(LookAround(Spec("{motions: [{servos: [neck_pan], amplitude_rad: 0.1, period_s: 0}]}")), InputError);
 }
 
 }  // namespace

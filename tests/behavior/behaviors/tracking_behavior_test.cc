@@ -18,13 +18,13 @@ BehaviorSpec Spec(const std::string& name, const std::string& text) {
 }
 
 GTEST_TEST(FollowFace, VoteIsFaceStrengthAndTargetsTrackIt) {
-  FollowFace dut(Spec("FollowFace", "{neck_pan_gain: 0.5, neck_tilt_gain: 0.25, eye_pan_gain: 1.0, "
-                                    "eye_tilt_gain: 1.0, eye_pan_limit_rad: 0.6}"));
+  FollowFace dut(Spec("FollowFace",
+                      "{neck_pan_gain: 0.5, neck_tilt_gain: 0.25, eye_pan_gain: 1.0, "
+                      "eye_tilt_gain: 1.0, eye_pan_limit_rad: 0.6}"));
   PerceptFrame frame;
   frame.percepts.push_back({.type = PerceptType::kToy, .strength = 0.9, .azimuth_rad = -0.5});
   frame.percepts.push_back({.type = PerceptType::kFace, .strength = 0.3, .azimuth_rad = 0.9});
-  frame.percepts.push_back({.type = PerceptType::kFace, .strength = 0.7, .azimuth_rad = 0.2,
-                            .elevation_rad = -0.1});
+  frame.percepts.push_back({.type = PerceptType::kFace, .strength = 0.7, .azimuth_rad = 0.2, .elevation_rad = -0.1});
   BehaviorInput in;
   in.percepts = &frame;
   in.position_rad[Index(Servo::kNeckPan)] = 0.3;
