@@ -155,78 +155,104 @@ Scenario FaceProtocolScenario(int face, const FaceProtocolOptions& o, double tic
   return s;
 }
 
-FaceProtocolResult RunFaceProtocol(const FaceProtocolOptions& o, const RunConfig& config, const std::string& model_path,
-                                   const std::string& data_dir, const std::string& out_dir) {
-  using Clock = std::chrono::steady_clock;
-  const auto t0 = Clock::now();
-  FaceProtocolResult result;
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double SecondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// the protocol's peers and the time they took
+struct FacePeers {
   HaarFaceDetector haar;
-  if (o.haar && !haar.loaded()) {
-    throw InputError(kDefaultHaarCascadePath, 0, "cannot load the Haar cascade (Debian's opencv-data)");
+  bool use_haar = false;
+  std::unique_ptr<BlazeFaceDetector> blaze;  // null: no model
+  double haar_s = 0, blaze_s = 0;
+  int haar_images = 0;
+
+  FacePeers(const FaceProtocolOptions& o) : use_haar(o.haar) {
+    if (use_haar && !haar.loaded()) {
+      throw InputError(kDefaultHaarCascadePath, 0, "cannot load the Haar cascade (Debian's opencv-data)");
+    }
+    if (!o.blazeface_model.empty()) {
+      blaze = std::make_unique<BlazeFaceDetector>(o.blazeface_model);
+      if (!blaze->loaded()) blaze.reset();
+    }
   }
-  std::unique_ptr<BlazeFaceDetector> blaze;
-  if (!o.blazeface_model.empty()) {
-    blaze = std::make_unique<BlazeFaceDetector>(o.blazeface_model);
-    if (!blaze->loaded()) blaze.reset();
+
+  // both peers on one eye image, scored into the row
+  void Score(const cv::Mat& image, int eye, const ClosedLoop& loop, const FaceScoreConfig& score,
+             FaceProtocolRow* row) {
+    const auto& actors = loop.scene().actors;
+    if (blaze) {
+      const auto t0 = Clock::now();
+      std::vector<ImageDetection> found;
+      for (const auto& f : blaze->Detect(image)) found.push_back({cv::Rect(f.box), -1});
+      blaze_s += SecondsSince(t0);
+      ScoreFaces(actors, loop.truth(), eye, image.size(), found, score, &row->blazeface);
+    }
+    if (!use_haar) return;
+    const auto t0 = Clock::now();
+    std::vector<ImageDetection> found;
+    for (const auto& f : haar.Detect(image, score.haar_min_size_px)) found.push_back({f, -1});
+    haar_s += SecondsSince(t0);
+    ++haar_images;
+    ScoreFaces(actors, loop.truth(), eye, image.size(), found, score, &row->haar);
   }
-  result.blazeface = blaze != nullptr;
-  double blaze_s = 0;
+};
+
+// one face's scene, ticked through; ours and the peers scored on every eye image
+FaceProtocolRow RunProtocolFace(int face, const FaceProtocolOptions& o, const RunConfig& config,
+                                const std::string& model_path, const std::string& data_dir,
+                                const std::string& out_dir, FacePeers* peers, double* perception_s, int* ticks) {
   FaceScoreConfig score;
   score.min_distance_m = 0.45;  // the nearest segment stands at 0.5 m
-  double perception_s = 0, haar_s = 0;
-  int haar_frames = 0;
   const double tick_s = 1.0 / config.tick_rate_hz;
   const double aspect = static_cast<double>(config.render.eye_width_px) / config.render.eye_height_px;
-  for (int face : o.faces) {
-    std::vector<FaceProtocolTick> kinds;
-    const Scenario scenario = FaceProtocolScenario(face, o, tick_s, aspect, &kinds);
-    const std::string dir = (std::filesystem::path(out_dir) / scenario.name).string();
-    std::filesystem::create_directories(dir);
-    ServoBusOptions bus;
-    ClosedLoop loop(scenario, config, bus, model_path, data_dir, dir);
-    FaceProtocolRow row;
-    row.face = face;
-    row.tuned = face < o.tuned_faces_below;
-    row.ours_by_distance.resize(o.distances_m.size());
-    for (int k = 0; k < static_cast<int>(kinds.size()); ++k) {
-      loop.Tick(k);
-      const FaceProtocolTick& kind = kinds[k];
-      DetectionCounts& by = row.ours_by[static_cast<int>(kind.placement)][static_cast<int>(kind.motion)];
-      DetectionCounts& by_distance = row.ours_by_distance[kind.distance_index];
-      const cv::Size size = loop.left_eye().size();
-      for (int eye = 0; eye < 2; ++eye) {
-        const EyeResult& r = eye == 0 ? loop.perception().left() : loop.perception().right();
-        const auto dets = FaceDetections(r.percepts);
-        ScoreFaces(loop.scene().actors, loop.truth(), eye, size, dets, score, &row.ours);
-        ScoreFaces(loop.scene().actors, loop.truth(), eye, size, dets, score, &by);
-        ScoreFaces(loop.scene().actors, loop.truth(), eye, size, dets, score, &by_distance);
-        const cv::Mat& image = eye == 0 ? loop.left_eye() : loop.right_eye();
-        if (blaze) {
-          const auto b0 = Clock::now();
-          std::vector<ImageDetection> bd;
-          for (const auto& f : blaze->Detect(image)) bd.push_back({cv::Rect(f.box), -1});
-          blaze_s += std::chrono::duration<double>(Clock::now() - b0).count();
-          ScoreFaces(loop.scene().actors, loop.truth(), eye, size, bd, score, &row.blazeface);
-        }
-        if (!o.haar) continue;
-        const auto h0 = Clock::now();
-        const std::vector<cv::Rect> faces =
-            haar.Detect(eye == 0 ? loop.left_eye() : loop.right_eye(), score.haar_min_size_px);
-        haar_s += std::chrono::duration<double>(Clock::now() - h0).count();
-        ++haar_frames;
-        std::vector<ImageDetection> haar_dets;
-        for (const auto& f : faces) haar_dets.push_back({f, -1});
-        ScoreFaces(loop.scene().actors, loop.truth(), eye, size, haar_dets, score, &row.haar);
-      }
+  std::vector<FaceProtocolTick> kinds;
+  const Scenario scenario = FaceProtocolScenario(face, o, tick_s, aspect, &kinds);
+  const std::string dir = (std::filesystem::path(out_dir) / scenario.name).string();
+  std::filesystem::create_directories(dir);
+  ClosedLoop loop(scenario, config, ServoBusOptions{}, model_path, data_dir, dir);
+  FaceProtocolRow row;
+  row.face = face;
+  row.tuned = face < o.tuned_faces_below;
+  row.ours_by_distance.resize(o.distances_m.size());
+  for (int k = 0; k < static_cast<int>(kinds.size()); ++k) {
+    loop.Tick(k);
+    const FaceProtocolTick& kind = kinds[k];
+    DetectionCounts* counts[] = {&row.ours,
+                                 &row.ours_by[static_cast<int>(kind.placement)][static_cast<int>(kind.motion)],
+                                 &row.ours_by_distance[kind.distance_index]};
+    for (int eye = 0; eye < 2; ++eye) {
+      const EyeResult& r = eye == 0 ? loop.perception().left() : loop.perception().right();
+      const cv::Mat& image = eye == 0 ? loop.left_eye() : loop.right_eye();
+      const auto dets = FaceDetections(r.percepts);
+      for (DetectionCounts* c : counts) ScoreFaces(loop.scene().actors, loop.truth(), eye, image.size(), dets, score, c);
+      peers->Score(image, eye, loop, score, &row);
     }
-    perception_s += loop.times().perception_s;
-    result.frames += static_cast<int>(kinds.size());
-    result.rows.push_back(std::move(row));
   }
-  result.wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  *perception_s += loop.times().perception_s;
+  *ticks += static_cast<int>(kinds.size());
+  return row;
+}
+
+}  // namespace
+
+FaceProtocolResult RunFaceProtocol(const FaceProtocolOptions& o, const RunConfig& config, const std::string& model_path,
+                                   const std::string& data_dir, const std::string& out_dir) {
+  const auto t0 = Clock::now();
+  FaceProtocolResult result;
+  FacePeers peers(o);
+  result.blazeface = peers.blaze != nullptr;
+  double perception_s = 0;
+  for (int face : o.faces) {
+    result.rows.push_back(
+        RunProtocolFace(face, o, config, model_path, data_dir, out_dir, &peers, &perception_s, &result.frames));
+  }
+  result.wall_s = SecondsSince(t0);
   result.ours_ms = result.frames ? 1000 * perception_s / result.frames : 0;
-  result.haar_ms = haar_frames ? 1000 * haar_s / haar_frames : 0;
-  result.blazeface_ms = result.frames ? 1000 * blaze_s / (2 * result.frames) : 0;
+  result.haar_ms = peers.haar_images ? 1000 * peers.haar_s / peers.haar_images : 0;
+  result.blazeface_ms = result.frames ? 1000 * peers.blaze_s / (2 * result.frames) : 0;
   return result;
 }
 

@@ -27,61 +27,93 @@ std::vector<BehaviorInfo> InfoOf(const BehaviorSystem& system) {
 EmotionEngine::EmotionEngine(EmotionParams params, const BehaviorSystem& behaviors)
     : EmotionEngine(std::move(params), InfoOf(behaviors)) {}
 
+namespace {
+
+// the index of the entry called `name` in `list`, or an InputError at the config's line
+template <typename T>
+std::size_t IndexOf(const std::vector<T>& list, const std::string& name, const char* what, const std::string& file,
+                    int line, const char* where = "") {
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    if (list[k].name == name) return k;
+  }
+  throw InputError(file, line, fmt::format("unknown {} '{}'{}", what, name, where));
+}
+
+}  // namespace
+
 EmotionEngine::EmotionEngine(EmotionParams params, std::vector<BehaviorInfo> behaviors)
     : params_(std::move(params)), behaviors_(std::move(behaviors)) {
+  CheckNamesAndPriorities();
+  ResolveGainOwners();
   const std::string& file = params_.file;
-  const auto fail = [&](int line, const std::string& what) { throw InputError(file, line, what); };
-  const auto behavior_index = [&](const std::string& name, int line) {
-    for (std::size_t b = 0; b < behaviors_.size(); ++b) {
-      if (behaviors_[b].name == name) return b;
+  using K = EmotionParams::StimulusKind;
+  for (const auto& s : params_.stimuli) {
+    Stimulus r{IndexOf(params_.emotions, s.emotion, "emotion", file, s.line), 0};
+    if (s.kind == K::kDominanceStart) r.target = BehaviorIndex(s.behavior, s.line);
+    if (s.kind == K::kDriveAbove || s.kind == K::kDriveBelow) {
+      r.target = IndexOf(params_.drives, s.drive, "drive", file, s.line);
     }
-    fail(line, fmt::format("unknown behaviour '{}' (not in the behaviour config)", name));
-    return std::size_t{0};
-  };
-  const auto emotion_index = [&](const std::string& name, int line) {
-    for (std::size_t e = 0; e < params_.emotions.size(); ++e) {
-      if (params_.emotions[e].name == name) return e;
-    }
-    fail(line, fmt::format("unknown emotion '{}'", name));
-    return std::size_t{0};
-  };
-  const auto drive_index = [&](const std::string& name, int line) {
-    for (std::size_t d = 0; d < params_.drives.size(); ++d) {
-      if (params_.drives[d].name == name) return d;
-    }
-    fail(line, fmt::format("unknown drive '{}'", name));
-    return std::size_t{0};
-  };
+    stimuli_.push_back(r);
+  }
+  for (const auto& link : params_.interdependencies) {
+    links_.emplace_back(IndexOf(params_.emotions, link.from, "emotion", file, link.line),
+                        IndexOf(params_.emotions, link.to, "emotion", file, link.line));
+  }
 
-  // a behaviour's gain has one owner: an emotion, a drive or the exploration drive
+  for (const auto& e : params_.emotions) signal_names_.push_back("emotion." + e.name);
+  for (const auto& d : params_.drives) signal_names_.push_back("drive." + d.name);
+  signal_names_.push_back("drive." + params_.exploration.name);
+
+  stimulus_active_.resize(params_.stimuli.size());
+  stimulus_started_.resize(params_.stimuli.size());
+  started_.resize(behaviors_.size());
+  prev_dominates_.resize(behaviors_.size());
+  BuildComponents();
+  Reset();
+}
+
+std::size_t EmotionEngine::BehaviorIndex(const std::string& name, int line) const {
+  return IndexOf(behaviors_, name, "behaviour", params_.file, line, " (not in the behaviour config)");
+}
+
+void EmotionEngine::CheckNamesAndPriorities() const {
+  const auto fail = [&](int line, const std::string& what) { throw InputError(params_.file, line, what); };
+  const auto& emotions = params_.emotions;
+  for (std::size_t e = 0; e < emotions.size(); ++e) {
+    for (std::size_t k = 0; k < e; ++k) {
+      if (emotions[k].name == emotions[e].name) fail(emotions[e].line, fmt::format("emotion '{}' twice", emotions[e].name));
+    }
+  }
+  const auto& drives = params_.drives;
+  for (std::size_t d = 0; d < drives.size(); ++d) {
+    for (std::size_t k = 0; k < d; ++k) {
+      if (drives[k].name == drives[d].name) fail(drives[d].line, fmt::format("drive '{}' twice", drives[d].name));
+      if (drives[k].priority == drives[d].priority) {
+        fail(drives[d].line, fmt::format("drives '{}' and '{}' share priority {}; priorities must differ",
+                                         drives[k].name, drives[d].name, drives[d].priority));
+      }
+    }
+  }
+}
+
+// a behaviour's gain has one owner: an emotion, a drive or the exploration drive
+void EmotionEngine::ResolveGainOwners() {
   std::vector<std::string> owner(behaviors_.size());
   const auto claim = [&](const std::string& name, int line, const std::string& who) {
-    const std::size_t b = behavior_index(name, line);
+    const std::size_t b = BehaviorIndex(name, line);
     if (!owner[b].empty()) {
-      fail(line, fmt::format("behaviour '{}' is managed by both {} and {}", name, owner[b], who));
+      throw InputError(params_.file, line,
+                       fmt::format("behaviour '{}' is managed by both {} and {}", name, owner[b], who));
     }
     owner[b] = who;
     return b;
   };
-
-  for (std::size_t e = 0; e < params_.emotions.size(); ++e) {
-    const auto& em = params_.emotions[e];
-    for (std::size_t k = 0; k < e; ++k) {
-      if (params_.emotions[k].name == em.name) fail(em.line, fmt::format("emotion '{}' twice", em.name));
-    }
+  for (const auto& em : params_.emotions) {
     std::vector<std::size_t> list;
     for (const auto& name : em.behaviors) list.push_back(claim(name, em.line, "emotion " + em.name));
     emotion_behaviors_.push_back(std::move(list));
   }
-  for (std::size_t d = 0; d < params_.drives.size(); ++d) {
-    const auto& dr = params_.drives[d];
-    for (std::size_t k = 0; k < d; ++k) {
-      if (params_.drives[k].name == dr.name) fail(dr.line, fmt::format("drive '{}' twice", dr.name));
-      if (params_.drives[k].priority == dr.priority) {
-        fail(dr.line, fmt::format("drives '{}' and '{}' share priority {}; priorities must differ",
-                                  params_.drives[k].name, dr.name, dr.priority));
-      }
-    }
+  for (const auto& dr : params_.drives) {
     std::vector<std::size_t> list;
     for (const auto& name : dr.satisfied_by) list.push_back(claim(name, dr.line, "drive " + dr.name));
     drive_behaviors_.push_back(std::move(list));
@@ -89,30 +121,9 @@ EmotionEngine::EmotionEngine(EmotionParams params, std::vector<BehaviorInfo> beh
   for (const auto& name : params_.exploration.behaviors) {
     exploration_behaviors_.push_back(claim(name, params_.exploration.line, "drive " + params_.exploration.name));
   }
-  using K = EmotionParams::StimulusKind;
-  for (const auto& s : params_.stimuli) {
-    Stimulus r{emotion_index(s.emotion, s.line), 0};
-    if (s.kind == K::kDominanceStart) r.target = behavior_index(s.behavior, s.line);
-    if (s.kind == K::kDriveAbove || s.kind == K::kDriveBelow) r.target = drive_index(s.drive, s.line);
-    stimuli_.push_back(r);
-  }
-  for (const auto& link : params_.interdependencies) {
-    links_.emplace_back(emotion_index(link.from, link.line), emotion_index(link.to, link.line));
-  }
-
-  for (const auto& e : params_.emotions) signal_names_.push_back("emotion." + e.name);
-  for (const auto& d : params_.drives) signal_names_.push_back("drive." + d.name);
-  signal_names_.push_back("drive." + params_.exploration.name);
-
   for (std::size_t b = 0; b < behaviors_.size(); ++b) {
     if (!owner[b].empty()) configured_.push_back(b);
   }
-  stimulus_active_.resize(params_.stimuli.size());
-  stimulus_started_.resize(params_.stimuli.size());
-  started_.resize(behaviors_.size());
-  prev_dominates_.resize(behaviors_.size());
-  BuildComponents();
-  Reset();
 }
 
 EngineComponent::EngineComponent(std::string name_in, std::vector<std::string> channels,
@@ -156,28 +167,47 @@ std::string StimulusName(const EmotionParams::Stimulus& s, std::size_t k) {
 }
 }  // namespace
 
-// builds the behaviours of the four components from the config entries (see the header);
-// one function, so that each component's listing order (which decides ties) reads in one place
+// builds the behaviours of the four components from the config entries (see the header); in
+// each, the listing order decides ties
 void EmotionEngine::BuildComponents() {
-  using R = ComponentRule;
-  const std::size_t n_emotions = params_.emotions.size();
-  const std::size_t n_drives = params_.drives.size();
   // excitation and evaluation share the channels: emotions, then drives
   std::vector<std::string> channels;
   for (const auto& e : params_.emotions) channels.push_back(e.name);
   for (const auto& d : params_.drives) channels.push_back(d.name);
+  excitation_ = std::make_unique<EngineComponent>("excitation", channels, ExcitationBehaviors(),
+                                                  CooperativeMerge::kWeightedSum);
+  evaluation_ = std::make_unique<EngineComponent>("evaluation", channels, EvaluationBehaviors(channels),
+                                                  CooperativeMerge::kWeightedSum);
+  std::vector<ComponentBehavior> claims;
+  for (std::size_t d = 0; d < params_.drives.size(); ++d) {
+    claims.push_back({"claim." + params_.drives[d].name, ComponentRule::kDriveClaim, 0, d});
+  }
+  conflict_ = std::make_unique<EngineComponent>("conflict", std::vector<std::string>{"drive"}, std::move(claims),
+                                                CooperativeMerge::kWeightedMedian);
+  // configuration: one channel per managed Behavior System gain
+  std::vector<std::string> gain_channels;
+  for (std::size_t b : configured_) gain_channels.push_back("gain." + behaviors_[b].name);
+  configuration_ = std::make_unique<EngineComponent>("configuration", std::move(gain_channels),
+                                                     ConfigurationBehaviors(), CooperativeMerge::kWeightedMedian);
+}
 
+std::vector<ComponentBehavior> EmotionEngine::ExcitationBehaviors() const {
+  using R = ComponentRule;
+  const std::size_t n_emotions = params_.emotions.size();
   std::vector<ComponentBehavior> excite;
-  for (std::size_t d = 0; d < n_drives; ++d) {
+  for (std::size_t d = 0; d < params_.drives.size(); ++d) {
     excite.push_back({"excite." + params_.drives[d].name, R::kDriveExcitation, n_emotions + d, d});
   }
   for (std::size_t e = 0; e < n_emotions; ++e) {
     excite.push_back({"base_decay." + params_.emotions[e].name, R::kEmotionBaseDecay, e, e});
     excite.push_back({"decay." + params_.emotions[e].name, R::kEmotionDecay, e, e});
   }
-  excitation_ =
-      std::make_unique<EngineComponent>("excitation", channels, std::move(excite), CooperativeMerge::kWeightedSum);
+  return excite;
+}
 
+std::vector<ComponentBehavior> EmotionEngine::EvaluationBehaviors(const std::vector<std::string>& channels) const {
+  using R = ComponentRule;
+  const std::size_t n_emotions = params_.emotions.size();
   // set stimuli first: on a tie of weights the one listed first wins, so a set beats the hold
   std::vector<ComponentBehavior> eval;
   for (std::size_t k = 0; k < params_.stimuli.size(); ++k) {
@@ -191,7 +221,7 @@ void EmotionEngine::BuildComponents() {
     eval.push_back({"hold." + channels[c], R::kHold, c, c});
     eval.push_back({"excitation." + channels[c], R::kExcite, c, c});
   }
-  for (std::size_t d = 0; d < n_drives; ++d) {
+  for (std::size_t d = 0; d < params_.drives.size(); ++d) {
     eval.push_back({"satisfy." + params_.drives[d].name, R::kSatisfy, n_emotions + d, d});
   }
   for (std::size_t k = 0; k < params_.stimuli.size(); ++k) {
@@ -204,31 +234,23 @@ void EmotionEngine::BuildComponents() {
     const auto& l = params_.interdependencies[k];
     eval.push_back({"link." + l.from + "." + l.to, R::kInterdependency, links_[k].second, k});
   }
-  evaluation_ =
-      std::make_unique<EngineComponent>("evaluation", channels, std::move(eval), CooperativeMerge::kWeightedSum);
+  return eval;
+}
 
-  std::vector<ComponentBehavior> claims;
-  for (std::size_t d = 0; d < n_drives; ++d) {
-    claims.push_back({"claim." + params_.drives[d].name, R::kDriveClaim, 0, d});
-  }
-  conflict_ = std::make_unique<EngineComponent>("conflict", std::vector<std::string>{"drive"}, std::move(claims),
-                                                CooperativeMerge::kWeightedMedian);
-
-  // configuration: one channel per managed Behavior System gain
-  std::vector<std::string> gain_channels;
+std::vector<ComponentBehavior> EmotionEngine::ConfigurationBehaviors() const {
+  using R = ComponentRule;
   const auto channel_of = [&](std::size_t b) {
     return static_cast<std::size_t>(std::find(configured_.begin(), configured_.end(), b) - configured_.begin());
   };
-  for (std::size_t b : configured_) gain_channels.push_back("gain." + behaviors_[b].name);
   std::vector<ComponentBehavior> conf;
-  for (std::size_t e = 0; e < n_emotions; ++e) {
+  for (std::size_t e = 0; e < params_.emotions.size(); ++e) {
     for (std::size_t b : emotion_behaviors_[e]) {
       const std::string& who = params_.emotions[e].name + "." + behaviors_[b].name;
       conf.push_back({"shows." + who, R::kEmotionShows, channel_of(b), e});
       conf.push_back({"fades." + who, R::kEmotionFades, channel_of(b), e});
     }
   }
-  for (std::size_t d = 0; d < n_drives; ++d) {
+  for (std::size_t d = 0; d < params_.drives.size(); ++d) {
     for (std::size_t b : drive_behaviors_[d]) {
       const std::string& who = params_.drives[d].name + "." + behaviors_[b].name;
       conf.push_back({"raises." + who, R::kDriveRaises, channel_of(b), d});
@@ -239,8 +261,7 @@ void EmotionEngine::BuildComponents() {
     conf.push_back(
         {"holds." + params_.exploration.name + "." + behaviors_[b].name, R::kExplorationHolds, channel_of(b), 0});
   }
-  configuration_ = std::make_unique<EngineComponent>("configuration", std::move(gain_channels), std::move(conf),
-                                                     CooperativeMerge::kWeightedMedian);
+  return conf;
 }
 
 void EmotionEngine::Reset() {

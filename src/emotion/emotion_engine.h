@@ -162,7 +162,14 @@ class EmotionEngine {
     std::size_t target;  // behaviour (dominance_start) or drive (drive_*)
   };
   bool Condition(std::size_t k, const PerceptFrame& percepts) const;
+  // construction: names checked, every name resolved to an index, the components built
+  std::size_t BehaviorIndex(const std::string& name, int line) const;
+  void CheckNamesAndPriorities() const;
+  void ResolveGainOwners();
   void BuildComponents();
+  std::vector<ComponentBehavior> ExcitationBehaviors() const;
+  std::vector<ComponentBehavior> EvaluationBehaviors(const std::vector<std::string>& channels) const;
+  std::vector<ComponentBehavior> ConfigurationBehaviors() const;
   void EvaluateDominance(double t_s, const BehaviorFeedback& feedback);
   void UpdateStimuli(double t_s, double dt_s, const PerceptFrame& percepts);
   void RunExcitation();

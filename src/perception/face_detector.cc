@@ -31,80 +31,89 @@ TemplateMatch FaceDetector::SearchGrey(const cv::Mat& grey, const cv::Rect& roi,
 void FaceDetector::Detect(const cv::Mat& bgr, const std::vector<Region>& regions, int skin_id, double focal_px,
                           std::vector<FaceCandidate>* candidates) {
   candidates->clear();
-  const auto& cc = config_.candidate;
-  const cv::Rect image(0, 0, bgr.cols, bgr.rows);
   for (int i = 0; i < static_cast<int>(regions.size()); ++i) {
     const Region& r = regions[i];
     if (r.color != skin_id) continue;
     FaceCandidate c;
     c.region_index = i;
     c.region_box = r.box();
-    if (r.area_px < cc.min_area_px || r.width_px() < cc.min_width_px) {
-      c.verdict = CandidateVerdict::kTooSmall;
-      candidates->push_back(c);
-      continue;
+    c.verdict = Screen(r, bgr.size());
+    if (c.verdict == CandidateVerdict::kFace) {
+      MatchTemplate(bgr, r, &c);
+      Judge(r, bgr.size(), focal_px, &c);
     }
-    if (!ShapeOk(r)) {
-      c.verdict = CandidateVerdict::kBadShape;
-      candidates->push_back(c);
-      continue;
-    }
-    // a region cut by the image edge is part of a face at best: its shape, template match and
-    // width say little, and the face's centre may lie outside the image
-    const int m = cc.border_margin_px;
-    if (m > 0 && (r.x_min < m || r.y_min < m || r.x_max > bgr.cols - 1 - m || r.y_max > bgr.rows - 1 - m)) {
-      c.verdict = CandidateVerdict::kAtBorder;
-      candidates->push_back(c);
-      continue;
-    }
-
-    // cut out the bbox grown by the slack; the integral image covers only that
-    const int gx = static_cast<int>(cc.slack * r.width_px() + 0.5);
-    const int gy = static_cast<int>(cc.slack * r.height_px() + 0.5);
-    c.search_roi = cv::Rect(r.x_min - gx, r.y_min - gy, r.width_px() + 2 * gx, r.height_px() + 2 * gy) & image;
-    cv::Mat& grey = grey_.Resize(c.search_roi.size(), CV_8UC1);
-    cv::cvtColor(bgr(c.search_roi), grey, cv::COLOR_BGR2GRAY);
-    // far faces are a few pixels wide: scale the cut-out up so template cells stay >= 1 px
-    const double k = std::max(1.0, static_cast<double>(cc.upsample_to_px) / r.width_px());
-    const cv::Mat* search = &grey;
-    if (k > 1.0) {
-      // the size cv::resize gives for scale k (it keeps a destination of that size)
-      cv::Mat& scaled = scaled_.Resize(
-          cv::Size(cv::saturate_cast<int>(grey.cols * k), cv::saturate_cast<int>(grey.rows * k)), CV_8UC1);
-      cv::resize(grey, scaled, cv::Size(), k, k, cv::INTER_LINEAR);
-      search = &scaled;
-    }
-    template_.SetImage(*search);
-    const double min_width = std::max(config_.ratio_template.min_window_fraction * r.width_px() * k,
-                                      config_.ratio_template.min_cell_px * kTemplateCols);
-    // the region's bbox in cut-out (scaled) pixels
-    const cv::Rect inside(static_cast<int>(std::lround((r.x_min - c.search_roi.x) * k)),
-                          static_cast<int>(std::lround((r.y_min - c.search_roi.y) * k)),
-                          static_cast<int>(std::lround(r.width_px() * k)),
-                          static_cast<int>(std::lround(r.height_px() * k)));
-    const double max_width = config_.ratio_template.max_window_fraction * r.width_px() * k;
-    c.match = template_.Search(cv::Rect(0, 0, search->cols, search->rows), min_width, &inside, cc.min_window_inside,
-                               std::max(max_width, min_width));
-    c.match.x_px = c.match.x_px / k + c.search_roi.x;
-    c.match.y_px = c.match.y_px / k + c.search_roi.y;
-    c.match.cell_px /= k;
-    if (c.match.valid) {
-      // the skin region spans the face board; the window spans a share that depends on the
-      // face's proportions (astronaut 0.62, LFW crops 0.5, drawn faces 0.5-0.7)
-      c.distance_m = config_.distance_from == DistanceSource::kSkin ? DistanceFromSkinM(r.width_px(), focal_px)
-                                                                    : DistanceM(c.match.width_px(), focal_px);
-      if (config_.off_axis_correction) {
-        c.distance_m = OffAxisRange(c.distance_m, c.match.x_px + 0.5 * c.match.width_px(),
-                                    c.match.y_px + 0.5 * c.match.height_px(), bgr.size(), focal_px);
-      }
-    }
-    const bool face = c.match.accepted && c.distance_m <= config_.max_distance_m;
-    c.verdict = face ? CandidateVerdict::kFace : CandidateVerdict::kRejected;
-    c.strength = face ? config_.strength.Strength(c.distance_m) : 0.0;
     candidates->push_back(c);
   }
+  DropOverlappingFaces(candidates);
+  DropPartsOfBiggerFaces(candidates);
+}
 
-  // overlapping faces are one face: keep the better score; then at most max_faces
+CandidateVerdict FaceDetector::Screen(const Region& r, const cv::Size& image) const {
+  const auto& cc = config_.candidate;
+  if (r.area_px < cc.min_area_px || r.width_px() < cc.min_width_px) return CandidateVerdict::kTooSmall;
+  if (!ShapeOk(r)) return CandidateVerdict::kBadShape;
+  // a region cut by the image edge is part of a face at best: its shape, template match and
+  // width say little, and the face's centre may lie outside the image
+  const int m = cc.border_margin_px;
+  if (m > 0 && (r.x_min < m || r.y_min < m || r.x_max > image.width - 1 - m || r.y_max > image.height - 1 - m)) {
+    return CandidateVerdict::kAtBorder;
+  }
+  return CandidateVerdict::kFace;  // so far
+}
+
+void FaceDetector::MatchTemplate(const cv::Mat& bgr, const Region& r, FaceCandidate* c) {
+  const auto& cc = config_.candidate;
+  // cut out the bbox grown by the slack; the integral image covers only that
+  const int gx = static_cast<int>(cc.slack * r.width_px() + 0.5);
+  const int gy = static_cast<int>(cc.slack * r.height_px() + 0.5);
+  c->search_roi = cv::Rect(r.x_min - gx, r.y_min - gy, r.width_px() + 2 * gx, r.height_px() + 2 * gy) &
+                  cv::Rect(0, 0, bgr.cols, bgr.rows);
+  cv::Mat& grey = grey_.Resize(c->search_roi.size(), CV_8UC1);
+  cv::cvtColor(bgr(c->search_roi), grey, cv::COLOR_BGR2GRAY);
+  // far faces are a few pixels wide: scale the cut-out up so template cells stay >= 1 px
+  const double k = std::max(1.0, static_cast<double>(cc.upsample_to_px) / r.width_px());
+  const cv::Mat* search = &grey;
+  if (k > 1.0) {
+    // the size cv::resize gives for scale k (it keeps a destination of that size)
+    cv::Mat& scaled = scaled_.Resize(
+        cv::Size(cv::saturate_cast<int>(grey.cols * k), cv::saturate_cast<int>(grey.rows * k)), CV_8UC1);
+    cv::resize(grey, scaled, cv::Size(), k, k, cv::INTER_LINEAR);
+    search = &scaled;
+  }
+  template_.SetImage(*search);
+  const double min_width = std::max(config_.ratio_template.min_window_fraction * r.width_px() * k,
+                                    config_.ratio_template.min_cell_px * kTemplateCols);
+  // the region's bbox in cut-out (scaled) pixels
+  const cv::Rect inside(static_cast<int>(std::lround((r.x_min - c->search_roi.x) * k)),
+                        static_cast<int>(std::lround((r.y_min - c->search_roi.y) * k)),
+                        static_cast<int>(std::lround(r.width_px() * k)),
+                        static_cast<int>(std::lround(r.height_px() * k)));
+  const double max_width = config_.ratio_template.max_window_fraction * r.width_px() * k;
+  c->match = template_.Search(cv::Rect(0, 0, search->cols, search->rows), min_width, &inside, cc.min_window_inside,
+                              std::max(max_width, min_width));
+  c->match.x_px = c->match.x_px / k + c->search_roi.x;
+  c->match.y_px = c->match.y_px / k + c->search_roi.y;
+  c->match.cell_px /= k;
+}
+
+void FaceDetector::Judge(const Region& r, const cv::Size& image, double focal_px, FaceCandidate* c) const {
+  if (c->match.valid) {
+    // the skin region spans the face board; the window spans a share that depends on the
+    // face's proportions (astronaut 0.62, LFW crops 0.5, drawn faces 0.5-0.7)
+    c->distance_m = config_.distance_from == DistanceSource::kSkin ? DistanceFromSkinM(r.width_px(), focal_px)
+                                                                   : DistanceM(c->match.width_px(), focal_px);
+    if (config_.off_axis_correction) {
+      c->distance_m = OffAxisRange(c->distance_m, c->match.x_px + 0.5 * c->match.width_px(),
+                                   c->match.y_px + 0.5 * c->match.height_px(), image, focal_px);
+    }
+  }
+  const bool face = c->match.accepted && c->distance_m <= config_.max_distance_m;
+  c->verdict = face ? CandidateVerdict::kFace : CandidateVerdict::kRejected;
+  c->strength = face ? config_.strength.Strength(c->distance_m) : 0.0;
+}
+
+// overlapping faces are one face: keep the better score; then at most max_faces
+void FaceDetector::DropOverlappingFaces(std::vector<FaceCandidate>* candidates) {
   std::vector<int>& faces = faces_;
   faces.clear();
   for (int i = 0; i < static_cast<int>(candidates->size()); ++i) {
@@ -135,7 +144,6 @@ void FaceDetector::Detect(const cv::Mat& bgr, const std::vector<Region>& regions
       ++kept;
     }
   }
-  DropPartsOfBiggerFaces(candidates);
 }
 
 // two eyes are not two faces: a face whose centre lies inside or beside (within half a width

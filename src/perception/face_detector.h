@@ -65,6 +65,14 @@ class FaceDetector {
   const RatioTemplate& ratio_template() const { return template_; }
 
  private:
+  // the region's size, shape and place: kFace when it may be one, else why not
+  CandidateVerdict Screen(const Region& r, const cv::Size& image) const;
+  // the best ratio-template window over the region's cut-out (image coordinates)
+  void MatchTemplate(const cv::Mat& bgr, const Region& r, FaceCandidate* c);
+  // distance, verdict and strength from the match
+  void Judge(const Region& r, const cv::Size& image, double focal_px, FaceCandidate* c) const;
+  void DropOverlappingFaces(std::vector<FaceCandidate>* candidates);
+
   FaceConfig config_;
   RatioTemplate template_;
   GrowingImage grey_, scaled_;  // the cut-out, and scaled up

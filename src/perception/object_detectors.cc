@@ -80,6 +80,62 @@ bool YellowInPlace(const Region& body, const Region& belly, const Region& y, con
   return beak || foot;
 }
 
+// the belly: the largest white region of a fitting size in the body's column, touching or
+// inside the body's box; -1 when none
+int FindBelly(const std::vector<Region>& regions, const Region& body, int white_id, const TuxConfig& config,
+              const std::vector<std::uint8_t>& used) {
+  int belly = -1;
+  const cv::Rect grown(body.x_min - 1, body.y_min - 1, body.width_px() + 2, body.height_px() + 2);
+  for (int j = 0; j < static_cast<int>(regions.size()); ++j) {
+    const Region& w = regions[j];
+    if (w.color != white_id || used[j]) continue;
+    const double fraction = static_cast<double>(w.area_px) / body.area_px;
+    if (fraction < config.min_white_fraction || fraction > config.max_white_fraction) continue;
+    const bool inside_rows = w.cy_px >= body.y_min && w.cy_px <= body.y_max;
+    const bool near_column = std::abs(w.cx_px - body.cx_px) <= config.max_white_offset * body.width_px();
+    const bool touches = (w.box() & grown).area() > 0;
+    if (inside_rows && near_column && touches && (belly < 0 || w.area_px > regions[belly].area_px)) belly = j;
+  }
+  return belly;
+}
+
+// beak and feet: yellow regions near the body, where a beak or a foot would be
+void FindYellowParts(const std::vector<Region>& regions, const Region& body, const Region& belly, int yellow_id,
+                     const TuxConfig& config, const std::vector<std::uint8_t>& used, std::vector<int>* yellow) {
+  const double mx = config.yellow_margin * body.width_px();
+  const double my = config.yellow_margin * body.height_px();
+  yellow->clear();
+  for (int j = 0; j < static_cast<int>(regions.size()); ++j) {
+    const Region& y = regions[j];
+    if (y.color != yellow_id || used[j] || y.area_px < config.min_yellow_area_px) continue;
+    if (y.cx_px >= body.x_min - mx && y.cx_px <= body.x_max + mx && y.cy_px >= body.y_min - my &&
+        y.cy_px <= body.y_max + my && YellowInPlace(body, belly, y, config)) {
+      yellow->push_back(j);
+    }
+  }
+}
+
+// body, belly and yellow parts as one detection: position and height from body and belly
+ObjectDetection TuxFrom(const std::vector<Region>& regions, int body, int belly, const std::vector<int>& yellow,
+                        const TuxConfig& config, double focal_px) {
+  ObjectDetection t;
+  t.box = regions[body].box() | regions[belly].box();
+  t.AddRegion(body);
+  t.AddRegion(belly);
+  for (int j : yellow) t.AddRegion(j);
+  // the belly's hole pulls the black centroid up: the body box gives the position;
+  // feet may hang below the body, so body and belly give the height
+  t.cx_px = t.box.x + 0.5 * (t.box.width - 1);
+  t.cy_px = t.box.y + 0.5 * (t.box.height - 1);
+  t.size_px = t.box.height;
+  for (int j : yellow) t.box |= regions[j].box();
+  t.distance_m = focal_px * config.height_m / t.size_px;
+  t.strength = config.strength.Strength(t.distance_m);
+  // one yellow part is enough; beak plus feet fit better
+  t.confidence = std::min(1.0, 0.7 + 0.1 * static_cast<double>(yellow.size()));
+  return t;
+}
+
 }  // namespace
 
 void DetectTux(const std::vector<Region>& regions, int black_id, int white_id, int yellow_id, const TuxConfig& config,
@@ -91,61 +147,15 @@ void DetectTux(const std::vector<Region>& regions, int black_id, int white_id, i
   for (int i = 0; i < static_cast<int>(regions.size()); ++i) {
     const Region& body = regions[i];
     if (body.color != black_id || body.area_px < config.min_black_area_px || used[i]) continue;
-
-    // the belly: the largest fitting white region
-    int belly = -1;
-    for (int j = 0; j < static_cast<int>(regions.size()); ++j) {
-      const Region& w = regions[j];
-      if (w.color != white_id || used[j]) continue;
-      const double fraction = static_cast<double>(w.area_px) / body.area_px;
-      if (fraction < config.min_white_fraction || fraction > config.max_white_fraction) continue;
-      const bool inside_rows = w.cy_px >= body.y_min && w.cy_px <= body.y_max;
-      const bool near_column = std::abs(w.cx_px - body.cx_px) <= config.max_white_offset * body.width_px();
-      // the belly touches or lies inside the body's box
-      const bool touches =
-          (w.box() & cv::Rect(body.x_min - 1, body.y_min - 1, body.width_px() + 2, body.height_px() + 2)).area() > 0;
-      if (inside_rows && near_column && touches && (belly < 0 || w.area_px > regions[belly].area_px)) {
-        belly = j;
-      }
-    }
+    const int belly = FindBelly(regions, body, white_id, config, used);
     if (belly < 0) continue;
-
-    // beak and feet: yellow regions near the body
-    const double mx = config.yellow_margin * body.width_px();
-    const double my = config.yellow_margin * body.height_px();
-    std::vector<int>& yellow = scratch->yellow;
-    yellow.clear();
-    for (int j = 0; j < static_cast<int>(regions.size()); ++j) {
-      const Region& y = regions[j];
-      if (y.color != yellow_id || used[j] || y.area_px < config.min_yellow_area_px) continue;
-      if (y.cx_px >= body.x_min - mx && y.cx_px <= body.x_max + mx && y.cy_px >= body.y_min - my &&
-          y.cy_px <= body.y_max + my && YellowInPlace(body, regions[belly], y, config)) {
-        yellow.push_back(j);
-      }
-    }
-    if (yellow.empty() || !BellyInPlace(body, regions[belly], config)) continue;
-
-    ObjectDetection t;
-    t.box = body.box() | regions[belly].box();
-    t.AddRegion(i);
-    t.AddRegion(belly);
+    FindYellowParts(regions, body, regions[belly], yellow_id, config, used, &scratch->yellow);
+    if (scratch->yellow.empty() || !BellyInPlace(body, regions[belly], config)) continue;
     used[i] = used[belly] = 1;
-    for (int j : yellow) {
-      t.AddRegion(j);
-      used[j] = 1;
-    }
-    // the belly's hole pulls the black centroid up: the body box gives the position;
-    // feet may hang below the body, so body and belly give the height
-    t.cx_px = t.box.x + 0.5 * (t.box.width - 1);
-    t.cy_px = t.box.y + 0.5 * (t.box.height - 1);
-    t.size_px = t.box.height;
-    for (int j : yellow) t.box |= regions[j].box();
-    t.distance_m = focal_px * config.height_m / t.size_px;
+    for (int j : scratch->yellow) used[j] = 1;
+    const ObjectDetection t = TuxFrom(regions, i, belly, scratch->yellow, config, focal_px);
     // a plausible size: not nearer than a Tux could stand to the eye
     if (t.distance_m < config.min_distance_m) continue;
-    t.strength = config.strength.Strength(t.distance_m);
-    // one yellow part is enough; beak plus feet fit better
-    t.confidence = std::min(1.0, 0.7 + 0.1 * static_cast<double>(yellow.size()));
     out->push_back(t);
   }
 }

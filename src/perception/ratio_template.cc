@@ -141,70 +141,84 @@ TemplateMatch RatioTemplate::Evaluate(double x_px, double y_px, double cell_px) 
                     cell_px);
 }
 
+namespace {
+
+// higher score wins; at equal score the stronger contrast
+bool Better(const TemplateMatch& m, const TemplateMatch& b) {
+  return !b.valid || m.score > b.score + 1e-12 || (m.score > b.score - 1e-12 && m.margin > b.margin + 1e-9);
+}
+
+}  // namespace
+
+bool RatioTemplate::SearchSpace::Fits(int x, int y, int w, int h) const {
+  return x >= roi.x && y >= roi.y && x + w <= roi.x + roi.width && y + h <= roi.y + roi.height && Inside(x, y, w, h);
+}
+
+bool RatioTemplate::SearchSpace::Inside(int x, int y, int w, int h) const {
+  return within == nullptr || (cv::Rect(x, y, w, h) & *within).area() >= min_inside * w * h;
+}
+
 TemplateMatch RatioTemplate::Search(const cv::Rect& roi_in, double min_width_px, const cv::Rect* within,
                                     double min_inside, double max_width_px) const {
-  TemplateMatch best;
-  if (integral_.empty()) return best;
-  const cv::Rect roi = roi_in & cv::Rect(0, 0, integral_.cols - 1, integral_.rows - 1);
-  if (roi.width <= 0 || roi.height <= 0) return best;
+  if (integral_.empty()) return {};
+  SearchSpace space;
+  space.roi = roi_in & cv::Rect(0, 0, integral_.cols - 1, integral_.rows - 1);
+  if (space.roi.width <= 0 || space.roi.height <= 0) return {};
+  space.max_cell = std::min({static_cast<double>(space.roi.width) / kTemplateCols,
+                             static_cast<double>(space.roi.height) / kTemplateRows, max_width_px / kTemplateCols});
+  // at least the largest window that fits
+  space.min_cell = std::min(std::max(config_.min_cell_px, min_width_px / kTemplateCols), space.max_cell);
+  space.step = std::max(1.01, config_.scale_step);
+  space.steps = std::max(1, config_.position_steps);
+  space.within = within;
+  space.min_inside = min_inside;
 
-  const double max_cell = std::min({static_cast<double>(roi.width) / kTemplateCols,
-                                    static_cast<double>(roi.height) / kTemplateRows, max_width_px / kTemplateCols});
-  double cell = std::max(config_.min_cell_px, min_width_px / kTemplateCols);
-  if (cell > max_cell) cell = max_cell;  // at least the largest window that fits
-  const double min_cell = cell;
-  const double step = std::max(1.01, config_.scale_step);
-  const int steps = std::max(1, config_.position_steps);
+  SearchCoarse(space);
+  if (top_.empty()) return {};
+  return config_.refine_top <= 0 ? top_.front() : Refine(space);
+}
 
-  // higher score wins; at equal score the stronger contrast
-  auto better = [](const TemplateMatch& m, const TemplateMatch& b) {
-    return !b.valid || m.score > b.score + 1e-12 || (m.score > b.score - 1e-12 && m.margin > b.margin + 1e-9);
-  };
-  auto fits = [&](int x, int y, int w, int h) {
-    return x >= roi.x && y >= roi.y && x + w <= roi.x + roi.width && y + h <= roi.y + roi.height &&
-           (within == nullptr || (cv::Rect(x, y, w, h) & *within).area() >= min_inside * w * h);
-  };
-  // the coarse grid keeps its refine_top best windows (best first)
+// every scale from min_cell up by `step` (the largest window that fits is always among them),
+// positions a grid step apart; keeps the refine_top best windows in top_, best first
+void RatioTemplate::SearchCoarse(const SearchSpace& space) const {
   const int top_n = std::max(1, config_.refine_top);
   std::vector<TemplateMatch>& top = top_;
   top.clear();
   top.reserve(top_n + 1);
-  // scales grow by `step`; the largest window that fits is always among them
-  for (bool last = false; !last; cell = std::min(cell * step, max_cell)) {
-    last = cell >= max_cell - 1e-9;
+  const cv::Rect& roi = space.roi;
+  double cell = space.min_cell;
+  for (bool last = false; !last; cell = std::min(cell * space.step, space.max_cell)) {
+    last = cell >= space.max_cell - 1e-9;
     const Offsets o = MakeOffsets(cell);
     const int w = static_cast<int>(std::lround(cell * kTemplateCols));
     const int h = static_cast<int>(std::lround(cell * kTemplateRows));
-    const double dp = std::max(1.0, cell * kTemplateCols / steps);
+    const double dp = std::max(1.0, cell * kTemplateCols / space.steps);
     const int x_end = roi.x + roi.width - w;
     const int y_end = roi.y + roi.height - h;
     for (double yf = roi.y; yf <= y_end + 1e-9; yf += dp) {
       for (double xf = roi.x; xf <= x_end + 1e-9; xf += dp) {
         const int x = static_cast<int>(xf), y = static_cast<int>(yf);
-        if (within != nullptr && (cv::Rect(x, y, w, h) & *within).area() < min_inside * w * h) {
-          continue;
-        }
+        if (!space.Inside(x, y, w, h)) continue;
         // a full list takes only windows that beat its last: its score less 1e-12 at least
         const bool full = static_cast<int>(top.size()) == top_n;
         const TemplateMatch m = EvaluateAt(x, y, o, cell, full ? top.back().score - 1e-12 : -1.0);
-        if (!m.valid || (full && !better(m, top.back()))) continue;
-        auto at = std::find_if(top.begin(), top.end(), [&](const TemplateMatch& t) { return better(m, t); });
-        top.insert(at, m);
+        if (!m.valid || (full && !Better(m, top.back()))) continue;
+        top.insert(std::find_if(top.begin(), top.end(), [&](const TemplateMatch& t) { return Better(m, t); }), m);
         if (static_cast<int>(top.size()) > top_n) top.pop_back();
       }
     }
   }
-  if (top.empty()) return best;
-  best = top.front();
-  if (config_.refine_top <= 0) return best;
+}
 
-  // refinement: around each, every 1 px within half a grid step, at half scale steps
-  const double half = std::sqrt(step);
-  for (const TemplateMatch& c : top) {
-    const int r = static_cast<int>(std::ceil(0.5 * std::max(1.0, c.cell_px * kTemplateCols / steps)));
+// around each coarse window: every 1 px within half a grid step, at half scale steps
+TemplateMatch RatioTemplate::Refine(const SearchSpace& space) const {
+  TemplateMatch best = top_.front();
+  const double half = std::sqrt(space.step);
+  for (const TemplateMatch& c : top_) {
+    const int r = static_cast<int>(std::ceil(0.5 * std::max(1.0, c.cell_px * kTemplateCols / space.steps)));
     for (double s : {1.0 / half, 1.0, half}) {
       const double rc = c.cell_px * s;
-      if (rc < min_cell - 1e-9 || rc > max_cell + 1e-9) continue;
+      if (rc < space.min_cell - 1e-9 || rc > space.max_cell + 1e-9) continue;
       const Offsets o = MakeOffsets(rc);
       const int w = static_cast<int>(std::lround(rc * kTemplateCols));
       const int h = static_cast<int>(std::lround(rc * kTemplateRows));
@@ -213,9 +227,9 @@ TemplateMatch RatioTemplate::Search(const cv::Rect& roi_in, double min_width_px,
       const int cy = static_cast<int>(std::lround(c.y_px + 0.5 * (c.height_px() - rc * kTemplateRows)));
       for (int y = cy - r; y <= cy + r; ++y) {
         for (int x = cx - r; x <= cx + r; ++x) {
-          if (!fits(x, y, w, h)) continue;
+          if (!space.Fits(x, y, w, h)) continue;
           const TemplateMatch m = EvaluateAt(x, y, o, rc, best.score - 1e-12);
-          if (m.valid && better(m, best)) best = m;
+          if (m.valid && Better(m, best)) best = m;
         }
       }
     }

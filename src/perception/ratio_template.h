@@ -80,6 +80,18 @@ class RatioTemplate {
   // the window at (x, y); a window whose score cannot reach `must_reach` is dropped as soon as
   // that is certain (valid stays false), which spares most of the search's windows the rest
   TemplateMatch EvaluateAt(int x, int y, const Offsets& o, double cell_px, double must_reach = -1.0) const;
+  // where Search looks: the scales (cell sizes), the grid and the `within` rule
+  struct SearchSpace {
+    cv::Rect roi;
+    double min_cell = 0, max_cell = 0, step = 1.1;
+    int steps = 1;  // grid positions per window width
+    const cv::Rect* within = nullptr;
+    double min_inside = 0;
+    bool Fits(int x, int y, int w, int h) const;    // inside the roi and `within`
+    bool Inside(int x, int y, int w, int h) const;  // `within` only
+  };
+  void SearchCoarse(const SearchSpace& space) const;
+  TemplateMatch Refine(const SearchSpace& space) const;
 
   RatioTemplateConfig config_;
   std::vector<Relation> relations_;

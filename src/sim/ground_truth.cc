@@ -33,6 +33,47 @@ bool Project(const CameraPose& cam, const CameraModel& model, const Eigen::Vecto
   return true;
 }
 
+// where one eye sees the actor: its centre, its front face's box, and whether it is in sight
+EyeTruth EyeTruthOf(const mjModel* m, const mjData* d, const CameraPose& eye, const CameraModel& camera,
+                    const BuiltActor& a, int body, const Eigen::Vector3d& pos, const Eigen::Matrix3d& rot) {
+  EyeTruth et;
+  double u = 0, v = 0;
+  if (!Project(eye, camera, pos, &u, &v)) return et;
+  et.u_px = u;
+  et.v_px = v;
+  // the front face: the actor's local y-z rectangle (width x height)
+  double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
+  bool all_in_front = true;
+  for (int corner = 0; corner < 4; ++corner) {
+    const Eigen::Vector3d local(0.0, (corner & 1 ? 0.5 : -0.5) * a.width_m, (corner & 2 ? 0.5 : -0.5) * a.height_m);
+    double cu = 0, cv = 0;
+    if (!Project(eye, camera, pos + rot * local, &cu, &cv)) {
+      all_in_front = false;
+      break;
+    }
+    x0 = std::min(x0, cu);
+    x1 = std::max(x1, cu);
+    y0 = std::min(y0, cv);
+    y1 = std::max(y1, cv);
+  }
+  if (all_in_front) {
+    et.box_x0_px = x0;
+    et.box_y0_px = y0;
+    et.box_x1_px = x1;
+    et.box_y1_px = y1;
+  }
+  const bool in_image = u >= 0 && u < camera.width_px && v >= 0 && v < camera.height_px;
+  if (!in_image) return et;
+  // occlusion: the first geom on the ray from the eye to the actor must be the actor's own
+  mjtNum from[3] = {eye.pos.x(), eye.pos.y(), eye.pos.z()};
+  const Eigen::Vector3d dir_v = pos - eye.pos;
+  mjtNum dir[3] = {dir_v.x(), dir_v.y(), dir_v.z()};
+  int geom = -1;
+  const mjtNum hit = mj_ray(m, d, from, dir, nullptr, 1, -1, &geom);
+  et.visible = hit < 0 || hit >= 1.0 || (geom >= 0 && m->geom_bodyid[geom] == body);
+  return et;
+}
+
 }  // namespace
 
 void ComputeGroundTruth(const MujocoWorld& world, const std::vector<BuiltActor>& actors, const CameraModel& camera,
@@ -58,44 +99,7 @@ void ComputeGroundTruth(const MujocoWorld& world, const std::vector<BuiltActor>&
     t.azimuth_rad = std::atan2(rel.y(), rel.x());
     t.elevation_rad = std::atan2(rel.z(), std::hypot(rel.x(), rel.y()));
 
-    for (int e = 0; e < 2; ++e) {
-      EyeTruth& et = t.eye[e];
-      et = EyeTruth{};
-      double u = 0, v = 0;
-      if (!Project(eyes[e], camera, pos, &u, &v)) continue;
-      et.u_px = u;
-      et.v_px = v;
-      // the front face: the actor's local y-z rectangle (width x height)
-      double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
-      bool all_in_front = true;
-      for (int corner = 0; corner < 4; ++corner) {
-        const Eigen::Vector3d local(0.0, (corner & 1 ? 0.5 : -0.5) * a.width_m, (corner & 2 ? 0.5 : -0.5) * a.height_m);
-        double cu = 0, cv = 0;
-        if (!Project(eyes[e], camera, pos + rot * local, &cu, &cv)) {
-          all_in_front = false;
-          break;
-        }
-        x0 = std::min(x0, cu);
-        x1 = std::max(x1, cu);
-        y0 = std::min(y0, cv);
-        y1 = std::max(y1, cv);
-      }
-      if (all_in_front) {
-        et.box_x0_px = x0;
-        et.box_y0_px = y0;
-        et.box_x1_px = x1;
-        et.box_y1_px = y1;
-      }
-      const bool in_image = u >= 0 && u < camera.width_px && v >= 0 && v < camera.height_px;
-      if (!in_image) continue;
-      // occlusion: the first geom on the ray from the eye to the actor must be the actor's own
-      mjtNum from[3] = {eyes[e].pos.x(), eyes[e].pos.y(), eyes[e].pos.z()};
-      const Eigen::Vector3d dir_v = pos - eyes[e].pos;
-      mjtNum dir[3] = {dir_v.x(), dir_v.y(), dir_v.z()};
-      int geom = -1;
-      const mjtNum hit = mj_ray(m, d, from, dir, nullptr, 1, -1, &geom);
-      et.visible = hit < 0 || hit >= 1.0 || (geom >= 0 && m->geom_bodyid[geom] == body);
-    }
+    for (int e = 0; e < 2; ++e) t.eye[e] = EyeTruthOf(m, d, eyes[e], camera, a, body, pos, rot);
   }
 }
 

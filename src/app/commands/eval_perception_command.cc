@@ -92,6 +92,92 @@ void PrintHalf(const char* label, const HalfSummary& h) {
       100 * h.distance_error);
 }
 
+// the protocol's faces ranked worst first: the first `n`
+std::vector<const FaceProtocolRow*> WorstFaces(const FaceProtocolResult& r, std::size_t n) {
+  std::vector<const FaceProtocolRow*> worst;
+  for (const auto& row : r.rows) worst.push_back(&row);
+  std::sort(worst.begin(), worst.end(), [](const FaceProtocolRow* x, const FaceProtocolRow* y) {
+    return x->ours.recall() != y->ours.recall() ? x->ours.recall() < y->ours.recall() : x->face < y->face;
+  });
+  worst.resize(std::min(n, worst.size()));
+  return worst;
+}
+
+nlohmann::json FaceRowJson(const FaceProtocolRow& row, const FaceProtocolOptions& o) {
+  nlohmann::json f = {{"face", row.face},
+                      {"tuned", row.tuned},
+                      {"recall", row.ours.recall()},
+                      {"haar_recall", row.haar.recall()},
+                      {"blazeface_recall", row.blazeface.recall()},
+                      {"expected", row.ours.expected},
+                      {"detections", row.ours.detections},
+                      {"correct", row.ours.correct}};
+  const char* names[2][2] = {{"centred_standing", "centred_walking"}, {"border_standing", "border_walking"}};
+  for (int p = 0; p < 2; ++p) {
+    for (int m = 0; m < 2; ++m) f[names[p][m]] = row.ours_by[p][m].recall();
+  }
+  for (std::size_t d = 0; d < row.ours_by_distance.size(); ++d) {
+    f["by_distance"].push_back({{"distance_m", o.distances_m[d]}, {"recall", row.ours_by_distance[d].recall()}});
+  }
+  return f;
+}
+
+// the three halves: tuned, held out, all
+struct FaceHalves {
+  HalfSummary tuned, held, all;
+  bool met() const { return TargetsMet(tuned) && TargetsMet(held); }
+};
+
+FaceHalves SummariseHalves(const FaceProtocolResult& r) {
+  std::vector<const FaceProtocolRow*> tuned, held, all;
+  for (const auto& row : r.rows) {
+    all.push_back(&row);
+    (row.tuned ? tuned : held).push_back(&row);
+  }
+  return {Summarise(tuned), Summarise(held), Summarise(all)};
+}
+
+nlohmann::json FaceProtocolJson(const FaceProtocolResult& r, const FaceProtocolOptions& o, const FaceHalves& h) {
+  nlohmann::json j;
+  j["frames"] = r.frames;
+  j["wall_s"] = r.wall_s;
+  j["ours_ms_per_tick"] = r.ours_ms;
+  j["haar_ms_per_image"] = r.haar_ms;
+  j["blazeface_ms_per_image"] = r.blazeface ? nlohmann::json(r.blazeface_ms) : nlohmann::json(nullptr);
+  if (!r.blazeface) j["blazeface_note"] = std::string("skipped: no model at ") + kBlazeFaceModelRelPath;
+  j["tuned"] = HalfJson(h.tuned);
+  j["held_out"] = HalfJson(h.held);
+  j["all"] = HalfJson(h.all);
+  for (const auto* w : WorstFaces(r, 5)) j["worst_five"].push_back({{"face", w->face}, {"recall", w->ours.recall()}});
+  for (const auto& row : r.rows) j["faces"].push_back(FaceRowJson(row, o));
+  j["targets_met"] = h.met();
+  return j;
+}
+
+void PrintFaceProtocol(const FaceProtocolResult& r, const FaceHalves& h) {
+  std::printf(
+      "face protocol: %zu faces, %d ticks (2 eye images each), %.1f s wall; ours %.2f ms/tick, "
+      "Haar %.2f ms/image, BlazeFace %.2f ms/image%s\n",
+      r.rows.size(), r.frames, r.wall_s, r.ours_ms, r.haar_ms, r.blazeface_ms,
+      r.blazeface ? "" : " (skipped: no model; tools/setup.sh fetches it)");
+  for (const auto& row : r.rows) {
+    std::string by_d;
+    for (const auto& d : row.ours_by_distance) by_d += fmt::format(" {:.2f}", d.recall());
+    std::printf(
+        "    face %3d %s recall %.3f  Haar %.3f  BlazeFace %.3f  (c/s %.2f c/w %.2f b/s %.2f b/w %.2f; by "
+        "distance%s)  precision %.3f\n",
+        row.face, row.tuned ? "T" : "H", row.ours.recall(), row.haar.recall(), row.blazeface.recall(),
+        row.ours_by[0][0].recall(), row.ours_by[0][1].recall(), row.ours_by[1][0].recall(),
+        row.ours_by[1][1].recall(), by_d.c_str(), row.ours.precision());
+  }
+  PrintHalf("tuned", h.tuned);
+  PrintHalf("held-out", h.held);
+  PrintHalf("all", h.all);
+  std::printf("  worst five:");
+  for (const auto* w : WorstFaces(r, 5)) std::printf(" %d (%.3f)", w->face, w->ours.recall());
+  std::printf("\n  targets %s\n", h.met() ? "met" : "NOT met");
+}
+
 int EvaluateFaces(const EvalArgs& a) {
   const RunConfig config = a.config.empty() ? DefaultRunConfig() : LoadRunConfig(a.config);
   const std::string out = a.out_dir.empty() ? "out/face_protocol" : a.out_dir;
@@ -101,76 +187,98 @@ int EvaluateFaces(const EvalArgs& a) {
   o.blazeface_model = ProjectRoot() + "/" + kBlazeFaceModelRelPath;
   const FaceProtocolResult r =
       RunFaceProtocol(o, config, ProjectRoot() + "/models/mexi.xml", ProjectRoot() + "/data", out);
-
-  std::vector<const FaceProtocolRow*> tuned, held, all;
-  for (const auto& row : r.rows) {
-    all.push_back(&row);
-    (row.tuned ? tuned : held).push_back(&row);
-  }
-  std::vector<const FaceProtocolRow*> worst = all;
-  std::sort(worst.begin(), worst.end(), [](const FaceProtocolRow* x, const FaceProtocolRow* y) {
-    return x->ours.recall() != y->ours.recall() ? x->ours.recall() < y->ours.recall() : x->face < y->face;
-  });
-  worst.resize(std::min<std::size_t>(5, worst.size()));
-  const HalfSummary ht = Summarise(tuned), hh = Summarise(held), ha = Summarise(all);
-  const bool met = TargetsMet(ht) && TargetsMet(hh);
-
-  nlohmann::json j;
-  j["frames"] = r.frames;
-  j["wall_s"] = r.wall_s;
-  j["ours_ms_per_tick"] = r.ours_ms;
-  j["haar_ms_per_image"] = r.haar_ms;
-  j["blazeface_ms_per_image"] = r.blazeface ? nlohmann::json(r.blazeface_ms) : nlohmann::json(nullptr);
-  if (!r.blazeface) j["blazeface_note"] = std::string("skipped: no model at ") + kBlazeFaceModelRelPath;
-  j["tuned"] = HalfJson(ht);
-  j["held_out"] = HalfJson(hh);
-  j["all"] = HalfJson(ha);
-  for (const auto* w : worst) j["worst_five"].push_back({{"face", w->face}, {"recall", w->ours.recall()}});
-  for (const auto& row : r.rows) {
-    nlohmann::json f = {{"face", row.face},
-                        {"tuned", row.tuned},
-                        {"recall", row.ours.recall()},
-                        {"haar_recall", row.haar.recall()},
-                        {"blazeface_recall", row.blazeface.recall()},
-                        {"expected", row.ours.expected},
-                        {"detections", row.ours.detections},
-                        {"correct", row.ours.correct}};
-    const char* names[2][2] = {{"centred_standing", "centred_walking"}, {"border_standing", "border_walking"}};
-    for (int p = 0; p < 2; ++p) {
-      for (int m = 0; m < 2; ++m) f[names[p][m]] = row.ours_by[p][m].recall();
-    }
-    for (std::size_t d = 0; d < row.ours_by_distance.size(); ++d) {
-      f["by_distance"].push_back({{"distance_m", o.distances_m[d]}, {"recall", row.ours_by_distance[d].recall()}});
-    }
-    j["faces"].push_back(f);
-  }
-  j["targets_met"] = met;
+  const FaceHalves h = SummariseHalves(r);
   if (a.json) {
-    std::printf("%s\n", j.dump(2).c_str());
+    std::printf("%s\n", FaceProtocolJson(r, o, h).dump(2).c_str());
   } else {
-    std::printf(
-        "face protocol: %zu faces, %d ticks (2 eye images each), %.1f s wall; ours %.2f ms/tick, "
-        "Haar %.2f ms/image, BlazeFace %.2f ms/image%s\n",
-        r.rows.size(), r.frames, r.wall_s, r.ours_ms, r.haar_ms, r.blazeface_ms,
-        r.blazeface ? "" : " (skipped: no model; tools/setup.sh fetches it)");
-    for (const auto& row : r.rows) {
-      std::string by_d;
-      for (const auto& d : row.ours_by_distance) by_d += fmt::format(" {:.2f}", d.recall());
-      std::printf(
-          "    face %3d %s recall %.3f  Haar %.3f  BlazeFace %.3f  (c/s %.2f c/w %.2f b/s %.2f b/w %.2f; by "
-          "distance%s)  precision %.3f\n",
-          row.face, row.tuned ? "T" : "H", row.ours.recall(), row.haar.recall(), row.blazeface.recall(),
-          row.ours_by[0][0].recall(), row.ours_by[0][1].recall(), row.ours_by[1][0].recall(),
-          row.ours_by[1][1].recall(), by_d.c_str(), row.ours.precision());
-    }
-    PrintHalf("tuned", ht);
-    PrintHalf("held-out", hh);
-    PrintHalf("all", ha);
-    std::printf("  worst five:");
-    for (const auto* w : worst) std::printf(" %d (%.3f)", w->face, w->ours.recall());
-    std::printf("\n  targets %s\n", met ? "met" : "NOT met");
+    PrintFaceProtocol(r, h);
   }
-  return a.check && !met ? kExitFailed : kExitOk;
+  return a.check && !h.met() ? kExitFailed : kExitOk;
+}
+
+// one scenario's face scores: ours on both eyes and the left one, Haar on the left eye
+struct ScenarioScores {
+  DetectionCounts ours, ours_left, peer;
+  int ticks = 0;
+  double ms_per_frame = 0, haar_ms = 0;
+};
+
+ScenarioScores ScoreScenario(const Scenario& scenario, const RunConfig& config, const std::string& out) {
+  ClosedLoop loop(scenario, config, ServoBusOptions{}, ProjectRoot() + "/models/mexi.xml", ProjectRoot() + "/data",
+                  out);
+  HaarFaceDetector haar;
+  if (!haar.loaded()) {
+    throw InputError(kDefaultHaarCascadePath, 0, "cannot load the Haar cascade (Debian's opencv-data)");
+  }
+  const FaceScoreConfig score;
+  ScenarioScores s;
+  double haar_s = 0;
+  s.ticks = static_cast<int>(std::lround(scenario.duration_s * config.tick_rate_hz));
+  for (int k = 0; k < s.ticks; ++k) {
+    loop.Tick(k);
+    const cv::Size size = loop.left_eye().size();
+    const auto& actors = loop.scene().actors;
+    const auto left = FaceDetections(loop.perception().left().percepts);
+    ScoreFaces(actors, loop.truth(), 0, size, left, score, &s.ours);
+    ScoreFaces(actors, loop.truth(), 0, size, left, score, &s.ours_left);
+    ScoreFaces(actors, loop.truth(), 1, size, FaceDetections(loop.perception().right().percepts), score, &s.ours);
+    // the peer on the same left-eye frames
+    const auto h0 = Clock::now();
+    const std::vector<cv::Rect> faces = haar.Detect(loop.left_eye(), score.haar_min_size_px);
+    haar_s += std::chrono::duration<double>(Clock::now() - h0).count();
+    std::vector<ImageDetection> haar_dets;
+    for (const auto& f : faces) haar_dets.push_back({f, -1});
+    ScoreFaces(actors, loop.truth(), 0, size, haar_dets, score, &s.peer);
+  }
+  s.ms_per_frame = 1000.0 * loop.times().perception_s / std::max(1, s.ticks);
+  s.haar_ms = 1000.0 * haar_s / std::max(1, s.ticks);
+  return s;
+}
+
+// the targets of issue 3
+bool ScenarioTargetsMet(const ScenarioScores& s) {
+  const DetectionCounts& ours = s.ours;
+  return ours.expected > 0 && ours.recall() >= 0.95 && ours.precision() >= 0.98 &&
+         ours.median_distance_rel_error() <= 0.15 && s.ours_left.recall() >= s.peer.recall() &&
+         ours.precision() >= s.peer.precision() && s.haar_ms >= 5.0 * s.ms_per_frame;
+}
+
+nlohmann::json ScenarioJson(const std::string& name, const ScenarioScores& s, const std::string& counted) {
+  nlohmann::json j;
+  j["scenario"] = name;
+  j["frames"] = s.ticks;
+  j["face"] = {{"recall", s.ours.recall()},
+               {"precision", s.ours.precision()},
+               {"distance_rel_error", s.ours.median_distance_rel_error()},
+               {"expected", s.ours.expected},
+               {"hits", s.ours.hits},
+               {"detections", s.ours.detections},
+               {"recall_left", s.ours_left.recall()},
+               {"recall_left_haar_sized", s.ours_left.recall_visible_to_haar()}};
+  j["haar"] = {{"recall", s.peer.recall()},
+               {"recall_haar_sized", s.peer.recall_visible_to_haar()},
+               {"precision", s.peer.precision()},
+               {"expected", s.peer.expected},
+               {"expected_haar_sized", s.peer.expected_visible_to_haar},
+               {"detections", s.peer.detections}};
+  j["ms_per_frame"] = s.ms_per_frame;
+  j["haar_ms_per_frame"] = s.haar_ms;
+  j["speedup_vs_haar"] = s.ms_per_frame > 0 ? s.haar_ms / s.ms_per_frame : 0.0;
+  j["counted"] = counted;
+  j["targets_met"] = ScenarioTargetsMet(s);
+  return j;
+}
+
+void PrintScenario(const std::string& name, const ScenarioScores& s, const std::string& counted) {
+  const int haar_px = FaceScoreConfig{}.haar_min_size_px;
+  std::printf("%s: %d frames (%s)\n", name.c_str(), s.ticks, counted.c_str());
+  std::printf("  ours (both eyes): recall %.3f  precision %.3f  distance error %.1f %%  %.2f ms/frame\n",
+              s.ours.recall(), s.ours.precision(), 100 * s.ours.median_distance_rel_error(), s.ms_per_frame);
+  std::printf("  ours (left eye):  recall %.3f  (faces >= %d px: %.3f)\n", s.ours_left.recall(), haar_px,
+              s.ours_left.recall_visible_to_haar());
+  std::printf("  Haar (left eye):  recall %.3f  (faces >= %d px: %.3f)  precision %.3f  %.2f ms/frame\n",
+              s.peer.recall(), haar_px, s.peer.recall_visible_to_haar(), s.peer.precision(), s.haar_ms);
+  std::printf("  targets %s\n", ScenarioTargetsMet(s) ? "met" : "NOT met");
 }
 
 int Evaluate(const EvalArgs& a) {
@@ -181,76 +289,16 @@ int Evaluate(const EvalArgs& a) {
   const std::string out =
       a.out_dir.empty() ? (std::filesystem::path("out") / scenario.name / "eval").string() : a.out_dir;
   std::filesystem::create_directories(out);
-  ServoBusOptions bus;
-  ClosedLoop loop(scenario, config, bus, ProjectRoot() + "/models/mexi.xml", ProjectRoot() + "/data", out);
-  HaarFaceDetector haar;
-  if (!haar.loaded())
-    throw InputError(kDefaultHaarCascadePath, 0, "cannot load the Haar cascade (Debian's opencv-data)");
-
+  const ScenarioScores s = ScoreScenario(scenario, config, out);
   const FaceScoreConfig score;
-  DetectionCounts ours, ours_left, peer;
-  double haar_s = 0;
-  const int ticks = static_cast<int>(std::lround(scenario.duration_s * config.tick_rate_hz));
-  for (int k = 0; k < ticks; ++k) {
-    loop.Tick(k);
-    const cv::Size size = loop.left_eye().size();
-    const auto left = FaceDetections(loop.perception().left().percepts);
-    ScoreFaces(loop.scene().actors, loop.truth(), 0, size, left, score, &ours);
-    ScoreFaces(loop.scene().actors, loop.truth(), 0, size, left, score, &ours_left);
-    ScoreFaces(loop.scene().actors, loop.truth(), 1, size, FaceDetections(loop.perception().right().percepts), score,
-               &ours);
-    // the peer on the same left-eye frames
-    const auto h0 = Clock::now();
-    const std::vector<cv::Rect> faces = haar.Detect(loop.left_eye(), score.haar_min_size_px);
-    haar_s += std::chrono::duration<double>(Clock::now() - h0).count();
-    std::vector<ImageDetection> haar_dets;
-    for (const auto& f : faces) haar_dets.push_back({f, -1});
-    ScoreFaces(loop.scene().actors, loop.truth(), 0, size, haar_dets, score, &peer);
-  }
-  const double ms_per_frame = 1000.0 * loop.times().perception_s / std::max(1, ticks);
-  const double haar_ms = 1000.0 * haar_s / std::max(1, ticks);
-
-  nlohmann::json j;
-  j["scenario"] = scenario.name;
-  j["frames"] = ticks;
-  j["face"] = {{"recall", ours.recall()},
-               {"precision", ours.precision()},
-               {"distance_rel_error", ours.median_distance_rel_error()},
-               {"expected", ours.expected},
-               {"hits", ours.hits},
-               {"detections", ours.detections},
-               {"recall_left", ours_left.recall()},
-               {"recall_left_haar_sized", ours_left.recall_visible_to_haar()}};
-  j["haar"] = {{"recall", peer.recall()},
-               {"recall_haar_sized", peer.recall_visible_to_haar()},
-               {"precision", peer.precision()},
-               {"expected", peer.expected},
-               {"expected_haar_sized", peer.expected_visible_to_haar},
-               {"detections", peer.detections}};
-  j["ms_per_frame"] = ms_per_frame;
-  j["haar_ms_per_frame"] = haar_ms;
-  j["speedup_vs_haar"] = ms_per_frame > 0 ? haar_ms / ms_per_frame : 0.0;
-  j["counted"] = fmt::format("faces {}-{} m away, unoccluded, wholly in the eye image", score.min_distance_m,
-                             score.max_distance_m);
-  // the targets of issue 3
-  const bool met = ours.expected > 0 && ours.recall() >= 0.95 && ours.precision() >= 0.98 &&
-                   ours.median_distance_rel_error() <= 0.15 && ours_left.recall() >= peer.recall() &&
-                   ours.precision() >= peer.precision() && haar_ms >= 5.0 * ms_per_frame;
-  j["targets_met"] = met;
-
+  const std::string counted = fmt::format("faces {}-{} m away, unoccluded, wholly in the eye image",
+                                          score.min_distance_m, score.max_distance_m);
   if (a.json) {
-    std::printf("%s\n", j.dump(2).c_str());
+    std::printf("%s\n", ScenarioJson(scenario.name, s, counted).dump(2).c_str());
   } else {
-    std::printf("%s: %d frames (%s)\n", scenario.name.c_str(), ticks, j["counted"].get<std::string>().c_str());
-    std::printf("  ours (both eyes): recall %.3f  precision %.3f  distance error %.1f %%  %.2f ms/frame\n",
-                ours.recall(), ours.precision(), 100 * ours.median_distance_rel_error(), ms_per_frame);
-    std::printf("  ours (left eye):  recall %.3f  (faces >= %d px: %.3f)\n", ours_left.recall(), score.haar_min_size_px,
-                ours_left.recall_visible_to_haar());
-    std::printf("  Haar (left eye):  recall %.3f  (faces >= %d px: %.3f)  precision %.3f  %.2f ms/frame\n",
-                peer.recall(), score.haar_min_size_px, peer.recall_visible_to_haar(), peer.precision(), haar_ms);
-    std::printf("  targets %s\n", met ? "met" : "NOT met");
+    PrintScenario(scenario.name, s, counted);
   }
-  return a.check && !met ? kExitFailed : kExitOk;
+  return a.check && !ScenarioTargetsMet(s) ? kExitFailed : kExitOk;
 }
 }  // namespace
 
