@@ -103,7 +103,7 @@ void BM_PerceptionProcessTwoEyes(benchmark::State& state) {
   sound.sources.push_back({{1.0, 1.0, 0.5}, 0.8, true});
   PerceptFrame frame;
   for (auto _ : state) {
-    perception.Process(left, right, sound, &frame);
+    perception.Process(left, right, sound, SensorPoses{}, &frame);
     benchmark::DoNotOptimize(frame.percepts.data());
   }
   state.counters["percepts"] = static_cast<double>(frame.percepts.size());

@@ -54,13 +54,13 @@ void BuildServoPlant(const RigSpec& spec, Rig* rig) {
 
 }  // namespace
 
-HeadGeometry ResolveHeadGeometry(const MujocoWorld& world, const RenderSettings& render) {
-  HeadGeometry g;
+HeadSensors ResolveHeadSensors(const MujocoWorld& world, const RenderSettings& render) {
+  HeadSensors g;
   g.eye = {render.eye_width_px, render.eye_height_px, world.model()->cam_fovy[world.eye_camera_id(0)]};
   const HeadPose head = HeadPoseOf(world);
   for (int side = 0; side < 2; ++side) {
     const Eigen::Vector3d mic = head.ToHead(world.SitePosition(world.mic_site_id(side)));
-    (side == 0 ? g.left_mic_m : g.right_mic_m) = {mic.x(), mic.y(), mic.z()};
+    (side == 0 ? g.mics.left_m : g.mics.right_m) = {mic.x(), mic.y(), mic.z()};
   }
   return g;
 }
@@ -79,12 +79,9 @@ std::unique_ptr<Rig> AssembleRig(const RigSpec& spec) {
                                                       spec.make_gl ? spec.make_gl(world.model()) : nullptr);
 
   // perception sees through the model's eye cameras and hears through its microphones
-  rig->head = ResolveHeadGeometry(world, config.render);
-  PerceptionConfig perception_config = LoadPerceptionConfig(config.perception_config);
-  perception_config.sound.left_mic_m = rig->head.left_mic_m;
-  perception_config.sound.right_mic_m = rig->head.right_mic_m;
-  rig->perception =
-      std::make_unique<Perception>(perception_config, rig->head.eye, PerceptionExecution{config.parallel_eyes});
+  rig->head = ResolveHeadSensors(world, config.render);
+  rig->perception = std::make_unique<Perception>(LoadPerceptionConfig(config.perception_config), rig->head,
+                                                 PerceptionExecution{config.parallel_eyes});
 
   rig->tower = ModelTower::FromFiles(config.behavior_config, config.emotion_config);
   // scripted runs show poses as scripted; the model tower's runs speak

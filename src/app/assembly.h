@@ -4,7 +4,7 @@
 // and chooses the seams' implementations. Nothing here runs a tick; Loop does (app/loop.h).
 //
 //   scenario + run config ----> SceneWorld (MuJoCo + actors + sounds)
-//                          |--> HeadGeometry (eye intrinsics, microphones: from the model)
+//                          |--> HeadSensors (eye intrinsics, microphones: from the model)
 //                          |--> Perception (its config + the geometry, as values)
 //                          |--> ModelTower (+ SpeechDirector)  --> TowerCommands | ScriptCommands
 //                          |--> eyes: RenderedEyes | CameraEyes
@@ -49,13 +49,9 @@ struct RigSpec {
   std::function<void(double t_s)> wait_until;  // real-time runs: the wall clock's owner
 };
 
-/// The head as the model has it, in the head frame (+x forward, +y left, +z up).
-struct HeadGeometry {
-  CameraIntrinsics eye;                // both eye cameras
-  std::array<double, 3> left_mic_m{};  // microphone sites
-  std::array<double, 3> right_mic_m{};
-};
-HeadGeometry ResolveHeadGeometry(const MujocoWorld& world, const RenderSettings& render);
+/// The head's sensors as the model has them: both eye cameras, the microphone sites in the
+/// head frame (+x forward, +y left, +z up).
+HeadSensors ResolveHeadSensors(const MujocoWorld& world, const RenderSettings& render);
 
 enum class CommandsFrom { kModelTower, kServoScript };
 
@@ -68,7 +64,7 @@ struct Rig {
   ServoCalibration calibration;
   std::unique_ptr<SceneWorld> world;
   std::unique_ptr<OffscreenRenderer> renderer;
-  HeadGeometry head;
+  HeadSensors head;
   std::unique_ptr<Perception> perception;
   std::unique_ptr<ModelTower> tower;
   std::unique_ptr<SpeechDirector> speech;  // null when the run does not speak

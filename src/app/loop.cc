@@ -68,10 +68,10 @@ void Loop::Perceive(TickRecord& r) {
   }
   // the eyes look where their servos point at the tick's start
   const auto& p = r.position_rad;
-  parts_.perception->SetEyePoses({p[Index(Servo::kEyeLeftPan)], p[Index(Servo::kEyeLeftTilt)]},
-                                 {p[Index(Servo::kEyeRightPan)], p[Index(Servo::kEyeRightTilt)]});
-  parts_.perception->SetNeckPose({p[Index(Servo::kNeckPan)], p[Index(Servo::kNeckTilt)]});
-  parts_.perception->Process(r.left_eye, r.right_eye, sound_, &r.percepts);
+  const SensorPoses poses{{p[Index(Servo::kEyeLeftPan)], p[Index(Servo::kEyeLeftTilt)]},
+                          {p[Index(Servo::kEyeRightPan)], p[Index(Servo::kEyeRightTilt)]},
+                          {p[Index(Servo::kNeckPan)], p[Index(Servo::kNeckTilt)]}};
+  parts_.perception->Process(r.left_eye, r.right_eye, sound_, poses, &r.percepts);
   r.percepts.t_s = r.t_s;
   r.left_seen = &parts_.perception->left();
   r.right_seen = &parts_.perception->right();

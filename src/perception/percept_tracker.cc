@@ -119,7 +119,8 @@ PerceptTracker::Track* PerceptTracker::FreeSlot(PerceptType type, double strengt
   return weakest != nullptr && weakest->strength < strength ? weakest : nullptr;
 }
 
-void PerceptTracker::Update(const std::vector<Percept>& detections, std::vector<Percept>* out) {
+void PerceptTracker::Update(const std::vector<Percept>& detections, const NeckPose& neck, std::vector<Percept>* out) {
+  neck_ = neck;  // this tick's, for the helpers below
   out->clear();
   for (Track& t : tracks_) {
     if (t.live) t.kf.predict();

@@ -28,12 +28,13 @@ class PerceptTracker {
 
   explicit PerceptTracker(const TrackingConfig& config);
 
-  void SetNeckPose(const NeckPose& pose) { neck_ = pose; }
-
-  /// One tick: `detections` (this tick's fused percepts) update the tracks; `out` is refilled
-  /// with one percept per live track (head-relative, smoothed, with its track id) and the
-  /// untracked percepts. Allocates nothing once the track slots exist.
-  void Update(const std::vector<Percept>& detections, std::vector<Percept>* out);
+  /// One tick: `detections` (this tick's fused percepts, head-relative, seen with the neck at
+  /// `neck`) update the tracks; `out` is refilled with one percept per live track
+  /// (head-relative, smoothed, with its track id) and the untracked percepts. Allocates
+  /// nothing once the track slots exist.
+  void Update(const std::vector<Percept>& detections, const NeckPose& neck, std::vector<Percept>* out);
+  /// The same with the head still.
+  void Update(const std::vector<Percept>& detections, std::vector<Percept>* out) { Update(detections, {}, out); }
 
   /// Forgets every track (a new scene, a cut in the video).
   void Reset();
@@ -64,7 +65,7 @@ class PerceptTracker {
   Track* FreeSlot(PerceptType type, double strength);
 
   TrackingConfig config_;
-  NeckPose neck_;
+  NeckPose neck_;  // the neck during the current Update
   std::vector<Track> tracks_;  // kTrackedTypes.size() * max_tracks slots
   std::vector<Pair> pairs_;
   std::vector<std::uint8_t> joined_, used_;

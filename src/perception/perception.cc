@@ -29,8 +29,8 @@ PerceptionConfig WithCamera(PerceptionConfig c, const CameraIntrinsics& camera) 
 
 }  // namespace
 
-Perception::Perception(const PerceptionConfig& config, const CameraIntrinsics& camera, PerceptionExecution execution)
-    : config_(WithCamera(config, camera)),
+Perception::Perception(const PerceptionConfig& config, const HeadSensors& sensors, PerceptionExecution execution)
+    : config_(WithCamera(config, sensors.eye)),
       lut_(config_.color_classes),
       left_pipeline_{ColorSegmenter(&lut_, config_.segmentation), FaceDetector(config_.face), {}, {}},
       right_pipeline_{ColorSegmenter(&lut_, config_.segmentation), FaceDetector(config_.face), {}, {}},
@@ -41,7 +41,8 @@ Perception::Perception(const PerceptionConfig& config, const CameraIntrinsics& c
       black_id_(config_.ClassId("tux_black")),
       white_id_(config_.ClassId("tux_white")),
       yellow_id_(config_.ClassId("tux_yellow")),
-      tracker_(config_.tracking) {
+      tracker_(config_.tracking),
+      mics_(sensors.mics) {
   fused_.reserve(32);
   if (config_.face.detector == FaceDetectorKind::kBlazeFace) {
     for (EyePipeline* p : {&left_pipeline_, &right_pipeline_}) {
@@ -112,11 +113,11 @@ void Perception::CountRefusal(const cv::Mat& bgr, const EyeResult& r) {
 }
 
 void Perception::ProcessEye(const cv::Mat& bgr, Eye eye, EyeResult* r) {
-  Examine(bgr, eye, r);
+  Examine(bgr, eye, EyePose{}, r);
   if (r->fault != FrameFault::kNone) CountRefusal(bgr, *r);
 }
 
-void Perception::Examine(const cv::Mat& bgr, Eye eye, EyeResult* r) {
+void Perception::Examine(const cv::Mat& bgr, Eye eye, const EyePose& pose, EyeResult* r) {
   r->eye = eye;
   r->fault = FrameFault::kNone;
   r->image_size = bgr.size();
@@ -134,7 +135,7 @@ void Perception::Examine(const cv::Mat& bgr, Eye eye, EyeResult* r) {
     fault = FrameFault::kBlack;
   } else {
     try {
-      Look(bgr, eye, &pipeline, r);
+      Look(bgr, eye, pose, &pipeline, r);
     } catch (const cv::Exception& e) {
       fault = FrameFault::kOpenCvError;
       pipeline.fault_detail = e.what();
@@ -150,7 +151,7 @@ void Perception::Examine(const cv::Mat& bgr, Eye eye, EyeResult* r) {
   }
 }
 
-void Perception::Look(const cv::Mat& bgr, Eye eye, EyePipeline* pipeline, EyeResult* r) {
+void Perception::Look(const cv::Mat& bgr, Eye eye, const EyePose& pose, EyePipeline* pipeline, EyeResult* r) {
   r->percepts.clear();
   r->face_candidates.clear();
   r->toys.clear();
@@ -158,7 +159,6 @@ void Perception::Look(const cv::Mat& bgr, Eye eye, EyePipeline* pipeline, EyeRes
   r->regions.clear();
   // the field of view is fixed; the focal length follows the frame's height
   r->focal_px = config_.camera.FocalPxForHeight(bgr.rows);
-  const EyePose& pose = eye == Eye::kRight ? right_pose_ : left_pose_;
 
   pipeline->segmenter.Segment(bgr);
   r->regions = pipeline->segmenter.regions();
@@ -229,25 +229,25 @@ void Perception::LookForBlazeFaces(const cv::Mat& bgr, Eye eye, EyePipeline* pip
 
 void Perception::LookAtLeftEye(void* job) {
   const auto* j = static_cast<const EyeJob*>(job);
-  j->perception->Examine(*j->bgr, Eye::kLeft, &j->perception->left_);
+  j->perception->Examine(*j->bgr, Eye::kLeft, j->pose, &j->perception->left_);
 }
 
 void Perception::Process(const cv::Mat& left_bgr, const cv::Mat& right_bgr, const SoundInput& sound,
-                         PerceptFrame* out) {
+                         const SensorPoses& poses, PerceptFrame* out) {
   if (helper_) {
     // the left eye on the helper thread, the right one here; each with its own pipeline
-    EyeJob left_job{this, &left_bgr};
+    EyeJob left_job{this, &left_bgr, poses.left_eye};
     helper_->Post(&LookAtLeftEye, &left_job);
     try {
-      Examine(right_bgr, Eye::kRight, &right_);
+      Examine(right_bgr, Eye::kRight, poses.right_eye, &right_);
     } catch (...) {
       helper_->Wait();  // the job points into this frame
       throw;
     }
     helper_->Wait();
   } else {
-    Examine(left_bgr, Eye::kLeft, &left_);
-    Examine(right_bgr, Eye::kRight, &right_);
+    Examine(left_bgr, Eye::kLeft, poses.left_eye, &left_);
+    Examine(right_bgr, Eye::kRight, poses.right_eye, &right_);
   }
   if (left_.fault != FrameFault::kNone) CountRefusal(left_bgr, left_);
   if (right_.fault != FrameFault::kNone) CountRefusal(right_bgr, right_);
@@ -255,11 +255,11 @@ void Perception::Process(const cv::Mat& left_bgr, const cv::Mat& right_bgr, cons
   for (PerceptType type : {PerceptType::kFace, PerceptType::kToy, PerceptType::kTux}) {
     Fuse(type, &fused_);
   }
-  mic_levels_ = ComputeMicLevels(sound, config_.sound);
+  mic_levels_ = ComputeMicLevels(sound, mics_, config_.sound);
   Percept noise;
-  if (MakeNoisePercept(mic_levels_, config_.sound, &noise)) fused_.push_back(noise);
+  if (MakeNoisePercept(mic_levels_, mics_, config_.sound, &noise)) fused_.push_back(noise);
   if (config_.tracking.enabled) {
-    tracker_.Update(fused_, &out->percepts);
+    tracker_.Update(fused_, poses.neck, &out->percepts);
   } else {
     out->percepts.assign(fused_.begin(), fused_.end());
   }

@@ -30,6 +30,20 @@ struct EyePose {
   double pitch_rad = 0.0;  // > 0 turns the eye up
 };
 
+/// Where the sensors point this tick: both eyes relative to the head, the head relative to
+/// the neck's base. Zero: straight ahead (a photo, a still head).
+struct SensorPoses {
+  EyePose left_eye, right_eye;
+  NeckPose neck;
+};
+
+/// What the head's sensors are, from the model: the eye cameras' intrinsics and the
+/// microphones' positions (docs/architecture.md, the assembly).
+struct HeadSensors {
+  CameraIntrinsics eye;
+  MicPositions mics;
+};
+
 /// Why an eye image was not looked at (docs/perception.md, "Frames that go wrong"): it gives
 /// no percepts, is counted and logged (the first of each kind, then at 10, 100, ...).
 enum class FrameFault : std::uint8_t {
@@ -72,8 +86,12 @@ class Perception {
   /// darkest colour class a percept needs starts at 50).
   static constexpr int kBlackLevel = 8;
 
-  /// `camera` overrides config.camera. Throws InputError when the config is invalid.
-  Perception(const PerceptionConfig& config, const CameraIntrinsics& camera, PerceptionExecution execution = {});
+  /// `sensors` override config.camera and config.sound.mics. Throws InputError when the
+  /// config is invalid.
+  Perception(const PerceptionConfig& config, const HeadSensors& sensors, PerceptionExecution execution = {});
+  /// One camera (a photo, a video), the config's microphones.
+  Perception(const PerceptionConfig& config, const CameraIntrinsics& camera, PerceptionExecution execution = {})
+      : Perception(config, HeadSensors{camera, config.sound.mics}, execution) {}
   explicit Perception(const PerceptionConfig& config) : Perception(config, config.camera) {}
   // the eyes' pipelines point at the colour table
   Perception(const Perception&) = delete;
@@ -82,24 +100,20 @@ class Perception {
   /// Loads config/perception.yaml-style files; throws InputError(file, line, what).
   static Perception FromFile(const std::string& config_path);
 
-  void SetEyePoses(const EyePose& left, const EyePose& right) {
-    left_pose_ = left;
-    right_pose_ = right;
-  }
-  /// The neck's pose: tracks are kept in the neck base's frame, so that one that coasts through
-  /// missed detections stays on its object while the head turns (unset: the head is still).
-  void SetNeckPose(const NeckPose& pose) { tracker_.SetNeckPose(pose); }
   /// Forgets every track (tracking.enabled): the next tick starts afresh.
   void ResetTracks() { tracker_.Reset(); }
 
   /// One tick: both eyes and the microphones. `out->percepts` is refilled (capacity kept) with
   /// the tracks (tracking.enabled; otherwise this tick's fused detections) and the noise;
-  /// `out->t_s` is left to the caller. Directions are head-relative through the eye poses
-  /// (zero poses: eye-camera-relative). An eye image that is empty, black, too small or not
-  /// 8-bit BGR gives no percepts (see FrameFault); nothing throws.
-  void Process(const cv::Mat& left_bgr, const cv::Mat& right_bgr, const SoundInput& sound, PerceptFrame* out);
+  /// `out->t_s` is left to the caller. Directions are head-relative through the eye poses;
+  /// tracks are kept in the neck base's frame, so that one that coasts through missed
+  /// detections stays on its object while the head turns. An eye image that is empty, black,
+  /// too small or not 8-bit BGR gives no percepts (see FrameFault); nothing throws.
+  void Process(const cv::Mat& left_bgr, const cv::Mat& right_bgr, const SoundInput& sound, const SensorPoses& poses,
+               PerceptFrame* out);
 
-  /// One image (a photo, a video frame): the same pipeline, no fusion, no sound.
+  /// One image (a photo, a video frame): the same pipeline, the eye looking straight ahead,
+  /// no fusion, no sound.
   void ProcessEye(const cv::Mat& bgr, Eye eye, EyeResult* result);
 
   bool parallel_eyes() const { return helper_ != nullptr; }
@@ -142,13 +156,14 @@ class Perception {
   struct EyeJob {
     Perception* perception;
     const cv::Mat* bgr;
+    EyePose pose;
   };
   static void LookAtLeftEye(void* job);
 
   void Fuse(PerceptType type, std::vector<Percept>* out);
   // looks at one image with the eye's pipeline; touches nothing the other eye uses
-  void Examine(const cv::Mat& bgr, Eye eye, EyeResult* result);
-  void Look(const cv::Mat& bgr, Eye eye, EyePipeline* pipeline, EyeResult* result);
+  void Examine(const cv::Mat& bgr, Eye eye, const EyePose& pose, EyeResult* result);
+  void Look(const cv::Mat& bgr, Eye eye, const EyePose& pose, EyePipeline* pipeline, EyeResult* result);
   // counts and logs a refused image (on the caller's thread, in eye order)
   void CountRefusal(const cv::Mat& bgr, const EyeResult& result);
   EyePipeline& PipelineFor(Eye eye) { return eye == Eye::kRight ? right_pipeline_ : left_pipeline_; }
@@ -158,7 +173,7 @@ class Perception {
   EyePipeline left_pipeline_, right_pipeline_;
   std::unique_ptr<HelperThread> helper_;  // with parallel_eyes
   int skin_id_, toy_a_id_, toy_b_id_, black_id_, white_id_, yellow_id_;
-  EyePose left_pose_, right_pose_;
+  MicPositions mics_;
   EyeResult left_, right_;
   FusionScratch fusion_;
   std::vector<Percept> fused_;  // this tick's detections

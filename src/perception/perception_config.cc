@@ -127,6 +127,56 @@ void ReadColorClasses(const Reader& r, const YAML::Node& n, PerceptionConfig* c)
   r.Check(c->color_classes.size() < 255, n, "at most 254 colour classes");
 }
 
+void ReadCandidate(const Reader& r, const YAML::Node& c, FaceCandidateConfig* candidate) {
+  const std::string& file = r.file;
+  y::CheckKeys(file, c, "face.candidate",
+               {"min_area_px", "min_width_px", "max_axis_ratio", "min_fill", "min_aspect", "max_aspect", "slack",
+                "upsample_to_px", "min_window_inside", "border_margin_px", "part_width_ratio"});
+  auto& k = *candidate;
+  y::Get(file, c, "border_margin_px", &k.border_margin_px, 0, 10000);
+  y::Get(file, c, "part_width_ratio", &k.part_width_ratio, 0.0, 100.0);
+  y::Get(file, c, "min_area_px", &k.min_area_px, 0, kMaxPx);
+  y::Get(file, c, "min_width_px", &k.min_width_px, 0, 1 << 20);
+  y::Get(file, c, "max_axis_ratio", &k.max_axis_ratio, 1.0, 1000.0);
+  y::Get(file, c, "min_fill", &k.min_fill, 0.0, 1.0);
+  y::Get(file, c, "slack", &k.slack, 0.0, 2.0);
+  y::Get(file, c, "min_aspect", &k.min_aspect, 1e-3, 1000.0);
+  y::Get(file, c, "max_aspect", &k.max_aspect, 1e-3, 1000.0);
+  r.Check(k.max_aspect >= k.min_aspect, c, "face candidate aspect needs 0 < min_aspect <= max_aspect");
+  y::Get(file, c, "upsample_to_px", &k.upsample_to_px, 0, 512);
+  y::Get(file, c, "min_window_inside", &k.min_window_inside, 0.0, 1.0);
+}
+
+void ReadRatioTemplate(const Reader& r, const YAML::Node& t, RatioTemplateConfig* ratio_template) {
+  const std::string& file = r.file;
+  y::CheckKeys(file, t, "face.template",
+               {"ratio_threshold", "accept_score", "scale_step", "min_cell_px", "min_window_fraction",
+                "max_window_fraction", "position_steps", "refine_top", "group_weights", "relations"});
+  auto& k = *ratio_template;
+  y::Get(file, t, "refine_top", &k.refine_top, 0, 16);
+  y::Get(file, t, "ratio_threshold", &k.ratio_threshold, 1.0, 1000.0);
+  y::Get(file, t, "accept_score", &k.accept_score, 1e-6, 1.0);
+  y::Get(file, t, "scale_step", &k.scale_step, 1.01, 2.0);
+  y::Get(file, t, "min_cell_px", &k.min_cell_px, 0.5, 1000.0);
+  y::Get(file, t, "min_window_fraction", &k.min_window_fraction, 0.0, 100.0);
+  y::Get(file, t, "max_window_fraction", &k.max_window_fraction, 0.0, 100.0);
+  r.Check(k.max_window_fraction >= k.min_window_fraction, t,
+          "window fractions need 0 <= min_window_fraction <= max_window_fraction");
+  y::Get(file, t, "position_steps", &k.position_steps, 1, 1000);
+  y::Get(file, t, "group_weights", &k.group_weights, 0.0, 1000.0);
+  if (const YAML::Node rel = t["relations"]; rel.IsDefined()) {
+    k.relations.clear();
+    for (const auto& item : y::List(file, rel, "relations", 1)) {
+      r.Check(item.IsSequence() && item.size() == 3, item, "a relation is [bright_region, dark_region, group]");
+      TemplateRelation tr{y::String(file, item[0], "relation"), y::String(file, item[1], "relation"),
+                          static_cast<int>(y::Integer(file, item[2], "relation group", 1, 4))};
+      r.Check(TemplateRegionId(tr.bright) >= 0, item[0], "unknown template region '" + tr.bright + "'");
+      r.Check(TemplateRegionId(tr.dark) >= 0, item[1], "unknown template region '" + tr.dark + "'");
+      k.relations.push_back(tr);
+    }
+  }
+}
+
 void ReadFace(const Reader& r, const YAML::Node& n, FaceConfig* f) {
   const std::string& file = r.file;
   y::CheckKeys(file, n, "face",
@@ -155,52 +205,8 @@ void ReadFace(const Reader& r, const YAML::Node& n, FaceConfig* f) {
   y::Get(file, n, "window_fraction", &f->window_fraction, 1e-3, 2.0);
   y::Get(file, n, "max_faces", &f->max_faces, 1, 1000);
   ReadStrength(r, n["strength"], &f->strength);
-  if (const YAML::Node c = n["candidate"]; c.IsDefined()) {
-    y::CheckKeys(file, c, "face.candidate",
-                 {"min_area_px", "min_width_px", "max_axis_ratio", "min_fill", "min_aspect", "max_aspect", "slack",
-                  "upsample_to_px", "min_window_inside", "border_margin_px", "part_width_ratio"});
-    auto& k = f->candidate;
-    y::Get(file, c, "border_margin_px", &k.border_margin_px, 0, 10000);
-    y::Get(file, c, "part_width_ratio", &k.part_width_ratio, 0.0, 100.0);
-    y::Get(file, c, "min_area_px", &k.min_area_px, 0, kMaxPx);
-    y::Get(file, c, "min_width_px", &k.min_width_px, 0, 1 << 20);
-    y::Get(file, c, "max_axis_ratio", &k.max_axis_ratio, 1.0, 1000.0);
-    y::Get(file, c, "min_fill", &k.min_fill, 0.0, 1.0);
-    y::Get(file, c, "slack", &k.slack, 0.0, 2.0);
-    y::Get(file, c, "min_aspect", &k.min_aspect, 1e-3, 1000.0);
-    y::Get(file, c, "max_aspect", &k.max_aspect, 1e-3, 1000.0);
-    r.Check(k.max_aspect >= k.min_aspect, c, "face candidate aspect needs 0 < min_aspect <= max_aspect");
-    y::Get(file, c, "upsample_to_px", &k.upsample_to_px, 0, 512);
-    y::Get(file, c, "min_window_inside", &k.min_window_inside, 0.0, 1.0);
-  }
-  if (const YAML::Node t = n["template"]; t.IsDefined()) {
-    y::CheckKeys(file, t, "face.template",
-                 {"ratio_threshold", "accept_score", "scale_step", "min_cell_px", "min_window_fraction",
-                  "max_window_fraction", "position_steps", "refine_top", "group_weights", "relations"});
-    auto& k = f->ratio_template;
-    y::Get(file, t, "refine_top", &k.refine_top, 0, 16);
-    y::Get(file, t, "ratio_threshold", &k.ratio_threshold, 1.0, 1000.0);
-    y::Get(file, t, "accept_score", &k.accept_score, 1e-6, 1.0);
-    y::Get(file, t, "scale_step", &k.scale_step, 1.01, 2.0);
-    y::Get(file, t, "min_cell_px", &k.min_cell_px, 0.5, 1000.0);
-    y::Get(file, t, "min_window_fraction", &k.min_window_fraction, 0.0, 100.0);
-    y::Get(file, t, "max_window_fraction", &k.max_window_fraction, 0.0, 100.0);
-    r.Check(k.max_window_fraction >= k.min_window_fraction, t,
-            "window fractions need 0 <= min_window_fraction <= max_window_fraction");
-    y::Get(file, t, "position_steps", &k.position_steps, 1, 1000);
-    y::Get(file, t, "group_weights", &k.group_weights, 0.0, 1000.0);
-    if (const YAML::Node rel = t["relations"]; rel.IsDefined()) {
-      k.relations.clear();
-      for (const auto& item : y::List(file, rel, "relations", 1)) {
-        r.Check(item.IsSequence() && item.size() == 3, item, "a relation is [bright_region, dark_region, group]");
-        TemplateRelation tr{y::String(file, item[0], "relation"), y::String(file, item[1], "relation"),
-                            static_cast<int>(y::Integer(file, item[2], "relation group", 1, 4))};
-        r.Check(TemplateRegionId(tr.bright) >= 0, item[0], "unknown template region '" + tr.bright + "'");
-        r.Check(TemplateRegionId(tr.dark) >= 0, item[1], "unknown template region '" + tr.dark + "'");
-        k.relations.push_back(tr);
-      }
-    }
-  }
+  if (const YAML::Node c = n["candidate"]; c.IsDefined()) ReadCandidate(r, c, &f->candidate);
+  if (const YAML::Node t = n["template"]; t.IsDefined()) ReadRatioTemplate(r, t, &f->ratio_template);
 }
 
 void ReadTracking(const Reader& r, const YAML::Node& n, TrackingConfig* t) {
@@ -223,6 +229,55 @@ void ReadTracking(const Reader& r, const YAML::Node& n, TrackingConfig* t) {
   y::Get(file, n, "max_tracks", &t->max_tracks, 1, 256);
 }
 
+void ReadToy(const Reader& r, const YAML::Node& n, ToyConfig* toy) {
+  const std::string& file = r.file;
+  y::CheckKeys(file, n, "toy",
+               {"ball_diameter_m", "min_roundness", "max_area_ratio", "touch_tolerance", "min_area_px", "strength"});
+  auto& t = *toy;
+  y::Get(file, n, "ball_diameter_m", &t.ball_diameter_m, 1e-3, 10.0);
+  y::Get(file, n, "min_roundness", &t.min_roundness, 0.0, 1.0);
+  y::Get(file, n, "max_area_ratio", &t.max_area_ratio, 1.0, 1000.0);
+  y::Get(file, n, "touch_tolerance", &t.touch_tolerance, 0.0, 0.999);
+  y::Get(file, n, "min_area_px", &t.min_area_px, 0, kMaxPx);
+  ReadStrength(r, n["strength"], &t.strength);
+}
+
+void ReadTux(const Reader& r, const YAML::Node& n, TuxConfig* tux) {
+  const std::string& file = r.file;
+  y::CheckKeys(file, n, "tux",
+               {"height_m", "min_black_area_px", "min_white_fraction", "max_white_fraction", "max_white_offset",
+                "yellow_margin", "min_yellow_area_px", "min_belly_inside", "min_belly_height", "min_belly_width",
+                "min_distance_m", "strength"});
+  auto& t = *tux;
+  y::Get(file, n, "height_m", &t.height_m, 1e-3, 10.0);
+  y::Get(file, n, "min_black_area_px", &t.min_black_area_px, 0, kMaxPx);
+  y::Get(file, n, "min_white_fraction", &t.min_white_fraction, 0.0, 1000.0);
+  y::Get(file, n, "max_white_fraction", &t.max_white_fraction, 0.0, 1000.0);
+  r.Check(t.max_white_fraction >= t.min_white_fraction, n, "white fractions: min > max");
+  y::Get(file, n, "max_white_offset", &t.max_white_offset, 0.0, 1000.0);
+  y::Get(file, n, "yellow_margin", &t.yellow_margin, 0.0, 1000.0);
+  y::Get(file, n, "min_yellow_area_px", &t.min_yellow_area_px, 0, kMaxPx);
+  y::Get(file, n, "min_belly_inside", &t.min_belly_inside, 0.0, 1.0);
+  y::Get(file, n, "min_belly_height", &t.min_belly_height, 0.0, 1.0);
+  y::Get(file, n, "min_belly_width", &t.min_belly_width, 0.0, 1.0);
+  y::Get(file, n, "min_distance_m", &t.min_distance_m, 0.0, 100.0);
+  ReadStrength(r, n["strength"], &t.strength);
+}
+
+void ReadSound(const Reader& r, const YAML::Node& n, SoundConfig* sound) {
+  const std::string& file = r.file;
+  y::CheckKeys(file, n, "sound",
+               {"left_mic_m", "right_mic_m", "min_distance_m", "head_shadow", "full_scale", "min_strength"});
+  auto& s = *sound;
+  y::Get(file, n, "left_mic_m", &s.mics.left_m, -10.0, 10.0);
+  y::Get(file, n, "right_mic_m", &s.mics.right_m, -10.0, 10.0);
+  r.Check(s.mics.left_m[1] > s.mics.right_m[1], n, "the left mic must be at larger y than the right");
+  y::Get(file, n, "min_distance_m", &s.min_distance_m, 1e-3, 100.0);
+  y::Get(file, n, "head_shadow", &s.head_shadow, 0.0, 1.0);
+  y::Get(file, n, "full_scale", &s.full_scale, 1e-9, 1e9);
+  y::Get(file, n, "min_strength", &s.min_strength, 0.0, 1.0);
+}
+
 void Parse(const Reader& r, const YAML::Node& root, PerceptionConfig* c) {
   const std::string& file = r.file;
   y::CheckKeys(file, root, "the perception config",
@@ -243,49 +298,9 @@ void Parse(const Reader& r, const YAML::Node& root, PerceptionConfig* c) {
     y::Get(file, n, "max_regions", &c->segmentation.max_regions, 1, 1 << 20);
   }
   if (root["face"].IsDefined()) ReadFace(r, root["face"], &c->face);
-  if (const YAML::Node n = root["toy"]; n.IsDefined()) {
-    y::CheckKeys(file, n, "toy",
-                 {"ball_diameter_m", "min_roundness", "max_area_ratio", "touch_tolerance", "min_area_px", "strength"});
-    auto& t = c->toy;
-    y::Get(file, n, "ball_diameter_m", &t.ball_diameter_m, 1e-3, 10.0);
-    y::Get(file, n, "min_roundness", &t.min_roundness, 0.0, 1.0);
-    y::Get(file, n, "max_area_ratio", &t.max_area_ratio, 1.0, 1000.0);
-    y::Get(file, n, "touch_tolerance", &t.touch_tolerance, 0.0, 0.999);
-    y::Get(file, n, "min_area_px", &t.min_area_px, 0, kMaxPx);
-    ReadStrength(r, n["strength"], &t.strength);
-  }
-  if (const YAML::Node n = root["tux"]; n.IsDefined()) {
-    y::CheckKeys(file, n, "tux",
-                 {"height_m", "min_black_area_px", "min_white_fraction", "max_white_fraction", "max_white_offset",
-                  "yellow_margin", "min_yellow_area_px", "min_belly_inside", "min_belly_height", "min_belly_width",
-                  "min_distance_m", "strength"});
-    auto& t = c->tux;
-    y::Get(file, n, "height_m", &t.height_m, 1e-3, 10.0);
-    y::Get(file, n, "min_black_area_px", &t.min_black_area_px, 0, kMaxPx);
-    y::Get(file, n, "min_white_fraction", &t.min_white_fraction, 0.0, 1000.0);
-    y::Get(file, n, "max_white_fraction", &t.max_white_fraction, 0.0, 1000.0);
-    r.Check(t.max_white_fraction >= t.min_white_fraction, n, "white fractions: min > max");
-    y::Get(file, n, "max_white_offset", &t.max_white_offset, 0.0, 1000.0);
-    y::Get(file, n, "yellow_margin", &t.yellow_margin, 0.0, 1000.0);
-    y::Get(file, n, "min_yellow_area_px", &t.min_yellow_area_px, 0, kMaxPx);
-    y::Get(file, n, "min_belly_inside", &t.min_belly_inside, 0.0, 1.0);
-    y::Get(file, n, "min_belly_height", &t.min_belly_height, 0.0, 1.0);
-    y::Get(file, n, "min_belly_width", &t.min_belly_width, 0.0, 1.0);
-    y::Get(file, n, "min_distance_m", &t.min_distance_m, 0.0, 100.0);
-    ReadStrength(r, n["strength"], &t.strength);
-  }
-  if (const YAML::Node n = root["sound"]; n.IsDefined()) {
-    y::CheckKeys(file, n, "sound",
-                 {"left_mic_m", "right_mic_m", "min_distance_m", "head_shadow", "full_scale", "min_strength"});
-    auto& s = c->sound;
-    y::Get(file, n, "left_mic_m", &s.left_mic_m, -10.0, 10.0);
-    y::Get(file, n, "right_mic_m", &s.right_mic_m, -10.0, 10.0);
-    r.Check(s.left_mic_m[1] > s.right_mic_m[1], n, "the left mic must be at larger y than the right");
-    y::Get(file, n, "min_distance_m", &s.min_distance_m, 1e-3, 100.0);
-    y::Get(file, n, "head_shadow", &s.head_shadow, 0.0, 1.0);
-    y::Get(file, n, "full_scale", &s.full_scale, 1e-9, 1e9);
-    y::Get(file, n, "min_strength", &s.min_strength, 0.0, 1.0);
-  }
+  if (const YAML::Node n = root["toy"]; n.IsDefined()) ReadToy(r, n, &c->toy);
+  if (const YAML::Node n = root["tux"]; n.IsDefined()) ReadTux(r, n, &c->tux);
+  if (const YAML::Node n = root["sound"]; n.IsDefined()) ReadSound(r, n, &c->sound);
   if (const YAML::Node n = root["fusion"]; n.IsDefined()) {
     y::CheckKeys(file, n, "fusion", {"max_angle_deg"});
     y::Get(file, n, "max_angle_deg", &c->fusion.max_angle_deg, 1e-3, 180.0);

@@ -141,9 +141,14 @@ struct TuxConfig {
 };
 
 /// Microphones and hearing: level = loudness * (1 m / max(r, min_distance_m))^2 * shadow gain.
+/// Where the two microphones are, in the head frame (+x forward, +y left, +z up).
+struct MicPositions {
+  std::array<double, 3> left_m{0.0, 0.08, 0.0};
+  std::array<double, 3> right_m{0.0, -0.08, 0.0};
+};
+
 struct SoundConfig {
-  std::array<double, 3> left_mic_m{0.0, 0.08, 0.0};  // head frame: +x forward, +y left
-  std::array<double, 3> right_mic_m{0.0, -0.08, 0.0};
+  MicPositions mics;  // when no model gives them (photos, tests); a run takes the model's
   double min_distance_m = 0.1;
   double head_shadow = 0.5;    // 0 = none; 1 = the far side hears nothing of a source at 90 deg
   double full_scale = 1.0;     // mic level mapped to strength 1

@@ -21,26 +21,26 @@ double MicLevel(const SoundSource& s, const std::array<double, 3>& mic, double o
 
 }  // namespace
 
-MicLevels ComputeMicLevels(const SoundInput& input, const SoundConfig& config) {
+MicLevels ComputeMicLevels(const SoundInput& input, const MicPositions& mics, const SoundConfig& config) {
   MicLevels m;
   for (const auto& s : input.sources) {
     if (!s.active || s.loudness <= 0) continue;
-    m.left += MicLevel(s, config.left_mic_m, 1.0, config);
-    m.right += MicLevel(s, config.right_mic_m, -1.0, config);
+    m.left += MicLevel(s, mics.left_m, 1.0, config);
+    m.right += MicLevel(s, mics.right_m, -1.0, config);
   }
   return m;
 }
 
-double IldAt90DegDb(const SoundConfig& config) {
+double IldAt90DegDb(const MicPositions& mics, const SoundConfig& config) {
   // one source straight to the left (no SoundInput: this runs every tick and allocates nothing)
   const SoundSource side{{0.0, 1.0, 0.0}, 1.0, true};
-  const double left = MicLevel(side, config.left_mic_m, 1.0, config);
-  const double right = MicLevel(side, config.right_mic_m, -1.0, config);
+  const double left = MicLevel(side, mics.left_m, 1.0, config);
+  const double right = MicLevel(side, mics.right_m, -1.0, config);
   const double ild = 10.0 * std::log10(left / std::max(right, 1e-12));
   return std::max(ild, 1e-3);
 }
 
-bool MakeNoisePercept(const MicLevels& levels, const SoundConfig& config, Percept* out) {
+bool MakeNoisePercept(const MicLevels& levels, const MicPositions& mics, const SoundConfig& config, Percept* out) {
   const double loudest = std::max(levels.left, levels.right);
   const double strength = std::clamp(loudest / config.full_scale, 0.0, 1.0);
   if (strength < config.min_strength || loudest <= 0) return false;
@@ -48,7 +48,7 @@ bool MakeNoisePercept(const MicLevels& levels, const SoundConfig& config, Percep
   Percept p;
   p.type = PerceptType::kNoise;
   p.strength = strength;
-  p.azimuth_rad = std::asin(std::clamp(ild_db / IldAt90DegDb(config), -1.0, 1.0));
+  p.azimuth_rad = std::asin(std::clamp(ild_db / IldAt90DegDb(mics, config), -1.0, 1.0));
   p.elevation_rad = 0.0;
   p.eye = Eye::kNone;
   *out = p;

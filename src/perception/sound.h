@@ -30,14 +30,14 @@ struct MicLevels {
 };
 
 /// Levels of both mics.
-MicLevels ComputeMicLevels(const SoundInput& input, const SoundConfig& config);
+MicLevels ComputeMicLevels(const SoundInput& input, const MicPositions& mics, const SoundConfig& config);
 
 /// Level difference in dB that a source straight to the left (1 m away) gives; the azimuth
 /// scale. Positive.
-double IldAt90DegDb(const SoundConfig& config);
+double IldAt90DegDb(const MicPositions& mics, const SoundConfig& config);
 
 /// The noise percept from mic levels; false (and `out` untouched) when too quiet.
 /// Azimuth = asin(clamp(ILD_dB / IldAt90DegDb)), > 0 when the left mic is louder.
-bool MakeNoisePercept(const MicLevels& levels, const SoundConfig& config, Percept* out);
+bool MakeNoisePercept(const MicLevels& levels, const MicPositions& mics, const SoundConfig& config, Percept* out);
 
 }  // namespace mexi

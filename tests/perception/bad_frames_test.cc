@@ -59,7 +59,7 @@ TEST_P(BadFrameTest, GivesNoPerceptsAndTheOtherEyeGoesOn) {
   testing::CapturedLog log;
   PerceptFrame frame;
   SoundInput quiet;
-  EXPECT_NO_THROW(perception.Process(bad.image, GoodView(), quiet, &frame));
+  EXPECT_NO_THROW(perception.Process(bad.image, GoodView(), quiet, SensorPoses{}, &frame));
   EXPECT_EQ(perception.left().fault, bad.fault);
   EXPECT_TRUE(perception.left().percepts.empty());
   EXPECT_TRUE(perception.left().regions.empty());
@@ -71,11 +71,11 @@ TEST_P(BadFrameTest, GivesNoPerceptsAndTheOtherEyeGoesOn) {
   EXPECT_EQ(log.lines(), 1) << log.text();
   EXPECT_NE(log.text().find("perception: left eye: " + std::string(Name(bad.fault))), std::string::npos) << log.text();
   // both eyes bad: nothing seen, nothing thrown
-  EXPECT_NO_THROW(perception.Process(bad.image, bad.image, quiet, &frame));
+  EXPECT_NO_THROW(perception.Process(bad.image, bad.image, quiet, SensorPoses{}, &frame));
   EXPECT_TRUE(frame.percepts.empty());
   EXPECT_EQ(perception.rejected_frames(bad.fault), 3u);
   // a good frame again: seen again
-  perception.Process(GoodView(), GoodView(), quiet, &frame);
+  perception.Process(GoodView(), GoodView(), quiet, SensorPoses{}, &frame);
   EXPECT_EQ(perception.left().fault, FrameFault::kNone);
   EXPECT_EQ(test::CountPercepts(frame, PerceptType::kToy), 1);
   EXPECT_EQ(perception.rejected_frames(), 3u);
@@ -89,7 +89,7 @@ TEST(BadFrameTest, ADeadCameraIsLoggedAFewTimesNotEveryFrame) {
   testing::CapturedLog log;
   PerceptFrame frame;
   const cv::Mat black = cv::Mat::zeros(240, 320, CV_8UC3);
-  for (int k = 0; k < 150; ++k) perception.Process(black, black, SoundInput{}, &frame);
+  for (int k = 0; k < 150; ++k) perception.Process(black, black, SoundInput{}, SensorPoses{}, &frame);
   EXPECT_EQ(perception.rejected_frames(FrameFault::kBlack), 300u);
   EXPECT_EQ(log.lines(), 3) << "at 1, 10 and 100:\n" << log.text();
   EXPECT_NE(log.text().find("perception: 100 eye images refused so far as an all-black image"), std::string::npos)
@@ -102,13 +102,13 @@ TEST(BadFrameTest, DarkButNotBlackAndRoisAreLookedAt) {
   // one pixel above the black level is enough to be looked at (and finds nothing)
   cv::Mat dark = cv::Mat::zeros(240, 320, CV_8UC3);
   dark.at<cv::Vec3b>(239, 319) = cv::Vec3b(0, 0, Perception::kBlackLevel + 1);
-  perception.Process(dark, dark, SoundInput{}, &frame);
+  perception.Process(dark, dark, SoundInput{}, SensorPoses{}, &frame);
   EXPECT_EQ(perception.left().fault, FrameFault::kNone);
   EXPECT_TRUE(frame.percepts.empty());
   // a view that is a region of a larger image (as the renderer's two eyes are) is fine
   cv::Mat wide(240, 640, CV_8UC3, test::kBackground);
   GoodView().copyTo(wide(cv::Rect(320, 0, 320, 240)));
-  perception.Process(wide(cv::Rect(0, 0, 320, 240)), wide(cv::Rect(320, 0, 320, 240)), SoundInput{}, &frame);
+  perception.Process(wide(cv::Rect(0, 0, 320, 240)), wide(cv::Rect(320, 0, 320, 240)), SoundInput{}, SensorPoses{}, &frame);
   EXPECT_EQ(perception.right().fault, FrameFault::kNone);
   EXPECT_EQ(test::CountPercepts(frame, PerceptType::kToy), 1);
   EXPECT_EQ(perception.rejected_frames(), 0u);

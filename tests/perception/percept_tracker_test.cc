@@ -134,14 +134,13 @@ TEST(PerceptTrackerTest, ACoastingTrackStaysOnItsObjectWhileTheHeadTurns) {
   for (int k = 0; k < 10; ++k) tracker.Update({Detection(PerceptType::kFace, 0.2)}, &out);
   // unseen for three ticks while the head turns 0.15 rad towards it
   for (int k = 1; k <= 3; ++k) {
-    tracker.SetNeckPose({0.05 * k, 0.0});
-    tracker.Update({}, &out);
+    tracker.Update({}, NeckPose{0.05 * k, 0.0}, &out);
     ASSERT_EQ(out.size(), 1u);
     EXPECT_NEAR(out[0].azimuth_rad, 0.2 - 0.05 * k, 2e-3);
   }
   // and the detection, now head-relative 0.05 rad, joins it
   const int id = out[0].track_id;
-  tracker.Update({Detection(PerceptType::kFace, 0.05)}, &out);
+  tracker.Update({Detection(PerceptType::kFace, 0.05)}, NeckPose{0.15, 0.0}, &out);
   ASSERT_EQ(out.size(), 1u);
   EXPECT_EQ(out[0].track_id, id);
 }

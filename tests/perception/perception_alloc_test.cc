@@ -49,7 +49,7 @@ TEST_P(PerceptionAllocations, OnlyOpenCvsResizeAllocatesInAWarmTick) {
     const int size = 34 + 2 * k;  // the face comes closer
     views.emplace_back(View(3 * k - 10, size, photo), View(3 * k - 14, size, photo));
   }
-  for (const auto& [left, right] : views) perception.Process(left, right, sound, &frame);
+  for (const auto& [left, right] : views) perception.Process(left, right, sound, SensorPoses{}, &frame);
   int faces = 0;
   long allocations = 0;
   // candidates whose cut-out was scaled up (narrower than upsample_to_px and searched)
@@ -64,7 +64,7 @@ TEST_P(PerceptionAllocations, OnlyOpenCvsResizeAllocatesInAWarmTick) {
   {
     testing::CountAllocations counting;
     for (const auto& [left, right] : views) {
-      perception.Process(left, right, sound, &frame);
+      perception.Process(left, right, sound, SensorPoses{}, &frame);
       faces += test::CountPercepts(frame, PerceptType::kFace);
       count_scaled_up(perception.left());
       count_scaled_up(perception.right());

@@ -81,7 +81,7 @@ TEST(PerceptionConfigTest, ShippedFileEqualsTheDefaults) {
   EXPECT_EQ(file.face.strength.far_m, def.face.strength.far_m);
   EXPECT_EQ(file.toy.ball_diameter_m, def.toy.ball_diameter_m);
   EXPECT_EQ(file.tux.height_m, def.tux.height_m);
-  EXPECT_EQ(file.sound.left_mic_m, def.sound.left_mic_m);
+  EXPECT_EQ(file.sound.mics.left_m, def.sound.mics.left_m);
   EXPECT_EQ(file.sound.head_shadow, def.sound.head_shadow);
   EXPECT_EQ(file.camera.fovy_deg, 60.0);
   EXPECT_EQ(file.segmentation.connectivity, def.segmentation.connectivity);

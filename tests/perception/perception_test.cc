@@ -37,7 +37,7 @@ TEST(PerceptionTest, BothEyesFuseIntoOnePerceptPerObject) {
   SoundInput sound;
   sound.sources.push_back({{1.0, 1.0, 0.5}, 0.8, true});
   PerceptFrame frame;
-  perception.Process(Scene(0, photo), Scene(-4, photo), sound, &frame);
+  perception.Process(Scene(0, photo), Scene(-4, photo), sound, SensorPoses{}, &frame);
 
   EXPECT_EQ(test::CountPercepts(frame, PerceptType::kToy), 1);
   EXPECT_EQ(test::CountPercepts(frame, PerceptType::kTux), 1);
@@ -75,13 +75,12 @@ TEST(PerceptionTest, BothEyesFuseIntoOnePerceptPerObject) {
 TEST(PerceptionTest, EyePoseTurnsTheDirection) {
   Perception perception(DefaultPerceptionConfig());
   PerceptFrame frame;
-  perception.Process(Scene(0, cv::Mat()), cv::Mat(), SoundInput{}, &frame);
+  perception.Process(Scene(0, cv::Mat()), cv::Mat(), SoundInput{}, SensorPoses{}, &frame);
   const Percept* toy = frame.Strongest(PerceptType::kToy);
   ASSERT_NE(toy, nullptr);
   EXPECT_EQ(toy->eye, Eye::kLeft);  // only the left eye saw it
   const double az = toy->azimuth_rad;
-  perception.SetEyePoses({0.2, -0.1}, {0.2, -0.1});
-  perception.Process(Scene(0, cv::Mat()), cv::Mat(), SoundInput{}, &frame);
+  perception.Process(Scene(0, cv::Mat()), cv::Mat(), SoundInput{}, SensorPoses{{0.2, -0.1}, {0.2, -0.1}, {}}, &frame);
   toy = frame.Strongest(PerceptType::kToy);
   ASSERT_NE(toy, nullptr);
   EXPECT_NEAR(toy->azimuth_rad, az + 0.2, 1e-12);
@@ -92,7 +91,7 @@ TEST(PerceptionTest, FarApartDetectionsStaySeparate) {
   // the toy in different places in the two eyes: two objects, one per eye
   Perception perception(DefaultPerceptionConfig());
   PerceptFrame frame;
-  perception.Process(Scene(0, cv::Mat()), Scene(150, cv::Mat()), SoundInput{}, &frame);
+  perception.Process(Scene(0, cv::Mat()), Scene(150, cv::Mat()), SoundInput{}, SensorPoses{}, &frame);
   int left = 0, right = 0;
   for (const auto& p : frame.percepts) {
     if (p.type != PerceptType::kToy) continue;
@@ -107,7 +106,7 @@ TEST(PerceptionTest, OverlayDrawsOnTheImage) {
   Perception perception(DefaultPerceptionConfig());
   PerceptFrame frame;
   const cv::Mat img = Scene(0, cv::imread(test::kAstronautPath, cv::IMREAD_COLOR));
-  perception.Process(img, img, SoundInput{}, &frame);
+  perception.Process(img, img, SoundInput{}, SensorPoses{}, &frame);
   cv::Mat drawn = img.clone();
   DrawOverlay(drawn, perception.left());
   cv::Mat diff;
@@ -141,8 +140,8 @@ TEST(PerceptionTest, ParallelEyesGiveTheSamePerceptsAsOneAfterTheOther) {
   // scenes moving across the view, an eye that goes black now and then
   for (int k = 0; k < 12; ++k) {
     const cv::Mat left = k % 5 == 4 ? black : Scene(3 * k - 20, photo), right = Scene(3 * k - 24, photo);
-    serial.Process(left, right, sound, &a);
-    parallel.Process(left, right, sound, &b);
+    serial.Process(left, right, sound, SensorPoses{}, &a);
+    parallel.Process(left, right, sound, SensorPoses{}, &b);
     ASSERT_EQ(a.percepts.size(), b.percepts.size()) << "tick " << k;
     for (std::size_t i = 0; i < a.percepts.size(); ++i) {
       const Percept &p = a.percepts[i], &q = b.percepts[i];
