@@ -82,6 +82,29 @@ behaviors:
     neck_velocity_rad_s: 2.0
     eye_velocity_rad_s: 3.0
 
+  # speech (paper §3: nominal values for the mechanics and the audio output): when a situation
+  # under `says` begins, Speak says that utterance (its texts, voice and cooldown are in
+  # config/speech.yaml) and, while the sound plays, votes competitively on the four mouth
+  # servos for the lip pose that follows the audio. Listed before the expressions so that it
+  # wins the mouth on equal weights. upper_vote < 1: an expression at full gain keeps the upper
+  # corners (and with them its influence, so the Emotion Engine still sees it shown) while
+  # the lower corners speak; with no full expression the whole mouth speaks. `when`: behavior_wins (its influence reaches 1),
+  # emotion_above (level; default the emotion's threshold), percept (strength; default 0.5).
+  # Behaviour and emotion situations are read from the previous tick's tower state.
+  - name: Speak
+    gain: 1.0
+    mode: competitive
+    vote: 1.0           # lower lip corners
+    upper_vote: 0.8     # upper lip corners
+    min_gap_s: 0.0      # between the starts of two utterances; 0: only "not while speaking"
+    says:
+      - {utterance: greet_face, when: {behavior_wins: FollowFace}}
+      - {utterance: toy, when: {behavior_wins: FollowToy}}
+      - {utterance: alone, when: {emotion_above: sadness}}
+      - {utterance: face_too_close, when: {emotion_above: anger}}
+      - {utterance: tux, when: {percept: tux, strength: 0.5}}
+      - {utterance: loud_noise, when: {percept: noise, strength: 0.5}}
+
   # expressions: cooperative, so two active emotions blend by the weighted median.
   # pose: face servos voted with `vote`; posture: neck_tilt/neck_draw voted with the smaller
   # `posture_vote`, so FollowFace (competitive, weight = face strength) keeps the neck while

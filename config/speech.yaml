@@ -21,8 +21,9 @@ mouth:
   attack_s: 0.02        # opens within about one tick
   release_s: 0.06       # closes over two to three ticks
 
-# what MEXI says: the loop owner fires a trigger by name; texts are said in turn; a trigger is
-# not repeated within cooldown_s, and nothing is said while MEXI is still speaking
+# what MEXI says: the Speak behaviour (config/behavior.yaml, `says:`) fires a trigger by name
+# when its situation begins; texts are said in turn; a trigger is not repeated within
+# cooldown_s, and nothing is said while MEXI is still speaking
 utterances:
   - trigger: greet_face          # a face appears after a while without one
     emotion: joy

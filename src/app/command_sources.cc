@@ -1,7 +1,5 @@
 #include "app/command_sources.h"
 
-#include <chrono>
-
 #include "app/speech_director.h"
 #include "app/tick_record.h"
 
@@ -16,12 +14,10 @@ void DescribeTower(const ModelTower& tower, TickRecord* record) {
 
 double TowerCommands::Decide(double t_s, double dt_s, const PerceptFrame& percepts, const ServoStates& states,
                              ServoCommands* commands) {
+  // the Speak behaviour speaks and votes on the mouth inside the tower's tick
   *commands = tower_.Tick(t_s, dt_s, percepts, states);
-  if (speech_ == nullptr) return 0.0;
   // timed apart: synthesising an utterance is not the model tower's cost
-  const auto s0 = std::chrono::steady_clock::now();
-  speech_->Tick(t_s, percepts, tower_, commands);
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count();
+  return speech_ == nullptr ? 0.0 : speech_->TakeVoiceSeconds();
 }
 
 void TowerCommands::Describe(TickRecord* record) const {

@@ -1,5 +1,5 @@
 #pragma once
-// The CommandSource seam's implementations: the model tower with speech, or the scenario's
+// The CommandSource seam's implementations: the model tower (speech included), or the scenario's
 // servo script. Both tick the model tower, so that the trace shows its state either way (a
 // scripted run records what the tower would have done, but its commands are the script's).
 
@@ -14,7 +14,7 @@ namespace mexi {
 
 class SpeechDirector;
 
-/// The model tower decides; speech (when on) adds the mouth's opening for this tick's audio.
+/// The model tower decides; with speech on, its Speak behaviour says things and moves the mouth.
 class TowerCommands final : public CommandSource {
  public:
   /// `speech`: null when the run does not speak. Both must outlive this object.

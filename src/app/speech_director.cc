@@ -1,68 +1,100 @@
 #include "app/speech_director.h"
 
+#include <chrono>
+
+#include <fmt/format.h>
+
 #include "common/input_error.h"
 
 namespace mexi {
 
 namespace {
-std::size_t Require(std::optional<std::size_t> index, const char* what) {
-  if (!index) throw InputError("config/behavior.yaml", 0, std::string("speech needs a behaviour named ") + what);
-  return *index;
+// times a call into the voice: synthesising an utterance is not the model tower's cost
+class VoiceTimer {
+ public:
+  explicit VoiceTimer(double* total_s) : total_s_(total_s), t0_(std::chrono::steady_clock::now()) {}
+  ~VoiceTimer() { *total_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count(); }
+  VoiceTimer(const VoiceTimer&) = delete;
+  VoiceTimer& operator=(const VoiceTimer&) = delete;
+
+ private:
+  double* total_s_;
+  std::chrono::steady_clock::time_point t0_;
+};
+}  // namespace
+
+SpeechDirector::SpeechDirector(const std::string& speech_config_path, double duration_s, ModelTower& tower)
+    : config_(LoadSpeechConfig(speech_config_path)), tower_(tower) {
+  speaker_ = std::make_unique<Speaker>(config_, &synth_, duration_s);
+  BehaviorSystem& behaviors = tower.behaviors();
+  for (std::size_t b = 0; b < behaviors.size(); ++b) {
+    auto* speak = dynamic_cast<Speak*>(&behaviors.behavior(b));
+    if (speak == nullptr) continue;
+    for (const SpeechCue& cue : speak->cues()) {
+      if (config_.Find(cue.utterance) == nullptr) {
+        throw InputError(speech_config_path, 0,
+                         fmt::format("behaviour {} says '{}', which has no utterances here", speak->name(), cue.utterance));
+      }
+    }
+    // one envelope follower per run: a second Speak would advance it twice a tick
+    if (!speakers_.empty()) {
+      throw InputError(speech_config_path, 0,
+                       fmt::format("behaviours {} and {} both speak; list one Speak", speakers_[0]->name(), speak->name()));
+    }
+    speak->Connect(this);
+    speakers_.push_back(speak);
+  }
 }
-std::size_t EmotionIndex(const EmotionEngine& e, const char* name) {
+
+SpeechDirector::~SpeechDirector() {
+  for (Speak* speak : speakers_) speak->Connect(nullptr);
+}
+
+double SpeechDirector::TakeVoiceSeconds() {
+  const double s = voice_s_;
+  voice_s_ = 0.0;
+  return s;
+}
+
+std::optional<std::size_t> SpeechDirector::BehaviorIndex(std::string_view name) const {
+  return tower_.behaviors().Find(name);
+}
+
+std::optional<std::size_t> SpeechDirector::EmotionIndex(std::string_view name) const {
+  const EmotionEngine& e = tower_.emotions();
   for (std::size_t i = 0; i < e.emotion_count(); ++i) {
     if (e.emotion_name(i) == name) return i;
   }
-  throw InputError("config/emotion.yaml", 0, std::string("speech needs an emotion named ") + name);
-}
-// a tux or noise percept this strong is worth a remark
-constexpr double kRemarkableStrength = 0.5;
-}  // namespace
-
-SpeechDirector::SpeechDirector(const std::string& speech_config_path, double duration_s, const ModelTower& tower)
-    : config_(LoadSpeechConfig(speech_config_path)) {
-  speaker_ = std::make_unique<Speaker>(config_, &synth_, duration_s);
-  const BehaviorSystem& b = tower.behaviors();
-  follow_face_ = Require(b.Find("FollowFace"), "FollowFace");
-  follow_toy_ = Require(b.Find("FollowToy"), "FollowToy");
-  const EmotionEngine& e = tower.emotions();
-  joy_ = EmotionIndex(e, "joy");
-  sadness_ = EmotionIndex(e, "sadness");
-  anger_ = EmotionIndex(e, "anger");
-  disgust_ = EmotionIndex(e, "disgust");
-  sadness_threshold_ = e.params().emotions[sadness_].threshold;
-  anger_threshold_ = e.params().emotions[anger_].threshold;
+  return std::nullopt;
 }
 
-void SpeechDirector::Tick(double t_s, const PerceptFrame& percepts, const ModelTower& tower, ServoCommands* commands) {
-  const BehaviorSystem& b = tower.behaviors();
-  const EmotionEngine& e = tower.emotions();
-  const Percept* tux = percepts.Strongest(PerceptType::kTux);
-  const Percept* noise = percepts.Strongest(PerceptType::kNoise);
-  // the situations of config/speech.yaml; Speaker drops what comes while it still speaks
-  if (greet_.Rises(b.influence()[follow_face_] >= 1.0)) speaker_->Trigger("greet_face", t_s);
-  if (toy_.Rises(b.influence()[follow_toy_] >= 1.0)) speaker_->Trigger("toy", t_s);
-  if (alone_.Rises(e.emotion(sadness_) >= sadness_threshold_)) speaker_->Trigger("alone", t_s);
-  if (too_close_.Rises(e.emotion(anger_) >= anger_threshold_)) speaker_->Trigger("face_too_close", t_s);
-  if (tux_.Rises(tux != nullptr && tux->strength >= kRemarkableStrength)) speaker_->Trigger("tux", t_s);
-  if (noise_.Rises(noise != nullptr && noise->strength >= kRemarkableStrength)) speaker_->Trigger("loud_noise", t_s);
+double SpeechDirector::Influence(std::size_t behavior) const { return tower_.behaviors().influence()[behavior]; }
+double SpeechDirector::Emotion(std::size_t emotion) const { return tower_.emotions().emotion(emotion); }
+double SpeechDirector::EmotionThreshold(std::size_t emotion) const {
+  return tower_.emotions().params().emotions[emotion].threshold;
+}
 
-  // the lips open with the audio of this tick, on top of the expression's pose
+bool SpeechDirector::Say(std::string_view utterance, double t_s) {
+  VoiceTimer timer(&voice_s_);
+  // the Speaker drops what comes while it still speaks or while the utterance cools down
+  return speaker_->Trigger(std::string(utterance), t_s) != nullptr;
+}
+
+bool SpeechDirector::Speaking(double t_s) const { return speaker_->IsSpeaking(t_s); }
+
+MouthPoseRad SpeechDirector::LastMouthCommand() const {
+  // the behaviours tick before the accumulator, so this is still the last tick's command
+  const ServoCommands& last = tower_.behaviors().commands();
+  MouthPoseRad pose{};
+  for (std::size_t i = 0; i < kMouthServos.size(); ++i) pose[i] = last.target_rad[Index(kMouthServos[i])];
+  return pose;
+}
+
+MouthPoseRad SpeechDirector::Mouth(double t_s, const MouthPoseRad& rest_rad, double* opening) {
+  VoiceTimer timer(&voice_s_);
   const MouthAngles offsets = speaker_->MouthOffsets(t_s);
-  auto& r = commands->target_rad;
-  const MouthAngles base = {r[Index(Servo::kMouthUpperLeft)], r[Index(Servo::kMouthUpperRight)],
-                            r[Index(Servo::kMouthLowerLeft)], r[Index(Servo::kMouthLowerRight)]};
-  const MouthAngles mouth = ApplyMouthOffsets(base, offsets);
-  r[Index(Servo::kMouthUpperLeft)] = mouth[0];
-  r[Index(Servo::kMouthUpperRight)] = mouth[1];
-  r[Index(Servo::kMouthLowerLeft)] = mouth[2];
-  r[Index(Servo::kMouthLowerRight)] = mouth[3];
-  if (speaker_->IsSpeaking(t_s)) {
-    // speech moves the lips at once: the servos' own speed is the limit
-    for (Servo s : {Servo::kMouthUpperLeft, Servo::kMouthUpperRight, Servo::kMouthLowerLeft, Servo::kMouthLowerRight}) {
-      commands->velocity_rad_s[Index(s)] = 0.0;
-    }
-  }
+  if (opening != nullptr) *opening = speaker_->opening();
+  return ApplyMouthOffsets(rest_rad, offsets);
 }
 
 }  // namespace mexi

@@ -1,50 +1,63 @@
 #pragma once
-// Speech in the loop (paper §1, §4.3): situations the model tower and the percepts show become
-// utterances (config/speech.yaml), and the mouth servos move with each tick's audio, so that
-// what MEXI says and how its lips move stay in step. The audio track is written beside the
-// trace and muxed into the video.
+// Speech in the loop (paper §3, §4.3): the Behavior System's Speak behaviours choose what MEXI
+// says and when (config/behavior.yaml) and vote on the mouth; this is their SpeechPort. It
+// owns the voice (config/speech.yaml: espeak-ng, the sound track, the mouth envelope) and
+// shows Speak the model tower's state. The audio track is written beside the trace and muxed
+// into the video.
+//
+// Sound and mouth in step: an utterance's sound is placed on the track at the tick in which
+// Speak starts it, and the same tick's Speak vote already carries the mouth pose for that
+// tick's audio, so the first mouth frame goes out in the Write that belongs to the sound's
+// first tick (docs/speech-and-viewer.md, "Action Control: sound and mouth in step").
 
+#include <cstddef>
 #include <memory>
+#include <optional>
 #include <string>
+#include <string_view>
+#include <vector>
 
+#include "behavior/behaviors/speak.h"
 #include "emotion/model_tower.h"
-#include "common/percept.h"
 #include "speech/speaker.h"
 #include "speech/speech_config.h"
 #include "speech/speech_synth.h"
 
 namespace mexi {
 
-class SpeechDirector {
+class SpeechDirector final : public SpeechPort {
  public:
-  /// @throws InputError for a bad speech config, std::runtime_error when espeak-ng is unusable.
-  SpeechDirector(const std::string& speech_config_path, double duration_s, const ModelTower& tower);
-
-  /// After the tower decided at t: fires the triggers whose situation just began (rising edges)
-  /// and adds the mouth's opening for this tick's audio to the commanded mouth pose.
-  void Tick(double t_s, const PerceptFrame& percepts, const ModelTower& tower, ServoCommands* commands);
+  /// Connects every Speak behaviour of `tower`, which must outlive this object.
+  /// @throws InputError for a bad speech config or a Speak cue naming an unknown behaviour,
+  /// emotion or utterance; std::runtime_error when espeak-ng is unusable.
+  SpeechDirector(const std::string& speech_config_path, double duration_s, ModelTower& tower);
+  ~SpeechDirector() override;
+  SpeechDirector(const SpeechDirector&) = delete;
+  SpeechDirector& operator=(const SpeechDirector&) = delete;
 
   const Speaker& speaker() const { return *speaker_; }
   double opening() const { return speaker_->opening(); }
+  /// Seconds spent in the voice (synthesis, envelope) since the last call; for the loop's timing.
+  double TakeVoiceSeconds();
+
+  // SpeechPort
+  std::optional<std::size_t> BehaviorIndex(std::string_view name) const override;
+  std::optional<std::size_t> EmotionIndex(std::string_view name) const override;
+  double Influence(std::size_t behavior) const override;
+  double Emotion(std::size_t emotion) const override;
+  double EmotionThreshold(std::size_t emotion) const override;
+  bool Say(std::string_view utterance, double t_s) override;
+  bool Speaking(double t_s) const override;
+  MouthPoseRad LastMouthCommand() const override;
+  MouthPoseRad Mouth(double t_s, const MouthPoseRad& rest_rad, double* opening) override;
 
  private:
-  // a situation and whether it held in the previous tick
-  struct Edge {
-    bool before = false;
-    bool Rises(bool now) {
-      const bool rises = now && !before;
-      before = now;
-      return rises;
-    }
-  };
-
   SpeechConfig config_;
   SpeechSynth synth_;
   std::unique_ptr<Speaker> speaker_;
-  std::size_t follow_face_, follow_toy_;
-  std::size_t joy_, sadness_, anger_, disgust_;
-  double sadness_threshold_, anger_threshold_;
-  Edge greet_, toy_, alone_, too_close_, tux_, noise_;
+  ModelTower& tower_;
+  std::vector<Speak*> speakers_;  // the tower's Speak behaviours, connected to this port
+  double voice_s_ = 0.0;
 };
 
 }  // namespace mexi

@@ -8,6 +8,7 @@ mexi_add_library(mexi_behavior
     behaviors/follow_face.cc
     behaviors/follow_toy.cc
     behaviors/look_around.cc
+    behaviors/speak.cc
     behaviors/tracking_behavior.cc
     behaviors/turn_to_sound.cc
     vote_channel.cc

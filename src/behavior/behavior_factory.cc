@@ -11,6 +11,7 @@
 #include "behavior/behaviors/look_sad.h"
 #include "behavior/behaviors/neutral.h"
 #include "behavior/behaviors/smile.h"
+#include "behavior/behaviors/speak.h"
 #include "behavior/behaviors/turn_to_sound.h"
 
 namespace mexi {
@@ -41,6 +42,7 @@ BehaviorFactory MakeDefaultBehaviorFactory() {
   f.Register<LookAngry>("LookAngry");
   f.Register<LookDisgusted>("LookDisgusted");
   f.Register<Neutral>("Neutral");
+  f.Register<Speak>("Speak");
   return f;
 }
 

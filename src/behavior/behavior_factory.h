@@ -51,7 +51,7 @@ class BehaviorFactory {
 };
 
 /// A factory with every built-in behaviour (LookAround, FollowFace, FollowToy, TurnToSound,
-/// AvoidTux, Smile, LookSad, LookAngry, LookDisgusted, Neutral).
+/// AvoidTux, Smile, LookSad, LookAngry, LookDisgusted, Neutral, Speak).
 BehaviorFactory MakeDefaultBehaviorFactory();
 
 // helpers for behaviour constructors

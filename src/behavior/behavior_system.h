@@ -41,6 +41,8 @@ class BehaviorSystem {
   /// The index of a behaviour by name, or nullopt.
   std::optional<std::size_t> Find(std::string_view name) const;
   const Behavior& behavior(std::size_t b) const { return *behaviors_[b]; }
+  /// For wiring a behaviour to what lies outside the tower (Speak and its SpeechPort).
+  Behavior& behavior(std::size_t b) { return *behaviors_[b]; }
   std::vector<std::string> Names() const;
 
   /// g[b]; set from outside (the Emotion Engine). Setting clamps to [0, 1]; a NaN or

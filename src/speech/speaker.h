@@ -1,6 +1,7 @@
 #pragma once
-// What the loop owner uses: situation triggers become utterances on the run's sound track
-// (with cooldowns, one utterance at a time), and each tick's audio moves the mouth.
+// The voice the Speak behaviour uses (through app/speech_director.h): triggers become
+// utterances on the run's sound track (with cooldowns, one utterance at a time), and each
+// tick's audio moves the mouth.
 
 #include <map>
 #include <string>

@@ -19,7 +19,7 @@ struct SpeechConfig {
   };
   /// Something MEXI says in a situation.
   struct Utterances {
-    std::string trigger;             // situation name the loop owner fires ("greet_face", ...)
+    std::string trigger;             // what the Speak behaviour says ("greet_face", ...)
     std::string emotion;             // whose voice speaks it (a key of `emotions`)
     std::vector<std::string> texts;  // said in turn, one per trigger
     double cooldown_s = 10.0;        // no repeat of this trigger sooner than this

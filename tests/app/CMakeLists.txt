@@ -21,3 +21,9 @@ add_dependencies(run_endings_test mexi)
 add_test(NAME report.browser
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.sh $<TARGET_FILE:mexi> ${PROJECT_SOURCE_DIR})
 set_tests_properties(report.browser PROPERTIES LABELS browser TIMEOUT 300 SKIP_RETURN_CODE 77)
+
+# sound and mouth in step: the Speak behaviour's first mouth frame in the tick its sound starts
+mexi_add_test(lip_sync_test
+  SOURCES lip_sync_test.cc
+  DEPS mexi_app nlohmann_json::nlohmann_json
+  LABELS speech)

@@ -6,6 +6,7 @@ mexi_add_test(behavior_test
     behaviors/avoid_tux_test.cc
     behaviors/expression_behavior_test.cc
     behaviors/look_around_test.cc
+    behaviors/speak_test.cc
     behaviors/tracking_behavior_test.cc
     vote_channel_test.cc
   DEPS mexi_behavior)

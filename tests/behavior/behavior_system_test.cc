@@ -27,12 +27,14 @@ int ErrorLine(F f, std::string* message = nullptr) {
 
 GTEST_TEST(BehaviorSystem, LoadsTheShippedConfig) {
   const BehaviorSystem dut(LoadBehaviorSystemConfig(MEXI_SOURCE_DIR "/config/behavior.yaml"));
-  const std::vector<std::string> expected = {"LookAround", "FollowFace", "FollowToy", "TurnToSound",   "AvoidTux",
-                                             "Smile",      "LookSad",    "LookAngry", "LookDisgusted", "Neutral"};
+  const std::vector<std::string> expected = {"LookAround", "FollowFace", "FollowToy",     "TurnToSound",
+                                             "AvoidTux",   "Speak",      "Smile",         "LookSad",
+                                             "LookAngry",  "LookDisgusted", "Neutral"};
   EXPECT_EQ(dut.Names(), expected);
   EXPECT_EQ(dut.gain(*dut.Find("LookAround")), 1.0);
   EXPECT_EQ(dut.behavior(*dut.Find("FollowFace")).primary_mode(), VoteMode::kCompetitive);
   EXPECT_EQ(dut.behavior(*dut.Find("Smile")).primary_mode(), VoteMode::kCooperative);
+  EXPECT_EQ(dut.behavior(*dut.Find("Speak")).primary_mode(), VoteMode::kCompetitive);
   EXPECT_FALSE(dut.Find("Nobody").has_value());
 }
 

@@ -27,6 +27,12 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "common/servo_names.h"
+#include "hardware/servo_calibration.h"
+#include "speech/lip_sync.h"
+#include "speech/maestro_tap.h"
+#include "speech/speech_config.h"
+
 extern char** environ;
 
 namespace {
@@ -208,6 +214,62 @@ TEST(LiveTest, HardwareModeRunsOnAVideoCameraOverAPseudoTerminal) {
   std::ifstream summary(dir / "out" / "summary.json");
   const std::string text((std::istreambuf_iterator<char>(summary)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("\"ended\": \"camera ended\""), std::string::npos) << text.substr(0, 300);
+}
+
+}  // namespace
+
+namespace {
+
+// sound and mouth in step over the wire (docs/speech-and-viewer.md, "Action Control: sound and
+// mouth in step"): each tick's Write is one Set Multiple Targets, and the one of the tick in
+// which the greeting's sound starts is the first that carries the opened mouth
+TEST(SerialEndToEndTest, TheMouthPulsesOnTheWireStartInTheTickTheSoundStarts) {
+  const fs::path dir = fs::temp_directory_path() / "mexi_serial_lip_sync";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "scenario.yaml")
+      << "duration: 3\nactors:\n  - {name: visitor, type: face, texture: \"drawn:bob\", path: [{t: 0, pos: [0.8, 2.5, "
+         "0.47]}, {t: 0.4, pos: [0.8, 2.5, 0.47]}, {t: 0.44, pos: [0.8, 0.0, 0.47]}]}\n";
+  FirmwareProcess firmware;
+  ASSERT_FALSE(firmware.path().empty());
+  mexi::testing::MaestroTap tap(firmware.path());
+  ASSERT_TRUE(tap.ok()) << "no pty for the tap";
+  ASSERT_EQ(RunMexi("run " + (dir / "scenario.yaml").string() + " --quiet --backend serial --port " + tap.path() +
+                    " --out " + (dir / "serial").string()),
+            0);
+  tap.Stop();
+  const auto trace = mexi::testing::ReadTraceColumns((dir / "serial" / "trace.csv").string());
+  const auto mouth = mexi::LoadSpeechConfig(MEXI_SOURCE_DIR "/config/speech.yaml").envelope;
+  const auto ls = mexi::testing::AnalyzeLipSync(trace, (dir / "serial" / "speech.wav").string(), mouth);
+  ASSERT_GE(ls.sound_tick, 2) << "no greeting";
+  const auto calibration = mexi::ServoCalibration::LoadFile(MEXI_SOURCE_DIR "/config/servos.yaml");
+  const std::size_t lower = mexi::Index(mexi::Servo::kMouthLowerLeft);
+  const int channel = calibration.servo(lower).channel;
+  const auto batches = tap.TargetBatches(static_cast<int>(mexi::kServoCount));
+  const auto& target = trace.at("servo.mouth_lower_left.target");
+  // one batch per tick, none skipped; a write before the first tick would come first
+  ASSERT_GE(batches.size(), target.size());
+  const std::size_t skip = batches.size() - target.size();
+  ASSERT_LE(skip, 1u);
+  std::vector<double> wire_drop_us;
+  int wire_first_move = -1;
+  for (std::size_t k = 0; k < target.size(); ++k) {
+    const int qus = batches[k + skip][channel];
+    EXPECT_EQ(qus, calibration.TargetQusFromAngle(lower, target[k])) << "tick " << k;
+    if (wire_first_move < 0 && k >= 1 && static_cast<int>(k) >= ls.sound_tick - 1 &&
+        qus != batches[k - 1 + skip][channel]) {
+      wire_first_move = static_cast<int>(k);
+    }
+    const int rest = batches[ls.sound_tick - 1 + skip][channel];
+    if (static_cast<int>(k) >= ls.sound_tick && static_cast<int>(k) <= ls.end_tick) {
+      wire_drop_us.push_back(std::abs(qus - rest) / 4.0);
+    }
+  }
+  EXPECT_EQ(wire_first_move, ls.sound_tick) << "the first opened mouth went out in the sound's first tick";
+  const double c = mexi::testing::Correlation(ls.loudness, wire_drop_us);
+  std::printf("lip sync (pty): sound and mouth at tick %d, %zu batches on the wire, correlation %.3f\n", ls.sound_tick,
+              batches.size(), c);
+  EXPECT_GT(c, 0.8);
 }
 
 }  // namespace

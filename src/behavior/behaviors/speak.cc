@@ -1,0 +1,156 @@
+#include "behavior/behaviors/speak.h"
+
+#include <fmt/format.h>
+
+#include "common/input_error.h"
+
+namespace mexi {
+
+namespace {
+// a percept this strong is worth a remark unless the cue says otherwise
+constexpr double kDefaultPerceptStrength = 0.5;
+// rounding slack for "influence is 1" and "at/above a level"
+constexpr double kEps = 1e-9;
+
+std::optional<PerceptType> PerceptByName(std::string_view name) {
+  for (int t = 0; t < kPerceptTypeCount; ++t) {
+    if (Name(static_cast<PerceptType>(t)) == name) return static_cast<PerceptType>(t);
+  }
+  return std::nullopt;
+}
+
+// one `says:` entry: {utterance, when: {behavior_wins | emotion_above [+ level] | percept [+ strength]}}
+SpeechCue ReadCue(const std::string& file, const YAML::Node& node) {
+  yaml::CheckKeys(file, node, "says entry", {"utterance", "when"});
+  SpeechCue cue;
+  cue.line = yaml::LineOf(node);
+  cue.utterance = yaml::String(file, yaml::Require(file, node, "utterance", "says entry"), "utterance");
+  const YAML::Node& when = yaml::Require(file, node, "when", "says entry");
+  yaml::CheckKeys(file, when, "when", {"behavior_wins", "emotion_above", "level", "percept", "strength"});
+  const int kinds = (when["behavior_wins"] ? 1 : 0) + (when["emotion_above"] ? 1 : 0) + (when["percept"] ? 1 : 0);
+  if (kinds != 1) yaml::Fail(file, when, "when: name exactly one of behavior_wins, emotion_above, percept");
+  double level = 0.0;
+  if (when["behavior_wins"]) {
+    cue.when = SpeechCue::When::kBehaviorWins;
+    cue.subject = yaml::String(file, when["behavior_wins"], "behavior_wins");
+    if (when["level"] || when["strength"]) yaml::Fail(file, when, "when: behavior_wins takes no level or strength");
+  } else if (when["emotion_above"]) {
+    cue.when = SpeechCue::When::kEmotionAbove;
+    cue.subject = yaml::String(file, when["emotion_above"], "emotion_above");
+    if (when["strength"]) yaml::Fail(file, when["strength"], "when: emotion_above takes a level, not a strength");
+    if (yaml::Get(file, when, "level", &level, 0.0, 1.0)) cue.level = level;
+  } else {
+    cue.when = SpeechCue::When::kPercept;
+    const std::string name = yaml::String(file, when["percept"], "percept");
+    const auto type = PerceptByName(name);
+    if (!type) yaml::Fail(file, when["percept"], fmt::format("percept: unknown type '{}' (face, toy, tux, noise)", name));
+    cue.percept = *type;
+    if (when["level"]) yaml::Fail(file, when["level"], "when: a percept takes a strength, not a level");
+    if (yaml::Get(file, when, "strength", &level, 0.0, 1.0)) cue.level = level;
+  }
+  return cue;
+}
+}  // namespace
+
+Speak::Speak(const BehaviorSpec& spec) : Behavior(spec.name), file_(spec.file) {
+  CheckBehaviorKeys(spec, {"vote", "upper_vote", "mode", "min_gap_s", "says"});
+  yaml::Get(spec.file, spec.node, "vote", &vote_, 0.0, 1.0);
+  double upper = 0.0;
+  if (yaml::Get(spec.file, spec.node, "upper_vote", &upper, 0.0, 1.0)) upper_vote_ = upper;
+  yaml::Get(spec.file, spec.node, "min_gap_s", &min_gap_s_, 0.0, 3600.0);
+  mode_ = ReadVoteMode(spec, "mode", mode_);
+  const YAML::Node says = yaml::Field(spec.node, "says");
+  if (says.IsDefined()) {
+    const YAML::Node list = yaml::List(spec.file, says, "says");
+    for (const auto& entry : list) cues_.push_back(ReadCue(spec.file, entry));
+  }
+}
+
+void Speak::Connect(SpeechPort* port) {
+  port_ = port;
+  speaking_cue_ = -1;
+  voicing_ = false;
+  opening_ = 0.0;
+  last_start_s_.reset();
+  if (port == nullptr) return;
+  for (SpeechCue& cue : cues_) {
+    cue.before = false;
+    switch (cue.when) {
+      case SpeechCue::When::kBehaviorWins: {
+        const auto b = port->BehaviorIndex(cue.subject);
+        if (!b) throw InputError(file_, cue.line, fmt::format("behavior_wins: unknown behaviour '{}'", cue.subject));
+        cue.index = *b;
+        cue.resolved_level = 1.0;
+        break;
+      }
+      case SpeechCue::When::kEmotionAbove: {
+        const auto e = port->EmotionIndex(cue.subject);
+        if (!e) throw InputError(file_, cue.line, fmt::format("emotion_above: unknown emotion '{}'", cue.subject));
+        cue.index = *e;
+        cue.resolved_level = cue.level.value_or(port->EmotionThreshold(*e));
+        break;
+      }
+      case SpeechCue::When::kPercept:
+        cue.resolved_level = cue.level.value_or(kDefaultPerceptStrength);
+        break;
+    }
+  }
+}
+
+bool Speak::Holds(const SpeechCue& cue, const PerceptFrame& percepts) const {
+  switch (cue.when) {
+    case SpeechCue::When::kBehaviorWins:
+      return port_->Influence(cue.index) >= cue.resolved_level - kEps;
+    case SpeechCue::When::kEmotionAbove:
+      return port_->Emotion(cue.index) >= cue.resolved_level - kEps;
+    case SpeechCue::When::kPercept: {
+      const Percept* p = percepts.Strongest(cue.percept);
+      return p != nullptr && p->strength >= cue.resolved_level - kEps;
+    }
+  }
+  return false;
+}
+
+void Speak::StartUtterances(const BehaviorInput& in) {
+  for (std::size_t k = 0; k < cues_.size(); ++k) {
+    SpeechCue& cue = cues_[k];
+    const bool now = Holds(cue, *in.percepts);
+    const bool rises = now && !cue.before;
+    cue.before = now;
+    if (!rises) continue;
+    // a situation that begins while MEXI speaks or within the gap is dropped, not queued
+    if (port_->Speaking(in.t_s)) continue;
+    if (last_start_s_ && in.t_s - *last_start_s_ < min_gap_s_ - kEps) continue;
+    // the port also refuses an utterance that is still cooling down
+    if (!port_->Say(cue.utterance, in.t_s)) continue;
+    last_start_s_ = in.t_s;
+    speaking_cue_ = static_cast<int>(k);
+    if (!voicing_) {
+      // the lips open from the pose last commanded, so that only the sound moves the command
+      rest_rad_ = port_->LastMouthCommand();
+      voicing_ = true;
+    }
+  }
+}
+
+void Speak::Compute(const BehaviorInput& in, BehaviorOutput* out) {
+  if (port_ == nullptr) return;
+  StartUtterances(in);
+  // the envelope advances every tick, so that it sees the same audio as the sound track
+  const MouthPoseRad pose = port_->Mouth(in.t_s, rest_rad_, &opening_);
+  if (voicing_ && !port_->Speaking(in.t_s) && opening_ <= 0.0) {
+    voicing_ = false;  // the sound ended and the lips have closed: the expressions have the mouth again
+    speaking_cue_ = -1;
+  }
+  if (!voicing_) return;
+  for (std::size_t i = 0; i < kMouthServos.size(); ++i) {
+    ServoVote& v = out->servo[Index(kMouthServos[i])];
+    v.nominal_rad = pose[i];
+    const bool upper = kMouthServos[i] == Servo::kMouthUpperLeft || kMouthServos[i] == Servo::kMouthUpperRight;
+    v.vote = upper ? upper_vote_.value_or(vote_) : vote_;
+    v.mode = mode_;
+    v.velocity_rad_s = 0.0;  // speech moves the lips at once: the servos' own speed is the limit
+  }
+}
+
+}  // namespace mexi
