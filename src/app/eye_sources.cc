@@ -15,10 +15,11 @@ bool RenderedEyes::Capture(cv::Mat* left, cv::Mat* right) {
 CameraEyes::CameraEyes(const std::string& camera, cv::Size eye_size) : eye_size_(eye_size) {
   const bool index =
       !camera.empty() && std::all_of(camera.begin(), camera.end(), [](char c) { return c >= '0' && c <= '9'; });
+  // an explicit backend: CAP_ANY probes GStreamer and libgphoto2 (their own lines, a leak)
   if (index)
-    capture_.open(std::stoi(camera));
+    capture_.open(std::stoi(camera), cv::CAP_V4L2);
   else
-    capture_.open(camera);
+    capture_.open(camera, camera.rfind("/dev/", 0) == 0 ? cv::CAP_V4L2 : cv::CAP_FFMPEG);
   if (!capture_.isOpened()) throw InputError(camera, 0, "cannot open the camera or video");
 }
 

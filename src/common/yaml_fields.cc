@@ -4,9 +4,6 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 
 namespace mexi::yaml {
 
@@ -148,6 +145,12 @@ bool Get(const std::string& file, const YAML::Node& map, std::string_view key, s
 }
 
 YAML::Node LoadText(const std::string& text, const std::string& file) {
+  // the same cap as a file's: yaml-cpp's memory grows with the text (fuzzers and tests call this)
+  if (text.size() > kMaxInputFileBytes) {
+    throw InputError(
+        file, 0,
+        fmt::format("is {} bytes, over the {} MiB an input file may have", text.size(), kMaxInputFileBytes >> 20));
+  }
   if (text.find('\0') != std::string::npos) throw InputError(file, 0, "not a text file (contains NUL bytes)");
   YAML::Node root;
   try {
@@ -161,15 +164,7 @@ YAML::Node LoadText(const std::string& text, const std::string& file) {
   return root;
 }
 
-std::string ReadTextFile(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path, 0, "is a directory, not a file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "cannot open the file (missing or unreadable)");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string ReadTextFile(const std::string& path) { return ReadInputFile(path); }
 
 YAML::Node LoadFile(const std::string& path) { return LoadText(ReadTextFile(path), path); }
 

@@ -91,11 +91,12 @@ bool Get(const std::string& file, const YAML::Node& map, std::string_view key, s
   return true;
 }
 
-/// The whole file as text; a missing or unreadable file is an InputError (line 0).
+/// The whole file as text (ReadInputFile: a regular file of at most kMaxInputFileBytes); a missing,
+/// unreadable, special or oversized file is an InputError (line 0).
 std::string ReadTextFile(const std::string& path);
 /// Loads a whole YAML file; parse errors become InputError with the line.
 YAML::Node LoadFile(const std::string& path);
-/// Parses YAML text; `file` names it in errors. Empty text is an error.
+/// Parses YAML text; `file` names it in errors. Empty text, and text over kMaxInputFileBytes, are errors.
 YAML::Node LoadText(const std::string& text, const std::string& file);
 
 }  // namespace mexi::yaml

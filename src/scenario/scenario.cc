@@ -36,12 +36,34 @@ bool IsIdentifier(const std::string& s) {
   });
 }
 
+// the entry at `index` of a list capped at `cap` entries: the first one over is refused at its line
+void CheckCount(const std::string& file, const YAML::Node& entry, std::size_t index, std::size_t cap,
+                const std::string& list, const char* what) {
+  if (index < cap) return;
+  y::Fail(file, entry, fmt::format("{}: more than {} {} (the cap, docs/scenario-format.md#caps)", list, cap, what));
+}
+
+// photo:<name> names a file in <data>/faces: a plain name, never a path out of it
+bool IsPhotoName(const std::string& name) {
+  if (name.empty() || name.size() > 64 || name.front() == '.') return false;
+  return std::all_of(name.begin(), name.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-' ||
+           c == '.';
+  });
+}
+
 void CheckTexture(const std::string& file, const YAML::Node& node, const std::string& texture) {
   const auto colon = texture.find(':');
   const std::string scheme = texture.substr(0, colon);
   const std::string rest = colon == std::string::npos ? "" : texture.substr(colon + 1);
   if (colon == std::string::npos || rest.empty() || (scheme != "photo" && scheme != "lfw" && scheme != "drawn")) {
     y::Fail(file, node, fmt::format("texture '{}': expected photo:<name>, lfw:<0-99> or drawn:<name>", texture));
+  }
+  if (scheme == "photo" && (!IsPhotoName(rest) || rest.find("..") != std::string::npos)) {
+    y::Fail(file, node,
+            fmt::format("texture '{}': a photo is a file of data/faces named by letters, digits, '_', '-' "
+                        "and '.' (no '/', no '..': nothing outside data/ is read)",
+                        texture));
   }
   if (scheme == "lfw") {
     const bool digits = std::all_of(rest.begin(), rest.end(), [](char c) { return c >= '0' && c <= '9'; });
@@ -61,6 +83,74 @@ Keyframe ParseKeyframe(const std::string& file, const YAML::Node& node) {
   return k;
 }
 
+ActorType ParseActorType(const std::string& file, const YAML::Node& node, const std::string& name) {
+  const auto type_node = y::Require(file, node, "type", "actor " + name);
+  const std::string type = y::String(file, type_node, "actor type");
+  if (type == "face") return ActorType::kFace;
+  if (type == "tux") return ActorType::kTux;
+  if (type == "toy") return ActorType::kToy;
+  if (type == "ball") return ActorType::kBall;
+  y::Fail(file, type_node, fmt::format("unknown actor type '{}' (expected face, tux, toy or ball)", type));
+}
+
+// the fields that say how an actor looks and moves: texture, colours, size, interpolation
+void ParseActorLook(const std::string& file, const YAML::Node& node, ActorSpec* a) {
+  if (auto t = y::Field(node, "texture"); t.IsDefined()) {
+    if (a->type != ActorType::kFace) y::Fail(file, t, "only face actors carry a texture");
+    a->texture = y::String(file, t, "texture");
+    CheckTexture(file, t, a->texture);
+  } else if (a->type == ActorType::kFace) {
+    y::Fail(file, node, fmt::format("face actor '{}': missing field 'texture'", a->name));
+  }
+  if (auto c = y::Field(node, "color"); c.IsDefined()) a->color = y::Vector<Eigen::Vector3d>(file, c, "color", 3, 0, 1);
+  if (auto c = y::Field(node, "color2"); c.IsDefined())
+    a->color2 = y::Vector<Eigen::Vector3d>(file, c, "color2", 3, 0, 1);
+  if (auto s = y::Field(node, "size"); s.IsDefined()) a->size_m = y::NumberIn(file, s, "size", 0.01, 2.0);
+  if (auto i = y::Field(node, "interpolation"); i.IsDefined()) {
+    const std::string v = y::String(file, i, "interpolation");
+    if (v == "linear")
+      a->interpolation = Interpolation::kLinear;
+    else if (v == "smooth")
+      a->interpolation = Interpolation::kSmooth;
+    else
+      y::Fail(file, i, fmt::format("interpolation '{}': expected linear or smooth", v));
+  }
+}
+
+// a path that sets a yaw anywhere sets it everywhere: keyframes without one hold the
+// previous one's (the first ones take the first given)
+void FillYaw(std::vector<Keyframe>* path) {
+  const auto given = std::find_if(path->begin(), path->end(), [](const Keyframe& k) { return k.yaw_rad.has_value(); });
+  if (given == path->end()) return;
+  double last = *given->yaw_rad;
+  for (auto& k : *path) {
+    if (k.yaw_rad)
+      last = *k.yaw_rad;
+    else
+      k.yaw_rad = last;
+  }
+}
+
+std::vector<Keyframe> ParsePath(const std::string& file, const YAML::Node& node, const std::string& name) {
+  const auto path = y::Require(file, node, "path", "actor " + name);
+  if (!path.IsSequence() || path.size() == 0) {
+    y::Fail(file, path, fmt::format("actor '{}': path must be a list of at least one keyframe", name));
+  }
+  std::vector<Keyframe> keyframes;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    CheckCount(file, path[i], i, kMaxKeyframes, fmt::format("actor '{}': path", name), "keyframes");
+    Keyframe kf = ParseKeyframe(file, path[i]);
+    if (!keyframes.empty() && kf.t_s <= keyframes.back().t_s) {
+      y::Fail(
+          file, path[i],
+          fmt::format("actor '{}': keyframes out of order (t = {} after t = {})", name, kf.t_s, keyframes.back().t_s));
+    }
+    keyframes.push_back(kf);
+  }
+  FillYaw(&keyframes);
+  return keyframes;
+}
+
 ActorSpec ParseActor(const std::string& file, const YAML::Node& node) {
   y::CheckKeys(file, node, "actor", {"name", "type", "texture", "color", "color2", "size", "path", "interpolation"});
   ActorSpec a;
@@ -70,66 +160,9 @@ ActorSpec ParseActor(const std::string& file, const YAML::Node& node) {
     y::Fail(file, node["name"],
             fmt::format("actor name '{}': use letters, digits and '_' only (it names trace columns)", a.name));
   }
-  const auto type_node = y::Require(file, node, "type", "actor " + a.name);
-  const std::string type = y::String(file, type_node, "actor type");
-  if (type == "face")
-    a.type = ActorType::kFace;
-  else if (type == "tux")
-    a.type = ActorType::kTux;
-  else if (type == "toy")
-    a.type = ActorType::kToy;
-  else if (type == "ball")
-    a.type = ActorType::kBall;
-  else
-    y::Fail(file, type_node, fmt::format("unknown actor type '{}' (expected face, tux, toy or ball)", type));
-
-  if (auto t = y::Field(node, "texture"); t.IsDefined()) {
-    if (a.type != ActorType::kFace) y::Fail(file, t, "only face actors carry a texture");
-    a.texture = y::String(file, t, "texture");
-    CheckTexture(file, t, a.texture);
-  } else if (a.type == ActorType::kFace) {
-    y::Fail(file, node, fmt::format("face actor '{}': missing field 'texture'", a.name));
-  }
-  if (auto c = y::Field(node, "color"); c.IsDefined()) a.color = y::Vector<Eigen::Vector3d>(file, c, "color", 3, 0, 1);
-  if (auto c = y::Field(node, "color2"); c.IsDefined())
-    a.color2 = y::Vector<Eigen::Vector3d>(file, c, "color2", 3, 0, 1);
-  if (auto s = y::Field(node, "size"); s.IsDefined()) a.size_m = y::NumberIn(file, s, "size", 0.01, 2.0);
-  if (auto i = y::Field(node, "interpolation"); i.IsDefined()) {
-    const std::string v = y::String(file, i, "interpolation");
-    if (v == "linear")
-      a.interpolation = Interpolation::kLinear;
-    else if (v == "smooth")
-      a.interpolation = Interpolation::kSmooth;
-    else
-      y::Fail(file, i, fmt::format("interpolation '{}': expected linear or smooth", v));
-  }
-
-  const auto path = y::Require(file, node, "path", "actor " + a.name);
-  if (!path.IsSequence() || path.size() == 0) {
-    y::Fail(file, path, fmt::format("actor '{}': path must be a list of at least one keyframe", a.name));
-  }
-  for (const auto& k : path) {
-    Keyframe kf = ParseKeyframe(file, k);
-    if (!a.path.empty() && kf.t_s <= a.path.back().t_s) {
-      y::Fail(
-          file, k,
-          fmt::format("actor '{}': keyframes out of order (t = {} after t = {})", a.name, kf.t_s, a.path.back().t_s));
-    }
-    a.path.push_back(kf);
-  }
-  // a path that sets a yaw anywhere sets it everywhere: keyframes without one hold the
-  // previous one's (the first ones take the first given)
-  const auto given =
-      std::find_if(a.path.begin(), a.path.end(), [](const Keyframe& k) { return k.yaw_rad.has_value(); });
-  if (given != a.path.end()) {
-    double last = *given->yaw_rad;
-    for (auto& k : a.path) {
-      if (k.yaw_rad)
-        last = *k.yaw_rad;
-      else
-        k.yaw_rad = last;
-    }
-  }
+  a.type = ParseActorType(file, node, a.name);
+  ParseActorLook(file, node, &a);
+  a.path = ParsePath(file, node, a.name);
   return a;
 }
 
@@ -254,72 +287,110 @@ Expectation ParseExpectation(const std::string& file, const YAML::Node& node) {
 
 }  // namespace
 
+namespace {
+
+void ParseHeader(const std::string& file, const YAML::Node& root, Scenario* s) {
+  s->file = file;
+  s->name = std::filesystem::path(file).stem().string();
+  if (auto n = y::Field(root, "name"); n.IsDefined()) {
+    s->name = y::String(file, n, "name");
+    if (!IsIdentifier(s->name)) y::Fail(file, n, "name: use letters, digits and '_' only (it names the output folder)");
+  }
+  s->duration_s = y::NumberIn(file, y::Require(file, root, "duration", "scenario"), "duration", 0.04, kMaxDuration_s);
+  if (auto seed = y::Field(root, "seed"); seed.IsDefined()) {
+    s->seed = static_cast<std::uint64_t>(y::Integer(file, seed, "seed", 0, static_cast<long long>(kMaxSeed)));
+  }
+}
+
+// the list under `key`; an absent or empty one: an empty sequence
+YAML::Node OptionalList(const std::string& file, const YAML::Node& root, const char* key) {
+  auto list = y::Field(root, key);
+  if (!list.IsDefined() || list.IsNull()) return YAML::Node(YAML::NodeType::Sequence);
+  if (!list.IsSequence()) y::Fail(file, list, fmt::format("{}: expected a list", key));
+  return list;
+}
+
+void ParseActors(const std::string& file, const YAML::Node& root, Scenario* s) {
+  const auto actors = OptionalList(file, root, "actors");
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < actors.size(); ++i) {
+    CheckCount(file, actors[i], i, kMaxActors, "actors", "actors");
+    ActorSpec actor = ParseActor(file, actors[i]);
+    if (!names.insert(actor.name).second) {
+      y::Fail(file, actors[i], fmt::format("actor '{}' is declared twice", actor.name));
+    }
+    s->actors.push_back(std::move(actor));
+  }
+}
+
+void ParseSounds(const std::string& file, const YAML::Node& root, Scenario* s) {
+  const auto sounds = OptionalList(file, root, "sounds");
+  for (std::size_t i = 0; i < sounds.size(); ++i) {
+    CheckCount(file, sounds[i], i, kMaxSounds, "sounds", "sounds");
+    s->sounds.push_back(ParseSound(file, sounds[i]));
+  }
+}
+
+void ParseServoScript(const std::string& file, const YAML::Node& root, Scenario* s) {
+  const auto script = OptionalList(file, root, "servo_script");
+  for (std::size_t i = 0; i < script.size(); ++i) {
+    CheckCount(file, script[i], i, kMaxServoKeyframes, "servo_script", "keyframes");
+    ServoKeyframe k = ParseServoKeyframe(file, script[i]);
+    if (!s->servo_script.empty() && k.t_s < s->servo_script.back().t_s) {
+      y::Fail(
+          file, script[i],
+          fmt::format("servo_script: keyframes out of order (t = {} after t = {})", k.t_s, s->servo_script.back().t_s));
+    }
+    s->servo_script.push_back(k);
+  }
+}
+
+// the events an expectation names (after, between, order) must be declared above it
+void CheckEventReferences(const std::string& file, const YAML::Node& node, const Expectation& e,
+                          const std::set<std::string>& events) {
+  const EventExpectation* event = e.event();
+  if (event && event->after_event && !events.count(*event->after_event)) {
+    y::Fail(file, node, fmt::format("after: '{}' is not an event declared above", *event->after_event));
+  }
+  if (const RangeExpectation* range = e.range()) {
+    for (const auto& ev : {range->from_event, range->to_event}) {
+      if (ev && !events.count(*ev))
+        y::Fail(file, node, fmt::format("between: '{}' is not an event declared above", *ev));
+    }
+  }
+  if (const OrderExpectation* order = e.order()) {
+    for (const auto& name : order->events) {
+      if (!events.count(name)) y::Fail(file, node, fmt::format("order: '{}' is not an event declared above", name));
+    }
+  }
+}
+
+void ParseExpectations(const std::string& file, const YAML::Node& root, Scenario* s) {
+  const auto expect = OptionalList(file, root, "expect");
+  std::set<std::string> events;
+  for (std::size_t i = 0; i < expect.size(); ++i) {
+    const YAML::Node n = expect[i];
+    CheckCount(file, n, i, kMaxExpectations, "expect", "expectations");
+    Expectation e = ParseExpectation(file, n);
+    CheckEventReferences(file, n, e, events);
+    if (e.event() && !events.insert(e.name).second) {
+      y::Fail(file, n, fmt::format("event name '{}' is used twice", e.name));
+    }
+    s->expectations.push_back(std::move(e));
+  }
+}
+
+}  // namespace
+
 Scenario ParseScenario(const std::string& yaml_text, const std::string& file) {
   const YAML::Node root = y::LoadText(yaml_text, file);
   y::CheckKeys(file, root, "scenario", {"name", "duration", "seed", "actors", "sounds", "servo_script", "expect"});
   Scenario s;
-  s.file = file;
-  s.name = std::filesystem::path(file).stem().string();
-  if (auto n = y::Field(root, "name"); n.IsDefined()) {
-    s.name = y::String(file, n, "name");
-    if (!IsIdentifier(s.name)) y::Fail(file, n, "name: use letters, digits and '_' only (it names the output folder)");
-  }
-  s.duration_s = y::NumberIn(file, y::Require(file, root, "duration", "scenario"), "duration", 0.04, kMaxDuration_s);
-  if (auto seed = y::Field(root, "seed"); seed.IsDefined()) {
-    s.seed = static_cast<std::uint64_t>(y::Integer(file, seed, "seed", 0, (1LL << 53)));
-  }
-
-  std::set<std::string> names;
-  if (auto actors = y::Field(root, "actors"); actors.IsDefined() && !actors.IsNull()) {
-    if (!actors.IsSequence()) y::Fail(file, actors, "actors: expected a list");
-    for (const auto& a : actors) {
-      ActorSpec actor = ParseActor(file, a);
-      if (!names.insert(actor.name).second) y::Fail(file, a, fmt::format("actor '{}' is declared twice", actor.name));
-      s.actors.push_back(std::move(actor));
-    }
-  }
-  if (auto sounds = y::Field(root, "sounds"); sounds.IsDefined() && !sounds.IsNull()) {
-    if (!sounds.IsSequence()) y::Fail(file, sounds, "sounds: expected a list");
-    for (const auto& n : sounds) s.sounds.push_back(ParseSound(file, n));
-  }
-  if (auto script = y::Field(root, "servo_script"); script.IsDefined() && !script.IsNull()) {
-    if (!script.IsSequence()) y::Fail(file, script, "servo_script: expected a list");
-    for (const auto& n : script) {
-      ServoKeyframe k = ParseServoKeyframe(file, n);
-      if (!s.servo_script.empty() && k.t_s < s.servo_script.back().t_s) {
-        y::Fail(file, n,
-                fmt::format("servo_script: keyframes out of order (t = {} after t = {})", k.t_s,
-                            s.servo_script.back().t_s));
-      }
-      s.servo_script.push_back(k);
-    }
-  }
-  if (auto expect = y::Field(root, "expect"); expect.IsDefined() && !expect.IsNull()) {
-    if (!expect.IsSequence()) y::Fail(file, expect, "expect: expected a list");
-    std::set<std::string> events;
-    for (const auto& n : expect) {
-      Expectation e = ParseExpectation(file, n);
-      const EventExpectation* event = e.event();
-      if (event && event->after_event && !events.count(*event->after_event)) {
-        y::Fail(file, n, fmt::format("after: '{}' is not an event declared above", *event->after_event));
-      }
-      if (const RangeExpectation* range = e.range()) {
-        for (const auto& ev : {range->from_event, range->to_event}) {
-          if (ev && !events.count(*ev))
-            y::Fail(file, n, fmt::format("between: '{}' is not an event declared above", *ev));
-        }
-      }
-      if (const OrderExpectation* order = e.order()) {
-        for (const auto& name : order->events) {
-          if (!events.count(name)) y::Fail(file, n, fmt::format("order: '{}' is not an event declared above", name));
-        }
-      }
-      if (event && !events.insert(e.name).second) {
-        y::Fail(file, n, fmt::format("event name '{}' is used twice", e.name));
-      }
-      s.expectations.push_back(std::move(e));
-    }
-  }
+  ParseHeader(file, root, &s);
+  ParseActors(file, root, &s);
+  ParseSounds(file, root, &s);
+  ParseServoScript(file, root, &s);
+  ParseExpectations(file, root, &s);
   return s;
 }
 

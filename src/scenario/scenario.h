@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -15,6 +16,19 @@
 #include "scenario/expectation.h"
 
 namespace mexi {
+
+// caps on a scenario (docs/scenario-format.md#caps), each far above any real scene: more is
+// refused at the first entry over the cap (file:line). The actor cap sits well below what was
+// measured to break a run (docs/reliability.md#input-faults-and-what-each-does): 197 Tux fill the
+// renderer's 2000 visual geoms (a MuJoCo warning, exit 1), 1651 balls overflow MuJoCo's stack
+// when the scene compiles (exit 2).
+inline constexpr std::size_t kMaxActors = 100;
+inline constexpr std::size_t kMaxKeyframes = 10000;  // per actor's path
+inline constexpr std::size_t kMaxSounds = 10000;
+inline constexpr std::size_t kMaxServoKeyframes = 10000;
+inline constexpr std::size_t kMaxExpectations = 1000;
+// a seed is 32 bits: what std::mt19937 and std::seed_seq take whole (the scenario's and --seed)
+inline constexpr std::uint64_t kMaxSeed = 4294967295u;
 
 enum class ActorType { kFace, kTux, kToy, kBall };
 enum class Interpolation { kLinear, kSmooth };

@@ -6,6 +6,9 @@
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
+#include <regex>
+#include <sstream>
 
 #include "common/input_error.h"
 
@@ -23,6 +26,49 @@ void OnMujocoError(const char* msg) {
   spdlog::critical("MuJoCo error: {}", msg);
   spdlog::shutdown();
   std::abort();
+}
+
+// MuJoCo's message in one line: its lines (tinyxml's dump, the element) joined by "; "
+std::string OneLine(const std::string& text) {
+  std::istringstream in(text);
+  std::string line, joined;
+  while (std::getline(in, line)) {
+    const auto first = line.find_first_not_of(" \t'\r");
+    const auto last = line.find_last_not_of(" \t'\r");
+    if (first == std::string::npos) continue;
+    joined += (joined.empty() ? "" : "; ") + line.substr(first, last - first + 1);
+  }
+  return joined;
+}
+
+// the file the scene includes (the head model, scene_builder.cc), resolved from the scene's folder
+std::string IncludedFile(const std::string& scene_path) {
+  std::string xml;
+  try {
+    xml = ReadInputFile(scene_path);
+  } catch (const InputError&) {
+    return "";
+  }
+  std::smatch m;
+  if (!std::regex_search(xml, m, std::regex("<include file=\"([^\"]+)\""))) return "";
+  const std::filesystem::path file = std::filesystem::path(scene_path).parent_path() / m[1].str();
+  return std::filesystem::absolute(file).lexically_normal().string();
+}
+
+// an error inside the included model (an include error, or an element at line 0: copied from
+// it) names that file, and tinyxml's line in it; any other names the scene
+InputError ModelError(const std::string& path, const std::string& error) {
+  const std::string included = IncludedFile(path);
+  const bool in_include =
+      error.find("Include error") != std::string::npos || error.find(", line 0") != std::string::npos;
+  if (included.empty() || !in_include) return InputError(path, 0, "MuJoCo cannot load the model: " + OneLine(error));
+  std::smatch m;
+  if (std::regex_search(error, m,
+                        std::regex("Error=(\\w+) ErrorID=\\d+ \\(0x[0-9a-f]+\\) Line number=(\\d+):? ?([^\\n]*)"))) {
+    const std::string detail = m[3].str().empty() ? "" : " (" + m[3].str() + ")";
+    return InputError(included, std::stoi(m[2].str()), "MuJoCo cannot parse the model: " + m[1].str() + detail);
+  }
+  return InputError(included, 0, "MuJoCo cannot load the model: " + OneLine(error));
 }
 
 int RequireId(const mjModel* m, mjtObj type, const std::string& name, const char* what) {
@@ -44,7 +90,7 @@ MjModelPtr LoadModel(const std::string& path) {
   InstallMujocoHandlers();
   char error[1024] = "";
   mjModel* m = mj_loadXML(path.c_str(), nullptr, error, sizeof error);
-  if (m == nullptr) throw InputError(path, 0, fmt::format("MuJoCo cannot load the model: {}", error));
+  if (m == nullptr) throw ModelError(path, error);
   if (error[0] != '\0') spdlog::warn("{}: {}", path, error);
   return MjModelPtr(m);
 }

@@ -1,10 +1,14 @@
 #include "sim/scene_builder.h"
 
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <unistd.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <vector>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -21,32 +25,55 @@ constexpr int kTextureHeight_px = 128;
 
 std::string Rgb(const Eigen::Vector3d& c) { return fmt::format("{:.3f} {:.3f} {:.3f} 1", c.x(), c.y(), c.z()); }
 
-cv::Mat LoadFacePicture(const Scenario& s, const ActorSpec& a, const std::string& data_dir) {
-  const auto colon = a.texture.find(':');
-  const std::string scheme = a.texture.substr(0, colon), what = a.texture.substr(colon + 1);
-  if (scheme == "drawn") return DrawFace(what);
-  const std::string path = scheme == "photo" ? fmt::format("{}/faces/{}.png", data_dir, what)
-                                             : fmt::format("{}/lfw/face_{:03d}.png", data_dir, std::stoi(what));
-  cv::Mat img = cv::imread(path, cv::IMREAD_UNCHANGED);
-  if (!img.empty() && img.channels() == 1) {
-    // the LFW subset is greyscale: tint it with a skin tone, as a sepia print would be, so
-    // that the picture's skin is skin-coloured to the eyes (docs/scene.md)
+// a photograph is at most this large (the largest shipped one, data/faces, is under 1 MB)
+constexpr std::size_t kMaxPictureBytes = 32u << 20;
+
+// the LFW subset is greyscale: tint it with a skin tone, as a sepia print would be, so that
+// the picture's skin is skin-coloured to the eyes (docs/scene.md); BGRA loses its alpha
+cv::Mat ToBgr(cv::Mat img) {
+  if (img.channels() == 1) {
     cv::Mat grey;
     img.convertTo(grey, CV_32F, 1.0 / 255.0);
     const cv::Mat channels[] = {grey * (140.0 * 1.2), grey * (172.0 * 1.2), grey * (224.0 * 1.2)};  // B, G, R
     cv::Mat tinted;
     cv::merge(channels, 3, tinted);
     tinted.convertTo(img, CV_8UC3);
-  } else if (!img.empty() && img.channels() == 4) {
+  } else if (img.channels() == 4) {
     cv::cvtColor(img, img, cv::COLOR_BGRA2BGR);
   }
-  if (img.empty()) {
+  return img;
+}
+
+// missing, not a regular file or too large, and present but not decodable: three messages
+cv::Mat ReadPicture(const Scenario& s, const ActorSpec& a, const std::string& path) {
+  const std::string what = fmt::format("texture '{}' of actor '{}'", a.texture, a.name);
+  std::error_code ec;
+  if (!fs::exists(path, ec)) {
     throw InputError(s.file, a.line,
-                     fmt::format("texture '{}' of actor '{}' not found at {} (run tools/setup.sh to extract the "
-                                 "photographs from Debian's python3-skimage)",
-                                 a.texture, a.name, path));
+                     fmt::format("{} not found at {} (run tools/setup.sh to extract the photographs from Debian's "
+                                 "python3-skimage)",
+                                 what, path));
+  }
+  std::string bytes;
+  try {
+    bytes = ReadInputFile(path, kMaxPictureBytes);
+  } catch (const InputError& e) {
+    throw InputError(s.file, a.line, fmt::format("{}: {}", what, e.what()));
+  }
+  cv::Mat img = DecodeImageQuietly(bytes, cv::IMREAD_UNCHANGED);
+  if (img.empty()) {
+    throw InputError(s.file, a.line, fmt::format("{}: cannot decode {} (corrupt or not an image)", what, path));
   }
   return img;
+}
+
+cv::Mat LoadFacePicture(const Scenario& s, const ActorSpec& a, const std::string& data_dir) {
+  const auto colon = a.texture.find(':');
+  const std::string scheme = a.texture.substr(0, colon), what = a.texture.substr(colon + 1);
+  if (scheme == "drawn") return DrawFace(what);
+  const std::string path = scheme == "photo" ? fmt::format("{}/faces/{}.png", data_dir, what)
+                                             : fmt::format("{}/lfw/face_{:03d}.png", data_dir, std::stoi(what));
+  return ToBgr(ReadPicture(s, a, path));
 }
 
 void AppendFace(std::string* xml_asset, std::string* xml_body, const BuiltActor& b, const std::string& texture_file) {
@@ -88,6 +115,22 @@ void AppendTux(std::string* xml, const BuiltActor& b) {
 }
 
 }  // namespace
+
+cv::Mat DecodeImageQuietly(const std::string& bytes, int flags) {
+  if (bytes.empty()) return {};
+  const std::vector<unsigned char> buffer(bytes.begin(), bytes.end());
+  // libpng (through OpenCV) prints "libpng error: ..." on stderr before it gives up on a corrupt
+  // file: the caller's one-line error says it instead. stderr is away for the decode only.
+  std::fflush(stderr);
+  const int saved = ::dup(STDERR_FILENO);
+  const int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+  if (saved >= 0 && null >= 0) ::dup2(null, STDERR_FILENO);
+  cv::Mat img = cv::imdecode(buffer, flags);
+  if (saved >= 0 && null >= 0) ::dup2(saved, STDERR_FILENO);
+  if (null >= 0) ::close(null);
+  if (saved >= 0) ::close(saved);
+  return img;
+}
 
 cv::Mat DrawFace(const std::string& name) {
   // a friendly drawn face whose tones follow the name, so scenarios can ask for several
@@ -163,6 +206,9 @@ void AppendBall(const ActorSpec& a, BuiltActor* b, std::string* xml_body) {
 }  // namespace
 
 BuiltScene BuildScene(const Scenario& s, const SceneBuildOptions& o) {
+  // the head model is included by MuJoCo, which reads whatever it is given: a regular file
+  // of at most kMaxInputFileBytes, checked first (a FIFO or a device is refused, not read)
+  CheckInputFile(o.head_model_path);
   const fs::path out(o.out_dir), assets = out / "assets";
   fs::create_directories(assets);
   BuiltScene built;

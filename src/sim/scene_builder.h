@@ -37,6 +37,10 @@ struct SceneBuildOptions {
 /// @throws InputError (scenario file and the actor's line) when a texture does not exist.
 BuiltScene BuildScene(const Scenario& scenario, const SceneBuildOptions& options);
 
+/// cv::imdecode of a file's bytes without libpng's own message on stderr for a corrupt file
+/// (empty Mat when it does not decode).
+cv::Mat DecodeImageQuietly(const std::string& bytes, int flags);
+
 /// Draws one of the project's own faces (deterministic per name) as a BGR image.
 cv::Mat DrawFace(const std::string& name);
 

@@ -21,3 +21,11 @@ add_dependencies(run_endings_test mexi)
 add_test(NAME report.browser
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.sh $<TARGET_FILE:mexi> ${PROJECT_SOURCE_DIR})
 set_tests_properties(report.browser PROPERTIES LABELS browser TIMEOUT 300 SKIP_RETURN_CODE 77)
+
+# input faults through `mexi`: devices, a FIFO, a 50 MB file, caps, bad numbers, one line per
+# error (docs/reliability.md#input-faults-and-what-each-does); the timeout ends a run that hangs
+mexi_add_test(input_faults_test
+  SOURCES input_faults_test.cc
+  DEPS fmt::fmt
+  TIMEOUT 60)
+add_dependencies(input_faults_test mexi)

@@ -5,6 +5,9 @@
 set(MEXI_FUZZ_SECONDS 60 CACHE STRING "seconds each fuzz target runs under ctest -L fuzz")
 
 set(fuzz_scenario_deps mexi_scenario)
+# scenario inputs may grow to 64 KiB (long lists of actors, keyframes, expectations; the seeds
+# long_*.yaml are 10-42 KB); every seed must stay under it (test fuzz_corpus.scenario_size)
+set(fuzz_scenario_max_len 65536)
 set(fuzz_firmware_deps mexi_firmware)
 set(fuzz_calibration_deps mexi_hardware)
 
@@ -25,7 +28,7 @@ foreach(target scenario firmware calibration)
     target_link_libraries(fuzz_${target} PRIVATE ${fuzz_${target}_deps} mexi_warnings)
     add_test(NAME fuzz.${target}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh $<TARGET_FILE:fuzz_${target}> ${MEXI_FUZZ_SECONDS}
-                     ${corpus} "${regressions}" ${CMAKE_CURRENT_BINARY_DIR}/artifacts/${target} "${dict}")
+                     ${corpus} "${regressions}" ${CMAKE_CURRENT_BINARY_DIR}/artifacts/${target} "${dict}" "${fuzz_${target}_max_len}")
     math(EXPR fuzz_timeout "${MEXI_FUZZ_SECONDS} + 120")
     set_tests_properties(fuzz.${target} PROPERTIES LABELS fuzz TIMEOUT ${fuzz_timeout})
   else()
@@ -36,3 +39,8 @@ foreach(target scenario firmware calibration)
     set_tests_properties(fuzz_replay.${target} PROPERTIES LABELS regression TIMEOUT 120)
   endif()
 endforeach()
+
+# the seeds stay under the scenario target's -max_len (a longer one would be cut, not fuzzed)
+add_test(NAME fuzz_corpus.scenario_size
+         COMMAND sh -c "big=$(find '${CMAKE_CURRENT_SOURCE_DIR}/corpus/scenario' -type f -size +${fuzz_scenario_max_len}c); [ -z \"$big\" ] || { echo \"over ${fuzz_scenario_max_len} bytes: $big\"; exit 1; }")
+set_tests_properties(fuzz_corpus.scenario_size PROPERTIES LABELS regression)

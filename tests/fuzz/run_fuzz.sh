@@ -1,9 +1,10 @@
 #!/bin/sh
-# run_fuzz.sh FUZZER SECONDS CORPUS REGRESSIONS ARTIFACT_DIR [DICT]
+# run_fuzz.sh FUZZER SECONDS CORPUS REGRESSIONS ARTIFACT_DIR [DICT] [MAX_LEN]
 # Fuzzes for SECONDS on a temporary copy of the seed corpus (the repository is never written),
-# with the regression inputs as extra seeds; a crash leaves its input in ARTIFACT_DIR.
+# with the regression inputs as extra seeds; a crash leaves its input in ARTIFACT_DIR. MAX_LEN
+# (bytes) lets inputs grow past libFuzzer's default (the longest seed, at most 4096).
 set -eu
-fuzzer=$1 seconds=$2 corpus=$3 regressions=$4 artifacts=$5 dict=${6:-}
+fuzzer=$1 seconds=$2 corpus=$3 regressions=$4 artifacts=$5 dict=${6:-} max_len=${7:-}
 work=$(mktemp -d)
 trap 'rm -rf "$work" "$work.log"' EXIT
 cp -r "$corpus/." "$work/"
@@ -11,6 +12,7 @@ mkdir -p "$artifacts"
 set -- -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
   -artifact_prefix="$artifacts/"
 [ -n "$dict" ] && set -- "$@" -dict="$dict"
+[ -n "$max_len" ] && set -- "$@" -max_len="$max_len"
 seeds=""
 [ -n "$regressions" ] && [ -d "$regressions" ] && seeds=$regressions
 echo "$fuzzer $* $work $seeds"

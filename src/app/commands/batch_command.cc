@@ -15,6 +15,7 @@
 #include "app/html_report.h"
 #include "app/junit_xml.h"
 #include "common/whole_file.h"
+#include "scenario/scenario.h"
 
 namespace mexi::cli {
 
@@ -130,7 +131,9 @@ Command AddBatchCommand(CLI::App& mexi) {
   auto* seeds =
       batch->add_option("--seeds", args->seed_count, "run seeds 1..N of every scenario (default: its own seed)")
           ->check(CLI::Range(1, 1000000));
-  batch->add_option("--seed", args->seeds, "these seeds of every scenario (repeatable)")->excludes(seeds);
+  batch->add_option("--seed", args->seeds, "these seeds of every scenario (repeatable; 0..4294967295)")
+      ->check(CLI::Range(std::int64_t{0}, static_cast<std::int64_t>(kMaxSeed)))
+      ->excludes(seeds);
   batch->add_option("--jobs,-j", args->jobs, "runs at a time (default: the number of cores)")
       ->check(CLI::Range(1, 4096));
   batch->add_option("--shard", args->shard, "keep every N-th run starting at I (0-based), for job arrays: I/N");

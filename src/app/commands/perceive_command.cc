@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -16,6 +17,7 @@
 #include "app/video_recorder.h"
 #include "common/input_error.h"
 #include "perception/perception.h"
+#include "sim/scene_builder.h"
 
 namespace mexi::cli {
 
@@ -50,51 +52,94 @@ nlohmann::json FrameJson(int index, double t_s, const EyeResult& r) {
   return {{"frame", index}, {"t", t_s}, {"percepts", percepts}};
 }
 
+// an image or a video file is read only if it is a regular file of at most this size
+constexpr std::size_t kMaxImageBytes = 256u << 20;
+constexpr std::size_t kMaxVideoBytes = std::size_t{16} << 30;
+
+// the file's own check (missing, a FIFO, a device, too large) with "cannot read the image" /
+// "cannot open the video" in front, so that the message says what it was taken for
+void CheckMediaFile(const std::string& path, std::size_t max_bytes, const char* taken_for) {
+  try {
+    CheckInputFile(path, max_bytes);
+  } catch (const InputError& e) {
+    throw InputError(path, 0, fmt::format("{}: {}", taken_for, e.message()));
+  }
+}
+
+cv::Mat ReadImage(const std::string& path) {
+  CheckMediaFile(path, kMaxImageBytes, "cannot read the image");
+  cv::Mat image = DecodeImageQuietly(ReadInputFile(path, kMaxImageBytes), cv::IMREAD_COLOR);
+  if (image.empty()) throw InputError(path, 0, "cannot read the image: cannot decode it (corrupt or not an image)");
+  return image;
+}
+
+// each kind of input with its own backend: V4L2 for a camera, OpenCV's image sequence for a
+// pattern (frame_%04d.png), FFmpeg for a file. CAP_ANY would probe GStreamer and libgphoto2
+// first, which print their own lines (and libgphoto2 leaks) for a file that is not a video.
+cv::VideoCapture OpenVideo(const std::string& input) {
+  cv::VideoCapture capture;
+  const bool is_index = !input.empty() && input.size() <= 3 && std::all_of(input.begin(), input.end(), ::isdigit);
+  if (is_index) {
+    capture.open(std::stoi(input), cv::CAP_V4L2);
+  } else if (input.rfind("/dev/", 0) == 0) {
+    capture.open(input, cv::CAP_V4L2);
+  } else if (input.find('%') != std::string::npos) {
+    capture.open(input, cv::CAP_IMAGES);
+  } else {
+    CheckMediaFile(input, kMaxVideoBytes, "cannot open the video");
+    capture.open(input, cv::CAP_FFMPEG);
+    if (!capture.isOpened()) {
+      throw InputError(input, 0, "cannot open the video: not an image or a video FFmpeg can decode");
+    }
+  }
+  if (!capture.isOpened()) throw InputError(input, 0, "cannot open the video or camera");
+  return capture;
+}
+
+void PerceiveImage(const PerceiveArgs& a, const PerceptionConfig& config, const fs::path& out, nlohmann::json* frames) {
+  cv::Mat image = ReadImage(a.input);
+  Perception perception(config, CameraIntrinsics{image.cols, image.rows, a.fovy_deg});
+  EyeResult result;
+  perception.ProcessEye(image, Eye::kLeft, &result);
+  frames->push_back(FrameJson(0, 0.0, result));
+  DrawOverlay(image, result, a.debug ? OverlayDetail::kDebug : OverlayDetail::kPercepts);
+  const std::string annotated = (out / (fs::path(a.input).stem().string() + "_annotated.png")).string();
+  if (!cv::imwrite(annotated, image)) throw InputError(annotated, 0, "cannot write the annotated image");
+}
+
+// a video file, or a camera: a number or a device path
+void PerceiveVideo(const PerceiveArgs& a, const PerceptionConfig& config, const fs::path& out, nlohmann::json* frames) {
+  cv::VideoCapture capture = OpenVideo(a.input);
+  double fps = capture.get(cv::CAP_PROP_FPS);
+  if (!(fps > 0 && fps < 1000)) fps = 25.0;
+  cv::Mat frame;
+  if (!capture.read(frame) || frame.empty()) throw InputError(a.input, 0, "the video has no frames it can decode");
+  Perception perception(config, CameraIntrinsics{frame.cols, frame.rows, a.fovy_deg});
+  cv::Size size(frame.cols + (frame.cols & 1), frame.rows + (frame.rows & 1));
+  VideoRecorder video((out / "annotated.mp4").string(), size, fps);
+  EyeResult result;
+  cv::Mat even;
+  for (int i = 0; !frame.empty() && (a.max_frames == 0 || i < a.max_frames); ++i) {
+    perception.ProcessEye(frame, Eye::kLeft, &result);
+    frames->push_back(FrameJson(i, i / fps, result));
+    DrawOverlay(frame, result, a.debug ? OverlayDetail::kDebug : OverlayDetail::kPercepts);
+    cv::copyMakeBorder(frame, even, 0, size.height - frame.rows, 0, size.width - frame.cols, cv::BORDER_REPLICATE);
+    video.Write(even);
+    if (!capture.read(frame)) break;
+  }
+  video.Close();
+}
+
 int Perceive(const PerceiveArgs& a) {
   const PerceptionConfig config =
       LoadPerceptionConfig(a.config.empty() ? DefaultRunConfig().perception_config : a.config);
   fs::create_directories(a.out_dir);
   nlohmann::json frames = nlohmann::json::array();
   const fs::path out(a.out_dir);
-
-  if (IsImageFile(a.input)) {
-    cv::Mat image = cv::imread(a.input, cv::IMREAD_COLOR);
-    if (image.empty()) throw InputError(a.input, 0, "cannot read the image (missing, unreadable or not an image)");
-    Perception perception(config, CameraIntrinsics{image.cols, image.rows, a.fovy_deg});
-    EyeResult result;
-    perception.ProcessEye(image, Eye::kLeft, &result);
-    frames.push_back(FrameJson(0, 0.0, result));
-    DrawOverlay(image, result, a.debug ? OverlayDetail::kDebug : OverlayDetail::kPercepts);
-    const std::string annotated = (out / (fs::path(a.input).stem().string() + "_annotated.png")).string();
-    if (!cv::imwrite(annotated, image)) throw InputError(annotated, 0, "cannot write the annotated image");
-  } else {
-    // a video file, or a camera: a number or a device path
-    cv::VideoCapture capture;
-    const bool is_index = !a.input.empty() && std::all_of(a.input.begin(), a.input.end(), ::isdigit);
-    if (is_index)
-      capture.open(std::stoi(a.input));
-    else
-      capture.open(a.input);
-    if (!capture.isOpened()) throw InputError(a.input, 0, "cannot open the video or camera");
-    double fps = capture.get(cv::CAP_PROP_FPS);
-    if (!(fps > 0 && fps < 1000)) fps = 25.0;
-    cv::Mat frame;
-    if (!capture.read(frame) || frame.empty()) throw InputError(a.input, 0, "the video has no frames it can decode");
-    Perception perception(config, CameraIntrinsics{frame.cols, frame.rows, a.fovy_deg});
-    cv::Size size(frame.cols + (frame.cols & 1), frame.rows + (frame.rows & 1));
-    VideoRecorder video((out / "annotated.mp4").string(), size, fps);
-    EyeResult result;
-    cv::Mat even;
-    for (int i = 0; !frame.empty() && (a.max_frames == 0 || i < a.max_frames); ++i) {
-      perception.ProcessEye(frame, Eye::kLeft, &result);
-      frames.push_back(FrameJson(i, i / fps, result));
-      DrawOverlay(frame, result, a.debug ? OverlayDetail::kDebug : OverlayDetail::kPercepts);
-      cv::copyMakeBorder(frame, even, 0, size.height - frame.rows, 0, size.width - frame.cols, cv::BORDER_REPLICATE);
-      video.Write(even);
-      if (!capture.read(frame)) break;
-    }
-    video.Close();
-  }
+  if (IsImageFile(a.input))
+    PerceiveImage(a, config, out, &frames);
+  else
+    PerceiveVideo(a, config, out, &frames);
   std::ofstream(out / "percepts.json") << frames.dump(1) << "\n";
   std::printf("%zu frame(s); percepts.json and the annotated input in %s\n", frames.size(), a.out_dir.c_str());
   return kExitOk;
@@ -111,7 +156,7 @@ Command AddPerceiveCommand(CLI::App& mexi) {
   c->add_option("--fovy", args->fovy_deg, "the camera's vertical field of view in degrees (for distances)")
       ->check(CLI::Range(5.0, 170.0));
   c->add_option("--max-frames", args->max_frames, "stop after this many frames (0 = all)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 100000000));
   return {c, [args] { return Perceive(*args); }};
 }
 

@@ -104,7 +104,8 @@ Command AddRunCommand(CLI::App& mexi) {
   run->add_option("scenario", args->scenario, "scenario file (YAML, docs/scenario-format.md)")->required();
   run->add_option("--out", args->options.out_dir, "output folder (default out/<scenario name>)");
   run->add_flag("--record", args->options.record, "also write video.mp4");
-  args->seed_opt = run->add_option("--seed", args->seed, "seed, overriding the scenario's");
+  args->seed_opt = run->add_option("--seed", args->seed, "seed, overriding the scenario's (0..4294967295)")
+                       ->check(CLI::Range(std::int64_t{0}, static_cast<std::int64_t>(kMaxSeed)));
   run->add_option("--config", args->config, "run settings (YAML, config/run.yaml)");
   run->add_option("--model", args->options.model_path, "head model (default models/mexi.xml)");
   run->add_option("--data", args->options.data_dir, "folder of the extracted photographs (default data/)");

@@ -1,0 +1,103 @@
+duration: 2
+name: crowd
+actors:
+  - {name: a0, type: face, texture: 'drawn:p0', path: [{t: 0, pos: [1, -3, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a1, type: tux, path: [{t: 0, pos: [2, -2, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a2, type: toy, path: [{t: 0, pos: [3, -1, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a3, type: ball, path: [{t: 0, pos: [4, 0, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a4, type: face, texture: 'drawn:p4', path: [{t: 0, pos: [5, 1, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a5, type: tux, path: [{t: 0, pos: [6, 2, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a6, type: toy, path: [{t: 0, pos: [7, 3, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a7, type: ball, path: [{t: 0, pos: [8, -3, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a8, type: face, texture: 'drawn:p8', path: [{t: 0, pos: [9, -2, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a9, type: tux, path: [{t: 0, pos: [1, -1, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a10, type: toy, path: [{t: 0, pos: [2, 0, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a11, type: ball, path: [{t: 0, pos: [3, 1, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a12, type: face, texture: 'drawn:p12', path: [{t: 0, pos: [4, 2, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a13, type: tux, path: [{t: 0, pos: [5, 3, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a14, type: toy, path: [{t: 0, pos: [6, -3, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a15, type: ball, path: [{t: 0, pos: [7, -2, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a16, type: face, texture: 'drawn:p16', path: [{t: 0, pos: [8, -1, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a17, type: tux, path: [{t: 0, pos: [9, 0, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a18, type: toy, path: [{t: 0, pos: [1, 1, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a19, type: ball, path: [{t: 0, pos: [2, 2, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a20, type: face, texture: 'drawn:p20', path: [{t: 0, pos: [3, 3, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a21, type: tux, path: [{t: 0, pos: [4, -3, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a22, type: toy, path: [{t: 0, pos: [5, -2, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a23, type: ball, path: [{t: 0, pos: [6, -1, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a24, type: face, texture: 'drawn:p24', path: [{t: 0, pos: [7, 0, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a25, type: tux, path: [{t: 0, pos: [8, 1, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a26, type: toy, path: [{t: 0, pos: [9, 2, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a27, type: ball, path: [{t: 0, pos: [1, 3, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a28, type: face, texture: 'drawn:p28', path: [{t: 0, pos: [2, -3, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a29, type: tux, path: [{t: 0, pos: [3, -2, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a30, type: toy, path: [{t: 0, pos: [4, -1, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a31, type: ball, path: [{t: 0, pos: [5, 0, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a32, type: face, texture: 'drawn:p32', path: [{t: 0, pos: [6, 1, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a33, type: tux, path: [{t: 0, pos: [7, 2, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a34, type: toy, path: [{t: 0, pos: [8, 3, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a35, type: ball, path: [{t: 0, pos: [9, -3, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a36, type: face, texture: 'drawn:p36', path: [{t: 0, pos: [1, -2, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a37, type: tux, path: [{t: 0, pos: [2, -1, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a38, type: toy, path: [{t: 0, pos: [3, 0, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a39, type: ball, path: [{t: 0, pos: [4, 1, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a40, type: face, texture: 'drawn:p40', path: [{t: 0, pos: [5, 2, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a41, type: tux, path: [{t: 0, pos: [6, 3, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a42, type: toy, path: [{t: 0, pos: [7, -3, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a43, type: ball, path: [{t: 0, pos: [8, -2, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a44, type: face, texture: 'drawn:p44', path: [{t: 0, pos: [9, -1, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a45, type: tux, path: [{t: 0, pos: [1, 0, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a46, type: toy, path: [{t: 0, pos: [2, 1, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a47, type: ball, path: [{t: 0, pos: [3, 2, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a48, type: face, texture: 'drawn:p48', path: [{t: 0, pos: [4, 3, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a49, type: tux, path: [{t: 0, pos: [5, -3, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a50, type: toy, path: [{t: 0, pos: [6, -2, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a51, type: ball, path: [{t: 0, pos: [7, -1, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a52, type: face, texture: 'drawn:p52', path: [{t: 0, pos: [8, 0, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a53, type: tux, path: [{t: 0, pos: [9, 1, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a54, type: toy, path: [{t: 0, pos: [1, 2, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a55, type: ball, path: [{t: 0, pos: [2, 3, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a56, type: face, texture: 'drawn:p56', path: [{t: 0, pos: [3, -3, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a57, type: tux, path: [{t: 0, pos: [4, -2, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a58, type: toy, path: [{t: 0, pos: [5, -1, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a59, type: ball, path: [{t: 0, pos: [6, 0, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a60, type: face, texture: 'drawn:p60', path: [{t: 0, pos: [7, 1, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a61, type: tux, path: [{t: 0, pos: [8, 2, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a62, type: toy, path: [{t: 0, pos: [9, 3, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a63, type: ball, path: [{t: 0, pos: [1, -3, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a64, type: face, texture: 'drawn:p64', path: [{t: 0, pos: [2, -2, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a65, type: tux, path: [{t: 0, pos: [3, -1, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a66, type: toy, path: [{t: 0, pos: [4, 0, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a67, type: ball, path: [{t: 0, pos: [5, 1, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a68, type: face, texture: 'drawn:p68', path: [{t: 0, pos: [6, 2, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a69, type: tux, path: [{t: 0, pos: [7, 3, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a70, type: toy, path: [{t: 0, pos: [8, -3, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a71, type: ball, path: [{t: 0, pos: [9, -2, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a72, type: face, texture: 'drawn:p72', path: [{t: 0, pos: [1, -1, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a73, type: tux, path: [{t: 0, pos: [2, 0, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a74, type: toy, path: [{t: 0, pos: [3, 1, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a75, type: ball, path: [{t: 0, pos: [4, 2, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a76, type: face, texture: 'drawn:p76', path: [{t: 0, pos: [5, 3, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a77, type: tux, path: [{t: 0, pos: [6, -3, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a78, type: toy, path: [{t: 0, pos: [7, -2, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a79, type: ball, path: [{t: 0, pos: [8, -1, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a80, type: face, texture: 'drawn:p80', path: [{t: 0, pos: [9, 0, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a81, type: tux, path: [{t: 0, pos: [1, 1, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a82, type: toy, path: [{t: 0, pos: [2, 2, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a83, type: ball, path: [{t: 0, pos: [3, 3, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a84, type: face, texture: 'drawn:p84', path: [{t: 0, pos: [4, -3, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a85, type: tux, path: [{t: 0, pos: [5, -2, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a86, type: toy, path: [{t: 0, pos: [6, -1, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a87, type: ball, path: [{t: 0, pos: [7, 0, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a88, type: face, texture: 'drawn:p88', path: [{t: 0, pos: [8, 1, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a89, type: tux, path: [{t: 0, pos: [9, 2, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a90, type: toy, path: [{t: 0, pos: [1, 3, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a91, type: ball, path: [{t: 0, pos: [2, -3, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a92, type: face, texture: 'drawn:p92', path: [{t: 0, pos: [3, -2, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a93, type: tux, path: [{t: 0, pos: [4, -1, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a94, type: toy, path: [{t: 0, pos: [5, 0, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a95, type: ball, path: [{t: 0, pos: [6, 1, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a96, type: face, texture: 'drawn:p96', path: [{t: 0, pos: [7, 2, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a97, type: tux, path: [{t: 0, pos: [8, 3, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a98, type: toy, path: [{t: 0, pos: [9, -3, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}
+  - {name: a99, type: ball, path: [{t: 0, pos: [1, -2, 0.5]}, {t: 2, pos: [1, 0, 0.5], yaw: 0.1}]}

@@ -1,0 +1,556 @@
+duration: 30
+sounds:
+  - {t: 0.0, pos: [1, -2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 0.1, pos: [1, -1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 0.2, pos: [1, 0, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 0.3, pos: [1, 1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 0.4, pos: [1, 2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 0.5, pos: [1, -2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 0.6, pos: [1, -1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 0.7, pos: [1, 0, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 0.8, pos: [1, 1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 0.9, pos: [1, 2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 1.0, pos: [1, -2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 1.1, pos: [1, -1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 1.2, pos: [1, 0, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 1.3, pos: [1, 1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 1.4, pos: [1, 2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 1.5, pos: [1, -2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 1.6, pos: [1, -1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 1.7, pos: [1, 0, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 1.8, pos: [1, 1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 1.9, pos: [1, 2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 2.0, pos: [1, -2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 2.1, pos: [1, -1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 2.2, pos: [1, 0, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 2.3, pos: [1, 1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 2.4, pos: [1, 2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 2.5, pos: [1, -2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 2.6, pos: [1, -1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 2.7, pos: [1, 0, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 2.8, pos: [1, 1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 2.9, pos: [1, 2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 3.0, pos: [1, -2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 3.1, pos: [1, -1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 3.2, pos: [1, 0, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 3.3, pos: [1, 1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 3.4, pos: [1, 2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 3.5, pos: [1, -2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 3.6, pos: [1, -1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 3.7, pos: [1, 0, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 3.8, pos: [1, 1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 3.9, pos: [1, 2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 4.0, pos: [1, -2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 4.1, pos: [1, -1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 4.2, pos: [1, 0, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 4.3, pos: [1, 1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 4.4, pos: [1, 2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 4.5, pos: [1, -2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 4.6, pos: [1, -1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 4.7, pos: [1, 0, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 4.8, pos: [1, 1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 4.9, pos: [1, 2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 5.0, pos: [1, -2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 5.1, pos: [1, -1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 5.2, pos: [1, 0, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 5.3, pos: [1, 1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 5.4, pos: [1, 2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 5.5, pos: [1, -2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 5.6, pos: [1, -1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 5.7, pos: [1, 0, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 5.8, pos: [1, 1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 5.9, pos: [1, 2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 6.0, pos: [1, -2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 6.1, pos: [1, -1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 6.2, pos: [1, 0, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 6.3, pos: [1, 1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 6.4, pos: [1, 2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 6.5, pos: [1, -2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 6.6, pos: [1, -1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 6.7, pos: [1, 0, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 6.8, pos: [1, 1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 6.9, pos: [1, 2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 7.0, pos: [1, -2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 7.1, pos: [1, -1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 7.2, pos: [1, 0, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 7.3, pos: [1, 1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 7.4, pos: [1, 2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 7.5, pos: [1, -2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 7.6, pos: [1, -1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 7.7, pos: [1, 0, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 7.8, pos: [1, 1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 7.9, pos: [1, 2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 8.0, pos: [1, -2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 8.1, pos: [1, -1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 8.2, pos: [1, 0, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 8.3, pos: [1, 1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 8.4, pos: [1, 2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 8.5, pos: [1, -2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 8.6, pos: [1, -1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 8.7, pos: [1, 0, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 8.8, pos: [1, 1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 8.9, pos: [1, 2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 9.0, pos: [1, -2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 9.1, pos: [1, -1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 9.2, pos: [1, 0, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 9.3, pos: [1, 1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 9.4, pos: [1, 2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 9.5, pos: [1, -2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 9.6, pos: [1, -1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 9.7, pos: [1, 0, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 9.8, pos: [1, 1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 9.9, pos: [1, 2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 10.0, pos: [1, -2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 10.1, pos: [1, -1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 10.2, pos: [1, 0, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 10.3, pos: [1, 1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 10.4, pos: [1, 2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 10.5, pos: [1, -2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 10.6, pos: [1, -1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 10.7, pos: [1, 0, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 10.8, pos: [1, 1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 10.9, pos: [1, 2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 11.0, pos: [1, -2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 11.1, pos: [1, -1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 11.2, pos: [1, 0, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 11.3, pos: [1, 1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 11.4, pos: [1, 2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 11.5, pos: [1, -2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 11.6, pos: [1, -1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 11.7, pos: [1, 0, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 11.8, pos: [1, 1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 11.9, pos: [1, 2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 12.0, pos: [1, -2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 12.1, pos: [1, -1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 12.2, pos: [1, 0, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 12.3, pos: [1, 1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 12.4, pos: [1, 2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 12.5, pos: [1, -2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 12.6, pos: [1, -1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 12.7, pos: [1, 0, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 12.8, pos: [1, 1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 12.9, pos: [1, 2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 13.0, pos: [1, -2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 13.1, pos: [1, -1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 13.2, pos: [1, 0, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 13.3, pos: [1, 1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 13.4, pos: [1, 2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 13.5, pos: [1, -2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 13.6, pos: [1, -1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 13.7, pos: [1, 0, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 13.8, pos: [1, 1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 13.9, pos: [1, 2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 14.0, pos: [1, -2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 14.1, pos: [1, -1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 14.2, pos: [1, 0, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 14.3, pos: [1, 1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 14.4, pos: [1, 2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 14.5, pos: [1, -2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 14.6, pos: [1, -1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 14.7, pos: [1, 0, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 14.8, pos: [1, 1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 14.9, pos: [1, 2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 15.0, pos: [1, -2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 15.1, pos: [1, -1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 15.2, pos: [1, 0, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 15.3, pos: [1, 1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 15.4, pos: [1, 2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 15.5, pos: [1, -2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 15.6, pos: [1, -1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 15.7, pos: [1, 0, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 15.8, pos: [1, 1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 15.9, pos: [1, 2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 16.0, pos: [1, -2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 16.1, pos: [1, -1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 16.2, pos: [1, 0, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 16.3, pos: [1, 1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 16.4, pos: [1, 2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 16.5, pos: [1, -2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 16.6, pos: [1, -1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 16.7, pos: [1, 0, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 16.8, pos: [1, 1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 16.9, pos: [1, 2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 17.0, pos: [1, -2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 17.1, pos: [1, -1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 17.2, pos: [1, 0, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 17.3, pos: [1, 1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 17.4, pos: [1, 2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 17.5, pos: [1, -2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 17.6, pos: [1, -1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 17.7, pos: [1, 0, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 17.8, pos: [1, 1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 17.9, pos: [1, 2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 18.0, pos: [1, -2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 18.1, pos: [1, -1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 18.2, pos: [1, 0, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 18.3, pos: [1, 1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 18.4, pos: [1, 2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 18.5, pos: [1, -2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 18.6, pos: [1, -1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 18.7, pos: [1, 0, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 18.8, pos: [1, 1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 18.9, pos: [1, 2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 19.0, pos: [1, -2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 19.1, pos: [1, -1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 19.2, pos: [1, 0, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 19.3, pos: [1, 1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 19.4, pos: [1, 2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 19.5, pos: [1, -2, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 19.6, pos: [1, -1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 19.7, pos: [1, 0, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 19.8, pos: [1, 1, 0.5], loudness: 0.5, duration: 0.2}
+  - {t: 19.9, pos: [1, 2, 0.5], loudness: 0.5, duration: 0.2}
+servo_script:
+  - {t: 0.0, targets: {neck_pan: -0.50}, velocity: 2}
+  - {t: 0.1, targets: {neck_pan: -0.40}, velocity: 2}
+  - {t: 0.2, targets: {neck_pan: -0.30}, velocity: 2}
+  - {t: 0.3, targets: {neck_pan: -0.20}, velocity: 2}
+  - {t: 0.4, targets: {neck_pan: -0.10}, velocity: 2}
+  - {t: 0.5, targets: {neck_pan: 0.00}, velocity: 2}
+  - {t: 0.6, targets: {neck_pan: 0.10}, velocity: 2}
+  - {t: 0.7, targets: {neck_pan: 0.20}, velocity: 2}
+  - {t: 0.8, targets: {neck_pan: 0.30}, velocity: 2}
+  - {t: 0.9, targets: {neck_pan: 0.40}, velocity: 2}
+  - {t: 1.0, targets: {neck_pan: 0.50}, velocity: 2}
+  - {t: 1.1, targets: {neck_pan: -0.50}, velocity: 2}
+  - {t: 1.2, targets: {neck_pan: -0.40}, velocity: 2}
+  - {t: 1.3, targets: {neck_pan: -0.30}, velocity: 2}
+  - {t: 1.4, targets: {neck_pan: -0.20}, velocity: 2}
+  - {t: 1.5, targets: {neck_pan: -0.10}, velocity: 2}
+  - {t: 1.6, targets: {neck_pan: 0.00}, velocity: 2}
+  - {t: 1.7, targets: {neck_pan: 0.10}, velocity: 2}
+  - {t: 1.8, targets: {neck_pan: 0.20}, velocity: 2}
+  - {t: 1.9, targets: {neck_pan: 0.30}, velocity: 2}
+  - {t: 2.0, targets: {neck_pan: 0.40}, velocity: 2}
+  - {t: 2.1, targets: {neck_pan: 0.50}, velocity: 2}
+  - {t: 2.2, targets: {neck_pan: -0.50}, velocity: 2}
+  - {t: 2.3, targets: {neck_pan: -0.40}, velocity: 2}
+  - {t: 2.4, targets: {neck_pan: -0.30}, velocity: 2}
+  - {t: 2.5, targets: {neck_pan: -0.20}, velocity: 2}
+  - {t: 2.6, targets: {neck_pan: -0.10}, velocity: 2}
+  - {t: 2.7, targets: {neck_pan: 0.00}, velocity: 2}
+  - {t: 2.8, targets: {neck_pan: 0.10}, velocity: 2}
+  - {t: 2.9, targets: {neck_pan: 0.20}, velocity: 2}
+  - {t: 3.0, targets: {neck_pan: 0.30}, velocity: 2}
+  - {t: 3.1, targets: {neck_pan: 0.40}, velocity: 2}
+  - {t: 3.2, targets: {neck_pan: 0.50}, velocity: 2}
+  - {t: 3.3, targets: {neck_pan: -0.50}, velocity: 2}
+  - {t: 3.4, targets: {neck_pan: -0.40}, velocity: 2}
+  - {t: 3.5, targets: {neck_pan: -0.30}, velocity: 2}
+  - {t: 3.6, targets: {neck_pan: -0.20}, velocity: 2}
+  - {t: 3.7, targets: {neck_pan: -0.10}, velocity: 2}
+  - {t: 3.8, targets: {neck_pan: 0.00}, velocity: 2}
+  - {t: 3.9, targets: {neck_pan: 0.10}, velocity: 2}
+  - {t: 4.0, targets: {neck_pan: 0.20}, velocity: 2}
+  - {t: 4.1, targets: {neck_pan: 0.30}, velocity: 2}
+  - {t: 4.2, targets: {neck_pan: 0.40}, velocity: 2}
+  - {t: 4.3, targets: {neck_pan: 0.50}, velocity: 2}
+  - {t: 4.4, targets: {neck_pan: -0.50}, velocity: 2}
+  - {t: 4.5, targets: {neck_pan: -0.40}, velocity: 2}
+  - {t: 4.6, targets: {neck_pan: -0.30}, velocity: 2}
+  - {t: 4.7, targets: {neck_pan: -0.20}, velocity: 2}
+  - {t: 4.8, targets: {neck_pan: -0.10}, velocity: 2}
+  - {t: 4.9, targets: {neck_pan: 0.00}, velocity: 2}
+  - {t: 5.0, targets: {neck_pan: 0.10}, velocity: 2}
+  - {t: 5.1, targets: {neck_pan: 0.20}, velocity: 2}
+  - {t: 5.2, targets: {neck_pan: 0.30}, velocity: 2}
+  - {t: 5.3, targets: {neck_pan: 0.40}, velocity: 2}
+  - {t: 5.4, targets: {neck_pan: 0.50}, velocity: 2}
+  - {t: 5.5, targets: {neck_pan: -0.50}, velocity: 2}
+  - {t: 5.6, targets: {neck_pan: -0.40}, velocity: 2}
+  - {t: 5.7, targets: {neck_pan: -0.30}, velocity: 2}
+  - {t: 5.8, targets: {neck_pan: -0.20}, velocity: 2}
+  - {t: 5.9, targets: {neck_pan: -0.10}, velocity: 2}
+  - {t: 6.0, targets: {neck_pan: 0.00}, velocity: 2}
+  - {t: 6.1, targets: {neck_pan: 0.10}, velocity: 2}
+  - {t: 6.2, targets: {neck_pan: 0.20}, velocity: 2}
+  - {t: 6.3, targets: {neck_pan: 0.30}, velocity: 2}
+  - {t: 6.4, targets: {neck_pan: 0.40}, velocity: 2}
+  - {t: 6.5, targets: {neck_pan: 0.50}, velocity: 2}
+  - {t: 6.6, targets: {neck_pan: -0.50}, velocity: 2}
+  - {t: 6.7, targets: {neck_pan: -0.40}, velocity: 2}
+  - {t: 6.8, targets: {neck_pan: -0.30}, velocity: 2}
+  - {t: 6.9, targets: {neck_pan: -0.20}, velocity: 2}
+  - {t: 7.0, targets: {neck_pan: -0.10}, velocity: 2}
+  - {t: 7.1, targets: {neck_pan: 0.00}, velocity: 2}
+  - {t: 7.2, targets: {neck_pan: 0.10}, velocity: 2}
+  - {t: 7.3, targets: {neck_pan: 0.20}, velocity: 2}
+  - {t: 7.4, targets: {neck_pan: 0.30}, velocity: 2}
+  - {t: 7.5, targets: {neck_pan: 0.40}, velocity: 2}
+  - {t: 7.6, targets: {neck_pan: 0.50}, velocity: 2}
+  - {t: 7.7, targets: {neck_pan: -0.50}, velocity: 2}
+  - {t: 7.8, targets: {neck_pan: -0.40}, velocity: 2}
+  - {t: 7.9, targets: {neck_pan: -0.30}, velocity: 2}
+  - {t: 8.0, targets: {neck_pan: -0.20}, velocity: 2}
+  - {t: 8.1, targets: {neck_pan: -0.10}, velocity: 2}
+  - {t: 8.2, targets: {neck_pan: 0.00}, velocity: 2}
+  - {t: 8.3, targets: {neck_pan: 0.10}, velocity: 2}
+  - {t: 8.4, targets: {neck_pan: 0.20}, velocity: 2}
+  - {t: 8.5, targets: {neck_pan: 0.30}, velocity: 2}
+  - {t: 8.6, targets: {neck_pan: 0.40}, velocity: 2}
+  - {t: 8.7, targets: {neck_pan: 0.50}, velocity: 2}
+  - {t: 8.8, targets: {neck_pan: -0.50}, velocity: 2}
+  - {t: 8.9, targets: {neck_pan: -0.40}, velocity: 2}
+  - {t: 9.0, targets: {neck_pan: -0.30}, velocity: 2}
+  - {t: 9.1, targets: {neck_pan: -0.20}, velocity: 2}
+  - {t: 9.2, targets: {neck_pan: -0.10}, velocity: 2}
+  - {t: 9.3, targets: {neck_pan: 0.00}, velocity: 2}
+  - {t: 9.4, targets: {neck_pan: 0.10}, velocity: 2}
+  - {t: 9.5, targets: {neck_pan: 0.20}, velocity: 2}
+  - {t: 9.6, targets: {neck_pan: 0.30}, velocity: 2}
+  - {t: 9.7, targets: {neck_pan: 0.40}, velocity: 2}
+  - {t: 9.8, targets: {neck_pan: 0.50}, velocity: 2}
+  - {t: 9.9, targets: {neck_pan: -0.50}, velocity: 2}
+  - {t: 10.0, targets: {neck_pan: -0.40}, velocity: 2}
+  - {t: 10.1, targets: {neck_pan: -0.30}, velocity: 2}
+  - {t: 10.2, targets: {neck_pan: -0.20}, velocity: 2}
+  - {t: 10.3, targets: {neck_pan: -0.10}, velocity: 2}
+  - {t: 10.4, targets: {neck_pan: 0.00}, velocity: 2}
+  - {t: 10.5, targets: {neck_pan: 0.10}, velocity: 2}
+  - {t: 10.6, targets: {neck_pan: 0.20}, velocity: 2}
+  - {t: 10.7, targets: {neck_pan: 0.30}, velocity: 2}
+  - {t: 10.8, targets: {neck_pan: 0.40}, velocity: 2}
+  - {t: 10.9, targets: {neck_pan: 0.50}, velocity: 2}
+  - {t: 11.0, targets: {neck_pan: -0.50}, velocity: 2}
+  - {t: 11.1, targets: {neck_pan: -0.40}, velocity: 2}
+  - {t: 11.2, targets: {neck_pan: -0.30}, velocity: 2}
+  - {t: 11.3, targets: {neck_pan: -0.20}, velocity: 2}
+  - {t: 11.4, targets: {neck_pan: -0.10}, velocity: 2}
+  - {t: 11.5, targets: {neck_pan: 0.00}, velocity: 2}
+  - {t: 11.6, targets: {neck_pan: 0.10}, velocity: 2}
+  - {t: 11.7, targets: {neck_pan: 0.20}, velocity: 2}
+  - {t: 11.8, targets: {neck_pan: 0.30}, velocity: 2}
+  - {t: 11.9, targets: {neck_pan: 0.40}, velocity: 2}
+  - {t: 12.0, targets: {neck_pan: 0.50}, velocity: 2}
+  - {t: 12.1, targets: {neck_pan: -0.50}, velocity: 2}
+  - {t: 12.2, targets: {neck_pan: -0.40}, velocity: 2}
+  - {t: 12.3, targets: {neck_pan: -0.30}, velocity: 2}
+  - {t: 12.4, targets: {neck_pan: -0.20}, velocity: 2}
+  - {t: 12.5, targets: {neck_pan: -0.10}, velocity: 2}
+  - {t: 12.6, targets: {neck_pan: 0.00}, velocity: 2}
+  - {t: 12.7, targets: {neck_pan: 0.10}, velocity: 2}
+  - {t: 12.8, targets: {neck_pan: 0.20}, velocity: 2}
+  - {t: 12.9, targets: {neck_pan: 0.30}, velocity: 2}
+  - {t: 13.0, targets: {neck_pan: 0.40}, velocity: 2}
+  - {t: 13.1, targets: {neck_pan: 0.50}, velocity: 2}
+  - {t: 13.2, targets: {neck_pan: -0.50}, velocity: 2}
+  - {t: 13.3, targets: {neck_pan: -0.40}, velocity: 2}
+  - {t: 13.4, targets: {neck_pan: -0.30}, velocity: 2}
+  - {t: 13.5, targets: {neck_pan: -0.20}, velocity: 2}
+  - {t: 13.6, targets: {neck_pan: -0.10}, velocity: 2}
+  - {t: 13.7, targets: {neck_pan: 0.00}, velocity: 2}
+  - {t: 13.8, targets: {neck_pan: 0.10}, velocity: 2}
+  - {t: 13.9, targets: {neck_pan: 0.20}, velocity: 2}
+  - {t: 14.0, targets: {neck_pan: 0.30}, velocity: 2}
+  - {t: 14.1, targets: {neck_pan: 0.40}, velocity: 2}
+  - {t: 14.2, targets: {neck_pan: 0.50}, velocity: 2}
+  - {t: 14.3, targets: {neck_pan: -0.50}, velocity: 2}
+  - {t: 14.4, targets: {neck_pan: -0.40}, velocity: 2}
+  - {t: 14.5, targets: {neck_pan: -0.30}, velocity: 2}
+  - {t: 14.6, targets: {neck_pan: -0.20}, velocity: 2}
+  - {t: 14.7, targets: {neck_pan: -0.10}, velocity: 2}
+  - {t: 14.8, targets: {neck_pan: 0.00}, velocity: 2}
+  - {t: 14.9, targets: {neck_pan: 0.10}, velocity: 2}
+  - {t: 15.0, targets: {neck_pan: 0.20}, velocity: 2}
+  - {t: 15.1, targets: {neck_pan: 0.30}, velocity: 2}
+  - {t: 15.2, targets: {neck_pan: 0.40}, velocity: 2}
+  - {t: 15.3, targets: {neck_pan: 0.50}, velocity: 2}
+  - {t: 15.4, targets: {neck_pan: -0.50}, velocity: 2}
+  - {t: 15.5, targets: {neck_pan: -0.40}, velocity: 2}
+  - {t: 15.6, targets: {neck_pan: -0.30}, velocity: 2}
+  - {t: 15.7, targets: {neck_pan: -0.20}, velocity: 2}
+  - {t: 15.8, targets: {neck_pan: -0.10}, velocity: 2}
+  - {t: 15.9, targets: {neck_pan: 0.00}, velocity: 2}
+  - {t: 16.0, targets: {neck_pan: 0.10}, velocity: 2}
+  - {t: 16.1, targets: {neck_pan: 0.20}, velocity: 2}
+  - {t: 16.2, targets: {neck_pan: 0.30}, velocity: 2}
+  - {t: 16.3, targets: {neck_pan: 0.40}, velocity: 2}
+  - {t: 16.4, targets: {neck_pan: 0.50}, velocity: 2}
+  - {t: 16.5, targets: {neck_pan: -0.50}, velocity: 2}
+  - {t: 16.6, targets: {neck_pan: -0.40}, velocity: 2}
+  - {t: 16.7, targets: {neck_pan: -0.30}, velocity: 2}
+  - {t: 16.8, targets: {neck_pan: -0.20}, velocity: 2}
+  - {t: 16.9, targets: {neck_pan: -0.10}, velocity: 2}
+  - {t: 17.0, targets: {neck_pan: 0.00}, velocity: 2}
+  - {t: 17.1, targets: {neck_pan: 0.10}, velocity: 2}
+  - {t: 17.2, targets: {neck_pan: 0.20}, velocity: 2}
+  - {t: 17.3, targets: {neck_pan: 0.30}, velocity: 2}
+  - {t: 17.4, targets: {neck_pan: 0.40}, velocity: 2}
+  - {t: 17.5, targets: {neck_pan: 0.50}, velocity: 2}
+  - {t: 17.6, targets: {neck_pan: -0.50}, velocity: 2}
+  - {t: 17.7, targets: {neck_pan: -0.40}, velocity: 2}
+  - {t: 17.8, targets: {neck_pan: -0.30}, velocity: 2}
+  - {t: 17.9, targets: {neck_pan: -0.20}, velocity: 2}
+  - {t: 18.0, targets: {neck_pan: -0.10}, velocity: 2}
+  - {t: 18.1, targets: {neck_pan: 0.00}, velocity: 2}
+  - {t: 18.2, targets: {neck_pan: 0.10}, velocity: 2}
+  - {t: 18.3, targets: {neck_pan: 0.20}, velocity: 2}
+  - {t: 18.4, targets: {neck_pan: 0.30}, velocity: 2}
+  - {t: 18.5, targets: {neck_pan: 0.40}, velocity: 2}
+  - {t: 18.6, targets: {neck_pan: 0.50}, velocity: 2}
+  - {t: 18.7, targets: {neck_pan: -0.50}, velocity: 2}
+  - {t: 18.8, targets: {neck_pan: -0.40}, velocity: 2}
+  - {t: 18.9, targets: {neck_pan: -0.30}, velocity: 2}
+  - {t: 19.0, targets: {neck_pan: -0.20}, velocity: 2}
+  - {t: 19.1, targets: {neck_pan: -0.10}, velocity: 2}
+  - {t: 19.2, targets: {neck_pan: 0.00}, velocity: 2}
+  - {t: 19.3, targets: {neck_pan: 0.10}, velocity: 2}
+  - {t: 19.4, targets: {neck_pan: 0.20}, velocity: 2}
+  - {t: 19.5, targets: {neck_pan: 0.30}, velocity: 2}
+  - {t: 19.6, targets: {neck_pan: 0.40}, velocity: 2}
+  - {t: 19.7, targets: {neck_pan: 0.50}, velocity: 2}
+  - {t: 19.8, targets: {neck_pan: -0.50}, velocity: 2}
+  - {t: 19.9, targets: {neck_pan: -0.40}, velocity: 2}
+expect:
+  - {event: 't >= 0.0', name: e0}
+  - {event: 't >= 0.2', name: e1}
+  - {event: 't >= 0.4', name: e2}
+  - {event: 't >= 0.6', name: e3}
+  - {event: 't >= 0.8', name: e4}
+  - {event: 't >= 1.0', name: e5}
+  - {event: 't >= 1.2', name: e6}
+  - {event: 't >= 1.4', name: e7}
+  - {event: 't >= 1.6', name: e8}
+  - {event: 't >= 1.8', name: e9}
+  - {event: 't >= 2.0', name: e10}
+  - {event: 't >= 2.2', name: e11}
+  - {event: 't >= 2.4', name: e12}
+  - {event: 't >= 2.6', name: e13}
+  - {event: 't >= 2.8', name: e14}
+  - {event: 't >= 3.0', name: e15}
+  - {event: 't >= 3.2', name: e16}
+  - {event: 't >= 3.4', name: e17}
+  - {event: 't >= 3.6', name: e18}
+  - {event: 't >= 3.8', name: e19}
+  - {event: 't >= 4.0', name: e20}
+  - {event: 't >= 4.2', name: e21}
+  - {event: 't >= 4.4', name: e22}
+  - {event: 't >= 4.6', name: e23}
+  - {event: 't >= 4.8', name: e24}
+  - {event: 't >= 5.0', name: e25}
+  - {event: 't >= 5.2', name: e26}
+  - {event: 't >= 5.4', name: e27}
+  - {event: 't >= 5.6', name: e28}
+  - {event: 't >= 5.8', name: e29}
+  - {event: 't >= 6.0', name: e30}
+  - {event: 't >= 6.2', name: e31}
+  - {event: 't >= 6.4', name: e32}
+  - {event: 't >= 6.6', name: e33}
+  - {event: 't >= 6.8', name: e34}
+  - {event: 't >= 7.0', name: e35}
+  - {event: 't >= 7.2', name: e36}
+  - {event: 't >= 7.4', name: e37}
+  - {event: 't >= 7.6', name: e38}
+  - {event: 't >= 7.8', name: e39}
+  - {event: 't >= 8.0', name: e40}
+  - {event: 't >= 8.2', name: e41}
+  - {event: 't >= 8.4', name: e42}
+  - {event: 't >= 8.6', name: e43}
+  - {event: 't >= 8.8', name: e44}
+  - {event: 't >= 9.0', name: e45}
+  - {event: 't >= 9.2', name: e46}
+  - {event: 't >= 9.4', name: e47}
+  - {event: 't >= 9.6', name: e48}
+  - {event: 't >= 9.8', name: e49}
+  - {event: 't >= 10.0', name: e50}
+  - {event: 't >= 10.2', name: e51}
+  - {event: 't >= 10.4', name: e52}
+  - {event: 't >= 10.6', name: e53}
+  - {event: 't >= 10.8', name: e54}
+  - {event: 't >= 11.0', name: e55}
+  - {event: 't >= 11.2', name: e56}
+  - {event: 't >= 11.4', name: e57}
+  - {event: 't >= 11.6', name: e58}
+  - {event: 't >= 11.8', name: e59}
+  - {event: 't >= 12.0', name: e60}
+  - {event: 't >= 12.2', name: e61}
+  - {event: 't >= 12.4', name: e62}
+  - {event: 't >= 12.6', name: e63}
+  - {event: 't >= 12.8', name: e64}
+  - {event: 't >= 13.0', name: e65}
+  - {event: 't >= 13.2', name: e66}
+  - {event: 't >= 13.4', name: e67}
+  - {event: 't >= 13.6', name: e68}
+  - {event: 't >= 13.8', name: e69}
+  - {event: 't >= 14.0', name: e70}
+  - {event: 't >= 14.2', name: e71}
+  - {event: 't >= 14.4', name: e72}
+  - {event: 't >= 14.6', name: e73}
+  - {event: 't >= 14.8', name: e74}
+  - {event: 't >= 15.0', name: e75}
+  - {event: 't >= 15.2', name: e76}
+  - {event: 't >= 15.4', name: e77}
+  - {event: 't >= 15.6', name: e78}
+  - {event: 't >= 15.8', name: e79}
+  - {event: 't >= 16.0', name: e80}
+  - {event: 't >= 16.2', name: e81}
+  - {event: 't >= 16.4', name: e82}
+  - {event: 't >= 16.6', name: e83}
+  - {event: 't >= 16.8', name: e84}
+  - {event: 't >= 17.0', name: e85}
+  - {event: 't >= 17.2', name: e86}
+  - {event: 't >= 17.4', name: e87}
+  - {event: 't >= 17.6', name: e88}
+  - {event: 't >= 17.8', name: e89}
+  - {event: 't >= 18.0', name: e90}
+  - {event: 't >= 18.2', name: e91}
+  - {event: 't >= 18.4', name: e92}
+  - {event: 't >= 18.6', name: e93}
+  - {event: 't >= 18.8', name: e94}
+  - {event: 't >= 19.0', name: e95}
+  - {event: 't >= 19.2', name: e96}
+  - {event: 't >= 19.4', name: e97}
+  - {event: 't >= 19.6', name: e98}
+  - {event: 't >= 19.8', name: e99}
+  - {event: 't >= 20.0', name: e100}
+  - {event: 't >= 20.2', name: e101}
+  - {event: 't >= 20.4', name: e102}
+  - {event: 't >= 20.6', name: e103}
+  - {event: 't >= 20.8', name: e104}
+  - {event: 't >= 21.0', name: e105}
+  - {event: 't >= 21.2', name: e106}
+  - {event: 't >= 21.4', name: e107}
+  - {event: 't >= 21.6', name: e108}
+  - {event: 't >= 21.8', name: e109}
+  - {event: 't >= 22.0', name: e110}
+  - {event: 't >= 22.2', name: e111}
+  - {event: 't >= 22.4', name: e112}
+  - {event: 't >= 22.6', name: e113}
+  - {event: 't >= 22.8', name: e114}
+  - {event: 't >= 23.0', name: e115}
+  - {event: 't >= 23.2', name: e116}
+  - {event: 't >= 23.4', name: e117}
+  - {event: 't >= 23.6', name: e118}
+  - {event: 't >= 23.8', name: e119}
+  - {event: 't >= 24.0', name: e120}
+  - {event: 't >= 24.2', name: e121}
+  - {event: 't >= 24.4', name: e122}
+  - {event: 't >= 24.6', name: e123}
+  - {event: 't >= 24.8', name: e124}
+  - {event: 't >= 25.0', name: e125}
+  - {event: 't >= 25.2', name: e126}
+  - {event: 't >= 25.4', name: e127}
+  - {event: 't >= 25.6', name: e128}
+  - {event: 't >= 25.8', name: e129}
+  - {event: 't >= 26.0', name: e130}
+  - {event: 't >= 26.2', name: e131}
+  - {event: 't >= 26.4', name: e132}
+  - {event: 't >= 26.6', name: e133}
+  - {event: 't >= 26.8', name: e134}
+  - {event: 't >= 27.0', name: e135}
+  - {event: 't >= 27.2', name: e136}
+  - {event: 't >= 27.4', name: e137}
+  - {event: 't >= 27.6', name: e138}
+  - {event: 't >= 27.8', name: e139}
+  - {event: 't >= 28.0', name: e140}
+  - {event: 't >= 28.2', name: e141}
+  - {event: 't >= 28.4', name: e142}
+  - {event: 't >= 28.6', name: e143}
+  - {event: 't >= 28.8', name: e144}
+  - {event: 't >= 29.0', name: e145}
+  - {event: 't >= 29.2', name: e146}
+  - {event: 't >= 29.4', name: e147}
+  - {event: 't >= 29.6', name: e148}
+  - {event: 't >= 29.8', name: e149}
+  - {order: [e0, e1, e2, e149]}
+  - {range: servo.neck_pan.position, min: -1, max: 1, between: [e0, e149]}
