@@ -27,3 +27,11 @@ mexi_add_test(lip_sync_test
   SOURCES lip_sync_test.cc
   DEPS mexi_app nlohmann_json::nlohmann_json
   LABELS speech)
+
+# input faults through `mexi`: devices, a FIFO, a 50 MB file, caps, bad numbers, one line per
+# error (docs/reliability.md#input-faults-and-what-each-does); the timeout ends a run that hangs
+mexi_add_test(input_faults_test
+  SOURCES input_faults_test.cc
+  DEPS fmt::fmt
+  TIMEOUT 60)
+add_dependencies(input_faults_test mexi)
