@@ -22,8 +22,9 @@ struct PlotPanel {
   double y_min = 0.0, y_max = 1.0;  // fixed axis range; y_min == y_max: fit the data
 };
 
-/// Draws the panels (columns the trace lacks are skipped) and writes a PNG.
-/// @returns false when the file cannot be written.
+/// Draws the panels (columns the trace lacks are skipped) and writes a PNG, whole or not at all
+/// (a temporary name, flushed, renamed). @returns true. @throws WriteError when it cannot be
+/// written.
 bool WritePlot(const Trace& trace, const std::vector<PlotPanel>& panels, const std::string& title,
                const std::string& path);
 

@@ -3,10 +3,14 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "app/speech_director.h"
+#include "common/whole_file.h"
 #include "sim/mujoco_world.h"
 
 namespace mexi {
@@ -45,10 +49,16 @@ nlohmann::json StageJson(const StageTimes& st) {
           {"record", st.record_ms}};
 }
 
-nlohmann::json OutputsJson(const SummaryContext& c, bool video) {
-  nlohmann::json outputs = {{"trace", "trace.csv"}, {"plot", "state.png"}, {"scene", "scene.xml"}};
-  if (c.rig.speech) outputs["speech"] = "speech.wav";
-  if (video) outputs["video"] = "video.mp4";
+// the outputs that are there, whole (a run that could not be completed lacks some)
+nlohmann::json OutputsJson(const fs::path& out) {
+  nlohmann::json outputs = nlohmann::json::object();
+  for (const auto& [key, file] : {std::pair{"trace", "trace.csv"},
+                                  {"plot", "state.png"},
+                                  {"scene", "scene.xml"},
+                                  {"speech", "speech.wav"},
+                                  {"video", "video.mp4"}}) {
+    if (fs::exists(out / file)) outputs[key] = file;
+  }
   return outputs;
 }
 
@@ -61,6 +71,7 @@ std::string RunResult::ended() const {
     case RunEnd::kViewerClosed: return "viewer closed";
     case RunEnd::kInterrupted: return "interrupted by " + end_detail;
     case RunEnd::kError: return "error: " + end_detail;
+    case RunEnd::kWriteFailed: return "could not be completed: " + end_detail;
   }
   return "?";
 }
@@ -93,42 +104,114 @@ std::vector<PlotPanel> Figure6Panels() {
   };
 }
 
-void JudgeRun(const Scenario& scenario, const Trace& trace, const LimitCheck* limits, RunResult* result) {
+std::string BusOutages::Describe() const {
+  if (down_ticks == 0) return fmt::format("never down ({} ticks), {} reconnects", ticks, reconnects);
+  return fmt::format("down {:.1f}% of ticks ({} of {}), longest outage {:.2f} s, {} outage{}, {} reconnect{}",
+                     100.0 * down_share(), down_ticks, ticks, longest_s, outages, outages == 1 ? "" : "s", reconnects,
+                     reconnects == 1 ? "" : "s");
+}
+
+BusOutages MeasureBusOutages(const Trace& trace, double tick_s, int reconnects) {
+  BusOutages b;
+  b.reconnects = reconnects;
+  const int column = trace.ColumnIndex("bus.ok");
+  if (column < 0) return b;
+  int run = 0;
+  for (const double ok : trace.Column(column)) {
+    ++b.ticks;
+    if (ok == 0.0) {
+      ++b.down_ticks;
+      if (run++ == 0) ++b.outages;
+      b.longest_s = std::max(b.longest_s, run * tick_s);
+    } else {
+      run = 0;
+    }
+  }
+  return b;
+}
+
+void JudgeRun(const Scenario& scenario, const Trace& trace, const Rig& rig, double max_outage_s, RunResult* result) {
   result->expectations = EvaluateExpectations(scenario, trace);
   // every run also checks the physics and the servo limits, PWM frame by PWM frame
   const int warnings = result->mujoco_warnings;
   result->checks.push_back({"no MuJoCo warnings", "physics", warnings == 0, std::nullopt,
                             warnings == 0 ? "none" : fmt::format("{} warning(s), see the log", warnings)});
+  const LimitCheck* limits = rig.limit_check;
   if (limits != nullptr && limits->frames_checked > 0) {
     result->checks.push_back({"servo limits", "limits", limits->violations == 0, std::nullopt,
                               fmt::format("{} PWM frames checked, {} pulse(s) outside the calibrated range",
                                           limits->frames_checked, limits->violations)});
   }
+  // a lost controller must not pass: a real robot without it did nothing it was told
+  result->bus = MeasureBusOutages(trace, rig.tick_s(), rig.bus ? rig.bus->reconnects() : 0);
+  result->checks.push_back({"servo bus", "bus", result->bus.longest_s <= max_outage_s + 1e-9, std::nullopt,
+                            fmt::format("{} (limit {} s)", result->bus.Describe(), max_outage_s)});
   result->passed = EndedNormally(result->end);
   for (const auto& e : result->expectations) result->passed = result->passed && e.passed;
   for (const auto& c : result->checks) result->passed = result->passed && c.passed;
 }
 
-nlohmann::json WriteSpeechOutputs(const SpeechDirector* speech, const std::string& out_dir, bool video) {
-  nlohmann::json said = nlohmann::json::array();
-  if (speech == nullptr) return said;
-  const fs::path out(out_dir);
-  const std::string wav = (out / "speech.wav").string();
-  speech->speaker().track().WriteWav(wav);
-  for (const auto& s : speech->speaker().said()) {
-    said.push_back(
-        {{"t", s.t_s}, {"trigger", s.trigger}, {"emotion", s.emotion}, {"text", s.text}, {"duration_s", s.duration_s}});
+namespace {
+// ffmpeg's own words for a full disk or a file too large: the run cannot be completed then
+bool MuxFailedToWrite(const fs::path& log) {
+  std::ifstream in(log);
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  for (const int error : {ENOSPC, EFBIG, EIO, EDQUOT}) {
+    if (text.find(std::strerror(error)) != std::string::npos) return true;
   }
-  if (!video) return said;
-  const std::string with_sound = (out / "video.sound.mp4").string();
-  const ToolStatus mux = MuxAudio((out / "video.mp4").string(), wav, with_sound, (out / "mux.log").string());
+  return false;
+}
+
+// the video with its sound track, under its final name; without sound when ffmpeg is missing
+void FinishVideo(VideoRecorder& video, const fs::path& out, const std::string& wav) {
+  video.Finish();
+  if (wav.empty()) {
+    video.Close();
+    return;
+  }
+  PendingFile with_sound(out / "video.mp4", out / "video.sound.mp4");
+  const fs::path log = out / "mux.log";
+  const ToolStatus mux = MuxAudio(video.partial_path(), wav, with_sound.part().string(), log.string());
   std::error_code ec;
   if (mux.ok) {
-    fs::rename(with_sound, out / "video.mp4", ec);
-    fs::remove(out / "mux.log", ec);
-  } else {
-    spdlog::warn("the video has no sound: {}", mux.message);
+    with_sound.Commit();
+    video.Discard();
+    fs::remove(log, ec);
+    return;
   }
+  if (MuxFailedToWrite(log)) {
+    fs::remove(log, ec);
+    throw WriteError(EIO, "cannot write " + (out / "video.mp4").string() + ": " + mux.message);
+  }
+  spdlog::warn("the video has no sound: {}", mux.message);
+  video.Close();
+}
+}  // namespace
+
+nlohmann::json WriteSpeechOutputs(const SpeechDirector* speech, const std::string& out_dir, VideoRecorder* video,
+                                  double length_s) {
+  nlohmann::json said = nlohmann::json::array();
+  const fs::path out(out_dir);
+  std::string wav;
+  if (speech != nullptr) {
+    wav = (out / "speech.wav").string();
+    PendingFile file(wav);
+    const SpeechTrack& track = speech->speaker().track();
+    if (length_s >= track.duration_s()) {
+      track.WriteWav(file.part().string());
+    } else {
+      track.WriteWav(file.part().string(), 0.0, length_s);
+    }
+    file.Commit();
+    for (const auto& s : speech->speaker().said()) {
+      said.push_back({{"t", s.t_s},
+                      {"trigger", s.trigger},
+                      {"emotion", s.emotion},
+                      {"text", s.text},
+                      {"duration_s", s.duration_s}});
+    }
+  }
+  if (video != nullptr) FinishVideo(*video, out, wav);
   return said;
 }
 
@@ -160,15 +243,15 @@ void WriteSummary(const SummaryContext& c, const RunResult& result) {
   summary["pwm_frames_checked"] = c.rig.limit_check ? c.rig.limit_check->frames_checked : 0L;
   summary["limit_violations"] = c.rig.limit_check ? c.rig.limit_check->violations : 0L;
   if (c.options.viewer) summary["viewer_frames"] = result.viewer_frames;
-  summary["outputs"] = OutputsJson(c, video);
+  summary["outputs"] = OutputsJson(result.out_dir);
   summary["said"] = c.said;
   if (video) summary["video_frames"] = result.video_frames;
   summary["expectations"] = ToJson(result.expectations);
   summary["checks"] = ToJson(result.checks);
-  const std::string path = (fs::path(result.out_dir) / "summary.json").string();
-  std::ofstream(path + ".part") << summary.dump(2) << "\n";
-  std::error_code ec;
-  fs::rename(path + ".part", path, ec);
+  summary["servo_bus"] = {{"down_share", result.bus.down_share()}, {"down_ticks", result.bus.down_ticks},
+                          {"outages", result.bus.outages},         {"longest_outage_s", result.bus.longest_s},
+                          {"reconnects", result.bus.reconnects},   {"max_outage_s", c.options.bus.max_outage_s}};
+  WriteWholeFile(fs::path(result.out_dir) / "summary.json", summary.dump(2) + "\n");
 }
 
 }  // namespace mexi

@@ -10,6 +10,7 @@
 #include "app/plot.h"
 #include "app/runner.h"
 #include "app/trace.h"
+#include "app/video_recorder.h"
 
 namespace mexi {
 
@@ -17,13 +18,20 @@ namespace mexi {
 /// FollowFace's gain and influence, the communication drive, joy and Smile's gain).
 std::vector<PlotPanel> Figure6Panels();
 
-/// Judges the run: the expectations on the trace, no MuJoCo warning, the servo limits (when
-/// the sim backend checked them); sets result->expectations, checks and passed.
-void JudgeRun(const Scenario& scenario, const Trace& trace, const LimitCheck* limits, RunResult* result);
+/// The ticks with the servo bus down (`bus.ok` 0 in the trace) and the bus's reconnects.
+BusOutages MeasureBusOutages(const Trace& trace, double tick_s, int reconnects);
 
-/// speech.wav beside the trace, and as the video's sound track when there is a video. Returns
-/// the list of utterances for the summary (empty without speech).
-nlohmann::json WriteSpeechOutputs(const SpeechDirector* speech, const std::string& out_dir, bool video);
+/// Judges the run: the expectations on the trace, no MuJoCo warning, the servo limits (when
+/// the sim backend checked them), the servo bus (no outage longer than max_outage_s); sets
+/// result->expectations, checks, bus and passed.
+void JudgeRun(const Scenario& scenario, const Trace& trace, const Rig& rig, double max_outage_s, RunResult* result);
+
+/// speech.wav beside the trace, `length_s` long (the run's: an interrupted run's is shorter
+/// than planned), and the video (`video`, or null) with it as its sound track, committed under
+/// its final name. Returns the list of utterances for the summary (empty without speech).
+/// @throws WriteError when an output cannot be written (a partial one is removed).
+nlohmann::json WriteSpeechOutputs(const SpeechDirector* speech, const std::string& out_dir, VideoRecorder* video,
+                                  double length_s);
 
 /// Everything summary.json needs that RunResult does not hold.
 struct SummaryContext {
@@ -34,7 +42,7 @@ struct SummaryContext {
   int planned_ticks = 0;
   nlohmann::json said;
 };
-/// Writes summary.json (through a .part file, renamed when complete).
+/// Writes summary.json (through a .part file, flushed, renamed when complete). @throws WriteError.
 void WriteSummary(const SummaryContext& context, const RunResult& result);
 
 }  // namespace mexi

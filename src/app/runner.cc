@@ -2,17 +2,19 @@
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <functional>
+#include <limits>
 #include <memory>
 
 #include "app/assembly.h"
 #include "app/live_view.h"
 #include "app/loop.h"
+#include "app/output_folder.h"
 #include "app/plot.h"
 #include "app/run_monitors.h"
 #include "app/run_summary.h"
@@ -21,6 +23,7 @@
 #include "app/trace_recorder.h"
 #include "app/wall_clock_pacer.h"
 #include "common/input_error.h"
+#include "common/whole_file.h"
 #include "sim/mujoco_world.h"
 
 namespace mexi {
@@ -30,19 +33,11 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-std::string PrepareOutDir(const Scenario& scenario, const RunOptions& options) {
-  const std::string dir = options.out_dir.empty() ? (fs::path("out") / scenario.name).string() : options.out_dir;
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir)) throw InputError(dir, 0, "cannot create the output folder: " + ec.message());
-  if (access(dir.c_str(), W_OK) != 0) throw InputError(dir, 0, "the output folder is not writable");
-  return dir;
-}
-
 // in memory only what the expectations and the plot read; the file gets every column
 std::vector<std::string> KeptSignals(const Scenario& scenario) {
   std::vector<std::string> kept = ExpectationSignals(scenario);
   kept.push_back("t");
+  kept.push_back("bus.ok");  // the servo bus check
   for (const auto& panel : Figure6Panels()) {
     for (const auto& series : panel.series) kept.push_back(series.column);
   }
@@ -123,15 +118,15 @@ StageTimes MeanStageTimes(const LoopTimes& lt, Clock::duration record_time, int 
           std::chrono::duration<double>(record_time).count() * per_tick_ms};
 }
 
-RigSpec SpecFor(const Scenario& scenario, const RunConfig& config, const RunOptions& options, const std::string& out,
-                LiveView* live, const WallClockPacer* clock) {
+RigSpec SpecFor(const Scenario& scenario, const RunConfig& config, const RunOptions& options,
+                const std::string& staging, LiveView* live, const WallClockPacer* clock) {
   RigSpec spec;
   spec.scenario = &scenario;
   spec.config = config;
   spec.bus = options.bus;
   spec.model_path = options.model_path.empty() ? ProjectRoot() + "/models/mexi.xml" : options.model_path;
   spec.data_dir = options.data_dir.empty() ? ProjectRoot() + "/data" : options.data_dir;
-  spec.out_dir = out;
+  spec.out_dir = staging;
   spec.camera = options.camera;
   if (live) spec.make_gl = live->GlFactory();
   if (clock) spec.wait_until = [clock](double t_s) { clock->WaitUntil(t_s); };
@@ -145,24 +140,85 @@ void FinishRun(const Scenario& scenario, const RunOptions& options, const Rig& r
   result->peak_rss_mb = PeakResidentMb();
   Trace& trace = observers.trace->trace();
   trace.Close();
-  if (observers.video) {
-    result->video_frames = observers.video->recorder().frames();
-    observers.video->recorder().Close();
-  }
-  nlohmann::json said = WriteSpeechOutputs(rig.speech.get(), result->out_dir, observers.video != nullptr);
+  VideoRecorder* video = observers.video ? &observers.video->recorder() : nullptr;
+  if (video) result->video_frames = video->frames();
+  // a run cut short has a sound track as long as its ticks, not as planned
+  const bool whole_length = result->end == RunEnd::kCompleted;
+  const double length_s = whole_length ? std::numeric_limits<double>::infinity() : result->ticks * rig.tick_s();
+  nlohmann::json said = WriteSpeechOutputs(rig.speech.get(), result->out_dir, video, length_s);
   result->mujoco_warnings = MujocoWarningCount() - warnings_before;
-  JudgeRun(scenario, trace, rig.limit_check, result);
+  JudgeRun(scenario, trace, rig, options.bus.max_outage_s, result);
   WritePlot(trace, Figure6Panels(),
             fmt::format("MEXI twin - {} (seed {})", scenario.name, options.seed.value_or(scenario.seed)),
             (fs::path(result->out_dir) / "state.png").string());
   WriteSummary({scenario, options, rig, trace, planned_ticks, std::move(said)}, *result);
 }
 
+// An output could not be written: the run ends at once. The outputs already finished stay, the
+// trace keeps its whole rows (every tick finished), the unfinished ones are removed, and
+// summary.json says why if it can still be written.
+void FinishAfterWriteError(const Scenario& scenario, const RunOptions& options, const Rig& rig, Observers& observers,
+                           int planned_ticks, const WriteError& error, RunResult* result) {
+  result->end = RunEnd::kWriteFailed;
+  result->end_detail = error.what();  // the command line prints it
+  Trace& trace = observers.trace->trace();
+  try {
+    trace.Close();
+  } catch (const WriteError& e) {
+    spdlog::error("{}", e.what());
+  }
+  if (observers.video) observers.video->recorder().Discard();
+  const fs::path out(result->out_dir);
+  std::error_code ec;
+  for (const char* temp : {"video.sound.mp4", "speech.wav.part", "state.part.png", "mux.log"})
+    fs::remove(out / temp, ec);
+  try {
+    JudgeRun(scenario, trace, rig, options.bus.max_outage_s, result);
+    WriteSummary({scenario, options, rig, trace, planned_ticks, nlohmann::json::array()}, *result);
+  } catch (const WriteError& e) {
+    spdlog::error("{}", e.what());
+  }
+}
+
+// the signals of the trace, once the model's camera and the expectations' signals are known
+// to be there (the last inputs checked before the output folder is touched)
+TickSignals CheckedSignals(const Scenario& scenario, const RunConfig& config, const Rig& rig) {
+  if (rig.world->world().camera_id(config.video_camera) < 0) {
+    throw InputError("run config", 0, fmt::format("no camera '{}' in the model", config.video_camera));
+  }
+  std::vector<std::string> actor_names;
+  for (const auto& a : rig.world->scene().actors) actor_names.push_back(a.name);
+  TickSignals signals(actor_names, rig.tower->signal_names());
+  CheckExpectationSignals(scenario, signals.names());
+  return signals;
+}
+
+// the ticks, then the outputs. An error mid-run still saves what was recorded (the summary says
+// what went wrong) and is thrown on; a failed write is thrown to the caller at once
+void RunThenFinish(const std::function<void()>& run, const std::function<void()>& finish, RunResult* result) {
+  try {
+    run();
+  } catch (const WriteError&) {
+    throw;
+  } catch (const std::exception& e) {
+    result->end = RunEnd::kError;
+    result->end_detail = e.what();
+    try {
+      finish();
+    } catch (const std::exception& nested) {
+      spdlog::error("while saving the outputs after an error: {}", nested.what());
+    }
+    throw;
+  }
+  finish();
+}
+
 }  // namespace
 
 RunResult RunScenario(const Scenario& scenario, const RunConfig& config, const RunOptions& options) {
   RunResult result;
-  result.out_dir = PrepareOutDir(scenario, options);
+  OutputFolder folder(options.out_dir.empty() ? (fs::path("out") / scenario.name).string() : options.out_dir);
+  result.out_dir = folder.dir();
   // Ctrl-C and SIGTERM end the run at the next tick, with every output written
   const StopSignals stop_signals;
   const int warnings_before = MujocoWarningCount();
@@ -172,16 +228,12 @@ RunResult RunScenario(const Scenario& scenario, const RunConfig& config, const R
   // real time: the simulated time must not run ahead of the wall clock (the viewer's at its speed)
   WallClockPacer pacer;
   const WallClockPacer* clock = live ? &live->pacer() : options.realtime ? &pacer : nullptr;
-  std::unique_ptr<Rig> rig = AssembleRig(SpecFor(scenario, config, options, result.out_dir, live.get(), clock));
+  // every input (scenario, configs, model, textures, port, camera) is checked before the output
+  // folder is touched: the scene is built in its staging folder
+  std::unique_ptr<Rig> rig = AssembleRig(SpecFor(scenario, config, options, folder.staging(), live.get(), clock));
   result.gl_renderer = rig->renderer->gl_renderer();
-  if (rig->world->world().camera_id(config.video_camera) < 0) {
-    throw InputError("run config", 0, fmt::format("no camera '{}' in the model", config.video_camera));
-  }
-
-  std::vector<std::string> actor_names;
-  for (const auto& a : rig->world->scene().actors) actor_names.push_back(a.name);
-  const TickSignals signals(actor_names, rig->tower->signal_names());
-  CheckExpectationSignals(scenario, signals.names());
+  const TickSignals signals = CheckedSignals(scenario, config, *rig);
+  folder.Open();
   Observers observers = MakeObservers(scenario, config, options, *rig, signals, result.out_dir, live != nullptr);
   if (live) live->Attach(rig->world->world(), signals);
 
@@ -191,6 +243,7 @@ RunResult RunScenario(const Scenario& scenario, const RunConfig& config, const R
   const int ticks = static_cast<int>(std::lround(scenario.duration_s * config.tick_rate_hz));
   const auto wall_start = Clock::now();
   Clock::duration record_time{};
+  const auto run = [&] { result.end = RunTicks(loop, observers, live.get(), clock, ticks, &record_time, &result); };
   const auto finish = [&] {
     result.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
     result.stage = MeanStageTimes(loop.times(), record_time, result.ticks);
@@ -198,19 +251,11 @@ RunResult RunScenario(const Scenario& scenario, const RunConfig& config, const R
     FinishRun(scenario, options, *rig, observers, ticks, warnings_before, &result);
   };
   try {
-    result.end = RunTicks(loop, observers, live.get(), clock, ticks, &record_time, &result);
-  } catch (const std::exception& e) {
-    // what was recorded up to here is kept, and the summary says what went wrong
-    result.end = RunEnd::kError;
-    result.end_detail = e.what();
-    try {
-      finish();
-    } catch (const std::exception& nested) {
-      spdlog::error("while saving the outputs after an error: {}", nested.what());
-    }
+    RunThenFinish(run, finish, &result);
+  } catch (const WriteError& e) {
+    FinishAfterWriteError(scenario, options, *rig, observers, ticks, e, &result);
     throw;
   }
-  finish();
   return result;
 }
 

@@ -59,40 +59,47 @@ const std::vector<double>& Trace::Column(const std::string& name) const {
 }
 
 void Trace::OpenFile(const std::string& path) {
-  path_ = path;
-  file_ = std::fopen((path + ".part").c_str(), "w");
-  if (file_ == nullptr) throw InputError(path + ".part", 0, "cannot write the trace (is the output folder writable?)");
+  file_ = std::make_unique<StreamedFile>(path);
   std::string header;
   for (const auto& n : names_) header += (header.empty() ? "" : ",") + n;
-  std::fprintf(file_, "%s\n", header.c_str());
+  file_->Append(header + "\n");
 }
 
 void Trace::CommitRow() {
   line_.clear();
   for (std::size_t c = 0; c < row_.size(); ++c) {
-    if (kept_[c]) values_[c].push_back(row_[c]);
     if (c) line_ += ',';
     // shortest text that reads back to the same double: traces compare bit for bit
     if (!std::isnan(row_[c])) fmt::format_to(std::back_inserter(line_), "{}", row_[c]);
+  }
+  if (file_ != nullptr) {
+    line_ += '\n';
+    // row by row, unbuffered: a run that is killed keeps every tick it finished; a row that
+    // cannot be written is not kept (the file keeps whole rows) and ends the run
+    file_->Append(line_);
+  }
+  for (std::size_t c = 0; c < row_.size(); ++c) {
+    if (kept_[c]) values_[c].push_back(row_[c]);
     row_[c] = std::numeric_limits<double>::quiet_NaN();
   }
   ++rows_;
-  if (file_ != nullptr) {
-    line_ += '\n';
-    std::fwrite(line_.data(), 1, line_.size(), file_);
-    // row by row: a run that is killed keeps every tick it finished
-    std::fflush(file_);
-  }
 }
 
 void Trace::Close() {
-  if (file_ == nullptr) return;
-  std::fclose(file_);
-  file_ = nullptr;
-  std::error_code ec;
-  std::filesystem::rename(path_ + ".part", path_, ec);
+  if (file_ == nullptr || !file_->open()) return;
+  file_->Commit();
 }
 
-Trace::~Trace() { Close(); }
+void Trace::Discard() {
+  if (file_ != nullptr) file_->Discard();
+}
+
+Trace::~Trace() {
+  // a trace nobody closed keeps its rows (a run that threw): whole rows under the final name
+  try {
+    Close();
+  } catch (const WriteError&) {
+  }
+}
 
 }  // namespace mexi

@@ -3,15 +3,23 @@
 // declared before the first row; rows are streamed to `<path>.part` as they come and the file
 // is renamed to its final name when the run ends, so a crash leaves a valid prefix.
 
-#include <cstdio>
+#include <memory>
 #include <string>
 #include <unordered_map>
 #include <vector>
+
+#include "common/whole_file.h"
 
 namespace mexi {
 
 class Trace {
  public:
+  Trace() = default;
+  Trace(Trace&&) noexcept = default;  // the file moves with it (a trace is not copied)
+  Trace& operator=(Trace&&) = delete;
+  Trace(const Trace&) = delete;
+  Trace& operator=(const Trace&) = delete;
+
   /// Declares a column and returns its index. Only before the first row.
   int AddColumn(const std::string& name);
   int ColumnIndex(const std::string& name) const;  // -1 when unknown
@@ -25,14 +33,18 @@ class Trace {
   /// (no copies, no freed blocks left behind in the heap).
   void ReserveRows(std::size_t rows);
 
-  /// Opens `<path>.part` for streaming. @throws InputError when it cannot be written.
+  /// Opens `<path>.part` for streaming. @throws WriteError when it cannot be written.
   void OpenFile(const std::string& path);
   /// The row being filled (all NaN at start).
   void Set(int column, double value) { row_[column] = value; }
-  /// Ends the row: keeps it in memory and appends it to the file.
+  /// Ends the row: appends it to the file and keeps it in memory. @throws WriteError when the
+  /// row cannot be written; it is then neither in the file nor in memory.
   void CommitRow();
-  /// Flushes and renames `<path>.part` to `<path>`. Safe to call twice.
+  /// Flushes (fsync) and renames `<path>.part` to `<path>`. Safe to call twice. @throws
+  /// WriteError (the partial file is removed then).
   void Close();
+  /// Removes `<path>.part` (a trace that must not be left).
+  void Discard();
   ~Trace();
 
   std::size_t rows() const { return rows_; }
@@ -50,8 +62,7 @@ class Trace {
   std::vector<bool> kept_;                   // which columns values_ holds
   std::size_t rows_ = 0;
   std::vector<double> row_;
-  std::FILE* file_ = nullptr;
-  std::string path_;
+  std::unique_ptr<StreamedFile> file_;
   std::string line_;  // reused per row
 };
 

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cerrno>
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
 
@@ -9,11 +10,16 @@
 
 namespace mexi {
 
-VideoRecorder::VideoRecorder(const std::string& path, cv::Size frame_size, double fps)
-    : path_(path), size_(frame_size) {
-  // keep the .mp4 ending: OpenCV picks the container from it
+namespace {
+// keep the .mp4 ending: OpenCV picks the container from it
+std::string PartialPath(const std::string& path) {
   const std::filesystem::path p(path);
-  partial_path_ = (p.parent_path() / (p.stem().string() + ".partial.mp4")).string();
+  return (p.parent_path() / (p.stem().string() + ".partial.mp4")).string();
+}
+}  // namespace
+
+VideoRecorder::VideoRecorder(const std::string& path, cv::Size frame_size, double fps)
+    : path_(path), partial_path_(PartialPath(path)), pending_(path, partial_path_), size_(frame_size) {
   // avc1 = H.264 (libx264 through FFmpeg), which browsers play
   writer_.open(partial_path_, cv::CAP_FFMPEG, cv::VideoWriter::fourcc('a', 'v', 'c', '1'), fps, frame_size, true);
   if (!writer_.isOpened()) {
@@ -21,7 +27,12 @@ VideoRecorder::VideoRecorder(const std::string& path, cv::Size frame_size, doubl
   }
 }
 
-VideoRecorder::~VideoRecorder() { Close(); }
+VideoRecorder::~VideoRecorder() {
+  try {
+    Close();
+  } catch (const WriteError&) {
+  }
+}
 
 void VideoRecorder::Write(const cv::Mat& frame_bgr) {
   if (!writer_.isOpened()) return;
@@ -29,11 +40,32 @@ void VideoRecorder::Write(const cv::Mat& frame_bgr) {
   ++frames_;
 }
 
-void VideoRecorder::Close() {
+void VideoRecorder::Finish() {
   if (!writer_.isOpened()) return;
   writer_.release();
-  std::error_code ec;
-  std::filesystem::rename(partial_path_, path_, ec);
+  if (pending_.done()) return;
+  if (frames_ == 0) {
+    pending_.Discard();  // nothing to play: no file
+    return;
+  }
+  // a write that failed (ENOSPC, EFBIG) leaves no index ("moov atom not found") or fewer frames
+  cv::VideoCapture check(partial_path_, cv::CAP_FFMPEG);
+  const int readable = check.isOpened() ? static_cast<int>(check.get(cv::CAP_PROP_FRAME_COUNT)) : -1;
+  if (readable != frames_) {
+    pending_.Discard();
+    throw WriteError(EIO, fmt::format("cannot write {}: the video does not play ({} of {} frames readable)", path_,
+                                      std::max(readable, 0), frames_));
+  }
+}
+
+void VideoRecorder::Close() {
+  Finish();
+  pending_.Commit();
+}
+
+void VideoRecorder::Discard() {
+  if (writer_.isOpened()) writer_.release();
+  pending_.Discard();
 }
 
 cv::Size ComposedFrameSize(cv::Size view, cv::Size eye) {

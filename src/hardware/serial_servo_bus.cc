@@ -43,7 +43,7 @@ BusStatus SerialServoBus::Note(double t_s, BusStatus status) {
       in_outage_ = true;
       outage_start_t_s_ = t_s;
       ++counters_.outages;
-      counters_at_outage_ = counters();
+      counters_at_outage_ = counters_before_call_;
       // a lost device has its own line (Lost); every other outage begins here
       if (status == BusStatus::kBusy) {
         spdlog::warn(
@@ -60,10 +60,10 @@ BusStatus SerialServoBus::Note(double t_s, BusStatus status) {
     const SerialLinkCounters& a = counters_at_outage_;
     spdlog::info(
         "serial servo bus: {}: ok again; trouble from t = {:.3f} s to {:.3f} s: {} reconnects, "
-        "{} writes and {} query batches skipped (line busy), {} reply timeouts, {} bad replies",
+        "{} writes and {} query batches skipped (line busy), {} reply timeouts, {} write timeouts, {} bad replies",
         options_.port, outage_start_t_s_, last_bad_t_s_, c.reconnects - a.reconnects,
         c.writes_skipped - a.writes_skipped, c.queries_skipped - a.queries_skipped, c.reply_timeouts - a.reply_timeouts,
-        c.bad_replies - a.bad_replies);
+        c.write_timeouts - a.write_timeouts, c.bad_replies - a.bad_replies);
   }
   return status;
 }
@@ -91,6 +91,7 @@ bool SerialServoBus::EnsureConnected(double t_s) {
 }
 
 BusStatus SerialServoBus::OnWrite(double t_s, const ServoCommands& commands) {
+  counters_before_call_ = counters();
   reported_.led_level = commands.led_level;  // no read-back for LEDs
   if (!EnsureConnected(t_s)) return Note(t_s, BusStatus::kDisconnected);
   if (backlog_s(t_s) > options_.max_backlog_s) {
@@ -104,7 +105,10 @@ BusStatus SerialServoBus::OnWrite(double t_s, const ServoCommands& commands) {
   Sent(t_s, encoder_.size());  // a partial write still took its wire time
   switch (r) {
     case SerialPort::Result::kOk: return Note(t_s, BusStatus::kOk);
-    case SerialPort::Result::kTimeout: session_.Invalidate(); return Note(t_s, BusStatus::kTimeout);
+    case SerialPort::Result::kTimeout:
+      ++counters_.write_timeouts;
+      session_.Invalidate();
+      return Note(t_s, BusStatus::kTimeout);
     case SerialPort::Result::kGone: Lost(t_s, "write"); return Note(t_s, BusStatus::kDisconnected);
     case SerialPort::Result::kError: session_.Invalidate(); return Note(t_s, BusStatus::kIoError);
   }
@@ -112,6 +116,7 @@ BusStatus SerialServoBus::OnWrite(double t_s, const ServoCommands& commands) {
 }
 
 BusStatus SerialServoBus::OnRead(double t_s, ServoStates* states) {
+  counters_before_call_ = counters();
   *states = reported_;
   if (!EnsureConnected(t_s)) return Note(t_s, BusStatus::kDisconnected);
   const SerialPort::Result got = port_.ReadAvailable(&rx_, 0.0);
@@ -143,32 +148,36 @@ BusStatus SerialServoBus::OnRead(double t_s, ServoStates* states) {
   } else {
     rx_.clear();  // bytes nobody asked for
   }
-  if (!queries_pending_) {
-    if (backlog_s(t_s) > options_.max_backlog_s) {
-      // the positions are asked for on a later call, when the line has room
-      ++counters_.queries_skipped;
-      if (status == BusStatus::kOk) status = BusStatus::kBusy;
-    } else {
-      encoder_.Clear();
-      session_.EncodeQueries(&encoder_);
-      const SerialPort::Result r = port_.Write(encoder_.bytes(), options_.io_timeout_s);
-      Sent(t_s, encoder_.size());
-      if (r == SerialPort::Result::kGone) {
-        Lost(t_s, "write");
-        return Note(t_s, BusStatus::kDisconnected);
-      }
-      if (r == SerialPort::Result::kOk) {
-        ++counters_.queries_sent;
-        queries_pending_ = true;
-        // the answers need the wire both ways; io_timeout_s is what the link may add
-        replies_due_t_s_ = line_free_t_s_ + WireSeconds(MaestroSession::expected_reply_bytes()) + options_.io_timeout_s;
-      } else if (status == BusStatus::kOk) {
-        status = r == SerialPort::Result::kTimeout ? BusStatus::kTimeout : BusStatus::kIoError;
-      }
-    }
-  }
+  if (!queries_pending_) status = AskPositions(t_s, status);
   *states = reported_;
   return Note(t_s, status);
+}
+
+// the next batch of position queries, when the line has room; `status` so far, or what went wrong
+BusStatus SerialServoBus::AskPositions(double t_s, BusStatus status) {
+  if (backlog_s(t_s) > options_.max_backlog_s) {
+    // the positions are asked for on a later call, when the line has room
+    ++counters_.queries_skipped;
+    return status == BusStatus::kOk ? BusStatus::kBusy : status;
+  }
+  encoder_.Clear();
+  session_.EncodeQueries(&encoder_);
+  const SerialPort::Result r = port_.Write(encoder_.bytes(), options_.io_timeout_s);
+  Sent(t_s, encoder_.size());
+  switch (r) {
+    case SerialPort::Result::kOk:
+      ++counters_.queries_sent;
+      queries_pending_ = true;
+      // the answers need the wire both ways; io_timeout_s is what the link may add
+      replies_due_t_s_ = line_free_t_s_ + WireSeconds(MaestroSession::expected_reply_bytes()) + options_.io_timeout_s;
+      return status;
+    case SerialPort::Result::kGone: Lost(t_s, "write"); return BusStatus::kDisconnected;
+    case SerialPort::Result::kTimeout:
+      ++counters_.write_timeouts;
+      return status == BusStatus::kOk ? BusStatus::kTimeout : status;
+    case SerialPort::Result::kError: break;
+  }
+  return status == BusStatus::kOk ? BusStatus::kIoError : status;
 }
 
 }  // namespace mexi

@@ -37,6 +37,7 @@ struct SerialLinkCounters {
   int queries_sent{0};     // query batches sent (15 Get Position each)
   int queries_skipped{0};  // query batches not sent because the line was busy
   int reply_timeouts{0};   // query batches not answered in time (kTimeout)
+  int write_timeouts{0};   // writes the port took no bytes of in io_timeout_s (kTimeout)
   int bad_replies{0};      // answers dropped as garbled (kBadReply)
 };
 
@@ -50,6 +51,7 @@ class SerialServoBus final : public ServoBus {
 
   bool connected() const { return port_.is_open(); }
   int reconnect_count() const { return counters_.reconnects; }
+  int reconnects() const override { return counters_.reconnects; }
   SerialLinkCounters counters() const {
     SerialLinkCounters c = counters_;
     c.write_waits = port_.write_waits();
@@ -68,6 +70,7 @@ class SerialServoBus final : public ServoBus {
  private:
   // false while disconnected (after a retry that failed, or before the retry is due)
   bool EnsureConnected(double t_s);
+  BusStatus AskPositions(double t_s, BusStatus status);
   void Lost(double t_s, const char* what);
   // the wire time of n bytes at the configured baud (8N1: 10 bits a byte)
   double WireSeconds(std::size_t n) const;
@@ -89,6 +92,7 @@ class SerialServoBus final : public ServoBus {
   ServoStates reported_{};
   SerialLinkCounters counters_{};
   SerialLinkCounters counters_at_outage_{};
+  SerialLinkCounters counters_before_call_{};  // an outage's counts include the call that began it
   bool in_outage_{false};
   double outage_start_t_s_{0.0};
   double last_bad_t_s_{0.0};

@@ -56,6 +56,7 @@ struct ServoBusOptions {
                                      // make Write and the queries wait for a later call
   bool send_leds{true};              // false for a stock Maestro (it does not know 0xC0)
   bool use_multiple_targets{true};   // false for a Micro Maestro 6 (no 0x9F)
+  double max_outage_s{1.0};          // a run fails on a longer outage (ticks with the bus down)
   FirmwareOptions firmware{};        // sim: the emulated firmware's watchdog and home speed
 };
 
@@ -80,6 +81,8 @@ class ServoBus {
 
   BusState state() const { return state_; }
   virtual std::string_view backend() const = 0;
+  /// How often the device came back after it went away (serial; 0 for the others).
+  virtual int reconnects() const { return 0; }
 
  protected:
   ServoBus() = default;

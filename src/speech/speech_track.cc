@@ -3,10 +3,15 @@
 #include <sndfile.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <iterator>
 #include <limits>
 #include <stdexcept>
+
+#include "common/whole_file.h"
 
 namespace mexi {
 
@@ -129,20 +134,30 @@ void SpeechTrack::WriteRange(const std::string& path, std::size_t a, std::size_t
   info.samplerate = sample_rate_hz_;
   info.channels = 1;
   info.format = SF_FORMAT_WAV | SF_FORMAT_PCM_16;
+  errno = 0;
   SNDFILE* file = sf_open(path.c_str(), SFM_WRITE, &info);
-  if (file == nullptr) throw std::runtime_error("cannot write " + path + ": " + sf_strerror(nullptr));
+  if (file == nullptr) {
+    throw WriteError(errno != 0 ? errno : EIO, "cannot write " + path + ": " + sf_strerror(nullptr));
+  }
   // in chunks of 64 Ki samples (128 KB), silence included: the file is exactly [a, b)
   constexpr std::size_t kChunk = std::size_t{1} << 16;
   std::vector<int16_t> chunk(std::min(kChunk, b - a));
   bool short_write = false;
+  int error = 0;
   for (std::size_t pos = a; pos < b && !short_write; pos += kChunk) {
     const std::span<int16_t> part = std::span<int16_t>(chunk).first(std::min(kChunk, b - pos));
     CopyInto(pos, part);
     const auto n = static_cast<sf_count_t>(part.size());
     short_write = sf_write_short(file, part.data(), n) != n;
+    if (short_write) error = errno;
   }
   const int close_error = sf_close(file);
-  if (short_write || close_error != 0) throw std::runtime_error("cannot write " + path + ": short write");
+  if (close_error != 0 && error == 0) error = errno;
+  if (short_write || close_error != 0) {
+    // a file cut short is no WAV: none is left
+    std::remove(path.c_str());
+    throw WriteError(error != 0 ? error : EIO, "cannot write " + path + ": " + std::strerror(error != 0 ? error : EIO));
+  }
 }
 
 void SpeechTrack::WriteWav(const std::string& path) const { WriteRange(path, 0, sample_count_); }

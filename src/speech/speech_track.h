@@ -45,7 +45,7 @@ class SpeechTrack {
 
   /// Writes the whole track (silence included: a mono 16-bit PCM WAV exactly the track's
   /// length) with libsndfile, in chunks (the whole track is never held in memory).
-  /// @throws std::runtime_error.
+  /// @throws WriteError (a std::runtime_error) naming the path; a file cut short is removed.
   void WriteWav(const std::string& path) const;
   /// Writes [start_s, start_s + duration_s) of the track (one utterance, for the sound card).
   void WriteWav(const std::string& path, double start_s, double duration_s) const;

@@ -1,6 +1,6 @@
 mexi_add_test(app_test
   SOURCES trace_test.cc expectations_test.cc runner_test.cc cli_test.cc batch_test.cc wall_clock_pacer_test.cc
-          gallery_test.cc sound_test.cc report_test.cc
+          gallery_test.cc sound_test.cc report_test.cc output_folder_test.cc
   DEPS mexi_app opencv_videoio nlohmann_json::nlohmann_json)
 add_dependencies(app_test mexi)
 
@@ -21,3 +21,12 @@ add_dependencies(run_endings_test mexi)
 add_test(NAME report.browser
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.sh $<TARGET_FILE:mexi> ${PROJECT_SOURCE_DIR})
 set_tests_properties(report.browser PROPERTIES LABELS browser TIMEOUT 300 SKIP_RETURN_CODE 77)
+
+# faults a run must not hide (issue 16): a full disk (RLIMIT_FSIZE), failed starts, stale
+# outputs, a servo controller killed mid-run over a real pty (real time: alone on the machine)
+mexi_add_test(run_faults_test
+  SOURCES run_faults_test.cc
+  DEPS nlohmann_json::nlohmann_json opencv_videoio
+  LABELS integration
+  RUN_SERIAL)
+add_dependencies(run_faults_test mexi)

@@ -380,5 +380,39 @@ GTEST_TEST(SerialServoBusTest, AnOutageIsLoggedOnceNotPerTick) {
   EXPECT_EQ(count("[warning]"), 1u) << text;
 }
 
+GTEST_TEST(SerialServoBusTest, AnOutagesCountsIncludeTheCallThatBeganIt) {
+  // the log said "timeout at t = 0.080 s" and then "0 reply timeouts": the counts were taken
+  // after the call that began the outage had counted its timeout
+  std::ostringstream log;
+  const auto previous = spdlog::default_logger();
+  spdlog::set_default_logger(
+      std::make_shared<spdlog::logger>("capture", std::make_shared<spdlog::sinks::ostream_sink_st>(log)));
+  test::FakeSerialDevice device(DeviceName("counts"));
+  ServoBusOptions options;
+  options.port = DeviceName("counts").string();
+  SerialServoBus dut(test::MexiCalibration(), options);
+  ASSERT_EQ(dut.Configure(), BusStatus::kOk);
+  ServoStates states;
+  ASSERT_EQ(dut.Read(0.0, &states), BusStatus::kOk);  // the first queries
+  ASSERT_EQ(device.Take(30).size(), 30u);
+  EXPECT_EQ(dut.Read(0.08, &states), BusStatus::kTimeout) << "no answer in 55 ms";
+  int ok = 0;
+  for (int k = 0; k < 17; ++k) {  // answered from now on: 0.64 s of good calls end the outage
+    ASSERT_EQ(device.Take(30).size(), 30u);
+    device.Send(Replies(1500.0));
+    ok += dut.Read(0.12 + 0.04 * k, &states) == BusStatus::kOk;
+  }
+  spdlog::set_default_logger(previous);
+  EXPECT_EQ(ok, 17);
+  EXPECT_FALSE(dut.in_outage());
+  EXPECT_EQ(dut.counters().reply_timeouts, 1);
+  const std::string text = log.str();
+  EXPECT_NE(text.find("timeout at t = 0.080 s"), std::string::npos) << text;
+  EXPECT_NE(text.find("trouble from t = 0.080 s to 0.080 s: 0 reconnects, 0 writes and 0 query batches skipped "
+                      "(line busy), 1 reply timeouts, 0 write timeouts, 0 bad replies"),
+            std::string::npos)
+      << text;
+}
+
 }  // namespace
 }  // namespace mexi

@@ -11,8 +11,9 @@
 namespace mexi::cli {
 
 inline constexpr int kExitOk = 0;
-inline constexpr int kExitFailed = 1;    // an expectation (or a target) did not hold
-inline constexpr int kExitBadInput = 2;  // the message names the file, the line and what is wrong
+inline constexpr int kExitFailed = 1;      // an expectation (or a target) did not hold
+inline constexpr int kExitBadInput = 2;    // the message names the file, the line and what is wrong
+inline constexpr int kExitIncomplete = 3;  // the run could not be completed: an output could not be written
 
 struct Command {
   CLI::App* app = nullptr;

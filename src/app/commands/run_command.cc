@@ -49,6 +49,11 @@ int RunAndReport(RunArgs& a);
 int Run(RunArgs& a) {
   try {
     return RunAndReport(a);
+  } catch (const WriteError& e) {
+    // a full disk: the run says so and ends with its own code (summary.json, if it could be
+    // written, says why)
+    std::fprintf(stderr, "error: the run could not be completed: %s\n", e.what());
+    return kExitIncomplete;
   } catch (const InputError& e) {
     // the CI system still gets its case: an error, with the message the terminal shows
     if (!a.junit.empty()) {
@@ -88,9 +93,9 @@ int RunAndReport(RunArgs& a) {
     }
   }
   const double simulated_s = r.ticks / config.tick_rate_hz;
-  std::printf("%s: %s, %d ticks, %.1f s simulated in %.1f s wall (%.1fx real time); outputs in %s\n",
+  std::printf("%s: %s, %d ticks, %.1f s simulated in %.1f s wall (%.1fx real time); servo bus %s; outputs in %s\n",
               scenario.name.c_str(), r.ended().c_str(), r.ticks, simulated_s, r.wall_s,
-              r.wall_s > 0 ? simulated_s / r.wall_s : 0.0, r.out_dir.c_str());
+              r.wall_s > 0 ? simulated_s / r.wall_s : 0.0, r.bus.Describe().c_str(), r.out_dir.c_str());
   WriteReports(a, scenario, r);
   // interrupted: the shell's convention, 128 + the signal
   if (r.stop_signal != 0) return 128 + r.stop_signal;
@@ -122,6 +127,9 @@ Command AddRunCommand(CLI::App& mexi) {
                   "serial device, e.g. /dev/ttyACM0 or a pty from 'mexi firmware --pty'");
   run->add_option("--baud", args->options.bus.baud, "serial baud rate (also the emulated wire's)")
       ->check(CLI::Range(1200, 4000000));
+  run->add_option("--max-bus-outage", args->options.bus.max_outage_s,
+                  "seconds the servo bus may be down at a stretch before the run fails (default 1)")
+      ->check(CLI::Range(0.0, 86400.0));
   run->add_flag("--realtime", args->options.realtime, "pace the loop to the wall clock (implied by --backend serial)");
   run->add_flag("--sound", args->options.sound,
                 "play each utterance on the sound card as it starts (aplay; implied by --backend serial)");
