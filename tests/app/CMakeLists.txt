@@ -40,7 +40,7 @@ add_dependencies(input_faults_test mexi)
 # outputs, a servo controller killed mid-run over a real pty (real time: alone on the machine)
 mexi_add_test(run_faults_test
   SOURCES run_faults_test.cc
-  DEPS nlohmann_json::nlohmann_json opencv_videoio
+  DEPS nlohmann_json::nlohmann_json opencv_videoio opencv_imgproc
   LABELS integration
   RUN_SERIAL)
 add_dependencies(run_faults_test mexi)

@@ -15,6 +15,7 @@
 #include <iterator>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 #include <regex>
 #include <sstream>
@@ -291,6 +292,40 @@ TEST(LostLinkTest, FirmwareKilledMidRunFailsTheRunAndItsReturnIsCounted) {
   // the closing line says so
   EXPECT_NE(log.find("servo bus down"), std::string::npos) << log;
   EXPECT_NE(log.find("1 reconnect"), std::string::npos) << log;
+}
+
+// a camera clip of `seconds` at 25 fps (moving bars), for `mexi live --camera FILE`
+fs::path WriteCameraClip(const fs::path& path, double seconds) {
+  cv::VideoWriter clip(path.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), 25.0,
+                       cv::Size(320, 240));
+  for (int i = 0; i < static_cast<int>(seconds * 25); ++i) {
+    cv::Mat frame(240, 320, CV_8UC3, cv::Scalar(40, 40, 40));
+    cv::rectangle(frame, cv::Rect((i * 4) % 320, 60, 40, 120), cv::Scalar(200, 180, 160), cv::FILLED);
+    clip.write(frame);
+  }
+  return path;
+}
+
+// hardware mode keeps the same rule: a robot that lost its controller did not do what it was told
+TEST(LostLinkTest, LiveWithItsControllerGoneFailsToo) {
+  const fs::path out = FreshDir("lost_link_live");
+  const fs::path link = out.parent_path() / "mexi_run_faults_live_port";
+  const fs::path clip = WriteCameraClip(out.parent_path() / "mexi_run_faults_camera.mp4", 6.0);
+  ASSERT_TRUE(cv::VideoCapture(clip.string(), cv::CAP_FFMPEG).isOpened());
+  Firmware firmware(out.parent_path(), link, 3);
+  const fs::path log_path = out.parent_path() / "mexi_run_faults_lost_link_live.log";
+  MexiProcess live("live --camera " + clip.string() + " --no-speech --port " + link.string() + " --out " + out.string(),
+                   log_path.string());
+  ASSERT_TRUE(WaitForRows(live, out / "trace.csv.part", 25)) << "the live run did not get going";
+  firmware.Kill();  // gone for the rest of the clip (about 5 s)
+  EXPECT_EQ(live.Wait(), 1) << ReadText(log_path);
+  const nlohmann::json summary = ReadJson(out / "summary.json");
+  EXPECT_EQ(summary["ended"], "camera ended") << summary;
+  EXPECT_GT(summary["servo_bus"]["longest_outage_s"].get<double>(), 1.5) << summary["servo_bus"];
+  EXPECT_EQ(summary["servo_bus"]["reconnects"].get<int>(), 0) << summary["servo_bus"];
+  const std::string log = ReadText(log_path);
+  EXPECT_NE(log.find("FAIL  bus    servo bus: down"), std::string::npos) << log;
+  EXPECT_NE(log.find("live: camera ended"), std::string::npos) << log;
 }
 
 }  // namespace
