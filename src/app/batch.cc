@@ -66,6 +66,7 @@ void Classify(int status, BatchResult* result) {
       case 0: result->outcome = RunOutcome::kOk; break;
       case 1: result->outcome = RunOutcome::kFailed; break;
       case 2: result->outcome = RunOutcome::kBadInput; break;
+      case 3: result->outcome = RunOutcome::kIncomplete; break;
       default: result->outcome = RunOutcome::kError; break;
     }
   } else if (WIFSIGNALED(status)) {
@@ -200,6 +201,7 @@ std::string OutcomeText(const BatchResult& result) {
     case RunOutcome::kOk: return "ok";
     case RunOutcome::kFailed: return "FAIL";
     case RunOutcome::kBadInput: return "bad input";
+    case RunOutcome::kIncomplete: return "incomplete";
     case RunOutcome::kCrashed: {
       const char* name = sigabbrev_np(result.signal);
       return name != nullptr ? fmt::format("crashed (SIG{})", name) : fmt::format("crashed (signal {})", result.signal);

@@ -39,7 +39,9 @@ struct BatchPlan {
 /// that would share an output folder.
 std::vector<BatchRun> ExpandRuns(const BatchPlan& plan);
 
-enum class RunOutcome { kOk, kFailed, kBadInput, kCrashed, kError };
+/// The child's exit: 0 ok, 1 failed, 2 bad input, 3 incomplete (an output could not be written),
+/// a signal (crashed), anything else or not started (error).
+enum class RunOutcome { kOk, kFailed, kBadInput, kIncomplete, kCrashed, kError };
 
 struct BatchResult {
   BatchRun run;
@@ -67,7 +69,7 @@ std::vector<std::size_t> LongestFirst(const std::vector<BatchRun>& runs);
 /// A child's stdout and stderr go to <run out_dir>/run.log.
 std::vector<BatchResult> RunBatch(const std::vector<BatchRun>& runs, const BatchOptions& options);
 
-/// ok / FAIL / bad input / crashed (SIGSEGV) / exit N.
+/// ok / FAIL / bad input / incomplete / crashed (SIGSEGV) / exit N.
 std::string OutcomeText(const BatchResult& result);
 
 /// The summary table, one row per run plus a totals line.

@@ -139,29 +139,33 @@ TEST(BatchTest, BadScenarioOrCollidingOutputsAreBadInput) {
 
 TEST(BatchTest, CrashedChildIsReportedAsCrashed) {
   const fs::path dir = TempDir("crash");
-  // stands in for mexi: the first run dies of SIGSEGV, the second fails, the third passes
+  // stands in for mexi: the first run dies of SIGSEGV, the second fails, the fourth cannot write
+  // its outputs (exit 3), the third passes
   const std::string fake = Write(dir / "fake_mexi.sh",
                                  "#!/bin/sh\n"
-                                 "case \"$4\" in 1) kill -SEGV $$ ;; 2) exit 1 ;; *) exit 0 ;; esac\n");
+                                 "case \"$4\" in 1) kill -SEGV $$ ;; 2) exit 1 ;; 4) exit 3 ;; *) exit 0 ;; esac\n");
   ::chmod(fake.c_str(), 0755);
   std::vector<BatchRun> runs;
-  for (std::uint64_t seed : {1, 2, 3}) {
+  for (std::uint64_t seed : {1, 2, 3, 4}) {
     runs.push_back({"x.yaml", "x", seed, 1.0, (dir / ("x_s" + std::to_string(seed))).string()});
   }
   BatchOptions options;
   options.mexi_binary = fake;
   options.jobs = 2;
   const auto results = RunBatch(runs, options);
-  ASSERT_EQ(results.size(), 3u);
+  ASSERT_EQ(results.size(), 4u);
   EXPECT_EQ(results[0].outcome, RunOutcome::kCrashed);
   EXPECT_EQ(OutcomeText(results[0]), "crashed (SIGSEGV)");
   EXPECT_EQ(results[1].outcome, RunOutcome::kFailed);
   EXPECT_EQ(results[2].outcome, RunOutcome::kOk);
+  EXPECT_EQ(results[3].outcome, RunOutcome::kIncomplete);
+  EXPECT_EQ(OutcomeText(results[3]), "incomplete");
   EXPECT_EQ(BatchExitCode(results), 1);
   EXPECT_EQ(BatchExitCode({results[2]}), 0);
   const std::string table = FormatBatchTable(results, 1.0);
   EXPECT_NE(table.find("crashed (SIGSEGV)"), std::string::npos) << table;
-  EXPECT_NE(table.find("1 of 3 runs ok"), std::string::npos) << table;
+  EXPECT_NE(table.find("incomplete"), std::string::npos) << table;
+  EXPECT_NE(table.find("1 of 4 runs ok"), std::string::npos) << table;
 }
 
 TEST(BatchTest, JobsOneJobsTwoAndPlainRunGiveTheSameTraces) {
