@@ -4,7 +4,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <algorithm>
 #include <memory>
+#include <optional>
 #include <thread>
 
 #include <fmt/format.h>
@@ -29,7 +31,45 @@ struct BatchArgs {
   std::string config;
   std::string junit;  // JUnit XML file, or ""
   bool record = false;
+  bool efficiency = false;
 };
+
+// the batch against its typical run alone, run again after it on the same machine
+struct EfficiencyFigures {
+  double batch_rtf = 0;
+  int jobs = 0;
+  double single_rtf = 0;
+  std::string reference;  // scenario name of the run alone
+  double efficiency = 0;
+};
+
+std::optional<EfficiencyFigures> MeasureEfficiency(const std::vector<BatchResult>& results, BatchOptions options,
+                                                   double wall_s, const std::string& out_dir) {
+  std::vector<BatchRun> runs;
+  double simulated_s = 0;
+  for (const auto& r : results) {
+    runs.push_back(r.run);
+    simulated_s += r.simulated_s.value_or(0.0);
+  }
+  if (runs.empty()) return std::nullopt;
+  const int jobs = static_cast<int>(std::min<std::size_t>(runs.size(), static_cast<std::size_t>(options.jobs)));
+  BatchRun alone = runs[ReferenceRun(runs)];
+  alone.out_dir = (std::filesystem::path(out_dir) / (".alone_" + alone.scenario_name)).string();
+  // alone as a single `mexi run` would be: both threads for the eyes
+  std::erase(options.extra_args, std::string("--serial-eyes"));
+  options.jobs = 1;
+  const BatchResult single = RunBatch({alone}, options).front();
+  std::error_code ec;
+  std::filesystem::remove_all(alone.out_dir, ec);
+  if (single.outcome != RunOutcome::kOk || !single.simulated_s || single.wall_s <= 0) return std::nullopt;
+  EfficiencyFigures f;
+  f.batch_rtf = simulated_s / wall_s;
+  f.jobs = jobs;
+  f.single_rtf = *single.simulated_s / single.wall_s;
+  f.reference = alone.scenario_name;
+  f.efficiency = BatchEfficiency(simulated_s, wall_s, jobs, f.single_rtf);
+  return f;
+}
 
 // what each child left in its folder, for the HTML page and the JUnit file
 std::vector<RunReport> Reports(const std::vector<BatchResult>& results) {
@@ -60,10 +100,16 @@ void WriteReports(const BatchArgs& a, const std::vector<BatchResult>& results, d
   if (!a.junit.empty()) WriteWholeFile(a.junit, JUnitXml(reports));
 }
 
-void WriteBatchJson(const BatchArgs& a, const std::vector<BatchResult>& results, double wall_s) {
+void WriteBatchJson(const BatchArgs& a, const std::vector<BatchResult>& results, double wall_s,
+                    const std::optional<EfficiencyFigures>& efficiency) {
   nlohmann::json j;
   j["shard"] = {{"index", a.plan.shard.index}, {"count", a.plan.shard.count}};
   j["wall_s"] = wall_s;
+  if (efficiency) {
+    j["efficiency"] = {{"efficiency", efficiency->efficiency}, {"batch_rtf", efficiency->batch_rtf},
+                       {"jobs", efficiency->jobs},           {"single_rtf", efficiency->single_rtf},
+                       {"single_run", efficiency->reference}};
+  }
   auto& runs = j["runs"] = nlohmann::json::array();
   for (const auto& r : results) {
     nlohmann::json row = {{"scenario", r.run.scenario_name},
@@ -116,9 +162,20 @@ int Batch(BatchArgs& a) {
     if (r.outcome != RunOutcome::kOk)
       std::printf("  %s: see %s/run.log\n", OutcomeText(r).c_str(), r.run.out_dir.c_str());
   }
+  std::optional<EfficiencyFigures> efficiency;
+  if (a.efficiency) {
+    efficiency = MeasureEfficiency(results, options, wall_s, a.plan.out_dir);
+    if (efficiency) {
+      std::printf("efficiency %.2f: %.1fx real time over the batch / (%d jobs x %.1fx, %s alone)\n",
+                  efficiency->efficiency, efficiency->batch_rtf, efficiency->jobs, efficiency->single_rtf,
+                  efficiency->reference.c_str());
+    } else {
+      std::printf("efficiency: not measured (the run alone did not complete)\n");
+    }
+  }
   std::error_code ec;
   std::filesystem::create_directories(a.plan.out_dir, ec);
-  WriteBatchJson(a, results, wall_s);
+  WriteBatchJson(a, results, wall_s, efficiency);
   WriteReports(a, results, wall_s);
   return BatchExitCode(results);
 }
@@ -142,6 +199,8 @@ Command AddBatchCommand(CLI::App& mexi) {
   batch->add_option("--config", args->config, "run settings passed to every run (YAML)");
   batch->add_flag("--record", args->record, "every run also writes video.mp4");
   batch->add_option("--junit", args->junit, "also write every run's result as JUnit XML (a suite per run)");
+  batch->add_flag("--efficiency", args->efficiency,
+                  "then run the batch's median-length run alone and print the batch's efficiency against it");
   return {batch, [args] { return Batch(*args); }};
 }
 
