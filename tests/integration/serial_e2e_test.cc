@@ -116,6 +116,13 @@ expect:
   - {event: "servo.neck_pan.position < -0.25", name: back, after: turned}
 )";
 
+// the machine's load over the last minute per core (/proc/loadavg), 0 where unknown
+double LoadPerCore() {
+  double load_1min = 0;
+  std::ifstream("/proc/loadavg") >> load_1min;
+  return load_1min / std::max(1u, std::thread::hardware_concurrency());
+}
+
 TEST(SerialEndToEndTest, ScenarioOverAPseudoTerminalMatchesTheSimBackend) {
   const fs::path dir = fs::temp_directory_path() / "mexi_serial_e2e";
   fs::remove_all(dir);
@@ -142,6 +149,9 @@ TEST(SerialEndToEndTest, ScenarioOverAPseudoTerminalMatchesTheSimBackend) {
                                   " --out " + (dir / "serial").string());
   running = false;
   const double late_s = worst_late_s.get();
+  // a machine loaded past its cores delays the two processes by more than a frame even when a
+  // short sleep still wakes on time (seen at a load of 6-10 on 2 cores: 0.04-0.09 rad)
+  const double load_per_core = LoadPerCore();
   ASSERT_EQ(serial_exit, 0);
   ASSERT_EQ(RunMexi("run " + scenario + " --quiet --backend sim --out " + (dir / "sim").string()), 0);
 
@@ -168,14 +178,14 @@ TEST(SerialEndToEndTest, ScenarioOverAPseudoTerminalMatchesTheSimBackend) {
       }
       worst = std::max(worst, best);
     }
-    if (late_s < 0.02 && !kSanitized) {
+    if (late_s < 0.02 && load_per_core < 1.5 && !kSanitized) {
       EXPECT_LT(worst, 0.04) << servo << ": serial and sim trajectories differ by more than one PWM frame";
     } else {
       // threads woke up to late_s late, or the sanitizers slow both processes down (2-3x): the
       // line's timing is the machine's, not the twin's; the trajectories must still agree within
       // a few frames of lag (the one-frame check is the ordinary build's)
-      std::printf("note: threads ran up to %.0f ms late%s; %s checked within 0.15 rad (worst %.3f)\n", 1000 * late_s,
-                  kSanitized ? ", sanitizer build" : "", servo, worst);
+      std::printf("note: threads ran up to %.0f ms late, load %.1f a core%s; %s checked within 0.15 rad (worst %.3f)\n",
+                  1000 * late_s, load_per_core, kSanitized ? ", sanitizer build" : "", servo, worst);
       EXPECT_LT(worst, 0.15) << servo << ": serial and sim trajectories differ by more than a few frames";
     }
   }
