@@ -88,23 +88,7 @@ int RunMexi(const std::string& args) {
 }
 
 // columns of a trace by name
-std::map<std::string, std::vector<double>> ReadTrace(const fs::path& path) {
-  std::ifstream in(path);
-  std::string header, line;
-  std::getline(in, header);
-  std::vector<std::string> names;
-  std::stringstream hs(header);
-  for (std::string n; std::getline(hs, n, ',');) names.push_back(n);
-  std::map<std::string, std::vector<double>> cols;
-  while (std::getline(in, line)) {
-    std::stringstream ls(line);
-    std::string cell;
-    for (std::size_t i = 0; i < names.size() && std::getline(ls, cell, ','); ++i) {
-      cols[names[i]].push_back(cell.empty() ? NAN : std::stod(cell));
-    }
-  }
-  return cols;
-}
+mexi::testing::TraceColumns ReadTrace(const fs::path& path) { return mexi::testing::ReadTraceColumns(path.string()); }
 
 constexpr char kScenario[] = R"(
 duration: 2.4
