@@ -82,6 +82,10 @@ face:
     min_window_fraction: 0.4   # window width >= this * skin bbox width
     max_window_fraction: 0.85  # and <= this (faces: 0.48-0.64; a full-width window fits an outline)
     position_steps: 12  # position step = window width / 12
+    black_level_percentile: 0  # > 0: the cut-out's grey less this percentile of it before the
+                        # ratios. 2 lifts small blurred faces (face protocol, held-out mean 0.90 ->
+                        # 0.96) but doubles non-faces accepted on real LFW crops (7 -> 16 of 100)
+                        # and finds a face in a photo bubble: off (docs/perception.md)
     refine_top: 3       # the 3 best coarse windows are refined: every 1 px within half a grid
                         # step, at half scale steps (0 = coarse grid only)
     group_weights: [1, 2, 3, 4]   # weight of groups 1..4

@@ -3,7 +3,7 @@ mexi_add_library(mexi_app
     # the assembly, the loop and its seams
     assembly.cc closed_loop.cc command_sources.cc eye_sources.cc loop.cc scene_world.cc servo_plants.cc tick_record.cc
     # the observers of a run and its end
-    live_view.cc output_folder.cc plot.cc run_monitors.cc run_summary.cc run_video.cc state_panel.cc trace.cc trace_recorder.cc
+    image_file.cc live_view.cc output_folder.cc plot.cc run_monitors.cc run_summary.cc run_video.cc state_panel.cc trace.cc trace_recorder.cc
     video_recorder.cc expectations.cc
     # the reports read back from a run's folder: JUnit XML, HTML
     run_report.cc junit_xml.cc html_report.cc

@@ -9,6 +9,7 @@
 
 #include "app/commands/command.h"
 #include "common/input_error.h"
+#include "common/whole_file.h"
 
 namespace {
 
@@ -60,6 +61,10 @@ int main(int argc, char** argv) {
   } catch (const mexi::InputError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return kExitBadInput;
+  } catch (const mexi::WriteError& e) {
+    // an output could not be written (a full disk): nothing half-written is left
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return kExitIncomplete;
   } catch (const std::exception& e) {
     // not the input's fault (a device, the GL context): report it, never crash
     std::fprintf(stderr, "error: %s\n", e.what());

@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "app/closed_loop.h"
+#include "app/image_file.h"
 #include "common/input_error.h"
 #include "perception/blazeface_detector.h"
 #include "perception/haar_face_detector.h"
@@ -200,6 +201,16 @@ struct FacePeers {
   }
 };
 
+// an eye image where ours missed the face, as rendered (for `mexi perceive`) and with
+// everything perception looked at drawn on it
+void SaveMiss(const cv::Mat& image, const EyeResult& result, const std::string& dir, int tick, int eye) {
+  const std::string stem = fmt::format("{}/miss_{:04d}_{}", dir, tick, eye == 0 ? "left" : "right");
+  WriteImageFile(stem + ".png", image);
+  cv::Mat annotated = image.clone();
+  DrawOverlay(annotated, result, OverlayDetail::kDebug);
+  WriteImageFile(stem + "_debug.png", annotated);
+}
+
 // one face's scene, ticked through; ours and the peers scored on every eye image
 FaceProtocolRow RunProtocolFace(int face, const FaceProtocolOptions& o, const RunConfig& config,
                                 const std::string& model_path, const std::string& data_dir,
@@ -227,7 +238,9 @@ FaceProtocolRow RunProtocolFace(int face, const FaceProtocolOptions& o, const Ru
       const EyeResult& r = eye == 0 ? loop.perception().left() : loop.perception().right();
       const cv::Mat& image = eye == 0 ? loop.left_eye() : loop.right_eye();
       const auto dets = FaceDetections(r.percepts);
+      const int missed_before = row.ours.expected - row.ours.hits;
       for (DetectionCounts* c : counts) ScoreFaces(loop.scene().actors, loop.truth(), eye, image.size(), dets, score, c);
+      if (o.save_misses && row.ours.expected - row.ours.hits > missed_before) SaveMiss(image, r, dir, k, eye);
       peers->Score(image, eye, loop, score, &row);
     }
   }

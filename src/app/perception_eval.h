@@ -69,6 +69,7 @@ struct FaceProtocolOptions {
   bool haar = true;                                     // run the Haar peer on the same frames (both eyes)
   std::string blazeface_model;                          // run the BlazeFace peer too (empty: not)
   int tuned_faces_below = 50;                           // faces [0, this) are the half the detector was tuned on
+  bool save_misses = false;                             // write eye images with a missed face (debug overlay)
 };
 
 /// Detection counts per segment kind: [placement][motion].

@@ -12,6 +12,7 @@
 #include <cstring>
 #include <filesystem>
 
+#include "app/image_file.h"
 #include "common/whole_file.h"
 
 namespace mexi {
@@ -97,20 +98,7 @@ bool WritePlot(const Trace& trace, const std::vector<PlotPanel>& panels, const s
     Text(img, fmt::format("{:.0f}", tt), {kLeft + static_cast<int>(i * plot_w / 10.0) - 6, axis_y});
   }
   Text(img, "simulated time (s)", {kLeft + plot_w / 2 - 60, axis_y + 18});
-  // under a temporary name that keeps the .png ending (imwrite picks the format from it)
-  const std::filesystem::path final_path(path);
-  PendingFile png(final_path, final_path.parent_path() / (final_path.stem().string() + ".part.png"));
-  errno = 0;
-  bool written = false;
-  try {
-    written = cv::imwrite(png.part().string(), img);
-  } catch (const cv::Exception&) {
-  }
-  if (!written) {
-    const int error = errno != 0 ? errno : EIO;
-    throw WriteError(error, "cannot write " + path + ": " + std::strerror(error));
-  }
-  png.Commit();
+  WriteImageFile(path, img);
   return true;
 }
 

@@ -1,6 +1,8 @@
 #include "perception/face_detector.h"
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
 #include <cmath>
 
 #include <opencv2/imgproc.hpp>
@@ -24,7 +26,10 @@ double FaceDetector::OffAxisRange(double depth_m, double u_px, double v_px, cons
 }
 
 TemplateMatch FaceDetector::SearchGrey(const cv::Mat& grey, const cv::Rect& roi, double min_width_px) {
-  template_.SetImage(grey);
+  cv::Mat& levelled = grey_.Resize(grey.size(), CV_8UC1);
+  grey.copyTo(levelled);
+  SubtractBlackLevel(config_.ratio_template.black_level_percentile, &levelled);
+  template_.SetImage(levelled);
   return template_.Search(roi, min_width_px);
 }
 
@@ -70,6 +75,7 @@ void FaceDetector::MatchTemplate(const cv::Mat& bgr, const Region& r, FaceCandid
                   cv::Rect(0, 0, bgr.cols, bgr.rows);
   cv::Mat& grey = grey_.Resize(c->search_roi.size(), CV_8UC1);
   cv::cvtColor(bgr(c->search_roi), grey, cv::COLOR_BGR2GRAY);
+  SubtractBlackLevel(config_.ratio_template.black_level_percentile, &grey);
   // far faces are a few pixels wide: scale the cut-out up so template cells stay >= 1 px
   const double k = std::max(1.0, static_cast<double>(cc.upsample_to_px) / r.width_px());
   const cv::Mat* search = &grey;
@@ -94,6 +100,27 @@ void FaceDetector::MatchTemplate(const cv::Mat& bgr, const Region& r, FaceCandid
   c->match.x_px = c->match.x_px / k + c->search_roi.x;
   c->match.y_px = c->match.y_px / k + c->search_roi.y;
   c->match.cell_px /= k;
+}
+
+// light scattered over the whole cut-out (the scene's ambient, a camera's flare) adds to bright
+// and dark alike and pulls every ratio towards 1; the darkest pixels (hair, pupils, the
+// background) show how much was added
+void FaceDetector::SubtractBlackLevel(double percentile, cv::Mat* grey) {
+  if (percentile <= 0 || grey->empty()) return;
+  std::array<int, 256> histogram{};
+  for (int y = 0; y < grey->rows; ++y) {
+    const std::uint8_t* row = grey->ptr<std::uint8_t>(y);
+    for (int x = 0; x < grey->cols; ++x) ++histogram[row[x]];
+  }
+  const double below = percentile / 100.0 * grey->total();
+  int level = 0;
+  for (double seen = histogram[0]; level < 255 && seen <= below; seen += histogram[++level]) {
+  }
+  if (level == 0) return;
+  for (int y = 0; y < grey->rows; ++y) {
+    std::uint8_t* row = grey->ptr<std::uint8_t>(y);
+    for (int x = 0; x < grey->cols; ++x) row[x] = row[x] > level ? static_cast<std::uint8_t>(row[x] - level) : 0;
+  }
 }
 
 void FaceDetector::Judge(const Region& r, const cv::Size& image, double focal_px, FaceCandidate* c) const {

@@ -61,6 +61,9 @@ class FaceDetector {
   /// Shape checks only.
   bool ShapeOk(const Region& r) const;
 
+  /// Subtracts the grey level below which `percentile` % of the pixels lie (0: nothing).
+  static void SubtractBlackLevel(double percentile, cv::Mat* grey);
+
   const FaceConfig& config() const { return config_; }
   const RatioTemplate& ratio_template() const { return template_; }
 

@@ -79,6 +79,7 @@ struct RatioTemplateConfig {
   double max_window_fraction = 0.85;  // and <= this: a window the blob's full width fits its outline
   int position_steps = 12;            // position step = window width / position_steps (>= 1 px)
   int refine_top = 3;                 // the best coarse windows refined at 1 px and half scale steps (0 = off)
+  double black_level_percentile = 0;  // the cut-out's grey less this percentile of it before the ratios (0 = off)
   std::array<double, 4> group_weights{1, 2, 3, 4};
   std::vector<TemplateRelation> relations;  // empty = the 23 default relations
 };

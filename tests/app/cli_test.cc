@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -147,6 +148,30 @@ TEST(CliTest, PerceiveUnreadableInputExitsTwo) {
   r = Mexi("perceive /nonexistent/video.mp4 --out " + (fs::temp_directory_path() / "cli_perceive_bad").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("/nonexistent/video.mp4: cannot open the video"), std::string::npos) << r.output;
+}
+
+TEST(CliTest, FaceProtocolWorstFaceAndPrecision) {
+  // the reduced face protocol (LFW faces 0, 10, ..., 90 at 0.5-2.0 m, centred and at the
+  // border, standing and walking): floors at the figures measured on 2026-12-22 (worst face
+  // 0.732, mean 0.925; docs/perception.md#the-face-protocol), below issue 13's targets
+  const fs::path out = fs::temp_directory_path() / "cli_face_protocol";
+  const Result r = Mexi("eval-perception --faces --face-stride 10 --no-haar --json --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output.substr(r.output.find('{')));
+  ASSERT_EQ(j["faces"].size(), 10u);
+  EXPECT_EQ(j["frames"], 960);
+  double worst = 1;
+  for (const auto& face : j["faces"]) {
+    worst = std::min(worst, face["recall"].get<double>());
+    EXPECT_GE(face["expected"].get<int>(), 140) << "face " << face["face"] << " is in view in most eye images";
+    // up to 1.0 m every face is found in all but the frame that leaves the image
+    EXPECT_GE(face["by_distance"][0]["recall"].get<double>(), 0.97) << "face " << face["face"] << " at 0.5 m";
+    EXPECT_GE(face["by_distance"][1]["recall"].get<double>(), 0.97) << "face " << face["face"] << " at 1.0 m";
+  }
+  EXPECT_GE(worst, 0.70);
+  EXPECT_DOUBLE_EQ(j["all"]["worst_recall"].get<double>(), worst);
+  EXPECT_GE(j["all"]["mean_recall"].get<double>(), 0.90);
+  EXPECT_GE(j["all"]["precision"].get<double>(), 0.99);
 }
 
 TEST(CliTest, EvalPerceptionMeetsFloorsOnAShortWalk) {

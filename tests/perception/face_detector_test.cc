@@ -59,6 +59,24 @@ TEST(FaceDetectorTest, HaarPeerFindsTheAstronaut) {
   EXPECT_NEAR(faces[0].width, 93, 4);
 }
 
+TEST(FaceDetectorTest, BlackLevelIsTheGivenPercentile) {
+  // 100 pixels: 10 at 20, 40 at 90, 50 at 200; the 2nd and 10th percentiles are 20, the 11th is 90
+  cv::Mat grey(10, 10, CV_8UC1, cv::Scalar(200));
+  grey.rowRange(0, 1).setTo(20);
+  grey.rowRange(1, 5).setTo(90);
+  cv::Mat two = grey.clone(), eleven = grey.clone(), off = grey.clone();
+  FaceDetector::SubtractBlackLevel(2, &two);
+  EXPECT_EQ(two.at<std::uint8_t>(0, 0), 0);
+  EXPECT_EQ(two.at<std::uint8_t>(1, 0), 70);
+  EXPECT_EQ(two.at<std::uint8_t>(9, 9), 180);
+  FaceDetector::SubtractBlackLevel(11, &eleven);
+  EXPECT_EQ(eleven.at<std::uint8_t>(0, 0), 0) << "below the level stays black";
+  EXPECT_EQ(eleven.at<std::uint8_t>(1, 0), 0);
+  EXPECT_EQ(eleven.at<std::uint8_t>(9, 9), 110);
+  FaceDetector::SubtractBlackLevel(0, &off);
+  EXPECT_EQ(cv::countNonZero(off != grey), 0) << "0 is off";
+}
+
 TEST(FaceDetectorTest, DistanceFromWindowWidthByPinhole) {
   FaceConfig config;
   FaceDetector d(config);

@@ -29,7 +29,9 @@ struct EvalArgs {
   bool json = false, check = false;
   bool faces = false;   // the face protocol instead of a scenario
   int face_stride = 1;  // every n-th LFW face (a reduced protocol)
+  std::vector<int> face_list;  // these LFW faces only (instead of the stride)
   bool no_haar = false;
+  bool save_misses = false;
 };
 
 struct HalfSummary {
@@ -182,7 +184,11 @@ int EvaluateFaces(const EvalArgs& a) {
   const RunConfig config = a.config.empty() ? DefaultRunConfig() : LoadRunConfig(a.config);
   const std::string out = a.out_dir.empty() ? "out/face_protocol" : a.out_dir;
   FaceProtocolOptions o;
-  for (int f = 0; f < 100; f += std::max(1, a.face_stride)) o.faces.push_back(f);
+  o.faces = a.face_list;
+  if (o.faces.empty()) {
+    for (int f = 0; f < 100; f += std::max(1, a.face_stride)) o.faces.push_back(f);
+  }
+  o.save_misses = a.save_misses;
   o.haar = !a.no_haar;
   o.blazeface_model = ProjectRoot() + "/" + kBlazeFaceModelRelPath;
   const FaceProtocolResult r =
@@ -312,7 +318,11 @@ Command AddEvalPerceptionCommand(CLI::App& mexi) {
               "standing and walking (docs/perception.md#the-face-protocol)");
   c->add_option("--face-stride", args->face_stride, "with --faces: every n-th face only (a reduced protocol)")
       ->check(CLI::Range(1, 100));
+  c->add_option("--face", args->face_list, "with --faces: this LFW face only (repeatable)")->check(CLI::Range(0, 99));
   c->add_flag("--no-haar", args->no_haar, "with --faces: leave the Haar peer out");
+  c->add_flag("--save-misses", args->save_misses,
+              "with --faces: write every eye image where a face was missed, with the debug overlay, "
+              "into the face's folder under --out");
   c->add_option("--config", args->config, "run settings (YAML)");
   c->add_option("--out", args->out_dir, "folder for the scene files (default out/<scenario>/eval)");
   c->add_flag("--json", args->json, "print one JSON object");

@@ -17,6 +17,7 @@
 
 #include "app/closed_loop.h"
 #include "app/commands/command.h"
+#include "app/image_file.h"
 #include "app/run_config.h"
 #include "app/video_recorder.h"
 #include "behavior/behavior_system.h"
@@ -111,7 +112,7 @@ void WriteContactSheet(const std::vector<cv::Mat>& stills, const std::string& pa
   }
   cv::Mat sheet;
   cv::hconcat(tiles, sheet);
-  cv::imwrite(path, sheet);
+  WriteImageFile(path, sheet);
 }
 
 int Gallery(const GalleryArgs& a) {
@@ -139,8 +140,7 @@ int Gallery(const GalleryArgs& a) {
     if (stills.size() == i && t - i * kHold_s >= kSettle_s) {
       stills.push_back(view.clone());
       const std::string file = fmt::format("{}.png", kExpressions[i].emotion);
-      if (!cv::imwrite((out / file).string(), view))
-        throw InputError((out / file).string(), 0, "cannot write the picture");
+      WriteImageFile((out / file).string(), view);
       const mjModel* m = loop.world().model();
       const mjData* d = loop.world().data();
       regions.push_back({{"emotion", kExpressions[i].emotion},

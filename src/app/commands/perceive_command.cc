@@ -13,6 +13,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "app/commands/command.h"
+#include "app/image_file.h"
 #include "app/run_config.h"
 #include "app/video_recorder.h"
 #include "common/input_error.h"
@@ -104,7 +105,7 @@ void PerceiveImage(const PerceiveArgs& a, const PerceptionConfig& config, const 
   frames->push_back(FrameJson(0, 0.0, result));
   DrawOverlay(image, result, a.debug ? OverlayDetail::kDebug : OverlayDetail::kPercepts);
   const std::string annotated = (out / (fs::path(a.input).stem().string() + "_annotated.png")).string();
-  if (!cv::imwrite(annotated, image)) throw InputError(annotated, 0, "cannot write the annotated image");
+  WriteImageFile(annotated, image);
 }
 
 // a video file, or a camera: a number or a device path

@@ -1,0 +1,29 @@
+#include "app/image_file.h"
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+
+#include "common/whole_file.h"
+
+namespace mexi {
+
+void WriteImageFile(const std::string& path, const cv::Mat& image) {
+  const std::filesystem::path final_path(path);
+  PendingFile file(final_path, final_path.parent_path() /
+                                   (final_path.stem().string() + ".part" + final_path.extension().string()));
+  errno = 0;
+  bool written = false;
+  try {
+    written = cv::imwrite(file.part().string(), image);
+  } catch (const cv::Exception&) {
+  }
+  if (!written) {
+    const int error = errno != 0 ? errno : EIO;
+    throw WriteError(error, "cannot write " + path + ": " + std::strerror(error));
+  }
+  file.Commit();
+}
+
+}  // namespace mexi
