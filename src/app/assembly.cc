@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "app/speech_director.h"
+#include "app/startup_timer.h"
 #include "common/input_error.h"
 #include "hardware/sim_servo_bus.h"
 
@@ -13,8 +14,14 @@ namespace mexi {
 
 namespace {
 
+void Mark(const RigSpec& spec, std::string_view stage,
+          std::initializer_list<std::pair<std::string_view, double>> within = {}) {
+  if (spec.startup != nullptr) spec.startup->Mark(stage, within);
+}
+
 std::unique_ptr<SceneWorld> BuildWorld(const RigSpec& spec) {
   BuiltScene scene = BuildScene(*spec.scenario, {spec.model_path, spec.data_dir, spec.out_dir});
+  Mark(spec, "scene", {{"textures", scene.textures_s}});
   auto world = std::make_unique<MujocoWorld>(LoadModel(scene.xml_path));
   const RenderSettings& r = spec.config.render;
   const double fovy_deg = world->model()->cam_fovy[world->eye_camera_id(0)];
@@ -73,17 +80,23 @@ std::unique_ptr<Rig> AssembleRig(const RigSpec& spec) {
   rig->config = config;
   rig->commands_from = spec.scenario->servo_script.empty() ? CommandsFrom::kModelTower : CommandsFrom::kServoScript;
   rig->calibration = ServoCalibration::LoadFile(config.servo_config);
+  Mark(spec, "servo_calibration");
   rig->world = BuildWorld(spec);
+  Mark(spec, "model_load");
   MujocoWorld& world = rig->world->world();
-  rig->renderer = std::make_unique<OffscreenRenderer>(world.model(), config.render,
-                                                      spec.make_gl ? spec.make_gl(world.model()) : nullptr);
+  std::unique_ptr<GlContext> gl = spec.make_gl ? spec.make_gl(world.model()) : MakeOsMesaContext();
+  Mark(spec, "gl_context");
+  rig->renderer = std::make_unique<OffscreenRenderer>(world.model(), config.render, std::move(gl));
+  Mark(spec, "renderer");
 
   // perception sees through the model's eye cameras and hears through its microphones
   rig->head = ResolveHeadSensors(world, config.render);
   rig->perception = std::make_unique<Perception>(LoadPerceptionConfig(config.perception_config), rig->head,
                                                  PerceptionExecution{config.parallel_eyes});
+  Mark(spec, "perception");
 
   rig->tower = ModelTower::FromFiles(config.behavior_config, config.emotion_config);
+  Mark(spec, "model_tower");
   // scripted runs show poses as scripted; the model tower's runs speak
   if (rig->commands_from == CommandsFrom::kModelTower) {
     if (config.speech) {
@@ -93,14 +106,17 @@ std::unique_ptr<Rig> AssembleRig(const RigSpec& spec) {
   } else {
     rig->commands = std::make_unique<ScriptCommands>(spec.scenario->servo_script, *rig->tower);
   }
+  Mark(spec, "speech");
 
   BuildServoPlant(spec, rig.get());
+  Mark(spec, "servo_plant");
   if (spec.camera.empty()) {
     rig->eyes = std::make_unique<RenderedEyes>(world, *rig->renderer);
   } else {
     rig->eyes =
         std::make_unique<CameraEyes>(spec.camera, cv::Size(config.render.eye_width_px, config.render.eye_height_px));
   }
+  Mark(spec, "eyes");
   return rig;
 }
 

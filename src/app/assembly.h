@@ -31,6 +31,7 @@
 namespace mexi {
 
 class SpeechDirector;
+class StartupTimer;
 
 /// Makes the GL context the eyes are rendered in, once the model is loaded (the live viewer
 /// opens its window here and shares its context); none: a headless OSMesa context.
@@ -47,6 +48,7 @@ struct RigSpec {
   std::string camera;      // a camera or video file for the eyes; empty: rendered eyes
   GlContextFactory make_gl;
   std::function<void(double t_s)> wait_until;  // real-time runs: the wall clock's owner
+  StartupTimer* startup = nullptr;             // marks the assembly's stages, when given
 };
 
 /// The head's sensors as the model has them: both eye cameras, the microphone sites in the

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "app/commands/command.h"
+#include "app/startup_timer.h"
 #include "common/input_error.h"
 
 namespace {
@@ -35,6 +36,7 @@ bool IsUnknownSubcommand(const CLI::App& app, int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  mexi::MarkMainEntry();  // start-up is measured from the process's start (app/startup_timer.h)
   // OpenCV's own warnings (a video backend probing, a codec) would add lines to the one error
   cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
   CLI::App app{"MEXI twin: a physics-simulated digital twin of the MEXI robot head"};

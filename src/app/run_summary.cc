@@ -234,6 +234,7 @@ void WriteSummary(const SummaryContext& c, const RunResult& result) {
   summary["wall_s"] = result.wall_s;
   summary["realtime_factor"] = result.wall_s > 0 ? simulated_s / result.wall_s : 0.0;
   summary["stage_ms"] = StageJson(result.stage);
+  summary["startup_s"] = result.startup.Json();
   summary["renderer"] = result.gl_renderer;
   summary["mujoco_warnings"] = result.mujoco_warnings;
   summary["memory_mb"] = MemoryJson(c, result);

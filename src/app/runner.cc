@@ -85,7 +85,7 @@ Observers MakeObservers(const Scenario& scenario, const RunConfig& config, const
 
 // the ticks of one run until it completes or something ends it; returns how it ended
 RunEnd RunTicks(Loop& loop, Observers& observers, LiveView* live, const WallClockPacer* clock, int ticks,
-                Clock::duration* record_time, RunResult* result) {
+                Clock::duration* record_time, StartupTimer* startup, RunResult* result) {
   for (int k = 0; k < ticks; ++k) {
     if (StopSignals::received() != 0) {
       result->end_detail = StopSignals::received_name();
@@ -101,6 +101,11 @@ RunEnd RunTicks(Loop& loop, Observers& observers, LiveView* live, const WallCloc
     *record_time += Clock::now() - r0;
     result->ticks = k + 1;
     for (TickObserver* o : observers.untimed) o->OnTick(loop.record());
+    if (k == 0) {
+      // the first tick pays what is set up at first use (shaders, the first frame's buffers)
+      startup->Mark("first_tick");
+      result->startup = startup->times();
+    }
     if (live && !live->Show(loop.record(), t)) return RunEnd::kViewerClosed;
     if (clock && !live) clock->WaitUntil((k + 1) * loop.tick_s());
   }
@@ -119,8 +124,9 @@ StageTimes MeanStageTimes(const LoopTimes& lt, Clock::duration record_time, int 
 }
 
 RigSpec SpecFor(const Scenario& scenario, const RunConfig& config, const RunOptions& options,
-                const std::string& staging, LiveView* live, const WallClockPacer* clock) {
+                const std::string& staging, LiveView* live, const WallClockPacer* clock, StartupTimer* startup) {
   RigSpec spec;
+  spec.startup = startup;
   spec.scenario = &scenario;
   spec.config = config;
   spec.bus = options.bus;
@@ -216,6 +222,7 @@ void RunThenFinish(const std::function<void()>& run, const std::function<void()>
 }  // namespace
 
 RunResult RunScenario(const Scenario& scenario, const RunConfig& config, const RunOptions& options) {
+  StartupTimer startup = StartupTimer::ForThisRun();
   RunResult result;
   OutputFolder folder(options.out_dir.empty() ? (fs::path("out") / scenario.name).string() : options.out_dir);
   result.out_dir = folder.dir();
@@ -228,9 +235,11 @@ RunResult RunScenario(const Scenario& scenario, const RunConfig& config, const R
   // real time: the simulated time must not run ahead of the wall clock (the viewer's at its speed)
   WallClockPacer pacer;
   const WallClockPacer* clock = live ? &live->pacer() : options.realtime ? &pacer : nullptr;
+  startup.Mark("output_folder");
   // every input (scenario, configs, model, textures, port, camera) is checked before the output
   // folder is touched: the scene is built in its staging folder
-  std::unique_ptr<Rig> rig = AssembleRig(SpecFor(scenario, config, options, folder.staging(), live.get(), clock));
+  std::unique_ptr<Rig> rig =
+      AssembleRig(SpecFor(scenario, config, options, folder.staging(), live.get(), clock, &startup));
   result.gl_renderer = rig->renderer->gl_renderer();
   const TickSignals signals = CheckedSignals(scenario, config, *rig);
   folder.Open();
@@ -238,12 +247,15 @@ RunResult RunScenario(const Scenario& scenario, const RunConfig& config, const R
   if (live) live->Attach(rig->world->world(), signals);
 
   Loop loop(rig->FullLoop(), rig->tick_s());
+  startup.Mark("observers");
   // the wall clock starts with the first tick: the assembly's time must not be made up
   if (clock == &pacer) pacer.Restart(0.0);
   const int ticks = static_cast<int>(std::lround(scenario.duration_s * config.tick_rate_hz));
   const auto wall_start = Clock::now();
   Clock::duration record_time{};
-  const auto run = [&] { result.end = RunTicks(loop, observers, live.get(), clock, ticks, &record_time, &result); };
+  const auto run = [&] {
+    result.end = RunTicks(loop, observers, live.get(), clock, ticks, &record_time, &startup, &result);
+  };
   const auto finish = [&] {
     result.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
     result.stage = MeanStageTimes(loop.times(), record_time, result.ticks);

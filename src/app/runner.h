@@ -11,6 +11,7 @@
 
 #include "app/expectations.h"
 #include "app/run_config.h"
+#include "app/startup_timer.h"
 #include "hardware/servo_bus.h"
 #include "scenario/scenario.h"
 #include "viewer/viewer.h"
@@ -60,6 +61,7 @@ struct RunResult {
   int ticks = 0;
   double wall_s = 0;
   StageTimes stage;
+  StartupTimes startup;                         // to the end of the first tick (app/startup_timer.h)
   std::vector<ExpectationResult> expectations;  // the scenario's
   std::vector<ExpectationResult> checks;        // every run's own: no MuJoCo warning, servo limits
   bool passed = true;                           // completed, and every expectation and check held

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -216,7 +217,12 @@ BuiltScene BuildScene(const Scenario& s, const SceneBuildOptions& o) {
   for (const auto& a : s.actors) {
     BuiltActor b{a.name, a.type, "actor_" + a.name};
     switch (a.type) {
-      case ActorType::kFace: AppendFaceActor(s, a, o, &b, &xml_asset, &xml_body); break;
+      case ActorType::kFace: {
+        const auto t0 = std::chrono::steady_clock::now();
+        AppendFaceActor(s, a, o, &b, &xml_asset, &xml_body);
+        built.textures_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        break;
+      }
       case ActorType::kTux:
         b.width_m = 0.2;
         b.height_m = 0.38;

@@ -26,6 +26,7 @@ struct BuiltActor {
 struct BuiltScene {
   std::string xml_path;            // the scene file (loadable in mujoco-simulate too)
   std::vector<BuiltActor> actors;  // in scenario order
+  double textures_s = 0;           // of the build's time, the face textures' (read, decoded, written)
 };
 
 struct SceneBuildOptions {

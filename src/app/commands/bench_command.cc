@@ -7,7 +7,8 @@
 // same frames, in the same pass; Haar is kept out of the complete-loop pass because its 6-15 ms
 // a tick evict the loop's caches and inflate the other stages' times). Peak memory; the load
 // average before and after (the machine is shared: figures are comparable only within one
-// run). docs/performance.md.
+// run); the process's start-up to the first pass's first tick, by stage (app/startup_timer.h).
+// docs/performance.md.
 
 #include <sys/resource.h>
 
@@ -20,12 +21,14 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 #include "app/assembly.h"
 #include "app/loop.h"
 #include "app/commands/command.h"
 #include "app/run_config.h"
+#include "app/startup_timer.h"
 #include "common/input_error.h"
 #include "perception/haar_face_detector.h"
 #include "scenario/scenario.h"
@@ -148,8 +151,9 @@ LoopParts PartsOf(Rig& rig, PassParts parts) {
   return rig.FullLoop();
 }
 
-RigSpec BenchRig(const Scenario& s, const RunConfig& config, const std::string& out) {
+RigSpec BenchRig(const Scenario& s, const RunConfig& config, const std::string& out, StartupTimer* startup) {
   RigSpec spec;
+  spec.startup = startup;
   spec.scenario = &s;
   spec.config = config;
   spec.model_path = ProjectRoot() + "/models/mexi.xml";
@@ -158,12 +162,16 @@ RigSpec BenchRig(const Scenario& s, const RunConfig& config, const std::string& 
   return spec;
 }
 
-// one pass: its own rig and loop, run a chunk of ticks at a time so that the passes take turns
+// one pass: its own rig and loop, run a chunk of ticks at a time so that the passes take turns.
+// The process's first pass measures the start-up (`startup`, else null) to its first tick.
 class PassRunner {
  public:
   PassRunner(const Scenario& s, const RunConfig& config, const std::string& out, PassParts parts,
-             HaarFaceDetector* haar)
-      : rig_(AssembleRig(BenchRig(s, config, out))), loop_(PartsOf(*rig_, parts), rig_->tick_s()), haar_(haar) {}
+             HaarFaceDetector* haar, StartupTimer* startup)
+      : rig_(AssembleRig(BenchRig(s, config, out, startup))),
+        loop_(PartsOf(*rig_, parts), rig_->tick_s()),
+        haar_(haar),
+        startup_(startup) {}
 
   const std::string& gl_renderer() { return rig_->renderer->gl_renderer(); }
 
@@ -172,7 +180,13 @@ class PassRunner {
     const auto start = Clock::now();
     const double cpu0 = ProcessCpuS();
     for (int k = from; k < to; ++k) {
+      // passes built side by side: the others' assembly came between this one's and its first tick
+      if (startup_ != nullptr) startup_->Mark("other_passes");
       loop_.Tick(k);
+      if (startup_ != nullptr) {
+        startup_->Mark("first_tick");
+        startup_ = nullptr;
+      }
       pass_.per_tick.push_back(loop_.record().times);
       if (haar_ != nullptr) {
         // the peer on the same frames; its time is taken out of the loop's
@@ -194,6 +208,7 @@ class PassRunner {
   std::unique_ptr<Rig> rig_;
   Loop loop_;
   HaarFaceDetector* haar_;
+  StartupTimer* startup_;
   Pass pass_;
 };
 
@@ -214,6 +229,7 @@ struct BenchResults {
   double tick_s = 0.04;
   double load_before = 0, load_after = 0, peak_rss_mb = 0;
   Pass physics, render, full, beside_haar;
+  StartupTimes startup;  // the process's, to the first pass's first tick
 };
 
 // the passes as `--passes` names them; @throws InputError for another name
@@ -232,10 +248,12 @@ std::set<std::string> ParsePasses(const std::vector<std::string>& names) {
 // both alike. Physics only before and the Haar comparison after, each alone (two loops at once
 // take about 25 MB more memory than one).
 void RunPasses(const Scenario& scenario, const RunConfig& config, const std::set<std::string>& passes,
-               HaarFaceDetector* haar, BenchResults* r) {
+               HaarFaceDetector* haar, StartupTimer* startup, BenchResults* r) {
   const std::string out = (std::filesystem::temp_directory_path() / "mexi_bench").string();
+  // the first pass built measures the start-up; the ones after it find the process warm
+  const auto first = [&startup] { return std::exchange(startup, nullptr); };
   const auto run_alone = [&](const std::string& name, PassParts parts, HaarFaceDetector* detector) {
-    PassRunner runner(scenario, config, out + "/" + name, parts, detector);
+    PassRunner runner(scenario, config, out + "/" + name, parts, detector, first());
     r->renderer = runner.gl_renderer();
     runner.Run(0, r->ticks);
     return runner.pass();
@@ -243,12 +261,12 @@ void RunPasses(const Scenario& scenario, const RunConfig& config, const std::set
   if (passes.count("physics")) r->physics = run_alone("physics", PassParts::kPhysicsOnly, nullptr);
   std::vector<std::pair<Pass*, std::unique_ptr<PassRunner>>> side_by_side;
   if (passes.count("render")) {
-    side_by_side.emplace_back(
-        &r->render, std::make_unique<PassRunner>(scenario, config, out + "/render", PassParts::kRenderOnly, nullptr));
+    side_by_side.emplace_back(&r->render, std::make_unique<PassRunner>(scenario, config, out + "/render",
+                                                                       PassParts::kRenderOnly, nullptr, first()));
   }
   if (passes.count("full")) {
-    side_by_side.emplace_back(&r->full,
-                              std::make_unique<PassRunner>(scenario, config, out + "/full", PassParts::kFull, nullptr));
+    side_by_side.emplace_back(
+        &r->full, std::make_unique<PassRunner>(scenario, config, out + "/full", PassParts::kFull, nullptr, first()));
   }
   const int chunk = std::max(1, static_cast<int>(std::lround(config.tick_rate_hz)));
   for (int from = 0; from < r->ticks; from += chunk) {
@@ -317,6 +335,7 @@ nlohmann::json BenchJson(const BenchResults& r, const RunConfig& config) {
   j["behavior_emotion_us_median"] = 1000.0 * MedianMs(r.full.per_tick, &LoopTimes::model_s);
   j["peak_rss_mb"] = r.peak_rss_mb;
   j["renderer"] = r.renderer;
+  j["startup_s"] = r.startup.Json();
   return j;
 }
 
@@ -341,9 +360,13 @@ void PrintBench(const BenchResults& r, const RunConfig& config) {
               config.parallel_eyes ? ", two threads" : "", r.beside_haar.ms(r.beside_haar.times.perception_s),
               r.beside_haar.ms(r.beside_haar.haar_s), HaarSpeedup(r.beside_haar));
   std::printf("  peak memory %.0f MB\n", r.peak_rss_mb);
+  std::printf("  start-up %.3f s to the first pass's first tick:", r.startup.total_s);
+  for (const auto& [stage, s] : r.startup.stages) std::printf(" %s %.3f", stage.c_str(), s);
+  std::printf("\n");
 }
 
 int Bench(const BenchArgs& a) {
+  StartupTimer startup = StartupTimer::ForThisRun();
   const std::string path = a.scenario.empty() ? ProjectRoot() + "/scenarios/example_session.yaml" : a.scenario;
   Scenario scenario = LoadScenario(path);
   scenario.expectations.clear();
@@ -362,7 +385,9 @@ int Bench(const BenchArgs& a) {
   r.tick_s = 1.0 / config.tick_rate_hz;
   r.load_before = LoadAverage1();
   r.date = Now();
-  RunPasses(scenario, config, passes, with_haar ? &haar : nullptr, &r);
+  startup.Mark("bench_setup");  // the scene, the configs and the Haar cascade
+  RunPasses(scenario, config, passes, with_haar ? &haar : nullptr, &startup, &r);
+  r.startup = startup.times();
   r.load_after = LoadAverage1();
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
