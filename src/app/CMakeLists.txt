@@ -17,4 +17,7 @@ target_compile_definitions(mexi_app PRIVATE MEXI_SOURCE_DIR="${PROJECT_SOURCE_DI
 file(GLOB MEXI_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*_command.cc)
 add_executable(mexi main.cc ${MEXI_COMMANDS})
 target_link_libraries(mexi PRIVATE mexi_app CLI11::CLI11 mexi_warnings)
+# only the libraries mexi calls: OpenCV's imgcodecs and videoio, which the libraries' DEPS name
+# for their tests, are the media plugin's (sim/media_io.h), loaded when first used
+target_link_options(mexi PRIVATE "LINKER:--as-needed")
 set_target_properties(mexi PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

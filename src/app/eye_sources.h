@@ -8,6 +8,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "app/seams.h"
+#include "sim/media_io.h"
 #include "sim/mujoco_world.h"
 #include "sim/renderer.h"
 
@@ -34,7 +35,7 @@ class CameraEyes final : public EyeSource {
   bool Capture(cv::Mat* left, cv::Mat* right) override;
 
  private:
-  cv::VideoCapture capture_;
+  media::VideoReader capture_;
   cv::Size eye_size_;
   cv::Mat frame_, eye_;
   bool ended_ = false;

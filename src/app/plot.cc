@@ -13,6 +13,7 @@
 #include <filesystem>
 
 #include "common/whole_file.h"
+#include "sim/media_io.h"
 
 namespace mexi {
 
@@ -103,7 +104,7 @@ bool WritePlot(const Trace& trace, const std::vector<PlotPanel>& panels, const s
   errno = 0;
   bool written = false;
   try {
-    written = cv::imwrite(png.part().string(), img);
+    written = media::WriteImage(png.part().string(), img);
   } catch (const cv::Exception&) {
   }
   if (!written) {

@@ -21,7 +21,7 @@ std::string PartialPath(const std::string& path) {
 VideoRecorder::VideoRecorder(const std::string& path, cv::Size frame_size, double fps)
     : path_(path), partial_path_(PartialPath(path)), pending_(path, partial_path_), size_(frame_size) {
   // avc1 = H.264 (libx264 through FFmpeg), which browsers play
-  writer_.open(partial_path_, cv::CAP_FFMPEG, cv::VideoWriter::fourcc('a', 'v', 'c', '1'), fps, frame_size, true);
+  writer_.open(partial_path_, cv::CAP_FFMPEG, media::Fourcc('a', 'v', 'c', '1'), fps, frame_size, true);
   if (!writer_.isOpened()) {
     throw InputError(partial_path_, 0, "cannot open the video for writing (H.264 via FFmpeg; is the folder writable?)");
   }
@@ -49,7 +49,7 @@ void VideoRecorder::Finish() {
     return;
   }
   // a write that failed (ENOSPC, EFBIG) leaves no index ("moov atom not found") or fewer frames
-  cv::VideoCapture check(partial_path_, cv::CAP_FFMPEG);
+  media::VideoReader check(partial_path_, cv::CAP_FFMPEG);
   const int readable = check.isOpened() ? static_cast<int>(check.get(cv::CAP_PROP_FRAME_COUNT)) : -1;
   if (readable != frames_) {
     pending_.Discard();

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "common/whole_file.h"
+#include "sim/media_io.h"
 
 namespace mexi {
 
@@ -34,7 +35,7 @@ class VideoRecorder {
  private:
   std::string path_, partial_path_;
   PendingFile pending_;
-  cv::VideoWriter writer_;
+  media::VideoWriter writer_;  // OpenCV's, loaded with the first video (sim/media_io.h)
   cv::Size size_;
   int frames_ = 0;
 };

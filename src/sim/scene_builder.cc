@@ -4,8 +4,15 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <spdlog/spdlog.h>
+
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
+#include <iterator>
+#include <optional>
+#include <string_view>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -14,6 +21,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "common/input_error.h"
+#include "sim/media_io.h"
 
 namespace mexi {
 
@@ -45,36 +53,144 @@ cv::Mat ToBgr(cv::Mat img) {
   return img;
 }
 
-// missing, not a regular file or too large, and present but not decodable: three messages
-cv::Mat ReadPicture(const Scenario& s, const ActorSpec& a, const std::string& path) {
-  const std::string what = fmt::format("texture '{}' of actor '{}'", a.texture, a.name);
+// the picture a face texture is made of: a photograph's bytes, or a drawn face's pixels
+struct FaceSource {
+  std::string path;   // the photograph's file; empty for a drawn face
+  std::string bytes;  // its content
+  cv::Mat drawn;      // a drawn face (drawn:NAME)
+};
+
+// missing, and not a regular file or too large: two messages (a third, not decodable, is DecodePicture's)
+FaceSource ReadFaceSource(const Scenario& s, const ActorSpec& a, const std::string& data_dir) {
+  const auto colon = a.texture.find(':');
+  const std::string scheme = a.texture.substr(0, colon), what = a.texture.substr(colon + 1);
+  if (scheme == "drawn") return {"", "", DrawFace(what)};
+  const std::string path = scheme == "photo" ? fmt::format("{}/faces/{}.png", data_dir, what)
+                                             : fmt::format("{}/lfw/face_{:03d}.png", data_dir, std::stoi(what));
+  const std::string what_texture = fmt::format("texture '{}' of actor '{}'", a.texture, a.name);
   std::error_code ec;
   if (!fs::exists(path, ec)) {
     throw InputError(s.file, a.line,
                      fmt::format("{} not found at {} (run tools/setup.sh to extract the photographs from Debian's "
                                  "python3-skimage)",
-                                 what, path));
+                                 what_texture, path));
   }
-  std::string bytes;
   try {
-    bytes = ReadInputFile(path, kMaxPictureBytes);
+    return {path, ReadInputFile(path, kMaxPictureBytes), {}};
   } catch (const InputError& e) {
-    throw InputError(s.file, a.line, fmt::format("{}: {}", what, e.what()));
+    throw InputError(s.file, a.line, fmt::format("{}: {}", what_texture, e.what()));
   }
-  cv::Mat img = DecodeImageQuietly(bytes, cv::IMREAD_UNCHANGED);
-  if (img.empty()) {
-    throw InputError(s.file, a.line, fmt::format("{}: cannot decode {} (corrupt or not an image)", what, path));
-  }
-  return img;
 }
 
-cv::Mat LoadFacePicture(const Scenario& s, const ActorSpec& a, const std::string& data_dir) {
-  const auto colon = a.texture.find(':');
-  const std::string scheme = a.texture.substr(0, colon), what = a.texture.substr(colon + 1);
-  if (scheme == "drawn") return DrawFace(what);
-  const std::string path = scheme == "photo" ? fmt::format("{}/faces/{}.png", data_dir, what)
-                                             : fmt::format("{}/lfw/face_{:03d}.png", data_dir, std::stoi(what));
-  return ToBgr(ReadPicture(s, a, path));
+cv::Mat DecodePicture(const Scenario& s, const ActorSpec& a, const FaceSource& source) {
+  if (source.path.empty()) return source.drawn;
+  cv::Mat img = DecodeImageQuietly(source.bytes, cv::IMREAD_UNCHANGED);
+  if (img.empty()) {
+    throw InputError(s.file, a.line,
+                     fmt::format("texture '{}' of actor '{}': cannot decode {} (corrupt or not an image)", a.texture,
+                                 a.name, source.path));
+  }
+  return ToBgr(img);
+}
+
+// A face texture as the scene uses it: the PNG file written to assets/, and the size of the
+// picture it was made of (its aspect sets the board's height).
+struct FaceTexture {
+  std::string png;
+  std::int32_t picture_cols = 0, picture_rows = 0;
+};
+
+// Decoded, tinted, resized and encoded once, then cached across runs in the data folder,
+// keyed by content: the source's bytes (a drawn face's pixels) and what shapes the texture
+// from them. An entry is the magic, the picture's size and the PNG; written whole (a
+// temporary name, renamed). A data folder that cannot be written only goes without.
+constexpr char kCacheMagic[8] = {'M', 'E', 'X', 'T', 'E', 'X', '0', '1'};
+// bump when ToBgr, the resize or the encoding change
+constexpr char kTextureRecipe[] = "tint-1.2 cubic png-default";
+
+std::uint64_t Fnv1a(std::string_view bytes, std::uint64_t h = 14695981039346656037ull) {
+  for (const char c : bytes) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+  return h;
+}
+
+fs::path CachePath(const std::string& data_dir, const FaceSource& source) {
+  const std::string_view content = source.path.empty()
+                                       ? std::string_view(reinterpret_cast<const char*>(source.drawn.data),
+                                                          source.drawn.total() * source.drawn.elemSize())
+                                       : std::string_view(source.bytes);
+  const std::string recipe = fmt::format("{} h{} {} {}x{}", kTextureRecipe, kTextureHeight_px,
+                                         source.path.empty() ? "drawn" : "file", source.drawn.cols, source.drawn.rows);
+  return fs::path(data_dir) / "cache" / "textures" /
+         fmt::format("{:016x}-{:016x}-{}.tex", Fnv1a(recipe), Fnv1a(content), content.size());
+}
+
+std::optional<FaceTexture> ReadCachedTexture(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  constexpr std::size_t kHeader = sizeof kCacheMagic + 2 * sizeof(std::int32_t);
+  constexpr char kPng[8] = {'\x89', 'P', 'N', 'G', '\r', '\n', '\x1a', '\n'};
+  if (bytes.size() <= kHeader + sizeof kPng || bytes.compare(0, sizeof kCacheMagic, kCacheMagic, sizeof kCacheMagic) ||
+      bytes.compare(kHeader, sizeof kPng, kPng, sizeof kPng)) {
+    return std::nullopt;  // not an entry (cut short, another version): made again
+  }
+  FaceTexture t;
+  std::memcpy(&t.picture_cols, bytes.data() + sizeof kCacheMagic, sizeof(std::int32_t));
+  std::memcpy(&t.picture_rows, bytes.data() + sizeof kCacheMagic + sizeof(std::int32_t), sizeof(std::int32_t));
+  if (t.picture_cols <= 0 || t.picture_rows <= 0) return std::nullopt;
+  t.png = bytes.substr(kHeader);
+  return t;
+}
+
+void WriteCachedTexture(const fs::path& path, const FaceTexture& t) {
+  std::error_code ec;
+  fs::create_directories(path.parent_path(), ec);
+  const fs::path part = path.string() + fmt::format(".{}.part", ::getpid());
+  {
+    std::ofstream out(part, std::ios::binary | std::ios::trunc);
+    out.write(kCacheMagic, sizeof kCacheMagic);
+    out.write(reinterpret_cast<const char*>(&t.picture_cols), sizeof t.picture_cols);
+    out.write(reinterpret_cast<const char*>(&t.picture_rows), sizeof t.picture_rows);
+    out.write(t.png.data(), static_cast<std::streamsize>(t.png.size()));
+    out.flush();
+    if (!out) {
+      fs::remove(part, ec);
+      spdlog::debug("texture cache: cannot write {}", part.string());
+      return;
+    }
+  }
+  fs::rename(part, path, ec);
+  if (ec) fs::remove(part, ec);
+}
+
+// the texture from the picture: resized to the texture height, written as PNG to `asset`
+FaceTexture MakeFaceTexture(const cv::Mat& picture, const fs::path& asset) {
+  const double aspect = static_cast<double>(picture.rows) / picture.cols;
+  cv::Mat texture;
+  cv::resize(picture, texture, cv::Size(static_cast<int>(std::lround(kTextureHeight_px / aspect)), kTextureHeight_px),
+             0, 0, cv::INTER_CUBIC);
+  if (!media::WriteImage(asset.string(), texture)) {
+    throw InputError(asset.string(), 0, "cannot write the face texture (is the output folder writable?)");
+  }
+  std::ifstream in(asset, std::ios::binary);
+  return {std::string((std::istreambuf_iterator<char>(in)), {}), picture.cols, picture.rows};
+}
+
+// the face texture of actor `a` in `asset`: from the cache, else made (and cached)
+FaceTexture WriteFaceTexture(const Scenario& s, const ActorSpec& a, const std::string& data_dir,
+                             const fs::path& asset) {
+  const FaceSource source = ReadFaceSource(s, a, data_dir);
+  const fs::path cached = CachePath(data_dir, source);
+  if (std::optional<FaceTexture> hit = ReadCachedTexture(cached)) {
+    std::ofstream out(asset, std::ios::binary | std::ios::trunc);
+    out.write(hit->png.data(), static_cast<std::streamsize>(hit->png.size()));
+    out.flush();
+    if (!out) throw InputError(asset.string(), 0, "cannot write the face texture (is the output folder writable?)");
+    return *hit;
+  }
+  FaceTexture made = MakeFaceTexture(DecodePicture(s, a, source), asset);
+  WriteCachedTexture(cached, made);
+  return made;
 }
 
 void AppendFace(std::string* xml_asset, std::string* xml_body, const BuiltActor& b, const std::string& texture_file) {
@@ -126,7 +242,7 @@ cv::Mat DecodeImageQuietly(const std::string& bytes, int flags) {
   const int saved = ::dup(STDERR_FILENO);
   const int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
   if (saved >= 0 && null >= 0) ::dup2(null, STDERR_FILENO);
-  cv::Mat img = cv::imdecode(buffer, flags);
+  cv::Mat img = media::DecodeImage(buffer, flags);
   if (saved >= 0 && null >= 0) ::dup2(saved, STDERR_FILENO);
   if (null >= 0) ::close(null);
   if (saved >= 0) ::close(saved);
@@ -162,16 +278,9 @@ namespace {
 // a face board: the picture as its texture (written to assets/), at a real face's width
 void AppendFaceActor(const Scenario& s, const ActorSpec& a, const SceneBuildOptions& o, BuiltActor* b,
                      std::string* xml_asset, std::string* xml_body) {
-  const fs::path out(o.out_dir);
-  cv::Mat picture = LoadFacePicture(s, a, o.data_dir);
-  const double aspect = static_cast<double>(picture.rows) / picture.cols;
-  cv::Mat texture;
-  cv::resize(picture, texture, cv::Size(static_cast<int>(std::lround(kTextureHeight_px / aspect)), kTextureHeight_px),
-             0, 0, cv::INTER_CUBIC);
   const std::string file = fmt::format("assets/{}.png", a.name);
-  if (!cv::imwrite((out / file).string(), texture)) {
-    throw InputError((out / file).string(), 0, "cannot write the face texture (is the output folder writable?)");
-  }
+  const FaceTexture texture = WriteFaceTexture(s, a, o.data_dir, fs::path(o.out_dir) / file);
+  const double aspect = static_cast<double>(texture.picture_rows) / texture.picture_cols;
   b->width_m = a.size_m > 0 ? a.size_m : kFaceWidth_m;
   b->height_m = b->width_m * aspect;
   b->radius_m = 0.5 * std::hypot(b->width_m, b->height_m);

@@ -21,6 +21,7 @@
 #include "app/video_recorder.h"
 #include "behavior/behavior_system.h"
 #include "common/input_error.h"
+#include "sim/media_io.h"
 
 namespace mexi::cli {
 
@@ -111,7 +112,7 @@ void WriteContactSheet(const std::vector<cv::Mat>& stills, const std::string& pa
   }
   cv::Mat sheet;
   cv::hconcat(tiles, sheet);
-  cv::imwrite(path, sheet);
+  media::WriteImage(path, sheet);
 }
 
 int Gallery(const GalleryArgs& a) {
@@ -139,7 +140,7 @@ int Gallery(const GalleryArgs& a) {
     if (stills.size() == i && t - i * kHold_s >= kSettle_s) {
       stills.push_back(view.clone());
       const std::string file = fmt::format("{}.png", kExpressions[i].emotion);
-      if (!cv::imwrite((out / file).string(), view))
+      if (!media::WriteImage((out / file).string(), view))
         throw InputError((out / file).string(), 0, "cannot write the picture");
       const mjModel* m = loop.world().model();
       const mjData* d = loop.world().data();

@@ -17,6 +17,7 @@
 #include "app/video_recorder.h"
 #include "common/input_error.h"
 #include "perception/perception.h"
+#include "sim/media_io.h"
 #include "sim/scene_builder.h"
 
 namespace mexi::cli {
@@ -76,8 +77,8 @@ cv::Mat ReadImage(const std::string& path) {
 // each kind of input with its own backend: V4L2 for a camera, OpenCV's image sequence for a
 // pattern (frame_%04d.png), FFmpeg for a file. CAP_ANY would probe GStreamer and libgphoto2
 // first, which print their own lines (and libgphoto2 leaks) for a file that is not a video.
-cv::VideoCapture OpenVideo(const std::string& input) {
-  cv::VideoCapture capture;
+media::VideoReader OpenVideo(const std::string& input) {
+  media::VideoReader capture;
   const bool is_index = !input.empty() && input.size() <= 3 && std::all_of(input.begin(), input.end(), ::isdigit);
   if (is_index) {
     capture.open(std::stoi(input), cv::CAP_V4L2);
@@ -104,12 +105,12 @@ void PerceiveImage(const PerceiveArgs& a, const PerceptionConfig& config, const 
   frames->push_back(FrameJson(0, 0.0, result));
   DrawOverlay(image, result, a.debug ? OverlayDetail::kDebug : OverlayDetail::kPercepts);
   const std::string annotated = (out / (fs::path(a.input).stem().string() + "_annotated.png")).string();
-  if (!cv::imwrite(annotated, image)) throw InputError(annotated, 0, "cannot write the annotated image");
+  if (!media::WriteImage(annotated, image)) throw InputError(annotated, 0, "cannot write the annotated image");
 }
 
 // a video file, or a camera: a number or a device path
 void PerceiveVideo(const PerceiveArgs& a, const PerceptionConfig& config, const fs::path& out, nlohmann::json* frames) {
-  cv::VideoCapture capture = OpenVideo(a.input);
+  media::VideoReader capture = OpenVideo(a.input);
   double fps = capture.get(cv::CAP_PROP_FPS);
   if (!(fps > 0 && fps < 1000)) fps = 25.0;
   cv::Mat frame;
