@@ -9,6 +9,7 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <mutex>
 #include <optional>
 #include <stdexcept>
@@ -20,7 +21,8 @@ namespace {
 // espeak-ng is one global synthesiser per process; it cannot be initialised again after
 // espeak_ng_Terminate (it hangs), so it is initialised once and kept
 std::mutex g_espeak_mutex;
-std::optional<std::string> g_initialised_path;
+std::optional<std::string> g_claimed_path;  // the data folder of the process's synthesiser
+bool g_initialised = false;                 // espeak-ng initialised from it
 int g_sample_rate_hz = 0;
 
 std::string StatusMessage(espeak_ng_STATUS status) {
@@ -76,23 +78,22 @@ bool WriteAll(int fd, const void* data, std::size_t size) {
   _exit(ok ? 0 : 1);
 }
 
-}  // namespace
+// espeak-ng's sample rate without initialising it: the first 8 bytes of its phondata are the
+// data's version and the rate the voices were built for (what espeak_ng_GetSampleRate will
+// say); 0 when the data cannot be read
+int ProbeSampleRateHz(const std::string& data_path) {
+  espeak_ng_InitializePath(data_path.empty() ? nullptr : data_path.c_str());
+  const char* home = nullptr;
+  espeak_Info(&home);
+  if (home == nullptr) return 0;
+  std::ifstream in(std::filesystem::path(home) / "phondata", std::ios::binary);
+  unsigned char header[8] = {};
+  if (!in.read(reinterpret_cast<char*>(header), sizeof header)) return 0;
+  return header[4] | header[5] << 8 | header[6] << 16 | header[7] << 24;
+}
 
-SpeechSynth::SpeechSynth(const std::string& data_path) {
-  std::lock_guard lock(g_espeak_mutex);
-  if (g_initialised_path) {
-    if (*g_initialised_path != data_path) {
-      throw std::runtime_error("espeak-ng: already initialised from '" + *g_initialised_path +
-                               "' in this process; cannot switch to '" + data_path + "'");
-    }
-    sample_rate_hz_ = g_sample_rate_hz;
-    return;
-  }
-  // espeak-ng silently falls back to its default folder for a bad path: check it here
-  if (!data_path.empty() && !std::filesystem::exists(std::filesystem::path(data_path) / "phontab")) {
-    throw std::runtime_error("espeak-ng: no voice data in " + data_path +
-                             " (expected phontab there); install espeak-ng-data or fix data_path");
-  }
+// initialises the one synthesiser (g_espeak_mutex held); @throws std::runtime_error
+void InitializeEspeak(const std::string& data_path) {
   // the espeak_ng_* calls report errors as status codes; espeak_Initialize would exit(1)
   espeak_ng_InitializePath(data_path.empty() ? nullptr : data_path.c_str());
   espeak_ng_ERROR_CONTEXT context = nullptr;
@@ -111,8 +112,39 @@ SpeechSynth::SpeechSynth(const std::string& data_path) {
   if (espeak_SetVoiceByName("en") != EE_OK) {
     throw std::runtime_error("espeak-ng: the default voice 'en' is missing from the espeak-ng data");
   }
+  if (g_sample_rate_hz != 0 && espeak_ng_GetSampleRate() != g_sample_rate_hz) {
+    throw std::runtime_error("espeak-ng: its data says " + std::to_string(g_sample_rate_hz) + " Hz, the synthesiser " +
+                             std::to_string(espeak_ng_GetSampleRate()) + " Hz");
+  }
   g_sample_rate_hz = espeak_ng_GetSampleRate();
-  g_initialised_path = data_path;
+  g_initialised = true;
+}
+
+}  // namespace
+
+SpeechSynth::SpeechSynth(const std::string& data_path) : data_path_(data_path) {
+  std::lock_guard lock(g_espeak_mutex);
+  if (g_claimed_path) {
+    if (*g_claimed_path != data_path) {
+      throw std::runtime_error("espeak-ng: already initialised from '" + *g_claimed_path +
+                               "' in this process; cannot switch to '" + data_path + "'");
+    }
+    sample_rate_hz_ = g_sample_rate_hz;
+    return;
+  }
+  // espeak-ng silently falls back to its default folder for a bad path: check it here
+  if (!data_path.empty() && !std::filesystem::exists(std::filesystem::path(data_path) / "phontab")) {
+    throw std::runtime_error("espeak-ng: no voice data in " + data_path +
+                             " (expected phontab there); install espeak-ng-data or fix data_path");
+  }
+  // espeak-ng is initialised at the first utterance (a run that never speaks goes without);
+  // data it cannot read is initialised now, for its error
+  g_sample_rate_hz = ProbeSampleRateHz(data_path);
+  if (g_sample_rate_hz <= 0) {
+    g_sample_rate_hz = 0;
+    InitializeEspeak(data_path);
+  }
+  g_claimed_path = data_path;
   sample_rate_hz_ = g_sample_rate_hz;
 }
 
@@ -123,6 +155,7 @@ Utterance SpeechSynth::Synthesize(const std::string& text, const VoiceSettings& 
   // next, so the same text would sound slightly different each time; synthesising in a forked
   // child starts every utterance from the same state, which makes the samples deterministic
   std::lock_guard lock(g_espeak_mutex);
+  if (!g_initialised) InitializeEspeak(data_path_);
   int fds[2];
   if (pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error(std::string("speech: pipe failed: ") + std::strerror(errno));
   const pid_t pid = fork();

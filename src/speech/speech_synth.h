@@ -24,28 +24,31 @@ struct Utterance {
   double duration_s() const { return sample_rate_hz > 0 ? static_cast<double>(pcm.size()) / sample_rate_hz : 0.0; }
 };
 
-/// Wraps espeak-ng's process-wide synthesiser, initialised by the first SpeechSynth and kept
-/// until the process ends (espeak-ng cannot be initialised twice). Same text and voice give the
+/// Wraps espeak-ng's process-wide synthesiser, initialised at the first utterance of the
+/// process (its sample rate read from the data before) and kept until the process ends
+/// (espeak-ng cannot be initialised twice): a run that never speaks does not start it. Same text and voice give the
 /// same samples: each utterance is synthesised in a short-lived forked child from the same
 /// initial state (a few ms per utterance). Thread-safe; instances share the one synthesiser.
 class SpeechSynth {
  public:
-  /// Initialises espeak-ng from `data_path` (empty: the library's default data folder) unless
-  /// this process already did so from the same path.
-  /// @throws std::runtime_error naming the cause when the data or the voice is missing, or
-  /// when espeak-ng was initialised from another path.
+  /// Uses espeak-ng's data in `data_path` (empty: the library's default data folder), which the
+  /// process's first SpeechSynth chose.
+  /// @throws std::runtime_error naming the cause when the data is missing, or when the process
+  /// chose another path. A missing voice throws at the first utterance.
   explicit SpeechSynth(const std::string& data_path = "");
   ~SpeechSynth();
   SpeechSynth(const SpeechSynth&) = delete;
   SpeechSynth& operator=(const SpeechSynth&) = delete;
 
-  /// Speaks `text` (UTF-8, plain text) with `voice`. @throws std::runtime_error when the voice
-  /// is unknown or synthesis fails.
+  /// Speaks `text` (UTF-8, plain text) with `voice`, initialising espeak-ng first if nobody did.
+  /// @throws std::runtime_error when espeak-ng cannot be initialised, the voice is unknown or
+  /// synthesis fails.
   Utterance Synthesize(const std::string& text, const VoiceSettings& voice);
 
   int sample_rate_hz() const { return sample_rate_hz_; }
 
  private:
+  std::string data_path_;
   int sample_rate_hz_ = 0;
 };
 
