@@ -10,6 +10,7 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <thread>
 
 #include "app/assembly.h"
 #include "app/live_view.h"
@@ -24,6 +25,7 @@
 #include "app/wall_clock_pacer.h"
 #include "common/input_error.h"
 #include "common/whole_file.h"
+#include "sim/media_io.h"
 #include "sim/mujoco_world.h"
 
 namespace mexi {
@@ -85,7 +87,7 @@ Observers MakeObservers(const Scenario& scenario, const RunConfig& config, const
 
 // the ticks of one run until it completes or something ends it; returns how it ended
 RunEnd RunTicks(Loop& loop, Observers& observers, LiveView* live, const WallClockPacer* clock, int ticks,
-                Clock::duration* record_time, StartupTimer* startup, RunResult* result) {
+                Clock::duration* record_time, const std::function<void()>& after_first_tick, RunResult* result) {
   for (int k = 0; k < ticks; ++k) {
     if (StopSignals::received() != 0) {
       result->end_detail = StopSignals::received_name();
@@ -101,11 +103,7 @@ RunEnd RunTicks(Loop& loop, Observers& observers, LiveView* live, const WallCloc
     *record_time += Clock::now() - r0;
     result->ticks = k + 1;
     for (TickObserver* o : observers.untimed) o->OnTick(loop.record());
-    if (k == 0) {
-      // the first tick pays what is set up at first use (shaders, the first frame's buffers)
-      startup->Mark("first_tick");
-      result->startup = startup->times();
-    }
+    if (k == 0) after_first_tick();
     if (live && !live->Show(loop.record(), t)) return RunEnd::kViewerClosed;
     if (clock && !live) clock->WaitUntil((k + 1) * loop.tick_s());
   }
@@ -219,6 +217,17 @@ void RunThenFinish(const std::function<void()>& run, const std::function<void()>
   finish();
 }
 
+// OpenCV's image I/O, which every run needs for state.png at its end, loads on a thread of its
+// own during the ticks (sim/media_io.h); a failure is the plot's to report
+std::jthread PreloadMediaIoBeside() {
+  return std::jthread([] {
+    try {
+      media::Preload();
+    } catch (const std::exception&) {
+    }
+  });
+}
+
 }  // namespace
 
 RunResult RunScenario(const Scenario& scenario, const RunConfig& config, const RunOptions& options) {
@@ -253,8 +262,15 @@ RunResult RunScenario(const Scenario& scenario, const RunConfig& config, const R
   const int ticks = static_cast<int>(std::lround(scenario.duration_s * config.tick_rate_hz));
   const auto wall_start = Clock::now();
   Clock::duration record_time{};
+  std::jthread media_preload;
+  const auto after_first_tick = [&] {
+    // the first tick pays what is set up at first use (shaders, the first frame's buffers)
+    startup.Mark("first_tick");
+    result.startup = startup.times();
+    media_preload = PreloadMediaIoBeside();
+  };
   const auto run = [&] {
-    result.end = RunTicks(loop, observers, live.get(), clock, ticks, &record_time, &startup, &result);
+    result.end = RunTicks(loop, observers, live.get(), clock, ticks, &record_time, after_first_tick, &result);
   };
   const auto finish = [&] {
     result.wall_s = std::chrono::duration<double>(Clock::now() - wall_start).count();

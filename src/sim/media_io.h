@@ -24,6 +24,9 @@ bool WriteImage(const std::string& path, const cv::Mat& image, const std::vector
 
 /// Whether this process has loaded the plugin (for the start-up's figures and tests).
 bool Loaded();
+/// Loads the plugin now (a run does so beside its ticks, for state.png at the end).
+/// Thread-safe. @throws std::runtime_error when it cannot be loaded.
+void Preload();
 
 /// cv::VideoWriter::fourcc, without the library.
 constexpr int Fourcc(char c1, char c2, char c3, char c4) {
