@@ -65,6 +65,8 @@ void OffscreenRenderer::MakeContext(mjrContext* context, int width, int height, 
   model_->vis.global.offwidth = width;
   model_->vis.global.offheight = height;
   model_->vis.quality.offsamples = settings_.multisamples;
+  // no shadows: no shadow map (its depth texture and FBO) in the context
+  if (!settings_.shadows) model_->vis.quality.shadowsize = 0;
   if (slices > 0) model_->vis.quality.numslices = slices;
   if (stacks > 0) model_->vis.quality.numstacks = stacks;
   // a plane's third size is its grid spacing, used for nothing but drawing
