@@ -3,9 +3,9 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <opencv2/imgcodecs.hpp>
 
 #include "common/whole_file.h"
+#include "sim/media_io.h"
 
 namespace mexi {
 
@@ -16,7 +16,7 @@ void WriteImageFile(const std::string& path, const cv::Mat& image) {
   errno = 0;
   bool written = false;
   try {
-    written = cv::imwrite(file.part().string(), image);
+    written = media::WriteImage(file.part().string(), image);
   } catch (const cv::Exception&) {
   }
   if (!written) {

@@ -1,6 +1,6 @@
 #pragma once
 // Images written whole or not at all: under a temporary name that keeps the extension (OpenCV
-// picks the format from it), renamed into place once written.
+// picks the format from it), renamed into place once written; through the media plugin.
 
 #include <opencv2/core.hpp>
 #include <string>

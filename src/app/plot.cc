@@ -8,12 +8,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
 
 #include "app/image_file.h"
-#include "common/whole_file.h"
 
 namespace mexi {
 
