@@ -1,8 +1,9 @@
 mexi_add_test(app_test
   SOURCES trace_test.cc expectations_test.cc runner_test.cc cli_test.cc batch_test.cc wall_clock_pacer_test.cc
           gallery_test.cc sound_test.cc report_test.cc output_folder_test.cc
-  DEPS mexi_app opencv_videoio nlohmann_json::nlohmann_json)
-add_dependencies(app_test mexi)
+  NO_UNITY batch_test.cc
+  DEPS mexi_app opencv_videoio nlohmann_json::nlohmann_json
+  MEXI)
 
 # the loop through fake seams, the tick record's signals (no files, no GL, no firmware)
 mexi_add_test(loop_test
@@ -13,8 +14,8 @@ mexi_add_test(loop_test
 mexi_add_test(run_endings_test
   SOURCES run_endings_test.cc
   DEPS nlohmann_json::nlohmann_json opencv_videoio
-  LABELS integration)
-add_dependencies(run_endings_test mexi)
+  LABELS integration
+  MEXI)
 
 # the batch report rendered by headless Chromium from the file system, the JUnit file validated
 # (label browser; skipped, 77, where chromium or xmllint is not installed)
@@ -33,8 +34,8 @@ mexi_add_test(lip_sync_test
 mexi_add_test(input_faults_test
   SOURCES input_faults_test.cc
   DEPS fmt::fmt
-  TIMEOUT 60)
-add_dependencies(input_faults_test mexi)
+  TIMEOUT 60
+  MEXI)
 
 # faults a run must not hide (issue 16): a full disk (RLIMIT_FSIZE), failed starts, stale
 # outputs, a servo controller killed mid-run over a real pty (real time: alone on the machine)
@@ -42,5 +43,5 @@ mexi_add_test(run_faults_test
   SOURCES run_faults_test.cc
   DEPS nlohmann_json::nlohmann_json opencv_videoio opencv_imgproc
   LABELS integration
-  RUN_SERIAL)
-add_dependencies(run_faults_test mexi)
+  RUN_SERIAL
+  MEXI)

@@ -9,5 +9,6 @@ mexi_add_test(hardware_test
           servo_bus_test.cc
           servo_calibration_test.cc
           sim_servo_bus_test.cc
+  NO_UNITY sim_servo_bus_test.cc
   DEPS mexi_hardware
   LABELS hardware)

@@ -11,6 +11,7 @@ mexi_add_test(perception_test
     perception_alloc_test.cc
     percept_tracker_test.cc
     photo_test.cc
+  NO_UNITY percept_tracker_test.cc
   DEPS mexi_perception
   LABELS perception)
 
@@ -18,5 +19,5 @@ mexi_add_test(perception_test
 mexi_add_test(perception_scene_test
   SOURCES tracking_scene_test.cc
   DEPS nlohmann_json::nlohmann_json
-  LABELS perception integration)
-add_dependencies(perception_scene_test mexi)
+  LABELS perception integration
+  MEXI E2E)

@@ -3,5 +3,5 @@ mexi_add_test(soak_test
   SOURCES soak_test.cc
   DEPS nlohmann_json::nlohmann_json fmt::fmt
   LABELS soak
-  TIMEOUT 5400)
-add_dependencies(soak_test mexi)
+  TIMEOUT 5400
+  MEXI E2E)

@@ -16,5 +16,5 @@ mexi_add_test(egl_context_test
 mexi_add_test(viewer_cli_test
   SOURCES viewer_cli_test.cc
   DEPS nlohmann_json::nlohmann_json
-  LABELS viewer)
-add_dependencies(viewer_cli_test mexi)
+  LABELS viewer
+  MEXI)
