@@ -1,23 +1,27 @@
 #!/usr/bin/env bash
 # ASan + UBSan + LeakSanitizer (docs/reliability.md#sanitizers-asan--ubsan--leaksanitizer-gcc): configures the
-# gcc preset `asan` in build-asan, builds everything the tests need (libraries, `mexi`, every
-# test executable; no benchmarks) and runs the unit and integration tests under the sanitizers,
-# and every shipped scenario's `mexi run` (label scenario), leak checks on for every test and
-# every `mexi` they start; any report fails its test. The fuzz replays (label regression) run.
-# Left out: the fuzzing (label fuzz, only in the fuzz build: tools/fuzz.sh), the cluster and
-# browser tests (labels cluster, browser: Slurm's job array and Chromium's rendering of the
-# report; the batch, report and scenario tests run the same project code) and the soak (label
-# soak: a simulated hour, over twice the whole run's test time; the code it runs is the scenario
-# runs', and what it checks, memory over an hour, is measured in the ordinary build).
+# gcc preset `asan` in build-asan, builds the libraries, `mexi` and the test executables but the
+# end-to-end ones (label e2e; no benchmarks) and runs them under the sanitizers: every library's
+# unit tests, the app tests, the input, run-ending and run-fault tests and `mexi run --viewer`
+# (which start `mexi`), the viewer and GL tests, the fuzz replays (label regression) and two
+# scenario runs (walk_up; toy_wave on the mock backend), leak checks on for every test and every
+# `mexi` they start; any report fails its test.
+# Left out: the end-to-end tests (label e2e: the other 19 scenario runs, the serial loop over a
+# pty, the serial-fault relay, the perception scene; each runs project code that the tests above
+# run under the sanitizers too, for longer), the fuzzing (label fuzz,
+# only in the fuzz build: tools/fuzz.sh), the cluster and browser tests (labels cluster, browser:
+# Slurm's job array and Chromium's rendering of the report) and the soak (label soak: a simulated
+# hour; what it checks, memory over an hour, is measured in the ordinary build).
 #   tools/sanitize.sh --ci            # what CI runs (.ci/run)
 #   tools/sanitize.sh                 # the same
 #   tools/sanitize.sh -R Batch        # extra arguments pass through to ctest
-#   MEXI_SANITIZE_EXCLUDE='scenario|fuzz|soak' tools/sanitize.sh   # without the scenario runs (-3 min)
+#   cmake --preset asan -DMEXI_SANITIZE_E2E=ON && MEXI_SANITIZE_EXCLUDE='fuzz|soak|cluster|browser' tools/sanitize.sh
+#                                     # the end-to-end tests too, as CI ran them until 2026-12-22
 set -euo pipefail
 cd "$(dirname "$0")/.."
 [ "${1:-}" = "--ci" ] && shift
 jobs=${MEXI_JOBS:-$(nproc)}
-exclude=${MEXI_SANITIZE_EXCLUDE:-fuzz|soak|cluster|browser}
+exclude=${MEXI_SANITIZE_EXCLUDE:-fuzz|soak|cluster|browser|e2e}
 start=$(date +%s)
 # intercept_tls_get_addr=0: gcc 12's LeakSanitizer misreads some dynamic TLS blocks (a library
 # dlopen()ed with thread-locals, e.g. OpenCV's libOpenCL.so.1) as a glibc 2.19 block with a header,

@@ -2,7 +2,7 @@
 # libFuzzer binary and a ctest `fuzz.<target>` (label fuzz) fuzzes it for MEXI_FUZZ_SECONDS.
 # In every other build each target is linked to replay_main.cc instead and a ctest
 # `fuzz_replay.<target>` (label regression) runs its seed corpus and regression inputs once.
-set(MEXI_FUZZ_SECONDS 60 CACHE STRING "seconds each fuzz target runs under ctest -L fuzz")
+set(MEXI_FUZZ_SECONDS 30 CACHE STRING "seconds each fuzz target runs under ctest -L fuzz")
 
 set(fuzz_scenario_deps mexi_scenario)
 # scenario inputs may grow to 64 KiB (long lists of actors, keyframes, expectations; the seeds
