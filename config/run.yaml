@@ -18,3 +18,4 @@ render:
   eye_geom_slices: 14   # round geoms in the eyes: 14 x 8 (0: the model's 28 x 16; the
   eye_geom_stacks: 8    # outside view keeps the model's)
 parallel_eyes: true     # the two eyes' perception on two threads: the same percepts, sooner
+gl: osmesa              # the eyes' GL: osmesa (software) | egl (a GPU device, else surfaceless Mesa; bench/gpu.sh)

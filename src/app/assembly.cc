@@ -84,7 +84,9 @@ std::unique_ptr<Rig> AssembleRig(const RigSpec& spec) {
   rig->world = BuildWorld(spec);
   Mark(spec, "model_load");
   MujocoWorld& world = rig->world->world();
-  std::unique_ptr<GlContext> gl = spec.make_gl ? spec.make_gl(world.model()) : MakeOsMesaContext();
+  std::unique_ptr<GlContext> gl = spec.make_gl                       ? spec.make_gl(world.model())
+                                  : config.gl == GlPlatform::kEgl ? MakeEglContext()
+                                                                  : MakeOsMesaContext();
   Mark(spec, "gl_context");
   rig->renderer = std::make_unique<OffscreenRenderer>(world.model(), config.render, std::move(gl));
   Mark(spec, "renderer");

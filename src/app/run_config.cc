@@ -40,7 +40,7 @@ RunConfig LoadRunConfig(const std::string& path) {
   const YAML::Node root = y::LoadFile(path);
   y::CheckKeys(path, root, "run config",
                {"tick_rate_hz", "pwm_frame_s", "render", "video_camera", "servo_config", "perception_config",
-                "behavior_config", "emotion_config", "speech_config", "speech", "parallel_eyes"});
+                "behavior_config", "emotion_config", "speech_config", "speech", "parallel_eyes", "gl"});
   RunConfig c;
   for (auto [key, value] : {std::pair{"servo_config", &c.servo_config},
                             {"perception_config", &c.perception_config},
@@ -51,6 +51,12 @@ RunConfig LoadRunConfig(const std::string& path) {
   }
   y::Get(path, root, "speech", &c.speech);
   y::Get(path, root, "parallel_eyes", &c.parallel_eyes);
+  if (const YAML::Node gl = y::Field(root, "gl"); gl.IsDefined()) {
+    std::string platform;
+    y::Get(path, root, "gl", &platform);
+    if (platform != "osmesa" && platform != "egl") throw InputError(path, y::LineOf(gl), "gl must be 'osmesa' or 'egl'");
+    c.gl = platform == "egl" ? GlPlatform::kEgl : GlPlatform::kOsMesa;
+  }
   MakeAbsolute(&c);
   y::Get(path, root, "tick_rate_hz", &c.tick_rate_hz, 1, 1000);
   y::Get(path, root, "pwm_frame_s", &c.pwm_frame_s, 0.002, 0.1);

@@ -1,11 +1,16 @@
 #pragma once
 // Settings of a run that are not part of the scenario (config/run.yaml, `--config FILE`).
 
+#include <cstdint>
 #include <string>
 
 #include "sim/renderer.h"
 
 namespace mexi {
+
+/// The eyes' GL platform: OSMesa in software (the default: no display, no GPU), or EGL (a GPU
+/// device where the driver offers one, else Mesa's surfaceless platform).
+enum class GlPlatform : std::uint8_t { kOsMesa, kEgl };
 
 struct RunConfig {
   double tick_rate_hz = 25.0;                  // the paper's frame rate: perception, behaviour, emotion
@@ -21,6 +26,7 @@ struct RunConfig {
   std::string speech_config = "config/speech.yaml";
   bool speech = true;         // MEXI speaks (espeak-ng); the mouth moves with the audio
   bool parallel_eyes = true;  // the two eyes' perception on two threads (same percepts)
+  GlPlatform gl = GlPlatform::kOsMesa;
 };
 
 /// The project root (models/, config/, data/): $MEXI_ROOT, else the source tree it was built from.

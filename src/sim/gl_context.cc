@@ -7,6 +7,7 @@
 #include <dlfcn.h>
 
 #include <cstdio>
+#include <map>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -127,6 +128,7 @@ class EglContext final : public GlContext {
   EglContext() {
     const EglApi& egl = Egl();
     display_ = OpenDisplay();
+    Users(display_, +1);
     const EGLint config_attribs[] = {EGL_SURFACE_TYPE,
                                      EGL_PBUFFER_BIT,
                                      EGL_RED_SIZE,
@@ -205,9 +207,19 @@ class EglContext final : public GlContext {
       context_ = EGL_NO_CONTEXT;
     }
     if (display_ != EGL_NO_DISPLAY) {
-      egl.terminate(display_);
+      // a display is one per process and platform: terminated with its last context, for
+      // eglTerminate would end the others' too (mexi bench holds several rigs at once)
+      if (Users(display_, -1) == 0) egl.terminate(display_);
       display_ = EGL_NO_DISPLAY;
     }
+  }
+
+  // the contexts open on `display` after adding `change`
+  static int Users(EGLDisplay display, int change) {
+    static std::mutex mutex;
+    static std::map<EGLDisplay, int> users;
+    const std::lock_guard<std::mutex> lock(mutex);
+    return users[display] += change;
   }
 
   EGLDisplay display_ = EGL_NO_DISPLAY;

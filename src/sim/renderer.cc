@@ -103,9 +103,13 @@ void OffscreenRenderer::SetTextureFilter(const mjrContext& context, int texture_
 }
 
 OffscreenRenderer::~OffscreenRenderer() {
-  MakeCurrent();
-  if (view_context_made_) mjr_freeContext(&view_context_);
-  mjr_freeContext(&context_);
+  try {
+    MakeCurrent();
+    if (view_context_made_) mjr_freeContext(&view_context_);
+    mjr_freeContext(&context_);
+  } catch (const std::exception&) {
+    // the context is gone: its GL objects went with it
+  }
   mjv_freeScene(&scene_);
   t_current = nullptr;
 }

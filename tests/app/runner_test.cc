@@ -138,6 +138,7 @@ TEST(RunConfigTest, ShippedRunYamlHoldsTheDefaults) {
   EXPECT_EQ(shipped.pwm_frame_s, d.pwm_frame_s);
   EXPECT_EQ(shipped.video_camera, d.video_camera);
   EXPECT_EQ(shipped.parallel_eyes, d.parallel_eyes);
+  EXPECT_EQ(shipped.gl, d.gl);
   EXPECT_EQ(a.eye_width_px, b.eye_width_px);
   EXPECT_EQ(a.eye_height_px, b.eye_height_px);
   EXPECT_EQ(a.view_width_px, b.view_width_px);
@@ -173,6 +174,22 @@ TEST(RunConfigTest, RenderSettingsAreReadAndCheckedWithTheirLine) {
   }
   write("render:\n  plane_grid_m: .nan\n");
   EXPECT_THROW(LoadRunConfig(path.string()), InputError);
+}
+
+TEST(RunConfigTest, GlPlatformIsOsMesaOrEgl) {
+  const fs::path path = fs::temp_directory_path() / "mexi_run_config_gl.yaml";
+  const auto write = [&](const std::string& text) { std::ofstream(path) << text; };
+  EXPECT_EQ(DefaultRunConfig().gl, GlPlatform::kOsMesa);
+  write("gl: egl\n");
+  EXPECT_EQ(LoadRunConfig(path.string()).gl, GlPlatform::kEgl);
+  write("speech: false\ngl: vulkan\n");
+  try {
+    LoadRunConfig(path.string());
+    FAIL() << "an unknown GL platform was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(path.string() + ":2: gl must be 'osmesa' or 'egl'"), std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

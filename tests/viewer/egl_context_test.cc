@@ -33,5 +33,23 @@ TEST(EglContextTest, RendersMujocoWithoutOsMesa) {
   EXPECT_THROW(MakeOsMesaContext(), std::runtime_error);
 }
 
+TEST(EglContextTest, AContextOutlivesAnotherOnTheSameDisplay) {
+  // mexi bench holds several rigs: closing one context must not end the display for the rest
+  std::unique_ptr<GlContext> first, second;
+  try {
+    first = MakeEglContext();
+    second = MakeEglContext();
+  } catch (const std::runtime_error& e) {
+    GTEST_SKIP() << e.what();
+  }
+  first.reset();
+  EXPECT_NO_THROW(second->MakeCurrent());
+  const auto px = testing::RenderRedSphereCentre();
+  EXPECT_GT(px[0], 100) << "the second context still draws";
+  second.reset();
+  std::unique_ptr<GlContext> third;
+  EXPECT_NO_THROW(third = MakeEglContext()) << "the display opens again after the last one closed";
+}
+
 }  // namespace
 }  // namespace mexi
