@@ -26,10 +26,14 @@ double FaceDetector::OffAxisRange(double depth_m, double u_px, double v_px, cons
 }
 
 TemplateMatch FaceDetector::SearchGrey(const cv::Mat& grey, const cv::Rect& roi, double min_width_px) {
-  cv::Mat& levelled = grey_.Resize(grey.size(), CV_8UC1);
-  grey.copyTo(levelled);
-  SubtractBlackLevel(config_.ratio_template.black_level_percentile, &levelled);
-  template_.SetImage(levelled);
+  if (config_.ratio_template.black_level_percentile <= 0) {
+    template_.SetImage(grey);
+  } else {
+    cv::Mat& levelled = grey_.Resize(grey.size(), CV_8UC1);
+    grey.copyTo(levelled);
+    SubtractBlackLevel(config_.ratio_template.black_level_percentile, &levelled);
+    template_.SetImage(levelled);
+  }
   return template_.Search(roi, min_width_px);
 }
 

@@ -21,6 +21,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "common/input_error.h"
+#include "common/whole_file.h"
 #include "sim/media_io.h"
 
 namespace mexi {
@@ -145,22 +146,25 @@ std::optional<FaceTexture> ReadCachedTexture(const fs::path& path) {
 void WriteCachedTexture(const fs::path& path, const FaceTexture& t) {
   std::error_code ec;
   fs::create_directories(path.parent_path(), ec);
-  const fs::path part = path.string() + fmt::format(".{}.part", ::getpid());
+  // the pid in the temporary name: runs of a batch may make the same entry at once
+  PendingFile file(path, path.string() + fmt::format(".{}.part", ::getpid()));
   {
-    std::ofstream out(part, std::ios::binary | std::ios::trunc);
+    std::ofstream out(file.part(), std::ios::binary | std::ios::trunc);
     out.write(kCacheMagic, sizeof kCacheMagic);
     out.write(reinterpret_cast<const char*>(&t.picture_cols), sizeof t.picture_cols);
     out.write(reinterpret_cast<const char*>(&t.picture_rows), sizeof t.picture_rows);
     out.write(t.png.data(), static_cast<std::streamsize>(t.png.size()));
     out.flush();
     if (!out) {
-      fs::remove(part, ec);
-      spdlog::debug("texture cache: cannot write {}", part.string());
-      return;
+      spdlog::debug("texture cache: cannot write {}", file.part().string());
+      return;  // the pending file is removed
     }
   }
-  fs::rename(part, path, ec);
-  if (ec) fs::remove(part, ec);
+  try {
+    file.Commit();
+  } catch (const WriteError& e) {
+    spdlog::debug("texture cache: {}", e.what());
+  }
 }
 
 // the texture from the picture: resized to the texture height, written as PNG to `asset`
