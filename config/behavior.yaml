@@ -4,6 +4,12 @@
 # g[b] in [0, 1]; the Emotion Engine sets it from then on, see config/emotion.yaml), and the
 # behaviour's own keys. Angles in rad (0 = home, signs as in docs/model.md), speeds in rad/s.
 # Documented in docs/model-tower.md.
+# Hysteresis of the motor accumulator: a servo's winner keeps it until another behaviour's
+# weight exceeds its own by more than this. 0 is the paper's rule (rank by weight alone), which
+# Figure 6 needs: LookAround takes over the moment its weight is the highest. 0.05 damps a
+# flickering face's hand-overs (docs/model-tower.md, "Hysteresis").
+switch_margin: 0
+
 behaviors:
   # exploration: constant vote 0.5 and gain 1.0 (paper §6); a deterministic sum of sines
   - name: LookAround

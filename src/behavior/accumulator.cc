@@ -21,8 +21,9 @@ double SmallMedian(std::array<double, kServoCount>* values, std::size_t n) {
 }
 }  // namespace
 
-MotorAccumulator::MotorAccumulator(std::size_t behavior_count)
+MotorAccumulator::MotorAccumulator(std::size_t behavior_count, double switch_margin)
     : behavior_count_(behavior_count),
+      switch_margin_(switch_margin),
       influence_(behavior_count, 0.0),
       servo_influence_(behavior_count * kServoCount, 0.0),
       max_vote_(behavior_count, 0.0),
@@ -42,6 +43,7 @@ void MotorAccumulator::ResetHold(const ServoCommands& hold) {
   commands_ = hold;
   for (double& x : commands_.target_rad) x = std::isfinite(x) ? x : 0.0;
   for (double& x : commands_.velocity_rad_s) x = std::isfinite(x) ? x : 0.0;
+  top_.fill(-1);
 }
 
 void MotorAccumulator::Reject(std::size_t b, Field field, std::size_t servo, double value) {
@@ -133,10 +135,11 @@ void MotorAccumulator::AccumulateServo(std::size_t s, std::span<const BehaviorOu
     v.value = weight[b] > 0.0 ? std::clamp(sv.nominal_rad, -kMaxNominalRad, kMaxNominalRad) : 0.0;
     v.velocity = weight[b] > 0.0 ? std::clamp(sv.velocity_rad_s, 0.0, kMaxVelocityRadS) : 0.0;
   }
-  const ChannelResult hold{commands_.target_rad[s], commands_.velocity_rad_s[s], -1};
+  const ChannelResult hold{commands_.target_rad[s], commands_.velocity_rad_s[s], top_[s]};
   const ChannelResult r =
       AccumulateChannel(channel_votes_, CooperativeMerge::kWeightedMedian, hold,
-                        std::span<double>(servo_influence_).subspan(s * behavior_count_, behavior_count_), &order_);
+                        std::span<double>(servo_influence_).subspan(s * behavior_count_, behavior_count_), &order_,
+                        switch_margin_);
   top_[s] = r.top;
   commands_.target_rad[s] = r.value;
   commands_.velocity_rad_s[s] = std::clamp(r.velocity, 0.0, kMaxVelocityRadS);  // rounding

@@ -50,7 +50,9 @@ class MotorAccumulator {
     double value = 0.0;
   };
 
-  explicit MotorAccumulator(std::size_t behavior_count);
+  /// `switch_margin`: a servo's winner keeps it until another's weight exceeds its own by more
+  /// than this (0: the paper's rule, rank by weight alone every tick).
+  explicit MotorAccumulator(std::size_t behavior_count, double switch_margin = 0.0);
 
   /// Merges `outputs` (one per behaviour, listing order) with `gains` (same size).
   void Accumulate(std::span<const BehaviorOutput> outputs, std::span<const double> gains);
@@ -85,6 +87,7 @@ class MotorAccumulator {
   void AccumulateServo(std::size_t s, std::span<const BehaviorOutput> outputs);
 
   std::size_t behavior_count_;
+  double switch_margin_;
   ServoCommands commands_{};
   std::vector<double> influence_;
   std::vector<double> servo_influence_;  // S x B, row-major by servo

@@ -11,7 +11,7 @@
 namespace mexi {
 
 BehaviorSystemConfig ParseBehaviorSystemConfig(const YAML::Node& root, const std::string& file) {
-  yaml::CheckKeys(file, root, "behavior config", {"behaviors"});
+  yaml::CheckKeys(file, root, "behavior config", {"behaviors", "switch_margin"});
   const YAML::Node list = yaml::List(file, yaml::Require(file, root, "behaviors", "behavior config"), "behaviors", 1);
   BehaviorSystemConfig config;
   for (const auto& entry : list) {
@@ -30,6 +30,7 @@ BehaviorSystemConfig ParseBehaviorSystemConfig(const YAML::Node& root, const std
     }
     config.behaviors.push_back(std::move(spec));
   }
+  yaml::Get(file, root, "switch_margin", &config.switch_margin, 0.0, 1.0);
   return config;
 }
 
@@ -41,7 +42,7 @@ BehaviorSystem::BehaviorSystem(const BehaviorSystemConfig& config, const Behavio
     : outputs_(config.behaviors.size()),
       value_warnings_(config.behaviors.size()),
       gain_warnings_(config.behaviors.size()),
-      accumulator_(config.behaviors.size()) {
+      accumulator_(config.behaviors.size(), config.switch_margin) {
   for (const BehaviorSpec& spec : config.behaviors) {
     if (!factory.Has(spec.type)) {
       yaml::Fail(spec.file, spec.node, fmt::format("unknown behaviour type '{}'", spec.type));

@@ -19,6 +19,7 @@ namespace mexi {
 /// The parsed `behaviors:` list, in listing order (the accumulator's tie-break order).
 struct BehaviorSystemConfig {
   std::vector<BehaviorSpec> behaviors;
+  double switch_margin = 0.0;  // the motor accumulator's hysteresis (MotorAccumulator); 0 = the paper's rule
 };
 
 /// Parses the root of a behavior.yaml document. @throws InputError with the line.

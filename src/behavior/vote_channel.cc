@@ -21,7 +21,8 @@ double WeightedMedian(std::span<const ChannelVote> votes, const std::vector<std:
 }  // namespace
 
 ChannelResult AccumulateChannel(std::span<const ChannelVote> votes, CooperativeMerge merge, const ChannelResult& hold,
-                                std::span<double> influence, std::vector<std::size_t>* order) {
+                                std::span<double> influence, std::vector<std::size_t>* order,
+                                double switch_margin) {
   std::fill(influence.begin(), influence.end(), 0.0);
   // rank: strict '>' keeps the first listed on ties
   int top = -1;
@@ -33,6 +34,10 @@ ChannelResult AccumulateChannel(std::span<const ChannelVote> votes, CooperativeM
     }
   }
   if (top < 0) return ChannelResult{hold.value, hold.velocity, -1};
+  if (switch_margin > 0.0 && hold.top >= 0 && static_cast<std::size_t>(hold.top) < votes.size()) {
+    const double kept = votes[static_cast<std::size_t>(hold.top)].weight;
+    if (kept > 0.0 && best <= kept + switch_margin) top = hold.top;
+  }
 
   const auto top_b = static_cast<std::size_t>(top);
   if (votes[top_b].mode == VoteMode::kCompetitive) {

@@ -38,10 +38,13 @@ struct ChannelResult {
 /// The rule, per channel: rank by weight (ties: listed first); a competitive top takes all
 /// (influence 1, others 0); else merge the cooperative votes with weight > 0 (`merge`), the
 /// velocity is their weighted mean and influence[b] = w[b] / sum w. No weight > 0: `hold` is
-/// returned with top -1 and all influences 0. `order` is scratch with capacity votes.size();
-/// `influence` has votes.size() entries. No allocation.
+/// returned with top -1 and all influences 0. With `switch_margin` > 0 the channel's last top
+/// (`hold.top`) keeps the first rank while it has weight, unless another's weight exceeds its own
+/// by more than the margin (hysteresis: near-equal weights do not swap the winner every tick).
+/// `order` is scratch with capacity votes.size(); `influence` has votes.size() entries. No allocation.
 ChannelResult AccumulateChannel(std::span<const ChannelVote> votes, CooperativeMerge merge, const ChannelResult& hold,
-                                std::span<double> influence, std::vector<std::size_t>* order);
+                                std::span<double> influence, std::vector<std::size_t>* order,
+                                double switch_margin = 0.0);
 
 /// An accumulator of C channels and B behaviours: the behaviours write their votes (value,
 /// vote, mode, velocity), Accumulate weighs them with the gains and merges each channel.

@@ -40,6 +40,48 @@ GTEST_TEST(MotorAccumulator, CompetitiveTopTakesAll) {
   EXPECT_DOUBLE_EQ(dut.max_vote()[2], 1.0);
 }
 
+// LookAround (cooperative, w 0.5) against FollowFace (competitive, its weight the face's
+// strength): with a margin the winner stays until the other is ahead by more than it
+GTEST_TEST(MotorAccumulator, TheSwitchMarginKeepsTheLastWinner) {
+  const std::vector<double> gains = {1.0, 1.0};
+  const auto tick = [&](MotorAccumulator* dut, double face) {
+    std::vector<BehaviorOutput> out(2);
+    SetVote(&out[0], 0, 0.4, 0.5, kCoop);
+    SetVote(&out[1], 0, -0.2, face, kComp);
+    dut->Accumulate(out, gains);
+    return dut->top(0);
+  };
+  MotorAccumulator paper(2), damped(2, 0.1);
+  // the face's weight wavers around LookAround's: the paper's rule swaps on every tick
+  int paper_swaps = 0, damped_swaps = 0, paper_last = tick(&paper, 0.45), damped_last = tick(&damped, 0.45);
+  for (double face : {0.55, 0.45, 0.58, 0.42, 0.55, 0.47}) {
+    const int p = tick(&paper, face), d = tick(&damped, face);
+    paper_swaps += p != paper_last;
+    damped_swaps += d != damped_last;
+    paper_last = p;
+    damped_last = d;
+  }
+  EXPECT_EQ(paper_swaps, 6);
+  EXPECT_EQ(damped_swaps, 0);
+  EXPECT_EQ(damped_last, 0);
+  EXPECT_EQ(damped.commands().target_rad[0], 0.4);
+  // a clear lead wins, and then holds against a small lead the other way
+  EXPECT_EQ(tick(&damped, 0.61), 1);
+  EXPECT_EQ(damped.commands().target_rad[0], -0.2);
+  EXPECT_EQ(damped.servo_influence(0, 1), 1.0);
+  EXPECT_EQ(tick(&damped, 0.41), 1);
+  EXPECT_EQ(tick(&damped, 0.39), 0);
+  // a winner without weight keeps nothing; a reset forgets the winner
+  EXPECT_EQ(tick(&damped, 0.65), 1);
+  std::vector<BehaviorOutput> none(2);
+  SetVote(&none[0], 0, 0.4, 0.5, kCoop);
+  damped.Accumulate(none, gains);
+  EXPECT_EQ(damped.top(0), 0);
+  EXPECT_EQ(tick(&damped, 0.58), 0);
+  damped.ResetHold(ServoCommands{});
+  EXPECT_EQ(tick(&damped, 0.52), 1);
+}
+
 GTEST_TEST(MotorAccumulator, WeightedMedianOddCount) {
   // cooperative top (w 0.5); the competitive one (w 0.4) is left out of the median
   std::vector<BehaviorOutput> out(4);

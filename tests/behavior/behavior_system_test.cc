@@ -32,6 +32,8 @@ GTEST_TEST(BehaviorSystem, LoadsTheShippedConfig) {
                                              "LookAngry",  "LookDisgusted", "Neutral"};
   EXPECT_EQ(dut.Names(), expected);
   EXPECT_EQ(dut.gain(*dut.Find("LookAround")), 1.0);
+  EXPECT_EQ(LoadBehaviorSystemConfig(MEXI_SOURCE_DIR "/config/behavior.yaml").switch_margin, 0.0);
+  EXPECT_EQ(Parse("switch_margin: 0.05\nbehaviors:\n  - name: Neutral\n").switch_margin, 0.05);
   EXPECT_EQ(dut.behavior(*dut.Find("FollowFace")).primary_mode(), VoteMode::kCompetitive);
   EXPECT_EQ(dut.behavior(*dut.Find("Smile")).primary_mode(), VoteMode::kCooperative);
   EXPECT_EQ(dut.behavior(*dut.Find("Speak")).primary_mode(), VoteMode::kCompetitive);
@@ -86,7 +88,8 @@ INSTANTIATE_TEST_SUITE_P(
                   "      - {servos: [neck_pan], amplitude_rad: 0.5, period_s: @}\n",
                   4, "period_s"},
          BadField{"vote_scale", "behaviors:\n  - name: FollowFace\n    vote_scale: @\n", 3, "vote_scale"},
-         BadField{"away", "behaviors:\n  - name: AvoidTux\n    away_rad: @\n", 3, "away_rad"}}),
+         BadField{"away", "behaviors:\n  - name: AvoidTux\n    away_rad: @\n", 3, "away_rad"},
+         BadField{"switch_margin", "switch_margin: @\nbehaviors:\n  - name: Neutral\n", 1, "switch_margin"}}),
     testing::BadNumberCaseName);
 
 GTEST_TEST(BehaviorSystem, TwoInstancesOfOneTypeAndGainClamping) {
