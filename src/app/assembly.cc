@@ -69,6 +69,18 @@ HeadSensors ResolveHeadSensors(const MujocoWorld& world, const RenderSettings& r
     const Eigen::Vector3d mic = head.ToHead(world.SitePosition(world.mic_site_id(side)));
     (side == 0 ? g.mics.left_m : g.mics.right_m) = {mic.x(), mic.y(), mic.z()};
   }
+  // the eyes' rotation centres from their midpoint (the truth's, SensorPoses' reference)
+  const mjModel* m = world.model();
+  const Eigen::Vector3d midpoint = head.ToHead(world.HeadCentre());
+  for (int side = 0; side < 2; ++side) {
+    const int camera = world.eye_camera_id(side);
+    const int body = m->cam_bodyid[camera];
+    const Eigen::Vector3d centre = head.ToHead(Eigen::Map<const Eigen::Vector3d>(world.data()->xpos + 3 * body));
+    const Eigen::Vector3d lens = head.ToHead(Eigen::Map<const Eigen::Vector3d>(world.data()->cam_xpos + 3 * camera));
+    EyePlacement& e = side == 0 ? g.left_eye : g.right_eye;
+    e.centre_m = {centre.x() - midpoint.x(), centre.y() - midpoint.y(), centre.z() - midpoint.z()};
+    e.camera_offset_m = (lens - centre).norm();
+  }
   return g;
 }
 

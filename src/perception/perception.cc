@@ -14,13 +14,6 @@ namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 
-// direction of an image point from the camera's optical axis (+x), azimuth > 0 to the left
-void Direction(double u_px, double v_px, const cv::Size& size, double focal_px, const EyePose& pose, Percept* p) {
-  const double cx = 0.5 * (size.width - 1), cy = 0.5 * (size.height - 1);
-  p->azimuth_rad = pose.yaw_rad + std::atan2(cx - u_px, focal_px);
-  p->elevation_rad = pose.pitch_rad + std::atan2(cy - v_px, focal_px);
-}
-
 PerceptionConfig WithCamera(PerceptionConfig c, const CameraIntrinsics& camera) {
   c.camera = camera;
   ValidatePerceptionConfig(c, "perception config");
@@ -28,6 +21,27 @@ PerceptionConfig WithCamera(PerceptionConfig c, const CameraIntrinsics& camera) 
 }
 
 }  // namespace
+
+// one eye alone sees a face 0.9 m away 0.05 rad off the other eye's direction: without the
+// eye's place a detection that passes from one eye to both would jump by that much
+void HeadDirection(double u_px, double v_px, const cv::Size& size, double focal_px, const EyePose& pose,
+               const EyePlacement& eye, Percept* p) {
+  const double cx = 0.5 * (size.width - 1), cy = 0.5 * (size.height - 1);
+  const double azimuth = pose.yaw_rad + std::atan2(cx - u_px, focal_px);
+  const double elevation = pose.pitch_rad + std::atan2(cy - v_px, focal_px);
+  p->azimuth_rad = azimuth;
+  p->elevation_rad = elevation;
+  const auto& c = eye.centre_m;
+  if (!(p->distance_m > 0.0) || (c[0] == 0.0 && c[1] == 0.0 && c[2] == 0.0 && eye.camera_offset_m == 0.0)) return;
+  const double k = eye.camera_offset_m * std::cos(pose.pitch_rad);
+  const double d = p->distance_m;
+  const double x = c[0] + k * std::cos(pose.yaw_rad) + d * std::cos(elevation) * std::cos(azimuth);
+  const double y = c[1] + k * std::sin(pose.yaw_rad) + d * std::cos(elevation) * std::sin(azimuth);
+  const double z = c[2] + eye.camera_offset_m * std::sin(pose.pitch_rad) + d * std::sin(elevation);
+  p->azimuth_rad = std::atan2(y, x);
+  p->elevation_rad = std::atan2(z, std::hypot(x, y));
+  p->distance_m = std::sqrt(x * x + y * y + z * z);
+}
 
 Perception::Perception(const PerceptionConfig& config, const HeadSensors& sensors, PerceptionExecution execution)
     : config_(WithCamera(config, sensors.eye)),
@@ -41,8 +55,10 @@ Perception::Perception(const PerceptionConfig& config, const HeadSensors& sensor
       black_id_(config_.ClassId("tux_black")),
       white_id_(config_.ClassId("tux_white")),
       yellow_id_(config_.ClassId("tux_yellow")),
-      tracker_(config_.tracking),
-      mics_(sensors.mics) {
+      mics_(sensors.mics),
+      left_placement_(sensors.left_eye),
+      right_placement_(sensors.right_eye),
+      tracker_(config_.tracking) {
   fused_.reserve(32);
   if (config_.face.detector == FaceDetectorKind::kBlazeFace) {
     for (EyePipeline* p : {&left_pipeline_, &right_pipeline_}) {
@@ -113,11 +129,12 @@ void Perception::CountRefusal(const cv::Mat& bgr, const EyeResult& r) {
 }
 
 void Perception::ProcessEye(const cv::Mat& bgr, Eye eye, EyeResult* r) {
-  Examine(bgr, eye, EyePose{}, r);
+  Examine(bgr, eye, EyePose{}, EyePlacement{}, r);
   if (r->fault != FrameFault::kNone) CountRefusal(bgr, *r);
 }
 
-void Perception::Examine(const cv::Mat& bgr, Eye eye, const EyePose& pose, EyeResult* r) {
+void Perception::Examine(const cv::Mat& bgr, Eye eye, const EyePose& pose, const EyePlacement& placement,
+                         EyeResult* r) {
   r->eye = eye;
   r->fault = FrameFault::kNone;
   r->image_size = bgr.size();
@@ -135,7 +152,7 @@ void Perception::Examine(const cv::Mat& bgr, Eye eye, const EyePose& pose, EyeRe
     fault = FrameFault::kBlack;
   } else {
     try {
-      Look(bgr, eye, pose, &pipeline, r);
+      Look(bgr, eye, pose, placement, &pipeline, r);
     } catch (const cv::Exception& e) {
       fault = FrameFault::kOpenCvError;
       pipeline.fault_detail = e.what();
@@ -151,7 +168,8 @@ void Perception::Examine(const cv::Mat& bgr, Eye eye, const EyePose& pose, EyeRe
   }
 }
 
-void Perception::Look(const cv::Mat& bgr, Eye eye, const EyePose& pose, EyePipeline* pipeline, EyeResult* r) {
+void Perception::Look(const cv::Mat& bgr, Eye eye, const EyePose& pose, const EyePlacement& placement,
+                      EyePipeline* pipeline, EyeResult* r) {
   r->percepts.clear();
   r->face_candidates.clear();
   r->toys.clear();
@@ -181,7 +199,7 @@ void Perception::Look(const cv::Mat& bgr, Eye eye, const EyePose& pose, EyePipel
     p.image_y_px = c.match.y_px + 0.5 * c.match.height_px();
     p.distance_m = c.distance_m;
     p.eye = eye;
-    Direction(p.image_x_px, p.image_y_px, r->image_size, r->focal_px, pose, &p);
+    HeadDirection(p.image_x_px, p.image_y_px, r->image_size, r->focal_px, pose, placement, &p);
     r->percepts.push_back(p);
   }
 
@@ -199,7 +217,7 @@ void Perception::Look(const cv::Mat& bgr, Eye eye, const EyePose& pose, EyePipel
     p.image_y_px = d.cy_px;
     p.distance_m = d.distance_m;
     p.eye = eye;
-    Direction(p.image_x_px, p.image_y_px, r->image_size, r->focal_px, pose, &p);
+    HeadDirection(p.image_x_px, p.image_y_px, r->image_size, r->focal_px, pose, placement, &p);
     r->percepts.push_back(p);
   };
   for (const auto& t : r->toys) add_object(PerceptType::kToy, t);
@@ -229,7 +247,7 @@ void Perception::LookForBlazeFaces(const cv::Mat& bgr, Eye eye, EyePipeline* pip
 
 void Perception::LookAtLeftEye(void* job) {
   const auto* j = static_cast<const EyeJob*>(job);
-  j->perception->Examine(*j->bgr, Eye::kLeft, j->pose, &j->perception->left_);
+  j->perception->Examine(*j->bgr, Eye::kLeft, j->pose, j->perception->left_placement_, &j->perception->left_);
 }
 
 void Perception::Process(const cv::Mat& left_bgr, const cv::Mat& right_bgr, const SoundInput& sound,
@@ -239,15 +257,15 @@ void Perception::Process(const cv::Mat& left_bgr, const cv::Mat& right_bgr, cons
     EyeJob left_job{this, &left_bgr, poses.left_eye};
     helper_->Post(&LookAtLeftEye, &left_job);
     try {
-      Examine(right_bgr, Eye::kRight, poses.right_eye, &right_);
+      Examine(right_bgr, Eye::kRight, poses.right_eye, right_placement_, &right_);
     } catch (...) {
       helper_->Wait();  // the job points into this frame
       throw;
     }
     helper_->Wait();
   } else {
-    Examine(left_bgr, Eye::kLeft, poses.left_eye, &left_);
-    Examine(right_bgr, Eye::kRight, poses.right_eye, &right_);
+    Examine(left_bgr, Eye::kLeft, poses.left_eye, left_placement_, &left_);
+    Examine(right_bgr, Eye::kRight, poses.right_eye, right_placement_, &right_);
   }
   if (left_.fault != FrameFault::kNone) CountRefusal(left_bgr, left_);
   if (right_.fault != FrameFault::kNone) CountRefusal(right_bgr, right_);

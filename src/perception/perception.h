@@ -37,11 +37,27 @@ struct SensorPoses {
   NeckPose neck;
 };
 
-/// What the head's sensors are, from the model: the eye cameras' intrinsics and the
-/// microphones' positions (docs/architecture.md, the assembly).
+/// Where an eye sits in the head frame (+x forward, +y left, +z up), relative to the point the
+/// percepts' directions are taken from (the eyes' midpoint): its rotation centre, and how far in
+/// front of that centre the camera sits on the optical axis. Zero: a lone camera at the origin.
+struct EyePlacement {
+  std::array<double, 3> centre_m{0.0, 0.0, 0.0};
+  double camera_offset_m = 0.0;
+};
+
+/// Sets p's head-relative azimuth and elevation (> 0: left, up) from its image position as
+/// seen by an eye at `pose` and `eye`. Where p->distance_m > 0 and the eye has a place, the
+/// point is put on the eye's ray and both its direction and distance are taken from the eyes'
+/// midpoint; otherwise the eye's angles are used as they are.
+void HeadDirection(double u_px, double v_px, const cv::Size& size, double focal_px, const EyePose& pose,
+                   const EyePlacement& eye, Percept* p);
+
+/// What the head's sensors are, from the model: the eye cameras' intrinsics and places, and
+/// the microphones' positions (docs/architecture.md, the assembly).
 struct HeadSensors {
   CameraIntrinsics eye;
   MicPositions mics;
+  EyePlacement left_eye, right_eye;
 };
 
 /// Why an eye image was not looked at (docs/perception.md, "Frames that go wrong"): it gives
@@ -91,7 +107,7 @@ class Perception {
   Perception(const PerceptionConfig& config, const HeadSensors& sensors, PerceptionExecution execution = {});
   /// One camera (a photo, a video), the config's microphones.
   Perception(const PerceptionConfig& config, const CameraIntrinsics& camera, PerceptionExecution execution = {})
-      : Perception(config, HeadSensors{camera, config.sound.mics}, execution) {}
+      : Perception(config, HeadSensors{camera, config.sound.mics, {}, {}}, execution) {}
   explicit Perception(const PerceptionConfig& config) : Perception(config, config.camera) {}
   // the eyes' pipelines point at the colour table
   Perception(const Perception&) = delete;
@@ -162,8 +178,9 @@ class Perception {
 
   void Fuse(PerceptType type, std::vector<Percept>* out);
   // looks at one image with the eye's pipeline; touches nothing the other eye uses
-  void Examine(const cv::Mat& bgr, Eye eye, const EyePose& pose, EyeResult* result);
-  void Look(const cv::Mat& bgr, Eye eye, const EyePose& pose, EyePipeline* pipeline, EyeResult* result);
+  void Examine(const cv::Mat& bgr, Eye eye, const EyePose& pose, const EyePlacement& placement, EyeResult* result);
+  void Look(const cv::Mat& bgr, Eye eye, const EyePose& pose, const EyePlacement& placement, EyePipeline* pipeline,
+            EyeResult* result);
   // counts and logs a refused image (on the caller's thread, in eye order)
   void CountRefusal(const cv::Mat& bgr, const EyeResult& result);
   EyePipeline& PipelineFor(Eye eye) { return eye == Eye::kRight ? right_pipeline_ : left_pipeline_; }
@@ -174,6 +191,7 @@ class Perception {
   std::unique_ptr<HelperThread> helper_;  // with parallel_eyes
   int skin_id_, toy_a_id_, toy_b_id_, black_id_, white_id_, yellow_id_;
   MicPositions mics_;
+  EyePlacement left_placement_, right_placement_;
   EyeResult left_, right_;
   FusionScratch fusion_;
   std::vector<Percept> fused_;  // this tick's detections

@@ -1,6 +1,7 @@
 #include "perception/perception.h"
 
 #include <cmath>
+#include <numbers>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
@@ -85,6 +86,40 @@ TEST(PerceptionTest, EyePoseTurnsTheDirection) {
   ASSERT_NE(toy, nullptr);
   EXPECT_NEAR(toy->azimuth_rad, az + 0.2, 1e-12);
   EXPECT_EQ(test::CountPercepts(frame, PerceptType::kNoise), 0);
+}
+
+// the head's directions are taken from the eyes' midpoint: each eye, turned or not, places a
+// point 0.9 m straight ahead of the midpoint straight ahead, though it sees it 0.05 rad aside
+TEST(PerceptionTest, EachEyeGivesTheDirectionFromTheEyesMidpoint) {
+  const cv::Size size(320, 240);
+  const double focal_px = 120 / std::tan(30.0 * std::numbers::pi / 180.0);
+  const double cx = 0.5 * (size.width - 1), cy = 0.5 * (size.height - 1);
+  const double target[3] = {0.9, 0.0, 0.1};
+  for (const double side : {1.0, -1.0}) {
+    for (const double yaw : {0.0, 0.25}) {
+      const EyePlacement eye{{0.0, side * 0.045, 0.0}, 0.027};
+      const EyePose pose{yaw, -0.05};
+      // the point as this eye's camera sees it: a ray and the range along it
+      const double lens[3] = {0.027 * std::cos(-0.05) * std::cos(yaw), side * 0.045 + 0.027 * std::cos(-0.05) * std::sin(yaw),
+                              0.027 * std::sin(-0.05)};
+      const double dx = target[0] - lens[0], dy = target[1] - lens[1], dz = target[2] - lens[2];
+      const double az = std::atan2(dy, dx), el = std::atan2(dz, std::hypot(dx, dy));
+      Percept p;
+      p.distance_m = std::sqrt(dx * dx + dy * dy + dz * dz);
+      HeadDirection(cx - focal_px * std::tan(az - yaw), cy - focal_px * std::tan(el + 0.05), size, focal_px, pose, eye,
+                    &p);
+      EXPECT_NEAR(p.azimuth_rad, 0.0, 1e-9) << side << " " << yaw;
+      EXPECT_NEAR(p.elevation_rad, std::atan2(0.1, 0.9), 1e-9);
+      EXPECT_NEAR(p.distance_m, std::hypot(0.9, 0.1), 1e-9);
+      // without its place the eye's own angle is the percept's
+      Percept lone;
+      lone.distance_m = p.distance_m;
+      HeadDirection(cx - focal_px * std::tan(az - yaw), cy - focal_px * std::tan(el + 0.05), size, focal_px, pose,
+                    EyePlacement{}, &lone);
+      EXPECT_NEAR(lone.azimuth_rad, az, 1e-9);
+      EXPECT_GT(std::abs(lone.azimuth_rad), 0.04);
+    }
+  }
 }
 
 TEST(PerceptionTest, FarApartDetectionsStaySeparate) {

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -21,7 +22,7 @@ namespace mexi {
 namespace {
 
 struct Columns {
-  std::vector<double> t, face, pan;
+  std::vector<double> t, face, pan, azimuth, visitor, bystander;
 };
 
 Columns ReadTrace(const std::filesystem::path& csv) {
@@ -38,6 +39,7 @@ Columns ReadTrace(const std::filesystem::path& csv) {
     return 0;
   };
   const int ti = index("t"), fi = index("percept.face.strength"), pi = index("servo.neck_pan.position");
+  const int ai = index("percept.face.azimuth"), vi = index("truth.visitor.azimuth"), bi = index("truth.bystander.azimuth");
   Columns c;
   while (std::getline(in, line)) {
     std::vector<double> v;
@@ -45,6 +47,9 @@ Columns ReadTrace(const std::filesystem::path& csv) {
     c.t.push_back(v[ti]);
     c.face.push_back(v[fi]);
     c.pan.push_back(v[pi]);
+    c.azimuth.push_back(v[ai]);
+    c.visitor.push_back(v[vi]);
+    c.bystander.push_back(v[bi]);
   }
   return c;
 }
@@ -59,10 +64,14 @@ TEST(TrackingSceneTest, AStillVisitorIsHeldWithoutFlicker) {
   // the visitor stands from t = 5 s; counted from 6 s to the end (24 s)
   constexpr double kFrom = 6.0;
   int dropouts = 0, reversals = 0, n = 0;
+  std::vector<double> azimuth_error;  // from the nearer face's true direction (the eyes' midpoint)
   double sum_v2 = 0, last_v = 0;
   for (std::size_t k = 1; k < c.t.size(); ++k) {
     if (c.t[k] < kFrom) continue;
     dropouts += c.face[k - 1] > 0 && !(c.face[k] > 0);
+    if (c.face[k] > 0) {
+      azimuth_error.push_back(std::min(std::abs(c.azimuth[k] - c.visitor[k]), std::abs(c.azimuth[k] - c.bystander[k])));
+    }
     const double v = (c.pan[k] - c.pan[k - 1]) / (c.t[k] - c.t[k - 1]);
     sum_v2 += v * v;
     ++n;
@@ -79,6 +88,13 @@ TEST(TrackingSceneTest, AStillVisitorIsHeldWithoutFlicker) {
   std::printf("standing visitor, %.0f s: %d face dropouts, %d neck pan reversals, RMS %.3f rad/s\n", seconds, dropouts,
               reversals, rms);
   EXPECT_LE(dropouts, static_cast<int>(seconds / 10.0)) << "at most one dropout per 10 s";
+  // directions are the head's, not one eye's: 0.016 rad measured, 0.052 when one eye's view
+  // was taken for the head's (docs/perception.md#tracks)
+  ASSERT_GT(azimuth_error.size(), 300u);
+  std::nth_element(azimuth_error.begin(), azimuth_error.begin() + azimuth_error.size() / 2, azimuth_error.end());
+  const double median_error = azimuth_error[azimuth_error.size() / 2];
+  std::printf("median face azimuth error %.4f rad\n", median_error);
+  EXPECT_LT(median_error, 0.03);
 }
 
 }  // namespace

@@ -1,0 +1,70 @@
+#!/usr/bin/python3
+"""Counts false faces on every colour photograph without people that python3-skimage and
+opencv-doc install, each looked at whole and scaled to 1/2 and 1/4 (smaller faces, smaller
+non-faces), through `mexi perceive`. The annotated set of tests/data/photos.yaml is a part of
+these; this is the wider survey of docs/perception.md ("Beyond the annotated photographs").
+
+  /usr/bin/python3 tools/photo_survey.py [--mexi build/mexi] [--config config/perception.yaml]
+"""
+import argparse
+import glob
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+import cv2
+
+FOLDERS = ['/usr/share/doc/opencv-doc/examples/data/', '/usr/lib/python3/dist-packages/skimage/data/']
+# photographs (and renders) that show people or a face: not negatives
+WITH_FACES = {'astronaut.png', 'messi5.jpg', 'camera.png', 'Blender_Suzanne1.jpg', 'Blender_Suzanne2.jpg'}
+SCALES = [1.0, 0.5, 0.25]
+
+
+def photos():
+    for folder in FOLDERS:
+        for path in sorted(glob.glob(folder + '*.jpg') + glob.glob(folder + '*.png')):
+            if os.path.basename(path) in WITH_FACES:
+                continue
+            image = cv2.imread(path, cv2.IMREAD_COLOR)
+            if image is None or min(image.shape[:2]) < 64:
+                continue
+            if (image[:, :, 0] == image[:, :, 1]).all() and (image[:, :, 1] == image[:, :, 2]).all():
+                continue  # grey: no skin to find
+            yield path, image
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument('--mexi', default='build/mexi')
+    parser.add_argument('--config', default='config/perception.yaml')
+    args = parser.parse_args()
+    counts = {s: 0 for s in SCALES}
+    found = []
+    looked_at = 0
+    with tempfile.TemporaryDirectory() as tmp:
+        for path, image in photos():
+            looked_at += 1
+            for scale in SCALES:
+                scaled = image if scale == 1.0 else cv2.resize(image, None, fx=scale, fy=scale,
+                                                                interpolation=cv2.INTER_AREA)
+                name = os.path.join(tmp, 'in.png')
+                cv2.imwrite(name, scaled)
+                subprocess.run([args.mexi, 'perceive', name, '--config', args.config, '--out', tmp],
+                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
+                with open(os.path.join(tmp, 'percepts.json')) as f:
+                    faces = [p for p in json.load(f)[0]['percepts'] if p['type'] == 'face']
+                counts[scale] += len(faces)
+                if faces:
+                    found.append((os.path.basename(path), scale, [p['box'] for p in faces]))
+    if looked_at == 0:
+        sys.exit('no photographs: install python3-skimage and opencv-doc')
+    print(f'{looked_at} colour photographs without people; false faces at scale ' +
+          ', '.join(f'{s:g}: {counts[s]}' for s in SCALES))
+    for name, scale, boxes in found:
+        print(f'  {name} at {scale:g}: {boxes}')
+
+
+if __name__ == '__main__':
+    main()
