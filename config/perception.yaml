@@ -86,6 +86,10 @@ face:
                         # ratios. 2 lifts small blurred faces (face protocol, held-out mean 0.90 ->
                         # 0.96) but doubles non-faces accepted on real LFW crops (7 -> 16 of 100)
                         # and finds a face in a photo bubble: off (docs/perception.md)
+    small_black_level_percentile: 2  # a skin region narrower than small_below_px that the
+    small_below_px: 64      # template rejects is searched once more with this black level taken
+    small_accept_score: 0.9 # off, and accepted at this stricter score: small, blurred faces at
+                        # 1.5-2 m, without a false face more on real photographs (docs/perception.md)
     refine_top: 3       # the 3 best coarse windows are refined: every 1 px within half a grid
                         # step, at half scale steps (0 = coarse grid only)
     group_weights: [1, 2, 3, 4]   # weight of groups 1..4

@@ -72,35 +72,45 @@ CandidateVerdict FaceDetector::Screen(const Region& r, const cv::Size& image) co
 
 void FaceDetector::MatchTemplate(const cv::Mat& bgr, const Region& r, FaceCandidate* c) {
   const auto& cc = config_.candidate;
+  const auto& t = config_.ratio_template;
   // cut out the bbox grown by the slack; the integral image covers only that
   const int gx = static_cast<int>(cc.slack * r.width_px() + 0.5);
   const int gy = static_cast<int>(cc.slack * r.height_px() + 0.5);
   c->search_roi = cv::Rect(r.x_min - gx, r.y_min - gy, r.width_px() + 2 * gx, r.height_px() + 2 * gy) &
                   cv::Rect(0, 0, bgr.cols, bgr.rows);
-  cv::Mat& grey = grey_.Resize(c->search_roi.size(), CV_8UC1);
-  cv::cvtColor(bgr(c->search_roi), grey, cv::COLOR_BGR2GRAY);
-  SubtractBlackLevel(config_.ratio_template.black_level_percentile, &grey);
   // far faces are a few pixels wide: scale the cut-out up so template cells stay >= 1 px
   const double k = std::max(1.0, static_cast<double>(cc.upsample_to_px) / r.width_px());
-  const cv::Mat* search = &grey;
-  if (k > 1.0) {
-    // the size cv::resize gives for scale k (it keeps a destination of that size)
-    cv::Mat& scaled = scaled_.Resize(
-        cv::Size(cv::saturate_cast<int>(grey.cols * k), cv::saturate_cast<int>(grey.rows * k)), CV_8UC1);
-    cv::resize(grey, scaled, cv::Size(), k, k, cv::INTER_LINEAR);
-    search = &scaled;
-  }
-  template_.SetImage(*search);
-  const double min_width = std::max(config_.ratio_template.min_window_fraction * r.width_px() * k,
-                                    config_.ratio_template.min_cell_px * kTemplateCols);
+  const double min_width = std::max(t.min_window_fraction * r.width_px() * k, t.min_cell_px * kTemplateCols);
   // the region's bbox in cut-out (scaled) pixels
   const cv::Rect inside(static_cast<int>(std::lround((r.x_min - c->search_roi.x) * k)),
                         static_cast<int>(std::lround((r.y_min - c->search_roi.y) * k)),
                         static_cast<int>(std::lround(r.width_px() * k)),
                         static_cast<int>(std::lround(r.height_px() * k)));
-  const double max_width = config_.ratio_template.max_window_fraction * r.width_px() * k;
-  c->match = template_.Search(cv::Rect(0, 0, search->cols, search->rows), min_width, &inside, cc.min_window_inside,
-                              std::max(max_width, min_width));
+  const double max_width = std::max(t.max_window_fraction * r.width_px() * k, min_width);
+  const auto search = [&](double percentile) {
+    cv::Mat& grey = grey_.Resize(c->search_roi.size(), CV_8UC1);
+    cv::cvtColor(bgr(c->search_roi), grey, cv::COLOR_BGR2GRAY);
+    SubtractBlackLevel(percentile, &grey);
+    const cv::Mat* image = &grey;
+    if (k > 1.0) {
+      // the size cv::resize gives for scale k (it keeps a destination of that size)
+      cv::Mat& scaled = scaled_.Resize(
+          cv::Size(cv::saturate_cast<int>(grey.cols * k), cv::saturate_cast<int>(grey.rows * k)), CV_8UC1);
+      cv::resize(grey, scaled, cv::Size(), k, k, cv::INTER_LINEAR);
+      image = &scaled;
+    }
+    template_.SetImage(*image);
+    return template_.Search(cv::Rect(0, 0, image->cols, image->rows), min_width, &inside, cc.min_window_inside,
+                            max_width);
+  };
+  c->match = search(t.black_level_percentile);
+  // a small face the blur has washed out: once more with its black level taken off, under a
+  // stricter score, since levelled clutter passes more relations too
+  if (!c->match.accepted && t.small_black_level_percentile > 0 && r.width_px() < t.small_below_px) {
+    TemplateMatch levelled = search(t.small_black_level_percentile);
+    levelled.accepted = levelled.score >= t.small_accept_score;
+    if (levelled.accepted) c->match = levelled;
+  }
   c->match.x_px = c->match.x_px / k + c->search_roi.x;
   c->match.y_px = c->match.y_px / k + c->search_roi.y;
   c->match.cell_px /= k;

@@ -248,5 +248,37 @@ TEST(FaceDetectorTest, TwoEyesAreNotTwoFaces) {
   EXPECT_EQ(c[4].verdict, CandidateVerdict::kFace);
 }
 
+// an LFW face (72, of the held-out half) as the twin's left eye renders it 1.5 m away, the rest
+// of the image flattened: its 23 px print is too washed out for the template at 0.8, and the
+// second look, with its black level taken off, finds it at the stricter score
+TEST(FaceDetectorTest, ASmallWashedOutFaceIsFoundOnTheSecondLook) {
+  const cv::Mat eye = cv::imread(test::SourcePath("tests/data/small_face_lfw072_1.5m.png"), cv::IMREAD_COLOR);
+  ASSERT_FALSE(eye.empty());
+  const auto faces = [&](const PerceptionConfig& config, TemplateMatch* match) {
+    Perception perception(config, CameraIntrinsics{eye.cols, eye.rows, 60.0});
+    EyeResult r;
+    perception.ProcessEye(eye, Eye::kLeft, &r);
+    int n = 0;
+    for (const auto& c : r.face_candidates) {
+      if (c.verdict == CandidateVerdict::kFace) {
+        ++n;
+        *match = c.match;
+      }
+    }
+    return n;
+  };
+  PerceptionConfig config = DefaultPerceptionConfig();
+  TemplateMatch m;
+  ASSERT_EQ(faces(config, &m), 1);
+  EXPECT_GE(m.score, config.face.ratio_template.small_accept_score);
+  EXPECT_NEAR(m.x_px + 0.5 * m.width_px(), 165, 4);  // the print's middle, 158..172
+  EXPECT_NEAR(m.y_px + 0.5 * m.height_px(), 118, 4);
+  config.face.ratio_template.small_black_level_percentile = 0;
+  EXPECT_EQ(faces(config, &m), 0) << "one look only";
+  config = DefaultPerceptionConfig();
+  config.face.ratio_template.small_below_px = 16;
+  EXPECT_EQ(faces(config, &m), 0) << "a print wider than small_below_px gets one look";
+}
+
 }  // namespace
 }  // namespace mexi
