@@ -86,6 +86,10 @@ face:
                         # ratios. 2 lifts small blurred faces (face protocol, held-out mean 0.90 ->
                         # 0.96) but doubles non-faces accepted on real LFW crops (7 -> 16 of 100)
                         # and finds a face in a photo bubble: off (docs/perception.md)
+    above_fraction: 0.15    # a skin region the template rejects is searched once more with its
+    above_accept_score: 0.85 # box grown upwards by this share of its height (the forehead may lie
+                        # above the skin: hair, a print cropped at the brows), accepted at this
+                        # stricter score (0.8 found a face in a photo's bubble; docs/perception.md)
     small_black_level_percentile: 2  # a skin region narrower than small_below_px that the
     small_below_px: 64      # template rejects is searched once more with this black level taken
     small_accept_score: 0.9 # off, and accepted at this stricter score: small, blurred faces at

@@ -1,7 +1,7 @@
 # A visitor (an LFW face) walks up and stands 0.9 m away, a little to the side, for 25 s, while a
 # second one stands farther off to the other side: the flicker case of issue 13. With tracks the
-# face percept holds while the visitor stands still (tests/perception/tracking_scene_test.cc
-# counts its dropouts and the neck's reversals).
+# face percept holds while the visitor stands still, and the neck holds on it while FollowFace
+# has it (tests/perception/tracking_scene_test.cc counts dropouts, reversals and velocity).
 name: standing_visitor
 duration: 30
 seed: 3
@@ -23,5 +23,8 @@ actors:
 expect:
   - {event: "truth.visitor.distance < 1.0", name: visitor_close}
   - {event: "behavior.FollowFace.weight > behavior.LookAround.weight", name: follows, within: [0, 8]}
-  # once it stands, the face percept holds: its strength stays above 0 after the first second
-  - {range: percept.face.strength, min: 0.01, within: [7, 30]}
+  # FollowFace takes the neck once the visitor stands (t = 5 s), and keeps it until its gain has fallen
+  # (the communication drive satisfied, Figure 6's t3); the face percept holds all that while
+  - {event: "behavior.FollowFace.influence >= 1", name: holds, within: [5, 7]}
+  - {event: "behavior.LookAround.weight > behavior.FollowFace.weight", name: looks_away, after: holds}
+  - {range: percept.face.strength, min: 0.01, between: [holds, looks_away]}

@@ -81,13 +81,16 @@ void FaceDetector::MatchTemplate(const cv::Mat& bgr, const Region& r, FaceCandid
   // far faces are a few pixels wide: scale the cut-out up so template cells stay >= 1 px
   const double k = std::max(1.0, static_cast<double>(cc.upsample_to_px) / r.width_px());
   const double min_width = std::max(t.min_window_fraction * r.width_px() * k, t.min_cell_px * kTemplateCols);
-  // the region's bbox in cut-out (scaled) pixels
-  const cv::Rect inside(static_cast<int>(std::lround((r.x_min - c->search_roi.x) * k)),
-                        static_cast<int>(std::lround((r.y_min - c->search_roi.y) * k)),
-                        static_cast<int>(std::lround(r.width_px() * k)),
-                        static_cast<int>(std::lround(r.height_px() * k)));
+  // the region's bbox in cut-out (scaled) pixels, grown upwards by `above` of its height
+  const auto inside_box = [&](double above) {
+    const double up = above * r.height_px();
+    return cv::Rect(static_cast<int>(std::lround((r.x_min - c->search_roi.x) * k)),
+                    static_cast<int>(std::lround((r.y_min - up - c->search_roi.y) * k)),
+                    static_cast<int>(std::lround(r.width_px() * k)),
+                    static_cast<int>(std::lround((r.height_px() + up) * k)));
+  };
   const double max_width = std::max(t.max_window_fraction * r.width_px() * k, min_width);
-  const auto search = [&](double percentile) {
+  const auto search = [&](double percentile, double above) {
     cv::Mat& grey = grey_.Resize(c->search_roi.size(), CV_8UC1);
     cv::cvtColor(bgr(c->search_roi), grey, cv::COLOR_BGR2GRAY);
     SubtractBlackLevel(percentile, &grey);
@@ -100,14 +103,22 @@ void FaceDetector::MatchTemplate(const cv::Mat& bgr, const Region& r, FaceCandid
       image = &scaled;
     }
     template_.SetImage(*image);
+    const cv::Rect inside = inside_box(above);
     return template_.Search(cv::Rect(0, 0, image->cols, image->rows), min_width, &inside, cc.min_window_inside,
                             max_width);
   };
-  c->match = search(t.black_level_percentile);
+  c->match = search(t.black_level_percentile, 0.0);
+  // a face whose forehead lies above its skin region (hair over it, a print cropped at the
+  // brows): once more with the region grown upwards, under a stricter score
+  if (!c->match.accepted && t.above_fraction > 0) {
+    TemplateMatch taller = search(t.black_level_percentile, t.above_fraction);
+    taller.accepted = taller.score >= t.above_accept_score;
+    if (taller.accepted) c->match = taller;
+  }
   // a small face the blur has washed out: once more with its black level taken off, under a
   // stricter score, since levelled clutter passes more relations too
   if (!c->match.accepted && t.small_black_level_percentile > 0 && r.width_px() < t.small_below_px) {
-    TemplateMatch levelled = search(t.small_black_level_percentile);
+    TemplateMatch levelled = search(t.small_black_level_percentile, 0.0);
     levelled.accepted = levelled.score >= t.small_accept_score;
     if (levelled.accepted) c->match = levelled;
   }

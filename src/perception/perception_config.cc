@@ -152,10 +152,13 @@ void ReadRatioTemplate(const Reader& r, const YAML::Node& t, RatioTemplateConfig
   y::CheckKeys(file, t, "face.template",
                {"ratio_threshold", "accept_score", "scale_step", "min_cell_px", "min_window_fraction",
                 "max_window_fraction", "position_steps", "refine_top", "black_level_percentile",
-                "small_black_level_percentile", "small_below_px", "small_accept_score", "group_weights", "relations"});
+                "above_fraction", "above_accept_score", "small_black_level_percentile", "small_below_px",
+                "small_accept_score", "group_weights", "relations"});
   auto& k = *ratio_template;
   y::Get(file, t, "refine_top", &k.refine_top, 0, 16);
   y::Get(file, t, "black_level_percentile", &k.black_level_percentile, 0.0, 50.0);
+  y::Get(file, t, "above_fraction", &k.above_fraction, 0.0, 1.0);
+  y::Get(file, t, "above_accept_score", &k.above_accept_score, 1e-6, 1.0);
   y::Get(file, t, "small_black_level_percentile", &k.small_black_level_percentile, 0.0, 50.0);
   y::Get(file, t, "small_below_px", &k.small_below_px, 0, 4096);
   y::Get(file, t, "small_accept_score", &k.small_accept_score, 1e-6, 1.0);

@@ -80,6 +80,11 @@ struct RatioTemplateConfig {
   int position_steps = 12;            // position step = window width / position_steps (>= 1 px)
   int refine_top = 3;                 // the best coarse windows refined at 1 px and half scale steps (0 = off)
   double black_level_percentile = 0;  // the cut-out's grey less this percentile of it before the ratios (0 = off)
+  // a skin region the template rejects is searched once more with its box grown upwards by
+  // above_fraction of its height (the forehead may lie above the skin), accepted at
+  // above_accept_score (0 = off)
+  double above_fraction = 0.15;
+  double above_accept_score = 0.85;
   // a skin region narrower than small_below_px that the template rejects is searched once more
   // with small_black_level_percentile taken off, and accepted at small_accept_score (0 = off)
   double small_black_level_percentile = 2;

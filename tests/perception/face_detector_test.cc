@@ -248,6 +248,32 @@ TEST(FaceDetectorTest, TwoEyesAreNotTwoFaces) {
   EXPECT_EQ(c[4].verdict, CandidateVerdict::kFace);
 }
 
+// an LFW face (78, of the held-out half) as the twin's left eye renders it 1.0 m away, the rest
+// of the image flattened: the crop cuts the forehead, so the template's forehead cells lie on
+// the wall above the print, outside the skin region; the taller look finds it
+TEST(FaceDetectorTest, AFaceWhoseForeheadLiesAboveItsSkinIsFoundOnTheTallerLook) {
+  const cv::Mat eye = cv::imread(test::SourcePath("tests/data/forehead_above_lfw078_1.0m.png"), cv::IMREAD_COLOR);
+  ASSERT_FALSE(eye.empty());
+  PerceptionConfig config = DefaultPerceptionConfig();
+  Perception found(config, CameraIntrinsics{eye.cols, eye.rows, 60.0});
+  EyeResult r;
+  found.ProcessEye(eye, Eye::kLeft, &r);
+  ASSERT_EQ(r.percepts.size(), 1u);
+  EXPECT_EQ(r.percepts[0].type, PerceptType::kFace);
+  EXPECT_NEAR(r.percepts[0].image_x_px, 173, 4);  // the print's middle
+  EXPECT_NEAR(r.percepts[0].distance_m, 1.0, 0.25);
+  for (const auto& c : r.face_candidates) {
+    if (c.verdict == CandidateVerdict::kFace) {
+      EXPECT_GE(c.match.score, config.face.ratio_template.above_accept_score);
+      EXPECT_LT(c.match.y_px, c.region_box.y) << "the window reaches above the skin region";
+    }
+  }
+  config.face.ratio_template.above_fraction = 0;
+  Perception missed(config, CameraIntrinsics{eye.cols, eye.rows, 60.0});
+  missed.ProcessEye(eye, Eye::kLeft, &r);
+  EXPECT_TRUE(r.percepts.empty()) << "without it the window must stay 80 % inside the skin";
+}
+
 // an LFW face (72, of the held-out half) as the twin's left eye renders it 1.5 m away, the rest
 // of the image flattened: its 23 px print is too washed out for the template at 0.8, and the
 // second look, with its black level taken off, finds it at the stricter score
