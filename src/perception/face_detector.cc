@@ -90,7 +90,8 @@ void FaceDetector::MatchTemplate(const cv::Mat& bgr, const Region& r, FaceCandid
                     static_cast<int>(std::lround((r.height_px() + up) * k)));
   };
   const double max_width = std::max(t.max_window_fraction * r.width_px() * k, min_width);
-  const auto search = [&](double percentile, double above) {
+  // the cut-out in grey, its black level taken off, scaled: the template's image
+  const auto prepare = [&](double percentile) {
     cv::Mat& grey = grey_.Resize(c->search_roi.size(), CV_8UC1);
     cv::cvtColor(bgr(c->search_roi), grey, cv::COLOR_BGR2GRAY);
     SubtractBlackLevel(percentile, &grey);
@@ -103,23 +104,28 @@ void FaceDetector::MatchTemplate(const cv::Mat& bgr, const Region& r, FaceCandid
       image = &scaled;
     }
     template_.SetImage(*image);
-    const cv::Rect inside = inside_box(above);
-    return template_.Search(cv::Rect(0, 0, image->cols, image->rows), min_width, &inside, cc.min_window_inside,
-                            max_width);
+    return image->size();
   };
-  c->match = search(t.black_level_percentile, 0.0);
+  const auto search = [&](const cv::Size& image, double above, double accept_score) {
+    const cv::Rect inside = inside_box(above);
+    TemplateMatch m = template_.Search(cv::Rect(0, 0, image.width, image.height), min_width, &inside,
+                                       cc.min_window_inside, max_width);
+    m.accepted = m.score >= accept_score;
+    return m;
+  };
+  const cv::Size image = prepare(t.black_level_percentile);
+  c->match = search(image, 0.0, t.accept_score);
   // a face whose forehead lies above its skin region (hair over it, a print cropped at the
   // brows): once more with the region grown upwards, under a stricter score
   if (!c->match.accepted && t.above_fraction > 0) {
-    TemplateMatch taller = search(t.black_level_percentile, t.above_fraction);
-    taller.accepted = taller.score >= t.above_accept_score;
+    const TemplateMatch taller = search(image, t.above_fraction, t.above_accept_score);
     if (taller.accepted) c->match = taller;
   }
   // a small face the blur has washed out: once more with its black level taken off, under a
   // stricter score, since levelled clutter passes more relations too
   if (!c->match.accepted && t.small_black_level_percentile > 0 && r.width_px() < t.small_below_px) {
-    TemplateMatch levelled = search(t.small_black_level_percentile, 0.0);
-    levelled.accepted = levelled.score >= t.small_accept_score;
+    const TemplateMatch levelled =
+        search(prepare(t.small_black_level_percentile), 0.0, t.small_accept_score);
     if (levelled.accepted) c->match = levelled;
   }
   c->match.x_px = c->match.x_px / k + c->search_roi.x;

@@ -25,7 +25,7 @@ PerceptionConfig WithCamera(PerceptionConfig c, const CameraIntrinsics& camera) 
 // one eye alone sees a face 0.9 m away 0.05 rad off the other eye's direction: without the
 // eye's place a detection that passes from one eye to both would jump by that much
 void HeadDirection(double u_px, double v_px, const cv::Size& size, double focal_px, const EyePose& pose,
-               const EyePlacement& eye, Percept* p) {
+                   const EyePlacement& eye, Percept* p) {
   const double cx = 0.5 * (size.width - 1), cy = 0.5 * (size.height - 1);
   const double azimuth = pose.yaw_rad + std::atan2(cx - u_px, focal_px);
   const double elevation = pose.pitch_rad + std::atan2(cy - v_px, focal_px);
