@@ -77,8 +77,8 @@ TEST(TrackingSceneTest, AStillVisitorIsHeldWithoutFlicker) {
   const double seconds = c.t.back() - kFrom;
   RecordProperty("face_dropouts", dropouts);
   EXPECT_LE(dropouts, static_cast<int>(seconds / 10.0)) << "at most one dropout per 10 s in view";
-  // directions are the head's, not one eye's: 0.016 rad measured, 0.052 when one eye's view
-  // was taken for the head's (docs/perception.md#tracks)
+  // directions are the head's, not one eye's: 0.007 rad measured, 0.052 when one eye's view
+  // was taken for the head's (docs/perception.md, "From the eyes' midpoint")
   ASSERT_GT(azimuth_error.size(), 300u);
   std::nth_element(azimuth_error.begin(), azimuth_error.begin() + azimuth_error.size() / 2, azimuth_error.end());
   const double median_error = azimuth_error[azimuth_error.size() / 2];
