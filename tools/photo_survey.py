@@ -5,6 +5,8 @@ non-faces), through `mexi perceive`. The annotated set of tests/data/photos.yaml
 these; this is the wider survey of docs/perception.md ("Beyond the annotated photographs").
 
   /usr/bin/python3 tools/photo_survey.py [--mexi build/mexi] [--config config/perception.yaml]
+
+Needs python3-opencv (apt-get install python3-opencv) besides the two photo packages.
 """
 import argparse
 import glob
@@ -14,7 +16,11 @@ import subprocess
 import sys
 import tempfile
 
-import cv2
+try:
+    import cv2
+except ImportError:
+    sys.stderr.write('tools/photo_survey.py: needs python3-opencv (apt-get install python3-opencv)\n')
+    sys.exit(2)
 
 FOLDERS = ['/usr/share/doc/opencv-doc/examples/data/', '/usr/lib/python3/dist-packages/skimage/data/']
 # photographs (and renders) that show people or a face: not negatives
