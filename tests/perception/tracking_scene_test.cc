@@ -9,8 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <sstream>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -20,40 +19,41 @@
 namespace mexi {
 namespace {
 
-struct Columns {
-  std::vector<double> t, face, pan, azimuth, visitor, bystander, visible, follow;
+using Column = std::vector<double>;
+
+// the neck's motion over ticks [from, to) of a trace
+struct PanMotion {
+  int turn_backs = 0;     // the pan turns back by more than the threshold from its last extreme
+  int sign_changes = 0;   // the pan velocity changes sign, each side beyond 0.02 rad/s
+  double rms_rad_s = 0;   // RMS pan velocity
 };
 
-Columns ReadTrace(const std::filesystem::path& csv) {
-  std::ifstream in(csv);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  for (std::stringstream ss(line); std::getline(ss, line, ',');) names.push_back(line);
-  const auto index = [&](const std::string& n) {
-    for (std::size_t i = 0; i < names.size(); ++i) {
-      if (names[i] == n) return static_cast<int>(i);
+PanMotion MotionOf(const Column& t, const Column& pan, std::size_t from, std::size_t to, double turn_back_rad) {
+  PanMotion m;
+  int direction = 0;
+  double extreme = pan[from], sum_v2 = 0, last_v = 0;
+  for (std::size_t k = from + 1; k < to; ++k) {
+    const double v = (pan[k] - pan[k - 1]) / (t[k] - t[k - 1]);
+    sum_v2 += v * v;
+    if (std::abs(v) > 0.02) {
+      m.sign_changes += last_v != 0 && (v > 0) != (last_v > 0);
+      last_v = v;
     }
-    ADD_FAILURE() << "no column " << n;
-    return 0;
-  };
-  const int ti = index("t"), fi = index("percept.face.strength"), pi = index("servo.neck_pan.position");
-  const int ai = index("percept.face.azimuth"), vi = index("truth.visitor.azimuth"), bi = index("truth.bystander.azimuth");
-  const int si = index("truth.visitor.visible"), ffi = index("behavior.FollowFace.influence");
-  Columns c;
-  while (std::getline(in, line)) {
-    std::vector<double> v;
-    for (std::stringstream ss(line); std::getline(ss, line, ',');) v.push_back(line.empty() ? NAN : std::stod(line));
-    c.t.push_back(v[ti]);
-    c.face.push_back(v[fi]);
-    c.pan.push_back(v[pi]);
-    c.azimuth.push_back(v[ai]);
-    c.visitor.push_back(v[vi]);
-    c.bystander.push_back(v[bi]);
-    c.visible.push_back(v[si]);
-    c.follow.push_back(v[ffi]);
+    const double p = pan[k];
+    if (direction >= 0 && p < extreme - turn_back_rad) {
+      m.turn_backs += direction > 0;
+      direction = -1;
+      extreme = p;
+    } else if (direction <= 0 && p > extreme + turn_back_rad) {
+      m.turn_backs += direction < 0;
+      direction = 1;
+      extreme = p;
+    } else if ((direction > 0 && p > extreme) || (direction < 0 && p < extreme)) {
+      extreme = p;
+    }
   }
-  return c;
+  m.rms_rad_s = std::sqrt(sum_v2 / static_cast<double>(std::max<std::size_t>(1, to - from - 1)));
+  return m;
 }
 
 TEST(TrackingSceneTest, AStillVisitorIsHeldWithoutFlicker) {
@@ -61,20 +61,30 @@ TEST(TrackingSceneTest, AStillVisitorIsHeldWithoutFlicker) {
   const auto r = testing::RunMexi("run " + std::string(MEXI_SOURCE_DIR) + "/scenarios/standing_visitor.yaml --out " +
                                   out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  const Columns c = ReadTrace(out / "trace.csv");
-  ASSERT_GT(c.t.size(), 700u);
+  testing::TraceColumns trace = testing::ReadTraceColumns((out / "trace.csv").string());
+  for (const char* name : {"t", "percept.face.strength", "servo.neck_pan.position", "percept.face.azimuth",
+                           "truth.visitor.azimuth", "truth.bystander.azimuth", "truth.visitor.visible",
+                           "behavior.FollowFace.influence"}) {
+    ASSERT_TRUE(trace.count(name)) << "no column " << name;
+  }
+  const Column &t = trace["t"], &face = trace["percept.face.strength"], &pan = trace["servo.neck_pan.position"];
+  const Column &azimuth = trace["percept.face.azimuth"], &visible = trace["truth.visitor.visible"];
+  const Column &visitor = trace["truth.visitor.azimuth"], &bystander = trace["truth.bystander.azimuth"];
+  const Column& follow = trace["behavior.FollowFace.influence"];
+  ASSERT_GT(t.size(), 700u);
   // the visitor stands from t = 5 s; counted from 6 s to the end (24 s)
   constexpr double kFrom = 6.0;
-  int dropouts = 0;
+  int dropouts = 0, hand_overs = 0;
+  std::size_t first = 0;
   std::vector<double> azimuth_error;  // from the nearer face's true direction (the eyes' midpoint)
-  for (std::size_t k = 1; k < c.t.size(); ++k) {
-    if (c.t[k] < kFrom) continue;
-    dropouts += c.visible[k] >= 1 && c.face[k - 1] > 0 && !(c.face[k] > 0);
-    if (c.face[k] > 0) {
-      azimuth_error.push_back(std::min(std::abs(c.azimuth[k] - c.visitor[k]), std::abs(c.azimuth[k] - c.bystander[k])));
-    }
+  for (std::size_t k = 1; k < t.size(); ++k) {
+    if (t[k] < kFrom) continue;
+    if (first == 0) first = k;
+    dropouts += visible[k] >= 1 && face[k - 1] > 0 && !(face[k] > 0);
+    hand_overs += k > first && (follow[k] >= 1) != (follow[k - 1] >= 1);
+    if (face[k] > 0) azimuth_error.push_back(std::min(std::abs(azimuth[k] - visitor[k]), std::abs(azimuth[k] - bystander[k])));
   }
-  const double seconds = c.t.back() - kFrom;
+  const double seconds = t.back() - kFrom;
   RecordProperty("face_dropouts", dropouts);
   EXPECT_LE(dropouts, static_cast<int>(seconds / 10.0)) << "at most one dropout per 10 s in view";
   // directions are the head's, not one eye's: 0.007 rad measured, 0.052 when one eye's view
@@ -85,53 +95,39 @@ TEST(TrackingSceneTest, AStillVisitorIsHeldWithoutFlicker) {
 
   // FollowFace's longest hold of the neck once the visitor stands, from its first second on
   std::size_t best_from = 0, best_to = 0;
-  for (std::size_t k = 0; k < c.t.size();) {
-    if (c.t[k] < 5.0 || c.follow[k] < 1) {
+  for (std::size_t k = 0; k < t.size();) {
+    if (t[k] < 5.0 || follow[k] < 1) {
       ++k;
       continue;
     }
     std::size_t end = k;
-    while (end < c.t.size() && c.follow[end] >= 1) ++end;
+    while (end < t.size() && follow[end] >= 1) ++end;
     if (end - k > best_to - best_from) {
       best_from = k;
       best_to = end;
     }
     k = end;
   }
-  const double hold_start = best_from < c.t.size() ? c.t[best_from] : 0;
+  const double hold_start = t[best_from];
   std::size_t from = best_from;
-  while (from < best_to && c.t[from] < hold_start + 1.0) ++from;
+  while (from < best_to && t[from] < hold_start + 1.0) ++from;
   ASSERT_GT(best_to, from + 50) << "FollowFace holds the neck for at least 3 s";
-  const double hold_s = c.t[best_to - 1] - c.t[from];
+  const double hold_s = t[best_to - 1] - t[from];
   // a reversal: the pan turns back by more than 0.01 rad (0.6 deg) from its last extreme
-  constexpr double kTurnBackRad = 0.01;
-  int reversals = 0, direction = 0;
-  double extreme = c.pan[from], sum_v2 = 0;
-  for (std::size_t k = from + 1; k < best_to; ++k) {
-    const double v = (c.pan[k] - c.pan[k - 1]) / (c.t[k] - c.t[k - 1]);
-    sum_v2 += v * v;
-    const double p = c.pan[k];
-    if (direction >= 0 && p < extreme - kTurnBackRad) {
-      reversals += direction > 0;
-      direction = -1;
-      extreme = p;
-    } else if (direction <= 0 && p > extreme + kTurnBackRad) {
-      reversals += direction < 0;
-      direction = 1;
-      extreme = p;
-    } else if ((direction > 0 && p > extreme) || (direction < 0 && p < extreme)) {
-      extreme = p;
-    }
-  }
-  const double rms = std::sqrt(sum_v2 / static_cast<double>(best_to - from - 1));
-  RecordProperty("neck_pan_reversals", reversals);
+  const PanMotion hold = MotionOf(t, pan, from, best_to, 0.01);
+  const PanMotion fine = MotionOf(t, pan, from, best_to, 0.005);
+  const PanMotion whole = MotionOf(t, pan, first, t.size(), 0.01);
+  RecordProperty("neck_pan_reversals", hold.turn_backs);
   std::printf(
-      "standing visitor, %.0f s: %d face dropouts in view, median azimuth error %.4f rad; FollowFace holds the "
-      "neck from %.2f s, over the %.1f s after its first second: %d reversals, RMS %.3f rad/s\n",
-      seconds, dropouts, median_error, hold_start, hold_s, reversals, rms);
+      "standing visitor, %.0f s: %d face dropouts in view, median azimuth error %.4f rad, %d hand-overs of the "
+      "neck; velocity sign changes %d, RMS %.3f rad/s\n"
+      "FollowFace holds the neck from %.2f s; over the %.1f s after its first second: %d turn-backs beyond "
+      "0.01 rad (%d beyond 0.005 rad, %d velocity sign changes), RMS %.3f rad/s\n",
+      seconds, dropouts, median_error, hand_overs, whole.sign_changes, whole.rms_rad_s, hold_start, hold_s,
+      hold.turn_backs, fine.turn_backs, hold.sign_changes, hold.rms_rad_s);
   EXPECT_LT(median_error, 0.03);
-  EXPECT_LE(reversals, static_cast<int>(hold_s)) << "at most one reversal a second";
-  EXPECT_LE(rms, 0.1);
+  EXPECT_LE(hold.turn_backs, static_cast<int>(hold_s)) << "at most one reversal a second";
+  EXPECT_LE(hold.rms_rad_s, 0.1);
 }
 
 }  // namespace

@@ -8,37 +8,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "speech/mouth_envelope.h"
 #include "speech/speech_track.h"
+#include "test_utils/run_outputs.h"
 
 namespace mexi::testing {
-
-using TraceColumns = std::map<std::string, std::vector<double>>;
-
-/// The columns of a trace.csv by name (an empty cell is NaN).
-inline TraceColumns ReadTraceColumns(const std::string& path) {
-  std::ifstream in(path);
-  std::string header, line;
-  std::getline(in, header);
-  std::vector<std::string> names;
-  std::stringstream hs(header);
-  for (std::string n; std::getline(hs, n, ',');) names.push_back(n);
-  TraceColumns cols;
-  while (std::getline(in, line)) {
-    std::stringstream ls(line);
-    std::string cell;
-    for (std::size_t i = 0; i < names.size() && std::getline(ls, cell, ','); ++i) {
-      cols[names[i]].push_back(cell.empty() ? NAN : std::stod(cell));
-    }
-  }
-  return cols;
-}
 
 /// Pearson correlation of a[i] and b[i + lag] over the i where both exist; NaN if either is flat.
 inline double Correlation(const std::vector<double>& a, const std::vector<double>& b, int lag = 0) {

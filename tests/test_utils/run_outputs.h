@@ -1,10 +1,14 @@
 #pragma once
-// What tests of `mexi` runs read back: a fresh output folder, and summary.json.
+// What tests of `mexi` runs read back: a fresh output folder, summary.json and trace.csv.
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
+#include <vector>
 
 namespace mexi::testing {
 
@@ -19,6 +23,27 @@ inline std::filesystem::path FreshDir(const std::string& prefix, const std::stri
 inline nlohmann::json ReadJson(const std::filesystem::path& p) {
   std::ifstream in(p);
   return nlohmann::json::parse(in);
+}
+
+using TraceColumns = std::map<std::string, std::vector<double>>;
+
+/// The columns of a trace.csv by name (an empty cell is NaN).
+inline TraceColumns ReadTraceColumns(const std::string& path) {
+  std::ifstream in(path);
+  std::string header, line;
+  std::getline(in, header);
+  std::vector<std::string> names;
+  std::stringstream hs(header);
+  for (std::string n; std::getline(hs, n, ',');) names.push_back(n);
+  TraceColumns cols;
+  while (std::getline(in, line)) {
+    std::stringstream ls(line);
+    std::string cell;
+    for (std::size_t i = 0; i < names.size() && std::getline(ls, cell, ','); ++i) {
+      cols[names[i]].push_back(cell.empty() ? NAN : std::stod(cell));
+    }
+  }
+  return cols;
 }
 
 }  // namespace mexi::testing
