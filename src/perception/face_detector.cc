@@ -45,10 +45,11 @@ void FaceDetector::Detect(const cv::Mat& bgr, const std::vector<Region>& regions
     if (r.color != skin_id) continue;
     FaceCandidate c;
     c.region_index = i;
-    c.region_box = r.box();
     c.verdict = Screen(r, bgr.size());
+    c.region_box = r.box();
     if (c.verdict == CandidateVerdict::kFace) {
-      MatchTemplate(bgr, r, &c);
+      const double min_score = TouchesEdge(r, bgr.size()) ? config_.candidate.close_up_accept_score : 0.0;
+      MatchTemplate(bgr, r, min_score, &c);
       Judge(r, bgr.size(), focal_px, &c);
     }
     candidates->push_back(c);
@@ -61,16 +62,29 @@ CandidateVerdict FaceDetector::Screen(const Region& r, const cv::Size& image) co
   const auto& cc = config_.candidate;
   if (r.area_px < cc.min_area_px || r.width_px() < cc.min_width_px) return CandidateVerdict::kTooSmall;
   if (!ShapeOk(r)) return CandidateVerdict::kBadShape;
-  // a region cut by the image edge is part of a face at best: its shape, template match and
-  // width say little, and the face's centre may lie outside the image
-  const int m = cc.border_margin_px;
-  if (m > 0 && (r.x_min < m || r.y_min < m || r.x_max > image.width - 1 - m || r.y_max > image.height - 1 - m)) {
-    return CandidateVerdict::kAtBorder;
-  }
+  if (AtBorder(r, image)) return CandidateVerdict::kAtBorder;
   return CandidateVerdict::kFace;  // so far
 }
 
-void FaceDetector::MatchTemplate(const cv::Mat& bgr, const Region& r, FaceCandidate* c) {
+bool FaceDetector::TouchesEdge(const Region& r, const cv::Size& image) const {
+  const int m = config_.candidate.border_margin_px;
+  return m > 0 && (r.x_min < m || r.y_min < m || r.x_max > image.width - 1 - m || r.y_max > image.height - 1 - m);
+}
+
+// a region cut by the image edge is part of a face at best: its shape, template match and width
+// say little, and the face's centre may lie outside the image; but a close-up's face fills the
+// view, and its skin (hair, neck) meets the edges
+bool FaceDetector::AtBorder(const Region& r, const cv::Size& image) const {
+  return TouchesEdge(r, image) && !CloseUp(r, image);
+}
+
+// a close-up is framed on its face: the region is tall and its centre lies in the middle third
+bool FaceDetector::CloseUp(const Region& r, const cv::Size& image) const {
+  const double share = config_.candidate.border_exempt_height;
+  return share > 0 && r.height_px() >= share * image.height && std::abs(r.cx_px - 0.5 * image.width) <= image.width / 6.0;
+}
+
+void FaceDetector::MatchTemplate(const cv::Mat& bgr, const Region& r, double min_score, FaceCandidate* c) {
   const auto& cc = config_.candidate;
   const auto& t = config_.ratio_template;
   // cut out the bbox grown by the slack; the integral image covers only that
@@ -110,7 +124,7 @@ void FaceDetector::MatchTemplate(const cv::Mat& bgr, const Region& r, FaceCandid
     const cv::Rect inside = inside_box(above);
     TemplateMatch m = template_.Search(cv::Rect(0, 0, image.width, image.height), min_width, &inside,
                                        cc.min_window_inside, max_width);
-    m.accepted = m.score >= accept_score;
+    m.accepted = m.score >= std::max(accept_score, min_score);
     return m;
   };
   const cv::Size image = prepare(t.black_level_percentile);

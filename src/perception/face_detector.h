@@ -70,8 +70,15 @@ class FaceDetector {
  private:
   // the region's size, shape and place: kFace when it may be one, else why not
   CandidateVerdict Screen(const Region& r, const cv::Size& image) const;
-  // the best ratio-template window over the region's cut-out (image coordinates)
-  void MatchTemplate(const cv::Mat& bgr, const Region& r, FaceCandidate* c);
+  // the region comes within border_margin_px of the image edge
+  bool TouchesEdge(const Region& r, const cv::Size& image) const;
+  // tall and centred enough to be a close-up's face: searched at the edges too
+  bool CloseUp(const Region& r, const cv::Size& image) const;
+  // touches the edge and is no close-up: no candidate
+  bool AtBorder(const Region& r, const cv::Size& image) const;
+  // the best ratio-template window over the region's cut-out (image coordinates); every look
+  // accepts at min_score at least
+  void MatchTemplate(const cv::Mat& bgr, const Region& r, double min_score, FaceCandidate* c);
   // distance, verdict and strength from the match
   void Judge(const Region& r, const cv::Size& image, double focal_px, FaceCandidate* c) const;
   void DropOverlappingFaces(std::vector<FaceCandidate>* candidates);

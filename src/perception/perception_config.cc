@@ -131,8 +131,11 @@ void ReadCandidate(const Reader& r, const YAML::Node& c, FaceCandidateConfig* ca
   const std::string& file = r.file;
   y::CheckKeys(file, c, "face.candidate",
                {"min_area_px", "min_width_px", "max_axis_ratio", "min_fill", "min_aspect", "max_aspect", "slack",
-                "upsample_to_px", "min_window_inside", "border_margin_px", "part_width_ratio"});
+                "upsample_to_px", "min_window_inside", "border_margin_px", "part_width_ratio", "border_exempt_height",
+                "close_up_accept_score"});
   auto& k = *candidate;
+  y::Get(file, c, "close_up_accept_score", &k.close_up_accept_score, 1e-6, 1.0);
+  y::Get(file, c, "border_exempt_height", &k.border_exempt_height, 0.0, 1.0);
   y::Get(file, c, "border_margin_px", &k.border_margin_px, 0, 10000);
   y::Get(file, c, "part_width_ratio", &k.part_width_ratio, 0.0, 100.0);
   y::Get(file, c, "min_area_px", &k.min_area_px, 0, kMaxPx);

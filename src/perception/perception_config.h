@@ -61,6 +61,11 @@ struct FaceCandidateConfig {
                                    // by it: no candidate (0 = border regions are candidates)
   double part_width_ratio = 1.5;   // a face inside or beside one this much wider is a part of it
                                    // (two eyes are not two faces; 0 = off)
+  // a region at least this share of the image height, centred in the middle third, is searched
+  // even where it meets the image edge: a close-up's face fills the view (0 = never); it must
+  // score close_up_accept_score there
+  double border_exempt_height = 0.5;
+  double close_up_accept_score = 0.85;
 };
 
 /// A relation of the ratio template: mean(bright) > ratio_threshold * mean(dark).

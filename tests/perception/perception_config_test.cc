@@ -57,6 +57,8 @@ TEST(PerceptionConfigTest, ShippedFileEqualsTheDefaults) {
   EXPECT_EQ(file.face.distance_from, DistanceSource::kWindow) << "the paper's: the template's scale";
   EXPECT_EQ(file.face.detector, FaceDetectorKind::kRatioTemplate);
   EXPECT_EQ(file.face.candidate.part_width_ratio, def.face.candidate.part_width_ratio);
+  EXPECT_EQ(file.face.candidate.border_exempt_height, def.face.candidate.border_exempt_height);
+  EXPECT_EQ(file.face.candidate.close_up_accept_score, def.face.candidate.close_up_accept_score);
   EXPECT_EQ(file.tracking.enabled, def.tracking.enabled);
   EXPECT_EQ(file.tracking.tick_s, def.tracking.tick_s);
   EXPECT_EQ(file.tracking.gate_deg, def.tracking.gate_deg);

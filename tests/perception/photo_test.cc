@@ -11,6 +11,7 @@
 #include <vector>
 
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <yaml-cpp/yaml.h>
 
 #include "perception/perception.h"
@@ -94,6 +95,41 @@ TEST(PhotoTest, EveryColourFaceOf40PxIsFoundAndNothingFalse) {
   std::printf("%d photographs: %d of %d colour faces >= 40 px found, %d false percepts\n", looked_at, found, required,
               false_percepts);
   EXPECT_EQ(false_percepts, 0);
+}
+
+// a face that fills a 512 px portrait: its skin (hair included) meets the image's edges, and only
+// the close-up rule lets the template look at it (docs/perception.md, "Close-ups")
+TEST(PhotoTest, AFaceFillingA512PxPortraitIsFoundThoughItsSkinMeetsTheEdges) {
+  const Photo astronaut = LoadPhotos().at(0);
+  const cv::Mat photo = cv::imread(astronaut.file, cv::IMREAD_COLOR);
+  if (photo.empty()) GTEST_SKIP() << "python3-skimage is not installed";
+  const cv::Rect face = astronaut.faces.at(0).box;
+  PerceptionConfig config = LoadPerceptionConfig(test::SourcePath("config/perception.yaml"));
+  PerceptionConfig no_close_ups = config;
+  no_close_ups.face.candidate.border_exempt_height = 0;
+  // crops a little wider than the face, up to one that leaves only the chin's margin
+  for (const cv::Rect& crop : {cv::Rect(150, 40, 150, 190), cv::Rect(165, 55, 120, 160), cv::Rect(175, 75, 100, 125)}) {
+    cv::Mat portrait;
+    const double scale = 512.0 / crop.height;
+    cv::resize(photo(crop), portrait, cv::Size(), scale, scale, cv::INTER_CUBIC);
+    const cv::Rect face_px((face.x - crop.x) * scale, (face.y - crop.y) * scale, face.width * scale,
+                           face.height * scale);
+    const auto faces_on_it = [&](const PerceptionConfig& c) {
+      Perception perception(c, CameraIntrinsics{portrait.cols, portrait.rows, 60.0});
+      EyeResult r;
+      perception.ProcessEye(portrait, Eye::kLeft, &r);
+      int on_face = 0, elsewhere = 0;
+      for (const Percept& p : r.percepts) {
+        const bool hit = p.type == PerceptType::kFace && face_px.contains(cv::Point2d(p.image_x_px, p.image_y_px));
+        (hit ? on_face : elsewhere) += 1;
+      }
+      EXPECT_EQ(elsewhere, 0) << "crop at " << crop.x << "," << crop.y;
+      return on_face;
+    };
+    EXPECT_EQ(faces_on_it(config), 1) << "crop at " << crop.x << "," << crop.y << ", " << portrait.cols << "x"
+                                      << portrait.rows;
+    EXPECT_EQ(faces_on_it(no_close_ups), 0) << "crop at " << crop.x << "," << crop.y;
+  }
 }
 
 }  // namespace
