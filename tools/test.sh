@@ -5,6 +5,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/setup.sh test
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMEXI_BUILD_TESTS=ON -DMEXI_BUILD_BENCH=ON >/dev/null
+# line tables only (-g1): a backtrace keeps its files and lines, the code is the same as with -g,
+# and the build takes about 0.74 of the time (docs/performance.md, "CI time, step by step")
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMEXI_BUILD_TESTS=ON -DMEXI_BUILD_BENCH=ON \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" >/dev/null
 cmake --build build -j"$(nproc)"
 ctest --test-dir build --output-on-failure -j"$(nproc)" --label-exclude "soak|fuzz"

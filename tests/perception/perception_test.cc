@@ -187,7 +187,9 @@ TEST(PerceptionTest, ParallelEyesGiveTheSamePerceptsAsOneAfterTheOther) {
       EXPECT_EQ(p.elevation_rad, q.elevation_rad);
       EXPECT_EQ(p.box_x, q.box_x);
       EXPECT_EQ(p.box_w, q.box_w);
-      if (std::isfinite(p.distance_m) || std::isfinite(q.distance_m)) EXPECT_EQ(p.distance_m, q.distance_m);
+      if (std::isfinite(p.distance_m) || std::isfinite(q.distance_m)) {
+        EXPECT_EQ(p.distance_m, q.distance_m);
+      }
       faces += p.type == PerceptType::kFace;
     }
     EXPECT_EQ(serial.left().fault, parallel.left().fault);
@@ -196,7 +198,9 @@ TEST(PerceptionTest, ParallelEyesGiveTheSamePerceptsAsOneAfterTheOther) {
   }
   EXPECT_EQ(serial.rejected_frames(FrameFault::kBlack), 2u);
   EXPECT_EQ(parallel.rejected_frames(FrameFault::kBlack), 2u);
-  if (!photo.empty()) EXPECT_GT(faces, 0);
+  if (!photo.empty()) {
+    EXPECT_GT(faces, 0);
+  }
 }
 
 TEST(PerceptionTest, InvalidConfigThrowsAtConstruction) {
