@@ -44,3 +44,14 @@ if(MEXI_UNITY_MEXI AND TARGET mexi)
     endforeach()
   endforeach()
 endif()
+
+# The libraries of over three files as unity sources of up to 8 files each, as the tests are:
+# the heavy headers are parsed once per unity source, not once per file.
+option(MEXI_UNITY_LIBS "Build the larger libraries as unity sources" ON)
+if(MEXI_UNITY_LIBS AND NOT MEXI_FUZZ)
+  foreach(target mexi_common mexi_hardware mexi_behavior mexi_speech mexi_sim mexi_perception mexi_app)
+    if(TARGET ${target})
+      set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+    endif()
+  endforeach()
+endif()

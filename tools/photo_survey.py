@@ -1,7 +1,8 @@
 #!/usr/bin/python3
-"""Counts false faces on every colour photograph without people that python3-skimage and
+"""Counts false percepts on every colour photograph without people that python3-skimage and
 opencv-doc install, each looked at whole and scaled to 1/2 and 1/4 (smaller faces, smaller
-non-faces), through `mexi perceive`. The annotated set of tests/data/photos.yaml is a part of
+non-faces), through `mexi perceive`: faces, and toys and Tux (LinuxLogo.jpg shows Tux: there a
+Tux is no false one). The annotated set of tests/data/photos.yaml is a part of
 these; this is the wider survey of docs/perception.md ("Beyond the annotated photographs").
 
   /usr/bin/python3 tools/photo_survey.py [--mexi build/mexi] [--config config/perception.yaml]
@@ -25,7 +26,10 @@ except ImportError:
 FOLDERS = ['/usr/share/doc/opencv-doc/examples/data/', '/usr/lib/python3/dist-packages/skimage/data/']
 # photographs (and renders) that show people or a face: not negatives
 WITH_FACES = {'astronaut.png', 'messi5.jpg', 'camera.png', 'Blender_Suzanne1.jpg', 'Blender_Suzanne2.jpg'}
+# photographs that show Tux
+WITH_TUX = {'LinuxLogo.jpg'}
 SCALES = [1.0, 0.5, 0.25]
+TYPES = ['face', 'toy', 'tux']
 
 
 def photos():
@@ -46,12 +50,13 @@ def main():
     parser.add_argument('--mexi', default='build/mexi')
     parser.add_argument('--config', default='config/perception.yaml')
     args = parser.parse_args()
-    counts = {s: 0 for s in SCALES}
+    counts = {(t, s): 0 for t in TYPES for s in SCALES}
     found = []
     looked_at = 0
     with tempfile.TemporaryDirectory() as tmp:
         for path, image in photos():
             looked_at += 1
+            shows = {'tux'} if os.path.basename(path) in WITH_TUX else set()
             for scale in SCALES:
                 scaled = image if scale == 1.0 else cv2.resize(image, None, fx=scale, fy=scale,
                                                                 interpolation=cv2.INTER_AREA)
@@ -60,16 +65,17 @@ def main():
                 subprocess.run([args.mexi, 'perceive', name, '--config', args.config, '--out', tmp],
                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
                 with open(os.path.join(tmp, 'percepts.json')) as f:
-                    faces = [p for p in json.load(f)[0]['percepts'] if p['type'] == 'face']
-                counts[scale] += len(faces)
-                if faces:
-                    found.append((os.path.basename(path), scale, [p['box'] for p in faces]))
+                    false = [p for p in json.load(f)[0]['percepts'] if p['type'] not in shows]
+                for p in false:
+                    counts[(p['type'], scale)] += 1
+                if false:
+                    found.append((os.path.basename(path), scale, [(p['type'], p['box']) for p in false]))
     if looked_at == 0:
         sys.exit('no photographs: install python3-skimage and opencv-doc')
-    print(f'{looked_at} colour photographs without people; false faces at scale ' +
-          ', '.join(f'{s:g}: {counts[s]}' for s in SCALES))
-    for name, scale, boxes in found:
-        print(f'  {name} at {scale:g}: {boxes}')
+    print(f'{looked_at} colour photographs without people; false percepts at scale ' +
+          ', '.join(f'{s:g}: ' + ' '.join(f'{counts[(t, s)]} {t}' for t in TYPES) for s in SCALES))
+    for name, scale, percepts in found:
+        print(f'  {name} at {scale:g}: ' + ', '.join(f'{t} {box}' for t, box in percepts))
 
 
 if __name__ == '__main__':

@@ -7,7 +7,6 @@
 namespace mexi {
 
 namespace {
-constexpr double kDegToRad = std::numbers::pi / 180.0;
 constexpr int kMinHitsToCoast = 2;  // a track seen once only is dropped at its first miss
 }  // namespace
 

@@ -12,8 +12,6 @@ namespace mexi {
 
 namespace {
 
-constexpr double kDegToRad = std::numbers::pi / 180.0;
-
 PerceptionConfig WithCamera(PerceptionConfig c, const CameraIntrinsics& camera) {
   c.camera = camera;
   ValidatePerceptionConfig(c, "perception config");

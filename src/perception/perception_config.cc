@@ -13,7 +13,7 @@ namespace mexi {
 double CameraIntrinsics::FocalPx() const { return FocalPxForHeight(height_px); }
 
 double CameraIntrinsics::FocalPxForHeight(int rows) const {
-  const double half_fovy = 0.5 * fovy_deg * std::numbers::pi / 180.0;
+  const double half_fovy = 0.5 * fovy_deg * kDegToRad;
   return 0.5 * rows / std::tan(half_fovy);
 }
 

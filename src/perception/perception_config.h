@@ -4,10 +4,14 @@
 
 #include <array>
 #include <cstdint>
+#include <numbers>
 #include <string>
 #include <vector>
 
 namespace mexi {
+
+// the config's angles are in degrees
+inline constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 /// Pinhole model of one eye camera (MuJoCo style: square pixels, vertical field of view).
 struct CameraIntrinsics {
