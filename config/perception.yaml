@@ -146,6 +146,8 @@ tux:
   min_belly_height: 0.3 # its centre in the lower 70 %; a yellow part is the beak (above the
                         # belly's centre, near the body's column) or a foot (bottom quarter)
   min_distance_m: 0.25  # plausible size: a Tux nearer than this (taller in the image) is none
+  max_tilt_deg: 30      # Tux stands: a body over 1.5x as long as wide whose long axis leans more
+  round_axis_ratio: 1.5 # than 30 deg from the vertical is a slanted band (graffiti), no Tux
   strength: {near_m: 0.5, far_m: 3.5}
 
 sound:                  # head frame: +x forward, +y left, +z up

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace mexi {
 
@@ -70,6 +71,15 @@ bool BellyInPlace(const Region& body, const Region& belly, const TuxConfig& c) {
   const bool wide_enough = belly.width_px() >= c.min_belly_width * body.width_px();
   const bool low = belly.cy_px >= body.y_min + c.min_belly_height * body.height_px();
   return share >= c.min_belly_inside && no_wider && wide_enough && low;
+}
+
+// Tux stands upright: a body elongated along a slant is a band or a stripe; a roundish one has
+// no direction to judge
+bool Upright(const Region& body, const TuxConfig& c) {
+  if (c.max_tilt_deg <= 0 || body.semi_minor_px <= 0) return true;
+  if (body.semi_major_px / body.semi_minor_px <= c.round_axis_ratio) return true;
+  const double tilt_rad = 0.5 * std::numbers::pi - std::abs(body.angle_rad);
+  return tilt_rad <= c.max_tilt_deg * kDegToRad;
 }
 
 // the beak sits above the belly's middle near the body's column; the feet at the body's bottom
@@ -147,6 +157,7 @@ void DetectTux(const std::vector<Region>& regions, int black_id, int white_id, i
   for (int i = 0; i < static_cast<int>(regions.size()); ++i) {
     const Region& body = regions[i];
     if (body.color != black_id || body.area_px < config.min_black_area_px || used[i]) continue;
+    if (!Upright(body, config)) continue;
     const int belly = FindBelly(regions, body, white_id, config, used);
     if (belly < 0) continue;
     FindYellowParts(regions, body, regions[belly], yellow_id, config, used, &scratch->yellow);

@@ -101,5 +101,29 @@ TEST_F(ObjectsTest, TuxIsFoundAndABlackBallIsNot) {
   EXPECT_TRUE(Tux(no_beak).empty());
 }
 
+// Tux stands: a body much longer than wide whose long axis leans far from the vertical is a
+// slanted band (graffiti's black bands with grey panels and yellow edges were Tux before)
+TEST_F(ObjectsTest, ASlenderTuxLeaningFarFromUprightIsNone) {
+  // slenderer than the twin's Tux, so that its body has a direction: 2.5 times as tall as wide
+  cv::Mat upright = Blank();
+  const cv::Point c(160, 120);
+  cv::ellipse(upright, c, cv::Size(20, 50), 0, 0, 360, test::kBlack, cv::FILLED);
+  cv::ellipse(upright, c + cv::Point(0, 10), cv::Size(12, 30), 0, 0, 360, test::kWhite, cv::FILLED);
+  cv::ellipse(upright, c + cv::Point(0, -30), cv::Size(8, 5), 0, 0, 360, test::kYellow, cv::FILLED);
+  const auto leaning = [&](double deg) {
+    cv::Mat img;
+    cv::warpAffine(upright, img, cv::getRotationMatrix2D(cv::Point2f(c), deg, 1.0), upright.size(), cv::INTER_NEAREST,
+                   cv::BORDER_CONSTANT, test::kBackground);
+    return img;
+  };
+  EXPECT_EQ(Tux(upright).size(), 1u);
+  EXPECT_EQ(Tux(leaning(20)).size(), 1u) << "within max_tilt_deg (30)";
+  EXPECT_TRUE(Tux(leaning(45)).empty());
+  EXPECT_TRUE(Tux(leaning(-45)).empty());
+  config_.tux.max_tilt_deg = 0;  // no check: its parts alone make it a Tux
+  EXPECT_EQ(Tux(leaning(45)).size(), 1u);
+  EXPECT_EQ(Tux(leaning(-45)).size(), 1u);
+}
+
 }  // namespace
 }  // namespace mexi
