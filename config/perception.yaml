@@ -76,7 +76,7 @@ face:
                         # are not two faces); 0 = off
     border_exempt_height: 0.5 # a region this share of the image tall, centred in its middle third,
     close_up_accept_score: 0.85 # is searched at the edges too (a close-up's face meets them), and
-                        # accepted at this score (0 = never)
+                        # accepted there at this score; border_exempt_height 0 = never
   template:
     ratio_threshold: 1.1
     accept_score: 0.8   # weighted fraction of satisfied relations

@@ -45,8 +45,8 @@ void FaceDetector::Detect(const cv::Mat& bgr, const std::vector<Region>& regions
     if (r.color != skin_id) continue;
     FaceCandidate c;
     c.region_index = i;
-    c.verdict = Screen(r, bgr.size());
     c.region_box = r.box();
+    c.verdict = Screen(r, bgr.size());
     if (c.verdict == CandidateVerdict::kFace) {
       const double min_score = TouchesEdge(r, bgr.size()) ? config_.candidate.close_up_accept_score : 0.0;
       MatchTemplate(bgr, r, min_score, &c);
