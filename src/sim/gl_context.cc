@@ -279,7 +279,8 @@ std::unique_ptr<GlContext> WrapGlContext(std::string backend, std::function<void
 }
 
 bool GlFunctions::complete() const {
-  return get_string && get_integerv && bind_texture && tex_parameteri && bind_framebuffer && draw_buffer && read_buffer;
+  return get_string && get_integerv && bind_texture && tex_parameteri && bind_framebuffer && draw_buffer &&
+         read_buffer && pixel_storei && tex_image_2d;
 }
 
 const GlFunctions& Gl() {
@@ -295,6 +296,8 @@ const GlFunctions& Gl() {
     find(&f.bind_framebuffer, "glBindFramebuffer");
     find(&f.draw_buffer, "glDrawBuffer");
     find(&f.read_buffer, "glReadBuffer");
+    find(&f.pixel_storei, "glPixelStorei");
+    find(&f.tex_image_2d, "glTexImage2D");
     return f;
   }();
   return gl;

@@ -60,6 +60,9 @@ struct GlFunctions {
   void (*bind_framebuffer)(unsigned target, unsigned framebuffer) = nullptr;
   void (*draw_buffer)(unsigned buffer) = nullptr;
   void (*read_buffer)(unsigned buffer) = nullptr;
+  void (*pixel_storei)(unsigned pname, int param) = nullptr;
+  void (*tex_image_2d)(unsigned target, int level, int internal_format, int width, int height, int border,
+                       unsigned format, unsigned type, const void* pixels) = nullptr;
   /// Whether every function was found.
   bool complete() const;
 };

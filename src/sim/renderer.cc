@@ -4,7 +4,10 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
+#include <tuple>
 #include <vector>
+
+#include "sim/texture_mipmaps.h"
 
 namespace mexi {
 
@@ -27,9 +30,14 @@ float BoundingRadius(const mjModel* m, const mjvGeom& g) {
   }
 }
 
-// the GL calls MuJoCo does not make: set a 2D texture's minification filter
+// the GL calls MuJoCo does not make: set a 2D texture's minification filter, upload its levels
 constexpr unsigned kGlTexture2d = 0x0DE1, kGlTextureBinding2d = 0x8069, kGlTextureMinFilter = 0x2801;
+constexpr unsigned kGlUnpackAlignment = 0x0CF5, kGlRgb = 0x1907, kGlUnsignedByte = 0x1401;
 constexpr int kGlLinearMipmapNearest = 0x2701;
+
+bool CanUploadMipmaps(const GlFunctions& gl) {
+  return gl.get_integerv && gl.bind_texture && gl.pixel_storei && gl.tex_image_2d;
+}
 // the renderer whose GL context this thread made current last: several renderers may live in
 // one process (mexi bench keeps a loop per pass), each with its own context
 thread_local const OffscreenRenderer* t_current = nullptr;
@@ -76,13 +84,46 @@ void OffscreenRenderer::MakeContext(mjrContext* context, int width, int height, 
     plane_spacing.emplace_back(g, model_->geom_size[3 * g + 2]);
     model_->geom_size[3 * g + 2] = settings_.plane_grid_m;
   }
+  // 2D textures: MuJoCo uploads 1 x 1 stand-ins, UploadMipmaps the images and their levels
+  std::vector<std::pair<int, int>> texture_size(model_->ntex);
+  for (int t = 0; t < model_->ntex; ++t) {
+    texture_size[t] = {model_->tex_width[t], model_->tex_height[t]};
+    if (OwnMipmaps(t)) model_->tex_width[t] = model_->tex_height[t] = 1;
+  }
   mjr_makeContext(model_, context, mjFONTSCALE_100);
   for (const auto& [g, spacing] : plane_spacing) model_->geom_size[3 * g + 2] = spacing;
+  for (int t = 0; t < model_->ntex; ++t) std::tie(model_->tex_width[t], model_->tex_height[t]) = texture_size[t];
   model_->vis = visual;
   // under OSMesa the user buffer counts as a window: select the FBO explicitly
   mjr_setBuffer(mjFB_OFFSCREEN, context);
   if (context->currentBuffer != mjFB_OFFSCREEN) throw std::runtime_error("MuJoCo: off-screen buffer unavailable");
-  for (int t = 0; t < model_->ntex; ++t) SetTextureFilter(*context, t);
+  for (int t = 0; t < model_->ntex; ++t) {
+    if (OwnMipmaps(t)) UploadMipmaps(*context, t);
+    SetTextureFilter(*context, t);
+  }
+}
+
+bool OffscreenRenderer::OwnMipmaps(int texture_id) const {
+  return model_->tex_type[texture_id] == mjTEXTURE_2D && CanUploadMipmaps(Gl());
+}
+
+void OffscreenRenderer::UploadMipmaps(const mjrContext& context, int texture_id) {
+  const GlFunctions& gl = Gl();
+  int bound = 0, alignment = 4;
+  gl.get_integerv(kGlTextureBinding2d, &bound);
+  gl.get_integerv(kGlUnpackAlignment, &alignment);
+  gl.bind_texture(kGlTexture2d, context.texture[texture_id]);
+  gl.pixel_storei(kGlUnpackAlignment, 1);
+  const int width = model_->tex_width[texture_id], height = model_->tex_height[texture_id];
+  const mjtByte* rgb = model_->tex_rgb + model_->tex_adr[texture_id];
+  gl.tex_image_2d(kGlTexture2d, 0, kGlRgb, width, height, 0, kGlRgb, kGlUnsignedByte, rgb);
+  int level = 1;
+  for (const RgbLevel& below : MipChain(rgb, width, height)) {
+    gl.tex_image_2d(kGlTexture2d, level++, kGlRgb, below.width, below.height, 0, kGlRgb, kGlUnsignedByte,
+                    below.rgb.data());
+  }
+  gl.pixel_storei(kGlUnpackAlignment, alignment);
+  gl.bind_texture(kGlTexture2d, static_cast<unsigned>(bound));
 }
 
 void OffscreenRenderer::SetTextureFilter(const mjrContext& context, int texture_id) {
@@ -202,13 +243,24 @@ void OffscreenRenderer::RenderView(const mjData* data, int camera_id, cv::Mat* o
 
 void OffscreenRenderer::UploadTexture(int texture_id) {
   MakeCurrent();
-  // mjr_uploadTexture sets MuJoCo's filter again
-  mjr_uploadTexture(model_, &context_, texture_id);
-  SetTextureFilter(context_, texture_id);
-  if (view_context_made_) {
-    mjr_uploadTexture(model_, &view_context_, texture_id);
-    SetTextureFilter(view_context_, texture_id);
+  UploadTexture(context_, texture_id);
+  if (view_context_made_) UploadTexture(view_context_, texture_id);
+}
+
+void OffscreenRenderer::UploadTexture(const mjrContext& context, int texture_id) {
+  if (!OwnMipmaps(texture_id)) {
+    mjr_uploadTexture(model_, &context, texture_id);
+  } else {
+    // MuJoCo's upload sets the texture's parameters, of a 1 x 1 stand-in
+    const int width = model_->tex_width[texture_id], height = model_->tex_height[texture_id];
+    model_->tex_width[texture_id] = model_->tex_height[texture_id] = 1;
+    mjr_uploadTexture(model_, &context, texture_id);
+    model_->tex_width[texture_id] = width;
+    model_->tex_height[texture_id] = height;
+    UploadMipmaps(context, texture_id);
   }
+  // mjr_uploadTexture sets MuJoCo's filter again
+  SetTextureFilter(context, texture_id);
 }
 
 }  // namespace mexi

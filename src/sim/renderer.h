@@ -75,6 +75,12 @@ class OffscreenRenderer {
   void Render(mjrContext* context, const mjData* data, int camera_id, const mjrRect& viewport);
   void ReadBack(mjrContext* context, const mjrRect& rect, cv::Mat* bgr);
   void SetTextureFilter(const mjrContext& context, int texture_id);
+  void UploadTexture(const mjrContext& context, int texture_id);
+  // whether a texture's mipmaps are made here (MipChain) instead of by glGenerateMipmap: the
+  // same levels, without the blit shader llvmpipe compiles for it in every process
+  bool OwnMipmaps(int texture_id) const;
+  // uploads a 2D texture's image and every level below it into `context`'s texture
+  void UploadMipmaps(const mjrContext& context, int texture_id);
 
   mjModel* model_;
   RenderSettings settings_;
