@@ -12,6 +12,7 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(PNG 1.6 REQUIRED)
 find_package(glfw3 3.3 QUIET)
 
 if(MEXI_BUILD_TESTS)

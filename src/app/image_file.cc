@@ -16,7 +16,9 @@ void WriteImageFile(const std::string& path, const cv::Mat& image) {
   errno = 0;
   bool written = false;
   try {
-    written = media::WriteImage(file.part().string(), image);
+    // PNG without the plugin (media_io.h); other formats through OpenCV's imwrite
+    const bool png = final_path.extension() == ".png" && media::PngWritable(image);
+    written = png ? media::WritePng(file.part().string(), image) : media::WriteImage(file.part().string(), image);
   } catch (const cv::Exception&) {
   }
   if (!written) {

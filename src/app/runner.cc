@@ -10,7 +10,6 @@
 #include <functional>
 #include <limits>
 #include <memory>
-#include <thread>
 
 #include "app/assembly.h"
 #include "app/live_view.h"
@@ -25,7 +24,6 @@
 #include "app/wall_clock_pacer.h"
 #include "common/input_error.h"
 #include "common/whole_file.h"
-#include "sim/media_io.h"
 #include "sim/mujoco_world.h"
 
 namespace mexi {
@@ -217,17 +215,6 @@ void RunThenFinish(const std::function<void()>& run, const std::function<void()>
   finish();
 }
 
-// OpenCV's image I/O, which every run needs for state.png at its end, loads on a thread of its
-// own during the ticks (sim/media_io.h); a failure is the plot's to report
-std::jthread PreloadMediaIoBeside() {
-  return std::jthread([] {
-    try {
-      media::Preload();
-    } catch (const std::exception&) {
-    }
-  });
-}
-
 }  // namespace
 
 RunResult RunScenario(const Scenario& scenario, const RunConfig& config, const RunOptions& options) {
@@ -262,12 +249,10 @@ RunResult RunScenario(const Scenario& scenario, const RunConfig& config, const R
   const int ticks = static_cast<int>(std::lround(scenario.duration_s * config.tick_rate_hz));
   const auto wall_start = Clock::now();
   Clock::duration record_time{};
-  std::jthread media_preload;
   const auto after_first_tick = [&] {
     // the first tick pays what is set up at first use (shaders, the first frame's buffers)
     startup.Mark("first_tick");
     result.startup = startup.times();
-    media_preload = PreloadMediaIoBeside();
   };
   const auto run = [&] {
     result.end = RunTicks(loop, observers, live.get(), clock, ticks, &record_time, after_first_tick, &result);

@@ -1,7 +1,7 @@
 mexi_add_library(mexi_sim
   SOURCES mujoco_world.cc gl_context.cc renderer.cc texture_mipmaps.cc scene_builder.cc ground_truth.cc
-          media_io.cc
-  DEPS mexi_common mexi_scenario mujoco::mujoco ${CMAKE_DL_LIBS} opencv_core opencv_imgproc
+          media_io.cc png_file.cc
+  DEPS mexi_common mexi_scenario mujoco::mujoco ${CMAKE_DL_LIBS} opencv_core opencv_imgproc PNG::PNG
        opencv_imgcodecs Eigen3::Eigen fmt::fmt spdlog::spdlog)
 
 # OpenCV's image and video I/O, loaded at first use (sim/media_io.h): beside mexi, so that a

@@ -64,8 +64,6 @@ bool WriteImage(const std::string& path, const cv::Mat& image, const std::vector
 
 bool Loaded() { return g_loaded; }
 
-void Preload() { LoadApi(); }
-
 bool VideoReader::open(const std::string& path, int api) {
   if (!impl_) impl_ = LoadApi().new_reader();
   return impl_->Open(path, api);

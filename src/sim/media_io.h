@@ -4,7 +4,7 @@
 // dlopen. Linked into mexi, Debian's two modules bring ~240 shared libraries (GDAL, GStreamer,
 // FFmpeg, ...) that every process mapped and relocated before main, 0.2 s of a run's start-up
 // (docs/performance.md, "Start-up"). A run whose face textures are cached and that records no
-// video loads the plugin only for state.png, after its last tick.
+// video does not load the plugin: its PNG files are written by WritePng.
 //
 // The same calls as OpenCV's (cv::imdecode, cv::imwrite, cv::VideoCapture, cv::VideoWriter),
 // the same results: the plugin forwards to them. The constants (cv::IMREAD_*, cv::CAP_*) are
@@ -22,11 +22,16 @@ cv::Mat DecodeImage(const std::vector<unsigned char>& bytes, int flags);
 /// cv::imwrite (format from the extension); may throw cv::Exception as it does.
 bool WriteImage(const std::string& path, const cv::Mat& image, const std::vector<int>& params = {});
 
+/// Whether WritePng takes `image`: 8 bits a channel, grey, BGR or BGRA.
+bool PngWritable(const cv::Mat& image);
+/// Writes `image` (PngWritable) as a PNG file with libpng in this process, without the plugin:
+/// a run's plot and the percept images cost no 240 libraries (the same pixels as imwrite's PNG,
+/// with its compression settings). false when it cannot be written (errno says why, where the
+/// system did).
+bool WritePng(const std::string& path, const cv::Mat& image);
+
 /// Whether this process has loaded the plugin (for the start-up's figures and tests).
 bool Loaded();
-/// Loads the plugin now (a run does so beside its ticks, for state.png at the end).
-/// Thread-safe. @throws std::runtime_error when it cannot be loaded.
-void Preload();
 
 /// cv::VideoWriter::fourcc, without the library.
 constexpr int Fourcc(char c1, char c2, char c3, char c4) {

@@ -107,7 +107,7 @@ struct FaceTexture {
 // temporary name, renamed). A data folder that cannot be written only goes without.
 constexpr char kCacheMagic[8] = {'M', 'E', 'X', 'T', 'E', 'X', '0', '1'};
 // bump when ToBgr, the resize or the encoding change
-constexpr char kTextureRecipe[] = "tint-1.2 cubic png-default";
+constexpr char kTextureRecipe[] = "tint-1.2 cubic libpng-1-rle";
 
 std::uint64_t Fnv1a(std::string_view bytes, std::uint64_t h = 14695981039346656037ull) {
   for (const char c : bytes) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
@@ -173,7 +173,7 @@ FaceTexture MakeFaceTexture(const cv::Mat& picture, const fs::path& asset) {
   cv::Mat texture;
   cv::resize(picture, texture, cv::Size(static_cast<int>(std::lround(kTextureHeight_px / aspect)), kTextureHeight_px),
              0, 0, cv::INTER_CUBIC);
-  if (!media::WriteImage(asset.string(), texture)) {
+  if (!media::WritePng(asset.string(), texture)) {
     throw InputError(asset.string(), 0, "cannot write the face texture (is the output folder writable?)");
   }
   std::ifstream in(asset, std::ios::binary);

@@ -9,11 +9,13 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 #include <sstream>
 
 #include "app/run_config.h"
 #include "common/input_error.h"
+#include "sim/media_io.h"
 
 namespace mexi {
 namespace {
@@ -99,6 +101,21 @@ TEST(RunnerTest, SameScenarioSameTraceBitForBit) {
   const std::string ta = ReadAll(a / "trace.csv"), tb = ReadAll(b / "trace.csv");
   EXPECT_GT(ta.size(), 1000u);
   EXPECT_EQ(ta, tb);
+}
+
+TEST(RunnerTest, ARunWithoutAVideoLoadsNoImageCodecs) {
+  // drawn faces, no video: the textures and state.png are written with libpng, and OpenCV's
+  // codecs (a plugin that brings ~240 libraries) are never loaded
+  const fs::path dir = fs::temp_directory_path() / "mexi_run_no_codecs";
+  ASSERT_FALSE(media::Loaded());
+  const RunResult r = RunInto(dir.string(), false);
+  EXPECT_EQ(r.ticks, 50);
+  EXPECT_FALSE(media::Loaded());
+  const cv::Mat plot = cv::imread((dir / "state.png").string(), cv::IMREAD_UNCHANGED);
+  ASSERT_FALSE(plot.empty());
+  EXPECT_EQ(plot.channels(), 3);
+  EXPECT_GT(plot.cols, 200);
+  EXPECT_FALSE(cv::imread((dir / "assets" / "visitor.png").string()).empty());
 }
 
 TEST(RunnerTest, EyesPerceivedInParallelGiveTheSameTrace) {
