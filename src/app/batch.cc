@@ -196,12 +196,6 @@ std::vector<BatchResult> RunBatch(const std::vector<BatchRun>& runs, const Batch
   return results;
 }
 
-std::size_t ReferenceRun(const std::vector<BatchRun>& runs) {
-  if (runs.empty()) return 0;
-  const std::vector<std::size_t> order = LongestFirst(runs);
-  return order[order.size() / 2];
-}
-
 double BatchEfficiency(double simulated_s, double wall_s, int jobs, double single_rtf) {
   if (wall_s <= 0 || jobs < 1 || single_rtf <= 0) return 0.0;
   return simulated_s / wall_s / (jobs * single_rtf);

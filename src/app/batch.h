@@ -69,13 +69,9 @@ std::vector<std::size_t> LongestFirst(const std::vector<BatchRun>& runs);
 /// A child's stdout and stderr go to <run out_dir>/run.log.
 std::vector<BatchResult> RunBatch(const std::vector<BatchRun>& runs, const BatchOptions& options);
 
-/// The run whose simulated length is the median of the batch's: the one `--efficiency` runs
-/// again alone, as the batch's typical single run.
-std::size_t ReferenceRun(const std::vector<BatchRun>& runs);
-
 /// How much of `jobs` single runs' speed the batch got: (simulated_s / wall_s) divided by
-/// (jobs x the single run's real-time factor). 1 is every core as fast as a run alone; 0 when
-/// any figure is missing.
+/// (jobs x the real-time factor of its runs alone, one at a time). 1 is every core as fast as a
+/// run alone; 0 when any figure is missing.
 double BatchEfficiency(double simulated_s, double wall_s, int jobs, double single_rtf);
 
 /// ok / FAIL / bad input / incomplete / crashed (SIGSEGV) / exit N.

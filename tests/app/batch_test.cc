@@ -116,32 +116,27 @@ TEST(BatchTest, LongestRunsStartFirstTiesInRunOrder) {
   EXPECT_EQ(LongestFirst(runs), (std::vector<std::size_t>{3, 1, 4, 0, 2}));
 }
 
-TEST(BatchTest, EfficiencyIsTheBatchAgainstJobsSingleRuns) {
-  std::vector<BatchRun> runs(5);
-  const double durations_s[] = {10, 60, 10, 70, 60};
-  for (std::size_t i = 0; i < runs.size(); ++i) runs[i].duration_s = durations_s[i];
-  EXPECT_EQ(ReferenceRun(runs), 4u);  // 70, 60, [60], 10, 10
-  EXPECT_EQ(ReferenceRun({}), 0u);
-  // 210 s simulated in 10 s wall = 21x; two cores of 12x alone would give 24x
+TEST(BatchTest, EfficiencyIsTheBatchAgainstJobsSingleRuns) {  // 210 s simulated in 10 s wall = 21x; two cores of 12x alone would give 24x
   EXPECT_DOUBLE_EQ(BatchEfficiency(210.0, 10.0, 2, 12.0), 0.875);
   EXPECT_DOUBLE_EQ(BatchEfficiency(210.0, 10.0, 1, 21.0), 1.0);
   EXPECT_EQ(BatchEfficiency(210.0, 0.0, 2, 12.0), 0.0);
   EXPECT_EQ(BatchEfficiency(210.0, 10.0, 2, 0.0), 0.0);
 }
 
-TEST(BatchTest, EfficiencyFlagRunsTheMedianRunAloneAndLeavesNoFolder) {
+TEST(BatchTest, EfficiencyFlagRunsEveryRunAloneAndLeavesNoFolder) {
   const fs::path dir = TempDir("efficiency");
   const std::string scene = Write(dir / "moving.yaml", kMovingScene);
   const Result r = Mexi("batch " + scene + " --seed 1 --seed 2 --jobs 2 --efficiency --out " + (dir / "b").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("efficiency "), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("(2 jobs x "), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("moving alone)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("the 2 runs alone)"), std::string::npos) << r.output;
   for (const auto& e : fs::directory_iterator(dir / "b")) {
-    EXPECT_NE(e.path().filename().string().rfind(".alone_", 0), 0u) << "the run alone was left: " << e.path();
+    EXPECT_NE(e.path().filename().string().rfind(".alone", 0), 0u) << "the runs alone were left: " << e.path();
   }
   const std::string json = ReadAll(dir / "b" / "batch.json");
   EXPECT_NE(json.find("\"single_rtf\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"runs_alone\": 2"), std::string::npos) << json;
   EXPECT_NE(json.find("\"efficiency\""), std::string::npos) << json;
 }
 

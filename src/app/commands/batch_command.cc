@@ -34,12 +34,12 @@ struct BatchArgs {
   bool efficiency = false;
 };
 
-// the batch against its typical run alone, run again after it on the same machine
+// the batch against the same runs alone, run again after it on the same machine
 struct EfficiencyFigures {
   double batch_rtf = 0;
   int jobs = 0;
-  double single_rtf = 0;
-  std::string reference;  // scenario name of the run alone
+  double single_rtf = 0;  // the runs alone: their simulated seconds over their wall seconds
+  int runs = 0;
   double efficiency = 0;
 };
 
@@ -47,26 +47,31 @@ std::optional<EfficiencyFigures> MeasureEfficiency(const std::vector<BatchResult
                                                    double wall_s, const std::string& out_dir) {
   std::vector<BatchRun> runs;
   double simulated_s = 0;
+  const std::filesystem::path alone_dir = std::filesystem::path(out_dir) / ".alone";
   for (const auto& r : results) {
     runs.push_back(r.run);
+    runs.back().out_dir = (alone_dir / std::filesystem::path(r.run.out_dir).filename()).string();
     simulated_s += r.simulated_s.value_or(0.0);
   }
   if (runs.empty()) return std::nullopt;
   const int jobs = static_cast<int>(std::min<std::size_t>(runs.size(), static_cast<std::size_t>(options.jobs)));
-  BatchRun alone = runs[ReferenceRun(runs)];
-  alone.out_dir = (std::filesystem::path(out_dir) / (".alone_" + alone.scenario_name)).string();
-  // alone as a single `mexi run` would be: both threads for the eyes
+  // each alone as a single `mexi run` would be: both threads for the eyes
   std::erase(options.extra_args, std::string("--serial-eyes"));
   options.jobs = 1;
-  const BatchResult single = RunBatch({alone}, options).front();
+  const std::vector<BatchResult> alone = RunBatch(runs, options);
   std::error_code ec;
-  std::filesystem::remove_all(alone.out_dir, ec);
-  if (single.outcome != RunOutcome::kOk || !single.simulated_s || single.wall_s <= 0) return std::nullopt;
+  std::filesystem::remove_all(alone_dir, ec);
+  double alone_simulated_s = 0, alone_wall_s = 0;
+  for (const BatchResult& single : alone) {
+    if (single.outcome != RunOutcome::kOk || !single.simulated_s || single.wall_s <= 0) return std::nullopt;
+    alone_simulated_s += *single.simulated_s;
+    alone_wall_s += single.wall_s;
+  }
   EfficiencyFigures f;
   f.batch_rtf = simulated_s / wall_s;
   f.jobs = jobs;
-  f.single_rtf = *single.simulated_s / single.wall_s;
-  f.reference = alone.scenario_name;
+  f.single_rtf = alone_simulated_s / alone_wall_s;
+  f.runs = static_cast<int>(alone.size());
   f.efficiency = BatchEfficiency(simulated_s, wall_s, jobs, f.single_rtf);
   return f;
 }
@@ -108,7 +113,7 @@ void WriteBatchJson(const BatchArgs& a, const std::vector<BatchResult>& results,
   if (efficiency) {
     j["efficiency"] = {{"efficiency", efficiency->efficiency}, {"batch_rtf", efficiency->batch_rtf},
                        {"jobs", efficiency->jobs},           {"single_rtf", efficiency->single_rtf},
-                       {"single_run", efficiency->reference}};
+                       {"runs_alone", efficiency->runs}};
   }
   auto& runs = j["runs"] = nlohmann::json::array();
   for (const auto& r : results) {
@@ -166,11 +171,11 @@ int Batch(BatchArgs& a) {
   if (a.efficiency) {
     efficiency = MeasureEfficiency(results, options, wall_s, a.plan.out_dir);
     if (efficiency) {
-      std::printf("efficiency %.2f: %.1fx real time over the batch / (%d jobs x %.1fx, %s alone)\n",
+      std::printf("efficiency %.2f: %.1fx real time over the batch / (%d jobs x %.1fx, the %d runs alone)\n",
                   efficiency->efficiency, efficiency->batch_rtf, efficiency->jobs, efficiency->single_rtf,
-                  efficiency->reference.c_str());
+                  efficiency->runs);
     } else {
-      std::printf("efficiency: not measured (the run alone did not complete)\n");
+      std::printf("efficiency: not measured (not every run alone completed)\n");
     }
   }
   std::error_code ec;
@@ -200,7 +205,7 @@ Command AddBatchCommand(CLI::App& mexi) {
   batch->add_flag("--record", args->record, "every run also writes video.mp4");
   batch->add_option("--junit", args->junit, "also write every run's result as JUnit XML (a suite per run)");
   batch->add_flag("--efficiency", args->efficiency,
-                  "then run the batch's median-length run alone and print the batch's efficiency against it");
+                  "then run each of the batch's runs alone, one at a time, and print the batch's efficiency against them");
   return {batch, [args] { return Batch(*args); }};
 }
 
