@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include "sim/texture_mipmaps.h"
@@ -38,6 +39,37 @@ constexpr int kGlLinearMipmapNearest = 0x2701;
 bool CanUploadMipmaps(const GlFunctions& gl) {
   return gl.get_integerv && gl.bind_texture && gl.pixel_storei && gl.tex_image_2d;
 }
+
+// the model's drawing fields that MuJoCo's context build and texture upload read, changed for
+// one call and put back when it returns or throws (none of them matters to physics)
+class DrawingFieldsChange {
+ public:
+  explicit DrawingFieldsChange(mjModel* model) : model_(model), visual_(model->vis) {}
+  ~DrawingFieldsChange() {
+    model_->vis = visual_;
+    for (const auto& [g, spacing] : plane_spacing_) model_->geom_size[3 * g + 2] = spacing;
+    for (const auto& [t, size] : texture_size_) std::tie(model_->tex_width[t], model_->tex_height[t]) = size;
+  }
+  DrawingFieldsChange(const DrawingFieldsChange&) = delete;
+  DrawingFieldsChange& operator=(const DrawingFieldsChange&) = delete;
+  mjVisual& vis() { return model_->vis; }
+  // a plane's third size is its grid spacing
+  void SetPlaneSpacing(int geom, mjtNum spacing) {
+    plane_spacing_.emplace_back(geom, model_->geom_size[3 * geom + 2]);
+    model_->geom_size[3 * geom + 2] = spacing;
+  }
+  // a texture's size for the upload: 1 x 1 gives glGenerateMipmap nothing to make
+  void SetTextureSizeOne(int texture) {
+    texture_size_.emplace_back(texture, std::pair{model_->tex_width[texture], model_->tex_height[texture]});
+    model_->tex_width[texture] = model_->tex_height[texture] = 1;
+  }
+
+ private:
+  mjModel* model_;
+  mjVisual visual_;
+  std::vector<std::pair<int, mjtNum>> plane_spacing_;
+  std::vector<std::pair<int, std::pair<int, int>>> texture_size_;
+};
 // the renderer whose GL context this thread made current last: several renderers may live in
 // one process (mexi bench keeps a loop per pass), each with its own context
 thread_local const OffscreenRenderer* t_current = nullptr;
@@ -67,33 +99,27 @@ OffscreenRenderer::OffscreenRenderer(mjModel* model, const RenderSettings& setti
 
 void OffscreenRenderer::MakeContext(mjrContext* context, int width, int height, int slices, int stacks) {
   // mjr_makeContext reads the buffer size, the samples, the tessellation and the planes' grid
-  // from the model (2.2.2 has no mjr_resizeOffscreen); they are set for the build and the
-  // model's values put back after (none of them matters to physics)
-  const mjVisual visual = model_->vis;
-  model_->vis.global.offwidth = width;
-  model_->vis.global.offheight = height;
-  model_->vis.quality.offsamples = settings_.multisamples;
-  // no shadows: no shadow map (its depth texture and FBO) in the context
-  if (!settings_.shadows) model_->vis.quality.shadowsize = 0;
-  if (slices > 0) model_->vis.quality.numslices = slices;
-  if (stacks > 0) model_->vis.quality.numstacks = stacks;
-  // a plane's third size is its grid spacing, used for nothing but drawing
-  std::vector<std::pair<int, mjtNum>> plane_spacing;
-  for (int g = 0; g < model_->ngeom; ++g) {
-    if (model_->geom_type[g] != mjGEOM_PLANE || model_->geom_size[3 * g + 2] >= settings_.plane_grid_m) continue;
-    plane_spacing.emplace_back(g, model_->geom_size[3 * g + 2]);
-    model_->geom_size[3 * g + 2] = settings_.plane_grid_m;
+  // from the model (2.2.2 has no mjr_resizeOffscreen); they are set for the build only
+  {
+    DrawingFieldsChange build(model_);
+    build.vis().global.offwidth = width;
+    build.vis().global.offheight = height;
+    build.vis().quality.offsamples = settings_.multisamples;
+    // no shadows: no shadow map (its depth texture and FBO) in the context
+    if (!settings_.shadows) build.vis().quality.shadowsize = 0;
+    if (slices > 0) build.vis().quality.numslices = slices;
+    if (stacks > 0) build.vis().quality.numstacks = stacks;
+    for (int g = 0; g < model_->ngeom; ++g) {
+      if (model_->geom_type[g] == mjGEOM_PLANE && model_->geom_size[3 * g + 2] < settings_.plane_grid_m) {
+        build.SetPlaneSpacing(g, settings_.plane_grid_m);
+      }
+    }
+    // 2D textures: MuJoCo uploads 1 x 1 stand-ins, UploadMipmaps the images and their levels
+    for (int t = 0; t < model_->ntex; ++t) {
+      if (OwnMipmaps(t)) build.SetTextureSizeOne(t);
+    }
+    mjr_makeContext(model_, context, mjFONTSCALE_100);
   }
-  // 2D textures: MuJoCo uploads 1 x 1 stand-ins, UploadMipmaps the images and their levels
-  std::vector<std::pair<int, int>> texture_size(model_->ntex);
-  for (int t = 0; t < model_->ntex; ++t) {
-    texture_size[t] = {model_->tex_width[t], model_->tex_height[t]};
-    if (OwnMipmaps(t)) model_->tex_width[t] = model_->tex_height[t] = 1;
-  }
-  mjr_makeContext(model_, context, mjFONTSCALE_100);
-  for (const auto& [g, spacing] : plane_spacing) model_->geom_size[3 * g + 2] = spacing;
-  for (int t = 0; t < model_->ntex; ++t) std::tie(model_->tex_width[t], model_->tex_height[t]) = texture_size[t];
-  model_->vis = visual;
   // under OSMesa the user buffer counts as a window: select the FBO explicitly
   mjr_setBuffer(mjFB_OFFSCREEN, context);
   if (context->currentBuffer != mjFB_OFFSCREEN) throw std::runtime_error("MuJoCo: off-screen buffer unavailable");
@@ -251,12 +277,12 @@ void OffscreenRenderer::UploadTexture(const mjrContext& context, int texture_id)
   if (!OwnMipmaps(texture_id)) {
     mjr_uploadTexture(model_, &context, texture_id);
   } else {
-    // MuJoCo's upload sets the texture's parameters, of a 1 x 1 stand-in
-    const int width = model_->tex_width[texture_id], height = model_->tex_height[texture_id];
-    model_->tex_width[texture_id] = model_->tex_height[texture_id] = 1;
-    mjr_uploadTexture(model_, &context, texture_id);
-    model_->tex_width[texture_id] = width;
-    model_->tex_height[texture_id] = height;
+    {
+      // MuJoCo's upload sets the texture's parameters, of a 1 x 1 stand-in
+      DrawingFieldsChange upload(model_);
+      upload.SetTextureSizeOne(texture_id);
+      mjr_uploadTexture(model_, &context, texture_id);
+    }
     UploadMipmaps(context, texture_id);
   }
   // mjr_uploadTexture sets MuJoCo's filter again

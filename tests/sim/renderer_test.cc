@@ -309,6 +309,25 @@ TEST(RendererTest, UploadingATextureKeepsItsFilter) {
   EXPECT_EQ(cv::countNonZero(diff.reshape(1)), 0);
 }
 
+TEST(RendererTest, TheModelsDrawingFieldsArePutBackAfterEachContextBuild) {
+  // the builds change the buffer size, the planes' grid and the textures' sizes for MuJoCo
+  testing::SceneFixture f(kFaceAhead, "render_fields");
+  const mjModel* m = f.world->model();
+  const std::vector<int> width(m->tex_width, m->tex_width + m->ntex), height(m->tex_height, m->tex_height + m->ntex);
+  const std::vector<mjtNum> size(m->geom_size, m->geom_size + 3 * m->ngeom);
+  const int offwidth = m->vis.global.offwidth, shadowsize = m->vis.quality.shadowsize;
+  OffscreenRenderer renderer(f.world->model(), RenderSettings{});
+  cv::Mat view;
+  renderer.RenderView(f.world->data(), f.world->eye_camera_id(0), &view);  // the view's context
+  renderer.UploadTexture(mj_name2id(m, mjOBJ_TEXTURE, "floor"));
+  EXPECT_EQ(std::vector<int>(m->tex_width, m->tex_width + m->ntex), width);
+  EXPECT_EQ(std::vector<int>(m->tex_height, m->tex_height + m->ntex), height);
+  EXPECT_EQ(std::vector<mjtNum>(m->geom_size, m->geom_size + 3 * m->ngeom), size);
+  EXPECT_EQ(m->vis.global.offwidth, offwidth);
+  EXPECT_EQ(m->vis.quality.shadowsize, shadowsize);
+  EXPECT_GT(*std::min_element(width.begin(), width.end()), 1) << "the textures' own sizes";
+}
+
 TEST(RendererTest, TwoRenderersInOneProcessEachDrawTheirOwnScene) {
   // mexi bench keeps a loop (and a renderer, each with its own GL context) per pass. The two
   // scenes differ only in the face's texture, which lives in each context under the same name
