@@ -70,6 +70,7 @@ class DrawingFieldsChange {
   std::vector<std::pair<int, mjtNum>> plane_spacing_;
   std::vector<std::pair<int, std::pair<int, int>>> texture_size_;
 };
+
 // the renderer whose GL context this thread made current last: several renderers may live in
 // one process (mexi bench keeps a loop per pass), each with its own context
 thread_local const OffscreenRenderer* t_current = nullptr;
