@@ -94,9 +94,10 @@ face:
                         # above the skin: hair, a print cropped at the brows), accepted at this
                         # stricter score (0.8 found a face in a photo's bubble; docs/perception.md)
     small_black_level_percentile: 2  # a skin region narrower than small_below_px that the
-    small_below_px: 64      # template rejects is searched once more with this black level taken
-    small_accept_score: 0.9 # off, and accepted at this stricter score: small, blurred faces at
-                        # 1.5-2 m, without a false face more on real photographs (docs/perception.md)
+    small_below_px: 64      # template rejected at a score of at least small_first_look_score is
+    small_first_look_score: 0.7 # searched once more with this black level taken off: small,
+    small_accept_score: 0.8 # blurred faces at 1.5-2 m; levelled clutter scored far lower at
+                        # first (photo survey, docs/perception.md)
     refine_top: 3       # the 3 best coarse windows are refined: every 1 px within half a grid
                         # step, at half scale steps (0 = coarse grid only)
     group_weights: [1, 2, 3, 4]   # weight of groups 1..4
@@ -172,6 +173,6 @@ tracking:               # one track per object across ticks (docs/perception.md#
   measurement_noise_deg: 0.6      # a detection's direction noise (1 sigma, ~2 px)
   acceleration_noise_deg_s2: 150  # the constant-velocity filter's process noise (1 sigma)
   coast_velocity_decay: 0.5       # a missed tick halves the track's rate
-  smooth_direction: false         # detected: the detection's direction (no lag in the head's loop);
-                                  # true: the filter's (a 3 deg step within 10 % in 3 ticks)
+  smooth_direction: true          # the filter's direction (a 3 deg step within 10 % in 3 ticks);
+                                  # false: the detection's own (no lag, but a window's jitter)
   max_tracks: 8         # per type

@@ -49,7 +49,7 @@ void FaceDetector::Detect(const cv::Mat& bgr, const std::vector<Region>& regions
     c.verdict = Screen(r, bgr.size());
     if (c.verdict == CandidateVerdict::kFace) {
       const double min_score = TouchesEdge(r, bgr.size()) ? config_.candidate.close_up_accept_score : 0.0;
-      MatchTemplate(bgr, r, min_score, &c);
+      MatchTemplate(bgr, r, min_score, focal_px, &c);
       Judge(r, bgr.size(), focal_px, &c);
     }
     candidates->push_back(c);
@@ -84,7 +84,14 @@ bool FaceDetector::CloseUp(const Region& r, const cv::Size& image) const {
   return share > 0 && r.height_px() >= share * image.height && std::abs(r.cx_px - 0.5 * image.width) <= image.width / 6.0;
 }
 
-void FaceDetector::MatchTemplate(const cv::Mat& bgr, const Region& r, double min_score, FaceCandidate* c) {
+double FaceDetector::FarthestWindowPx(const Region& r, const cv::Size& image, double focal_px) const {
+  if (config_.distance_from != DistanceSource::kWindow) return 0.0;
+  const double on_axis_px = focal_px * config_.width_m * config_.window_fraction / config_.max_distance_m;
+  return config_.off_axis_correction ? on_axis_px * OffAxisRange(1.0, r.cx_px, r.cy_px, image, focal_px) : on_axis_px;
+}
+
+void FaceDetector::MatchTemplate(const cv::Mat& bgr, const Region& r, double min_score, double focal_px,
+                                 FaceCandidate* c) {
   const auto& cc = config_.candidate;
   const auto& t = config_.ratio_template;
   // cut out the bbox grown by the slack; the integral image covers only that
@@ -94,7 +101,10 @@ void FaceDetector::MatchTemplate(const cv::Mat& bgr, const Region& r, double min
                   cv::Rect(0, 0, bgr.cols, bgr.rows);
   // far faces are a few pixels wide: scale the cut-out up so template cells stay >= 1 px
   const double k = std::max(1.0, static_cast<double>(cc.upsample_to_px) / r.width_px());
-  const double min_width = std::max(t.min_window_fraction * r.width_px() * k, t.min_cell_px * kTemplateCols);
+  // a window too narrow for a face within max_distance_m is not searched: on a small face a
+  // tiny window in a corner would outscore the face and then be refused as too far
+  const double min_width = std::max(
+      {t.min_window_fraction * r.width_px() * k, t.min_cell_px * kTemplateCols, FarthestWindowPx(r, bgr.size(), focal_px) * k});
   // the region's bbox in cut-out (scaled) pixels, grown upwards by `above` of its height
   const auto inside_box = [&](double above) {
     const double up = above * r.height_px();
@@ -129,17 +139,21 @@ void FaceDetector::MatchTemplate(const cv::Mat& bgr, const Region& r, double min
   };
   const cv::Size image = prepare(t.black_level_percentile);
   c->match = search(image, 0.0, t.accept_score);
+  const double first_look_score = c->match.score;
   // a face whose forehead lies above its skin region (hair over it, a print cropped at the
   // brows): once more with the region grown upwards, under a stricter score
   if (!c->match.accepted && t.above_fraction > 0) {
     const TemplateMatch taller = search(image, t.above_fraction, t.above_accept_score);
     if (taller.accepted) c->match = taller;
   }
-  // a small face the blur has washed out: once more with its black level taken off, under a
-  // stricter score, since levelled clutter passes more relations too
-  if (!c->match.accepted && t.small_black_level_percentile > 0 && r.width_px() < t.small_below_px) {
-    const TemplateMatch levelled =
-        search(prepare(t.small_black_level_percentile), 0.0, t.small_accept_score);
+  // a small face the blur has washed out, which the first look nearly took: once more with its
+  // black level taken off (clutter that levelling lifts from far below is not rescued), and
+  // then grown upwards as well, under the taller look's score
+  if (!c->match.accepted && t.small_black_level_percentile > 0 && r.width_px() < t.small_below_px &&
+      first_look_score >= t.small_first_look_score) {
+    const cv::Size levelled_image = prepare(t.small_black_level_percentile);
+    TemplateMatch levelled = search(levelled_image, 0.0, t.small_accept_score);
+    if (!levelled.accepted && t.above_fraction > 0) levelled = search(levelled_image, t.above_fraction, t.above_accept_score);
     if (levelled.accepted) c->match = levelled;
   }
   c->match.x_px = c->match.x_px / k + c->search_roi.x;

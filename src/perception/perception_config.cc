@@ -156,7 +156,7 @@ void ReadRatioTemplate(const Reader& r, const YAML::Node& t, RatioTemplateConfig
                {"ratio_threshold", "accept_score", "scale_step", "min_cell_px", "min_window_fraction",
                 "max_window_fraction", "position_steps", "refine_top", "black_level_percentile",
                 "above_fraction", "above_accept_score", "small_black_level_percentile", "small_below_px",
-                "small_accept_score", "group_weights", "relations"});
+                "small_first_look_score", "small_accept_score", "group_weights", "relations"});
   auto& k = *ratio_template;
   y::Get(file, t, "refine_top", &k.refine_top, 0, 16);
   y::Get(file, t, "black_level_percentile", &k.black_level_percentile, 0.0, 50.0);
@@ -164,6 +164,7 @@ void ReadRatioTemplate(const Reader& r, const YAML::Node& t, RatioTemplateConfig
   y::Get(file, t, "above_accept_score", &k.above_accept_score, 1e-6, 1.0);
   y::Get(file, t, "small_black_level_percentile", &k.small_black_level_percentile, 0.0, 50.0);
   y::Get(file, t, "small_below_px", &k.small_below_px, 0, 4096);
+  y::Get(file, t, "small_first_look_score", &k.small_first_look_score, 0.0, 1.0);
   y::Get(file, t, "small_accept_score", &k.small_accept_score, 1e-6, 1.0);
   y::Get(file, t, "ratio_threshold", &k.ratio_threshold, 1.0, 1000.0);
   y::Get(file, t, "accept_score", &k.accept_score, 1e-6, 1.0);

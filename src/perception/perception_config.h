@@ -94,11 +94,13 @@ struct RatioTemplateConfig {
   // above_accept_score (0 = off)
   double above_fraction = 0.15;
   double above_accept_score = 0.85;
-  // a skin region narrower than small_below_px that the template rejects is searched once more
-  // with small_black_level_percentile taken off, and accepted at small_accept_score (0 = off)
+  // a skin region narrower than small_below_px that the template rejected with a score of at
+  // least small_first_look_score is searched once more with small_black_level_percentile taken
+  // off, and accepted at small_accept_score (0 = off)
   double small_black_level_percentile = 2;
   int small_below_px = 64;
-  double small_accept_score = 0.9;
+  double small_first_look_score = 0.7;
+  double small_accept_score = 0.8;
   std::array<double, 4> group_weights{1, 2, 3, 4};
   std::vector<TemplateRelation> relations;  // empty = the 23 default relations
 };
@@ -195,7 +197,7 @@ struct TrackingConfig {
   double measurement_noise_deg = 0.6;      // direction noise of one detection (1 sigma)
   double acceleration_noise_deg_s2 = 150;  // the filter's process noise (1 sigma)
   double coast_velocity_decay = 0.5;       // a missed tick damps the track's velocity by this
-  bool smooth_direction = false;           // detected ticks give the filtered direction (lag) or the detection's
+  bool smooth_direction = true;            // detected ticks give the filtered direction (lag) or the detection's
   int max_tracks = 8;                      // per type
 };
 

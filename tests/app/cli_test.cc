@@ -152,8 +152,9 @@ TEST(CliTest, PerceiveUnreadableInputExitsTwo) {
 
 TEST(CliTest, FaceProtocolWorstFaceAndPrecision) {
   // the reduced face protocol (LFW faces 0, 10, ..., 90 at 0.5-2.0 m, centred and at the
-  // border, standing and walking): floors at the figures measured on 2026-12-22 (worst face
-  // 0.856, mean 0.969; docs/perception.md#the-face-protocol), below issue 13's targets
+  // border, standing and walking) holds issue 13's targets: every face >= 0.90, mean >= 0.98,
+  // precision >= 0.99 (measured 2026-12-23: worst 0.974, face 20; mean 0.992;
+  // docs/perception.md#the-face-protocol)
   const fs::path out = fs::temp_directory_path() / "cli_face_protocol";
   const Result r = Mexi("eval-perception --faces --face-stride 10 --no-haar --json --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -168,9 +169,9 @@ TEST(CliTest, FaceProtocolWorstFaceAndPrecision) {
     EXPECT_GE(face["by_distance"][0]["recall"].get<double>(), 0.97) << "face " << face["face"] << " at 0.5 m";
     EXPECT_GE(face["by_distance"][1]["recall"].get<double>(), 0.97) << "face " << face["face"] << " at 1.0 m";
   }
-  EXPECT_GE(worst, 0.83);
+  EXPECT_GE(worst, 0.90);
   EXPECT_DOUBLE_EQ(j["all"]["worst_recall"].get<double>(), worst);
-  EXPECT_GE(j["all"]["mean_recall"].get<double>(), 0.95);
+  EXPECT_GE(j["all"]["mean_recall"].get<double>(), 0.98);
   EXPECT_GE(j["all"]["precision"].get<double>(), 0.99);
 }
 

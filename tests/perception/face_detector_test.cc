@@ -150,6 +150,35 @@ TEST(FaceDetectorTest, OrangeDiscIsNoFace) {
   EXPECT_TRUE(r.percepts.empty());
 }
 
+// an LFW face (79, of the held-out half) rendered 1.5 m away, the rest of the image flattened:
+// small and washed out, and its forehead above its skin region; only the levelled look grown
+// upwards finds it
+TEST(FaceDetectorTest, ASmallWashedOutFaceWithItsForeheadAboveTheSkinIsFoundLevelledAndTaller) {
+  const cv::Mat eye = cv::imread(test::SourcePath("tests/data/small_face_lfw079_1.5m.png"), cv::IMREAD_COLOR);
+  ASSERT_FALSE(eye.empty());
+  const auto face = [&](const PerceptionConfig& config) {
+    Perception perception(config, CameraIntrinsics{eye.cols, eye.rows, 60.0});
+    EyeResult r;
+    perception.ProcessEye(eye, Eye::kLeft, &r);
+    FaceCandidate found;
+    for (const auto& c : r.face_candidates) {
+      if (c.verdict == CandidateVerdict::kFace) found = c;
+    }
+    return found;
+  };
+  PerceptionConfig config = DefaultPerceptionConfig();
+  const FaceCandidate found = face(config);
+  ASSERT_EQ(found.verdict, CandidateVerdict::kFace);
+  EXPECT_NEAR(found.match.x_px + 0.5 * found.match.width_px(), 166, 4);  // the print's middle, 156..176
+  EXPECT_LT(found.match.y_px, found.region_box.y) << "the window reaches above the skin region";
+  EXPECT_GE(found.match.score, config.face.ratio_template.above_accept_score);
+  config.face.ratio_template.above_fraction = 0;
+  EXPECT_NE(face(config).verdict, CandidateVerdict::kFace) << "levelled, not grown";
+  config = DefaultPerceptionConfig();
+  config.face.ratio_template.small_black_level_percentile = 0;
+  EXPECT_NE(face(config).verdict, CandidateVerdict::kFace) << "grown, not levelled";
+}
+
 }  // namespace
 }  // namespace mexi
 
@@ -269,14 +298,47 @@ TEST(FaceDetectorTest, AFaceWhoseForeheadLiesAboveItsSkinIsFoundOnTheTallerLook)
     }
   }
   config.face.ratio_template.above_fraction = 0;
+  config.face.ratio_template.small_black_level_percentile = 0;  // the levelled look, which finds it too
   Perception missed(config, CameraIntrinsics{eye.cols, eye.rows, 60.0});
   missed.ProcessEye(eye, Eye::kLeft, &r);
   EXPECT_TRUE(r.percepts.empty()) << "without it the window must stay 80 % inside the skin";
 }
 
+// an LFW face (40, of the tuned half) as the twin's left eye renders it 2.0 m away, the rest of
+// the image flattened: a 4 px window in a corner of its 12 px print outscores the face's own, and
+// was then refused as too far; windows too narrow for a face within max_distance_m are not searched
+TEST(FaceDetectorTest, ASmallFaceIsNotOutscoredByAWindowTooFarToReport) {
+  const cv::Mat eye = cv::imread(test::SourcePath("tests/data/small_face_lfw040_2.0m.png"), cv::IMREAD_COLOR);
+  ASSERT_FALSE(eye.empty());
+  const auto best_window = [&](const PerceptionConfig& config) {
+    Perception perception(config, CameraIntrinsics{eye.cols, eye.rows, 60.0});
+    EyeResult r;
+    perception.ProcessEye(eye, Eye::kLeft, &r);
+    FaceCandidate best;
+    for (const auto& c : r.face_candidates) {
+      if (c.match.valid && (!best.match.valid || c.match.score > best.match.score)) best = c;
+    }
+    return best;
+  };
+  PerceptionConfig config = DefaultPerceptionConfig();
+  const FaceCandidate found = best_window(config);
+  ASSERT_EQ(found.verdict, CandidateVerdict::kFace);
+  EXPECT_NEAR(found.match.x_px + 0.5 * found.match.width_px(), 162, 3);  // the print's middle, 158..166
+  EXPECT_NEAR(found.distance_m, 2.0, 0.5);
+  const double far_window_px = FaceDetector(config.face).DistanceM(1.0, 207.8) / config.face.max_distance_m;
+  EXPECT_GE(found.match.width_px(), far_window_px);
+  config.face.max_distance_m = 100;  // every window searched, as before
+  const FaceCandidate tiny = best_window(config);
+  ASSERT_TRUE(tiny.match.valid);
+  EXPECT_LT(tiny.match.width_px(), far_window_px) << "a window a face 3 m away could not have";
+  EXPECT_GT(tiny.match.score, found.match.score);
+  EXPECT_GT(tiny.distance_m, 3.0);
+}
+
 // an LFW face (72, of the held-out half) as the twin's left eye renders it 1.5 m away, the rest
-// of the image flattened: its 23 px print is too washed out for the template at 0.8, and the
-// second look, with its black level taken off, finds it at the stricter score
+// of the image flattened: its 23 px print is too washed out for the template at 0.8 (the first
+// look scores it at least small_first_look_score), and the second look, with its black level
+// taken off, finds it
 TEST(FaceDetectorTest, ASmallWashedOutFaceIsFoundOnTheSecondLook) {
   const cv::Mat eye = cv::imread(test::SourcePath("tests/data/small_face_lfw072_1.5m.png"), cv::IMREAD_COLOR);
   ASSERT_FALSE(eye.empty());
@@ -301,6 +363,9 @@ TEST(FaceDetectorTest, ASmallWashedOutFaceIsFoundOnTheSecondLook) {
   EXPECT_NEAR(m.y_px + 0.5 * m.height_px(), 118, 4);
   config.face.ratio_template.small_black_level_percentile = 0;
   EXPECT_EQ(faces(config, &m), 0) << "one look only";
+  config = DefaultPerceptionConfig();
+  config.face.ratio_template.small_first_look_score = 0.95;
+  EXPECT_EQ(faces(config, &m), 0) << "the second look rescues only what the first nearly took";
   config = DefaultPerceptionConfig();
   config.face.ratio_template.small_below_px = 16;
   EXPECT_EQ(faces(config, &m), 0) << "a print wider than small_below_px gets one look";

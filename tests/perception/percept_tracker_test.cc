@@ -94,21 +94,22 @@ TEST(PerceptTrackerTest, ObjectsKeepTheirIdsAndNoisePassesThrough) {
   EXPECT_NE(a, b);
 }
 
-// the lag the docs give: a step of the direction is followed to within 10 % in this many ticks
+// the lag the docs give: by default a step of the direction is followed to within 10 % in
+// this many ticks
 TEST(PerceptTrackerTest, AStepIsFollowedWithinAFewTicks) {
-  TrackingConfig smooth;
-  smooth.smooth_direction = true;
-  PerceptTracker tracker{smooth};
+  PerceptTracker tracker{TrackingConfig{}};
   std::vector<Percept> out;
   for (int k = 0; k < 25; ++k) tracker.Update({Detection(PerceptType::kFace, 0.0)}, &out);
   const double step = 3.0 * 3.14159265 / 180;  // inside the gate
-  int ticks = 0;
-  for (; ticks < 25; ++ticks) {
+  tracker.Update({Detection(PerceptType::kFace, step)}, &out);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_LT(out[0].azimuth_rad, 0.9 * step) << "smoothed: not the detection's own direction at once";
+  int ticks = 1;
+  for (; ticks < 25 && std::abs(out[0].azimuth_rad - step) > 0.1 * step; ++ticks) {
     tracker.Update({Detection(PerceptType::kFace, step)}, &out);
     ASSERT_EQ(out.size(), 1u);
-    if (std::abs(out[0].azimuth_rad - step) <= 0.1 * step) break;
   }
-  EXPECT_LE(ticks + 1, 3) << "ticks to within 10 % of a step";
+  EXPECT_LE(ticks, 3) << "ticks to within 10 % of a step";
   // a constant rate is followed without a standing lag
   double az = step;
   for (int k = 0; k < 25; ++k) {
@@ -118,8 +119,10 @@ TEST(PerceptTrackerTest, AStepIsFollowedWithinAFewTicks) {
   EXPECT_NEAR(out[0].azimuth_rad, az, 0.002);
 }
 
-TEST(PerceptTrackerTest, ByDefaultADetectedTrackHasTheDetectionsDirection) {
-  PerceptTracker tracker{TrackingConfig{}};
+TEST(PerceptTrackerTest, UnsmoothedADetectedTrackHasTheDetectionsDirection) {
+  TrackingConfig raw;
+  raw.smooth_direction = false;
+  PerceptTracker tracker{raw};
   std::vector<Percept> out;
   for (int k = 0; k < 5; ++k) tracker.Update({Detection(PerceptType::kFace, 0.0)}, &out);
   tracker.Update({Detection(PerceptType::kFace, 0.05, 0.4)}, &out);
