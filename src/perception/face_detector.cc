@@ -81,7 +81,8 @@ bool FaceDetector::AtBorder(const Region& r, const cv::Size& image) const {
 // a close-up is framed on its face: the region is tall and its centre lies in the middle third
 bool FaceDetector::CloseUp(const Region& r, const cv::Size& image) const {
   const double share = config_.candidate.border_exempt_height;
-  return share > 0 && r.height_px() >= share * image.height && std::abs(r.cx_px - 0.5 * image.width) <= image.width / 6.0;
+  return share > 0 && r.height_px() >= share * image.height &&
+         std::abs(r.cx_px - 0.5 * image.width) <= image.width / 6.0;
 }
 
 double FaceDetector::FarthestWindowPx(const Region& r, const cv::Size& image, double focal_px) const {
@@ -103,8 +104,9 @@ void FaceDetector::MatchTemplate(const cv::Mat& bgr, const Region& r, double min
   const double k = std::max(1.0, static_cast<double>(cc.upsample_to_px) / r.width_px());
   // a window too narrow for a face within max_distance_m is not searched: on a small face a
   // tiny window in a corner would outscore the face and then be refused as too far
-  const double min_width = std::max(
-      {t.min_window_fraction * r.width_px() * k, t.min_cell_px * kTemplateCols, FarthestWindowPx(r, bgr.size(), focal_px) * k});
+  const double far_width = FarthestWindowPx(r, bgr.size(), focal_px) * k;
+  const double min_width =
+      std::max({t.min_window_fraction * r.width_px() * k, t.min_cell_px * kTemplateCols, far_width});
   // the region's bbox in cut-out (scaled) pixels, grown upwards by `above` of its height
   const auto inside_box = [&](double above) {
     const double up = above * r.height_px();
@@ -153,7 +155,9 @@ void FaceDetector::MatchTemplate(const cv::Mat& bgr, const Region& r, double min
       first_look_score >= t.small_first_look_score) {
     const cv::Size levelled_image = prepare(t.small_black_level_percentile);
     TemplateMatch levelled = search(levelled_image, 0.0, t.small_accept_score);
-    if (!levelled.accepted && t.above_fraction > 0) levelled = search(levelled_image, t.above_fraction, t.above_accept_score);
+    if (!levelled.accepted && t.above_fraction > 0) {
+      levelled = search(levelled_image, t.above_fraction, t.above_accept_score);
+    }
     if (levelled.accepted) c->match = levelled;
   }
   c->match.x_px = c->match.x_px / k + c->search_roi.x;

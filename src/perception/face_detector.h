@@ -76,11 +76,11 @@ class FaceDetector {
   bool CloseUp(const Region& r, const cv::Size& image) const;
   // touches the edge and is no close-up: no candidate
   bool AtBorder(const Region& r, const cv::Size& image) const;
+  // the window width, at region r's centre, of a face max_distance_m away (0 where the
+  // distance comes from the skin region): no narrower window can be reported
+  double FarthestWindowPx(const Region& r, const cv::Size& image, double focal_px) const;
   // the best ratio-template window over the region's cut-out (image coordinates); every look
   // accepts at min_score at least
-  /// The window width, at region r's centre, of a face max_distance_m away (0 where the
-  /// distance comes from the skin region): no narrower window can be reported.
-  double FarthestWindowPx(const Region& r, const cv::Size& image, double focal_px) const;
   void MatchTemplate(const cv::Mat& bgr, const Region& r, double min_score, double focal_px, FaceCandidate* c);
   // distance, verdict and strength from the match
   void Judge(const Region& r, const cv::Size& image, double focal_px, FaceCandidate* c) const;

@@ -96,7 +96,8 @@ struct RatioTemplateConfig {
   double above_accept_score = 0.85;
   // a skin region narrower than small_below_px that the template rejected with a score of at
   // least small_first_look_score is searched once more with small_black_level_percentile taken
-  // off, and accepted at small_accept_score (0 = off)
+  // off, and accepted at small_accept_score; where that fails, grown upwards as the taller look
+  // (0 = off)
   double small_black_level_percentile = 2;
   int small_below_px = 64;
   double small_first_look_score = 0.7;

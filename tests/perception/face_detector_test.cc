@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
@@ -150,35 +151,6 @@ TEST(FaceDetectorTest, OrangeDiscIsNoFace) {
   EXPECT_TRUE(r.percepts.empty());
 }
 
-// an LFW face (79, of the held-out half) rendered 1.5 m away, the rest of the image flattened:
-// small and washed out, and its forehead above its skin region; only the levelled look grown
-// upwards finds it
-TEST(FaceDetectorTest, ASmallWashedOutFaceWithItsForeheadAboveTheSkinIsFoundLevelledAndTaller) {
-  const cv::Mat eye = cv::imread(test::SourcePath("tests/data/small_face_lfw079_1.5m.png"), cv::IMREAD_COLOR);
-  ASSERT_FALSE(eye.empty());
-  const auto face = [&](const PerceptionConfig& config) {
-    Perception perception(config, CameraIntrinsics{eye.cols, eye.rows, 60.0});
-    EyeResult r;
-    perception.ProcessEye(eye, Eye::kLeft, &r);
-    FaceCandidate found;
-    for (const auto& c : r.face_candidates) {
-      if (c.verdict == CandidateVerdict::kFace) found = c;
-    }
-    return found;
-  };
-  PerceptionConfig config = DefaultPerceptionConfig();
-  const FaceCandidate found = face(config);
-  ASSERT_EQ(found.verdict, CandidateVerdict::kFace);
-  EXPECT_NEAR(found.match.x_px + 0.5 * found.match.width_px(), 166, 4);  // the print's middle, 156..176
-  EXPECT_LT(found.match.y_px, found.region_box.y) << "the window reaches above the skin region";
-  EXPECT_GE(found.match.score, config.face.ratio_template.above_accept_score);
-  config.face.ratio_template.above_fraction = 0;
-  EXPECT_NE(face(config).verdict, CandidateVerdict::kFace) << "levelled, not grown";
-  config = DefaultPerceptionConfig();
-  config.face.ratio_template.small_black_level_percentile = 0;
-  EXPECT_NE(face(config).verdict, CandidateVerdict::kFace) << "grown, not levelled";
-}
-
 }  // namespace
 }  // namespace mexi
 
@@ -304,6 +276,14 @@ TEST(FaceDetectorTest, AFaceWhoseForeheadLiesAboveItsSkinIsFoundOnTheTallerLook)
   EXPECT_TRUE(r.percepts.empty()) << "without it the window must stay 80 % inside the skin";
 }
 
+// the face candidates of one eye image (a rendered left eye) under `config`
+std::vector<FaceCandidate> CandidatesOf(const cv::Mat& eye, const PerceptionConfig& config) {
+  Perception perception(config, CameraIntrinsics{eye.cols, eye.rows, 60.0});
+  EyeResult r;
+  perception.ProcessEye(eye, Eye::kLeft, &r);
+  return r.face_candidates;
+}
+
 // an LFW face (40, of the tuned half) as the twin's left eye renders it 2.0 m away, the rest of
 // the image flattened: a 4 px window in a corner of its 12 px print outscores the face's own, and
 // was then refused as too far; windows too narrow for a face within max_distance_m are not searched
@@ -311,11 +291,8 @@ TEST(FaceDetectorTest, ASmallFaceIsNotOutscoredByAWindowTooFarToReport) {
   const cv::Mat eye = cv::imread(test::SourcePath("tests/data/small_face_lfw040_2.0m.png"), cv::IMREAD_COLOR);
   ASSERT_FALSE(eye.empty());
   const auto best_window = [&](const PerceptionConfig& config) {
-    Perception perception(config, CameraIntrinsics{eye.cols, eye.rows, 60.0});
-    EyeResult r;
-    perception.ProcessEye(eye, Eye::kLeft, &r);
     FaceCandidate best;
-    for (const auto& c : r.face_candidates) {
+    for (const auto& c : CandidatesOf(eye, config)) {
       if (c.match.valid && (!best.match.valid || c.match.score > best.match.score)) best = c;
     }
     return best;
@@ -343,11 +320,8 @@ TEST(FaceDetectorTest, ASmallWashedOutFaceIsFoundOnTheSecondLook) {
   const cv::Mat eye = cv::imread(test::SourcePath("tests/data/small_face_lfw072_1.5m.png"), cv::IMREAD_COLOR);
   ASSERT_FALSE(eye.empty());
   const auto faces = [&](const PerceptionConfig& config, TemplateMatch* match) {
-    Perception perception(config, CameraIntrinsics{eye.cols, eye.rows, 60.0});
-    EyeResult r;
-    perception.ProcessEye(eye, Eye::kLeft, &r);
     int n = 0;
-    for (const auto& c : r.face_candidates) {
+    for (const auto& c : CandidatesOf(eye, config)) {
       if (c.verdict == CandidateVerdict::kFace) {
         ++n;
         *match = c.match;
@@ -369,6 +343,32 @@ TEST(FaceDetectorTest, ASmallWashedOutFaceIsFoundOnTheSecondLook) {
   config = DefaultPerceptionConfig();
   config.face.ratio_template.small_below_px = 16;
   EXPECT_EQ(faces(config, &m), 0) << "a print wider than small_below_px gets one look";
+}
+
+// an LFW face (79, of the held-out half) rendered 1.5 m away, the rest of the image flattened:
+// small and washed out, and its forehead above its skin region; only the levelled look grown
+// upwards finds it
+TEST(FaceDetectorTest, ASmallWashedOutFaceWithItsForeheadAboveTheSkinIsFoundLevelledAndTaller) {
+  const cv::Mat eye = cv::imread(test::SourcePath("tests/data/small_face_lfw079_1.5m.png"), cv::IMREAD_COLOR);
+  ASSERT_FALSE(eye.empty());
+  const auto face = [&](const PerceptionConfig& config) {
+    FaceCandidate found;
+    for (const auto& c : CandidatesOf(eye, config)) {
+      if (c.verdict == CandidateVerdict::kFace) found = c;
+    }
+    return found;
+  };
+  PerceptionConfig config = DefaultPerceptionConfig();
+  const FaceCandidate found = face(config);
+  ASSERT_EQ(found.verdict, CandidateVerdict::kFace);
+  EXPECT_NEAR(found.match.x_px + 0.5 * found.match.width_px(), 166, 4);  // the print's middle, 156..176
+  EXPECT_LT(found.match.y_px, found.region_box.y) << "the window reaches above the skin region";
+  EXPECT_GE(found.match.score, config.face.ratio_template.above_accept_score);
+  config.face.ratio_template.above_fraction = 0;
+  EXPECT_NE(face(config).verdict, CandidateVerdict::kFace) << "levelled, not grown";
+  config = DefaultPerceptionConfig();
+  config.face.ratio_template.small_black_level_percentile = 0;
+  EXPECT_NE(face(config).verdict, CandidateVerdict::kFace) << "grown, not levelled";
 }
 
 }  // namespace
