@@ -15,7 +15,7 @@ namespace {
 std::vector<cv::Point2d> FrontAnchors() {
   std::vector<cv::Point2d> a;
   a.reserve(BlazeFaceDetector::kAnchors);
-  for (const auto [cells, per_cell] : {std::pair{16, 2}, std::pair{8, 6}}) {
+  for (const auto& [cells, per_cell] : {std::pair{16, 2}, std::pair{8, 6}}) {
     for (int y = 0; y < cells; ++y) {
       for (int x = 0; x < cells; ++x) {
         for (int k = 0; k < per_cell; ++k) a.emplace_back((x + 0.5) / cells, (y + 0.5) / cells);

@@ -44,8 +44,8 @@ void HeadDirection(double u_px, double v_px, const cv::Size& size, double focal_
 Perception::Perception(const PerceptionConfig& config, const HeadSensors& sensors, PerceptionExecution execution)
     : config_(WithCamera(config, sensors.eye)),
       lut_(config_.color_classes),
-      left_pipeline_{ColorSegmenter(&lut_, config_.segmentation), FaceDetector(config_.face), {}, {}},
-      right_pipeline_{ColorSegmenter(&lut_, config_.segmentation), FaceDetector(config_.face), {}, {}},
+      left_pipeline_{ColorSegmenter(&lut_, config_.segmentation), FaceDetector(config_.face), {}, {}, {}},
+      right_pipeline_{ColorSegmenter(&lut_, config_.segmentation), FaceDetector(config_.face), {}, {}, {}},
       helper_(execution.parallel_eyes ? std::make_unique<HelperThread>() : nullptr),
       skin_id_(config_.ClassId("skin")),
       toy_a_id_(config_.ClassId("toy_a")),

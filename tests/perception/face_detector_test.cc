@@ -183,9 +183,8 @@ TEST(FaceDetectorTest, DistanceOfAScaledFacePicture) {
   if (img.empty()) GTEST_SKIP() << "astronaut.png missing";
   Perception perception(DefaultPerceptionConfig());
   const double f = perception.config().camera.FocalPx();
-  // from about 2 m (a 16 px face, a 10 px window: under one pixel per cell) the template is at
-  // its resolution limit; this sharp paste scores 0.79 there, rendered frames pass (docs)
-  for (double distance_m : {0.5, 0.8, 1.2, 1.6}) {
+  // at 2 m a face is 16 px and its window 10 px, under one pixel per cell, and still found
+  for (double distance_m : {0.5, 0.8, 1.2, 1.6, 2.0}) {
     const int w = static_cast<int>(std::lround(f * 0.15 / distance_m));
     const int h = static_cast<int>(std::lround(w * 104.0 / 90.0));
     cv::Mat eye(240, 320, CV_8UC3, cv::Scalar(90, 110, 100));
