@@ -97,7 +97,8 @@ face:
     small_below_px: 64      # template rejected at a score of at least small_first_look_score is
     small_first_look_score: 0.7 # searched once more with this black level taken off: small,
     small_accept_score: 0.8 # blurred faces at 1.5-2 m; levelled clutter scored far lower at
-                        # first (photo survey, docs/perception.md)
+                        # first (photo survey, docs/perception.md); where it fails, once more
+                        # grown upwards, as the taller look is
     refine_top: 3       # the 3 best coarse windows are refined: every 1 px within half a grid
                         # step, at half scale steps (0 = coarse grid only)
     group_weights: [1, 2, 3, 4]   # weight of groups 1..4
