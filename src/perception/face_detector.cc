@@ -87,7 +87,7 @@ bool FaceDetector::CloseUp(const Region& r, const cv::Size& image) const {
 
 double FaceDetector::FarthestWindowPx(const Region& r, const cv::Size& image, double focal_px) const {
   if (config_.distance_from != DistanceSource::kWindow) return 0.0;
-  const double on_axis_px = focal_px * config_.width_m * config_.window_fraction / config_.max_distance_m;
+  const double on_axis_px = WindowPx(config_.max_distance_m, focal_px);
   return config_.off_axis_correction ? on_axis_px * OffAxisRange(1.0, r.cx_px, r.cy_px, image, focal_px) : on_axis_px;
 }
 

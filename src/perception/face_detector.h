@@ -45,6 +45,10 @@ class FaceDetector {
     return focal_px * config_.width_m * config_.window_fraction / width_px;
   }
 
+  /// The template window width of a face `distance_m` away on the optical axis (DistanceM's
+  /// inverse: the same pinhole).
+  double WindowPx(double distance_m, double focal_px) const { return DistanceM(distance_m, focal_px); }
+
   /// Distance of a face whose skin region is `skin_width_px` wide (skin_fraction of width_m).
   double DistanceFromSkinM(double skin_width_px, double focal_px) const {
     return focal_px * config_.width_m * config_.skin_fraction / skin_width_px;

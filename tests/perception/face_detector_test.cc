@@ -301,7 +301,7 @@ TEST(FaceDetectorTest, ASmallFaceIsNotOutscoredByAWindowTooFarToReport) {
   ASSERT_EQ(found.verdict, CandidateVerdict::kFace);
   EXPECT_NEAR(found.match.x_px + 0.5 * found.match.width_px(), 162, 3);  // the print's middle, 158..166
   EXPECT_NEAR(found.distance_m, 2.0, 0.5);
-  const double far_window_px = FaceDetector(config.face).DistanceM(1.0, 207.8) / config.face.max_distance_m;
+  const double far_window_px = FaceDetector(config.face).WindowPx(config.face.max_distance_m, 207.8);
   EXPECT_GE(found.match.width_px(), far_window_px);
   config.face.max_distance_m = 100;  // every window searched, as before
   const FaceCandidate tiny = best_window(config);
