@@ -29,6 +29,7 @@ test_packages=(
   libmujoco-samples                                 # mujoco-testspeed: the model loads in MuJoCo's own tools
   opencv-data                                       # Haar cascades (the peer detector)
   opencv-doc                                        # messi5.jpg: a real photo with a crowd (perception test)
+  libdlib19.1 facedetect python-matplotlib-data     # more real photographs of people (perception test)
   xvfb xauth xdotool                                # the live viewer's tests (a virtual X display, keys)
   clang libclang-rt-14-dev                          # libFuzzer targets
   slurmctld slurmd slurm-client munge               # a single-node Slurm (the cluster test)

@@ -9,6 +9,18 @@
 
 namespace mexi {
 
+std::string_view Name(CandidateVerdict verdict) {
+  switch (verdict) {
+    case CandidateVerdict::kTooSmall: return "too_small";
+    case CandidateVerdict::kBadShape: return "bad_shape";
+    case CandidateVerdict::kRejected: return "rejected";
+    case CandidateVerdict::kFace: return "face";
+    case CandidateVerdict::kDuplicate: return "duplicate";
+    case CandidateVerdict::kAtBorder: return "at_border";
+  }
+  return "?";
+}
+
 FaceDetector::FaceDetector(const FaceConfig& config) : config_(config), template_(config.ratio_template) {}
 
 bool FaceDetector::ShapeOk(const Region& r) const {

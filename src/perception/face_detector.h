@@ -2,6 +2,7 @@
 // Faces: skin regions that pass shape checks are candidates; the ratio template searches the
 // cut-out around each (bbox + slack) at several scales; the window width gives the distance.
 
+#include <string_view>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -15,6 +16,7 @@ namespace mexi {
 
 /// Why a skin region is or is not a face.
 enum class CandidateVerdict { kTooSmall, kBadShape, kRejected, kFace, kDuplicate, kAtBorder };
+std::string_view Name(CandidateVerdict verdict);
 
 /// A skin region looked at as a face candidate.
 struct FaceCandidate {

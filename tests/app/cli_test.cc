@@ -140,6 +140,35 @@ TEST(CliTest, PerceiveFindsTheAstronautsFaceAndWritesPercepts) {
   EXPECT_TRUE(fs::exists(out / "astronaut_annotated.png"));
 }
 
+TEST(CliTest, PerceiveDebugListsEveryCandidateWithItsVerdict) {
+  // with --debug, percepts.json says why each skin region is or is not a face
+  const std::string photo = "/usr/lib/python3/dist-packages/skimage/data/astronaut.png";
+  if (!fs::exists(photo)) GTEST_SKIP() << "python3-skimage is not installed (tools/setup.sh installs it)";
+  const fs::path out = fs::temp_directory_path() / "cli_perceive_debug";
+  fs::remove_all(out);
+  ASSERT_EQ(Mexi("perceive " + photo + " --out " + out.string() + " --debug").exit_code, 0);
+  std::ifstream in(out / "percepts.json");
+  const auto frame = nlohmann::json::parse(in).at(0);
+  const auto& face = frame.at("percepts").at(0);
+  ASSERT_EQ(face.at("type"), "face");
+  int faces = 0, refused = 0;
+  for (const auto& c : frame.at("face_candidates")) {
+    const std::string verdict = c.at("verdict");
+    if (verdict == "face") {
+      ++faces;
+      EXPECT_EQ(c.at("window"), face.at("box"));  // the percept is the candidate's window
+      EXPECT_GE(c.at("score").get<double>(), 0.8);
+    }
+    refused += verdict == "too_small" || verdict == "bad_shape";
+  }
+  EXPECT_EQ(faces, 1);
+  EXPECT_GT(refused, 0) << "the suit and the hair leave skin regions that are no face";
+  // without --debug there is no list
+  ASSERT_EQ(Mexi("perceive " + photo + " --out " + out.string()).exit_code, 0);
+  std::ifstream plain(out / "percepts.json");
+  EXPECT_FALSE(nlohmann::json::parse(plain).at(0).contains("face_candidates"));
+}
+
 TEST(CliTest, PerceiveUnreadableInputExitsTwo) {
   const auto garbage = Write("cli_garbage.png", "this is not a PNG");
   Result r = Mexi("perceive " + garbage + " --out " + (fs::temp_directory_path() / "cli_perceive_bad").string());

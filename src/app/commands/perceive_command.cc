@@ -40,7 +40,23 @@ bool IsImageFile(const std::string& path) {
          ext == ".tiff" || ext == ".webp";
 }
 
-nlohmann::json FrameJson(int index, double t_s, const EyeResult& r) {
+// why each skin region is or is not a face (--debug): the box of the region, the best window
+nlohmann::json CandidatesJson(const EyeResult& r) {
+  nlohmann::json candidates = nlohmann::json::array();
+  for (const FaceCandidate& c : r.face_candidates) {
+    nlohmann::json cj = {{"verdict", std::string(Name(c.verdict))},
+                         {"region_box", {c.region_box.x, c.region_box.y, c.region_box.width, c.region_box.height}}};
+    if (c.match.valid) {
+      cj["window"] = {std::lround(c.match.x_px), std::lround(c.match.y_px), std::lround(c.match.width_px()),
+                      std::lround(c.match.height_px())};
+      cj["score"] = c.match.score;
+    }
+    candidates.push_back(cj);
+  }
+  return candidates;
+}
+
+nlohmann::json FrameJson(int index, double t_s, const EyeResult& r, bool debug) {
   nlohmann::json percepts = nlohmann::json::array();
   for (const auto& p : r.percepts) {
     nlohmann::json pj = {{"type", std::string(Name(p.type))},
@@ -51,7 +67,9 @@ nlohmann::json FrameJson(int index, double t_s, const EyeResult& r) {
     pj["distance_m"] = std::isnan(p.distance_m) ? nlohmann::json(nullptr) : nlohmann::json(p.distance_m);
     percepts.push_back(pj);
   }
-  return {{"frame", index}, {"t", t_s}, {"percepts", percepts}};
+  nlohmann::json frame = {{"frame", index}, {"t", t_s}, {"percepts", percepts}};
+  if (debug) frame["face_candidates"] = CandidatesJson(r);
+  return frame;
 }
 
 // an image or a video file is read only if it is a regular file of at most this size
@@ -103,7 +121,7 @@ void PerceiveImage(const PerceiveArgs& a, const PerceptionConfig& config, const 
   Perception perception(config, CameraIntrinsics{image.cols, image.rows, a.fovy_deg});
   EyeResult result;
   perception.ProcessEye(image, Eye::kLeft, &result);
-  frames->push_back(FrameJson(0, 0.0, result));
+  frames->push_back(FrameJson(0, 0.0, result, a.debug));
   DrawOverlay(image, result, a.debug ? OverlayDetail::kDebug : OverlayDetail::kPercepts);
   const std::string annotated = (out / (fs::path(a.input).stem().string() + "_annotated.png")).string();
   WriteImageFile(annotated, image);
@@ -123,7 +141,7 @@ void PerceiveVideo(const PerceiveArgs& a, const PerceptionConfig& config, const 
   cv::Mat even;
   for (int i = 0; !frame.empty() && (a.max_frames == 0 || i < a.max_frames); ++i) {
     perception.ProcessEye(frame, Eye::kLeft, &result);
-    frames->push_back(FrameJson(i, i / fps, result));
+    frames->push_back(FrameJson(i, i / fps, result, a.debug));
     DrawOverlay(frame, result, a.debug ? OverlayDetail::kDebug : OverlayDetail::kPercepts);
     cv::copyMakeBorder(frame, even, 0, size.height - frame.rows, 0, size.width - frame.cols, cv::BORDER_REPLICATE);
     video.Write(even);
@@ -153,7 +171,8 @@ Command AddPerceiveCommand(CLI::App& mexi) {
   auto* c = mexi.add_subcommand("perceive", "run the perception pipeline on a photograph, a video or a camera");
   c->add_option("input", args->input, "image file, video file, camera device path or index")->required();
   c->add_option("--out", args->out_dir, "output folder (default out/perceive)");
-  c->add_flag("--debug", args->debug, "overlays show the colour regions and every face candidate too");
+  c->add_flag("--debug", args->debug,
+              "overlays show the colour regions and every face candidate too; percepts.json lists the candidates");
   c->add_option("--config", args->config, "perception config (default config/perception.yaml)");
   c->add_option("--fovy", args->fovy_deg, "the camera's vertical field of view in degrees (for distances)")
       ->check(CLI::Range(5.0, 170.0));
