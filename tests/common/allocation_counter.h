@@ -25,6 +25,16 @@ void* operator new(std::size_t size) {
   throw std::bad_alloc();
 }
 void* operator new[](std::size_t size) { return operator new(size); }
+// the nothrow forms too: a library's nothrow new (libstdc++'s temporary buffers) must come from
+// malloc when the replaced delete frees it
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
+  namespace d = mexi::testing::detail;
+  if (d::g_armed.load(std::memory_order_relaxed)) d::g_allocations.fetch_add(1);
+  return std::malloc(size == 0 ? 1 : size);
+}
+void* operator new[](std::size_t size, const std::nothrow_t& tag) noexcept { return operator new(size, tag); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }

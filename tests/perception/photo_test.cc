@@ -44,7 +44,9 @@ struct Photo {
 // face's box
 struct Tally {
   int counted = 0, found = 0, false_ones = 0;
-  void Add(const Photo& photo, const std::vector<cv::Rect2d>& faces_found) {
+  // returns the detections off every face
+  std::vector<cv::Rect2d> Add(const Photo& photo, const std::vector<cv::Rect2d>& faces_found) {
+    std::vector<cv::Rect2d> off;
     std::vector<int> hits(photo.faces.size(), 0);
     for (const cv::Rect2d& d : faces_found) {
       const cv::Point2d centre = (d.tl() + d.br()) * 0.5;
@@ -52,13 +54,15 @@ struct Tally {
       for (std::size_t f = 0; f < photo.faces.size(); ++f) {
         if (photo.faces[f].box.contains(centre)) on_a_face = ++hits[f] > 0;
       }
-      false_ones += !on_a_face;
+      if (!on_a_face) off.push_back(d);
     }
+    false_ones += static_cast<int>(off.size());
     for (std::size_t f = 0; f < photo.faces.size(); ++f) {
       if (!photo.faces[f].counted()) continue;
       ++counted;
       found += hits[f] > 0;
     }
+    return off;
   }
 };
 
@@ -111,9 +115,10 @@ TEST(PhotoTest, EveryColourFaceOf40PxNotMarkedMissedIsFoundAndNothingFalseBeyond
                     p.strength, p.box_x, p.box_y, p.box_w, p.box_h);
       }
     }
-    const int false_faces_before = ours.false_ones;
-    ours.Add(photo, faces_found);
-    false_here += ours.false_ones - false_faces_before;
+    for (const cv::Rect2d& d : ours.Add(photo, faces_found)) {
+      ++false_here;
+      std::printf("%s: a false face at %.0f,%.0f %.0fx%.0f\n", photo.file.c_str(), d.x, d.y, d.width, d.height);
+    }
     false_percepts += false_here;
     known_false += photo.known_false;
     EXPECT_LE(false_here, photo.known_false) << photo.file << ": " << false_here << " false percepts";
