@@ -6,8 +6,12 @@
 OUT_DIR/lfw/face_000.png .. face_099.png   LFW face crops (25 x 25 grey, upsampled 4x)
 OUT_DIR/lfw/nonface_100.png .. _199.png    the subset's background patches
 OUT_DIR/faces/astronaut.png                astronaut.png cropped to the face (RGB)
+OUT_DIR/faces/dlib_00.png .. dlib_54.png   where libdlib19.1 is installed: its 55 colour face chips
+                                           of five people (150 x 150, cheek to cheek), a second
+                                           face set for the face protocol that nothing was tuned on
 
-Only numpy and the standard library: PNG is read and written here (8-bit, not interlaced).
+Only numpy and the standard library for skimage's files: PNG is read and written here (8-bit, not
+interlaced); dlib's chips are JPEG, read with Pillow (python3-pil).
 """
 
 import os
@@ -22,6 +26,7 @@ SKIMAGE_DATA = "/usr/lib/python3/dist-packages/skimage/data"
 # hairline to the chin and from cheek to cheek (a face picture 0.15 m across in the twin)
 ASTRONAUT_CROP = (180, 62, 90, 104)  # x, y, w, h
 UPSAMPLE = 4
+DLIB_JOHNS = "/usr/share/doc/libdlib19.1/examples/johns"
 
 
 def write_png(path, img):
@@ -118,6 +123,19 @@ def main():
     write_png(os.path.join(faces_dir, "astronaut.png"), astronaut[y:y + h, x:x + w])
     print("wrote %d LFW crops to %s and %s" % (len(crops), lfw_dir,
                                                 os.path.join(faces_dir, "astronaut.png")))
+    write_dlib_chips(faces_dir)
+
+
+def write_dlib_chips(faces_dir):
+    """dlib's chips in the order of their sorted paths (person, then file name)."""
+    if not os.path.isdir(DLIB_JOHNS):
+        print("no %s (libdlib19.1): the dlib face set is left out" % DLIB_JOHNS)
+        return
+    from PIL import Image
+    paths = sorted(os.path.join(d, f) for d, _, files in os.walk(DLIB_JOHNS) for f in files if f.endswith(".jpg"))
+    for i, path in enumerate(paths):
+        write_png(os.path.join(faces_dir, "dlib_%02d.png" % i), np.asarray(Image.open(path).convert("RGB")))
+    print("wrote %d dlib face chips to %s" % (len(paths), faces_dir))
 
 
 if __name__ == "__main__":

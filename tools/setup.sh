@@ -54,7 +54,8 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 # photographs are installed from Debian packages, never committed
-if [ ! -f data/faces/astronaut.png ] || [ ! -f data/lfw/face_099.png ]; then
+if [ ! -f data/faces/astronaut.png ] || [ ! -f data/lfw/face_099.png ] ||
+  { [ -d /usr/share/doc/libdlib19.1/examples/johns ] && [ ! -f data/faces/dlib_54.png ]; }; then
   /usr/bin/python3 tools/extract_faces.py data
 fi
 

@@ -129,6 +129,12 @@ std::vector<Segment> ProtocolSegments(const FaceProtocolOptions& o, double tick_
 
 }  // namespace
 
+int FaceCount(FaceSet set) { return set == FaceSet::kLfw ? kLfwFaceCount : kDlibFaceCount; }
+
+std::string FaceTexture(FaceSet set, int face) {
+  return set == FaceSet::kLfw ? fmt::format("lfw:{}", face) : fmt::format("photo:dlib_{:02d}", face);
+}
+
 Scenario FaceProtocolScenario(int face, const FaceProtocolOptions& o, double tick_s, double eye_aspect,
                               std::vector<FaceProtocolTick>* kinds) {
   if (o.standing_ticks < 2 || o.walking_ticks < 2) {
@@ -140,7 +146,7 @@ Scenario FaceProtocolScenario(int face, const FaceProtocolOptions& o, double tic
   ActorSpec a;
   a.name = "visitor";
   a.type = ActorType::kFace;
-  a.texture = fmt::format("lfw:{}", face);
+  a.texture = FaceTexture(o.face_set, face);
   kinds->clear();
   int k = 0;
   for (const Segment& seg : ProtocolSegments(o, tick_s, eye_aspect)) {
@@ -213,8 +219,8 @@ void SaveMiss(const cv::Mat& image, const EyeResult& result, const std::string& 
 
 // one face's scene, ticked through; ours and the peers scored on every eye image
 FaceProtocolRow RunProtocolFace(int face, const FaceProtocolOptions& o, const RunConfig& config,
-                                const std::string& model_path, const std::string& data_dir,
-                                const std::string& out_dir, FacePeers* peers, double* perception_s, int* ticks) {
+                                const std::string& model_path, const std::string& data_dir, const std::string& out_dir,
+                                FacePeers* peers, double* perception_s, int* ticks) {
   FaceScoreConfig score;
   score.min_distance_m = 0.45;  // the nearest segment stands at 0.5 m
   const double tick_s = 1.0 / config.tick_rate_hz;
@@ -226,7 +232,7 @@ FaceProtocolRow RunProtocolFace(int face, const FaceProtocolOptions& o, const Ru
   ClosedLoop loop(scenario, config, ServoBusOptions{}, model_path, data_dir, dir);
   FaceProtocolRow row;
   row.face = face;
-  row.tuned = face < o.tuned_faces_below;
+  row.tuned = o.face_set == FaceSet::kLfw && face < o.tuned_faces_below;
   row.ours_by_distance.resize(o.distances_m.size());
   for (int k = 0; k < static_cast<int>(kinds.size()); ++k) {
     loop.Tick(k);
@@ -239,7 +245,8 @@ FaceProtocolRow RunProtocolFace(int face, const FaceProtocolOptions& o, const Ru
       const cv::Mat& image = eye == 0 ? loop.left_eye() : loop.right_eye();
       const auto dets = FaceDetections(r.percepts);
       const int missed_before = row.ours.expected - row.ours.hits;
-      for (DetectionCounts* c : counts) ScoreFaces(loop.scene().actors, loop.truth(), eye, image.size(), dets, score, c);
+      for (DetectionCounts* c : counts)
+        ScoreFaces(loop.scene().actors, loop.truth(), eye, image.size(), dets, score, c);
       if (o.save_misses && row.ours.expected - row.ours.hits > missed_before) SaveMiss(image, r, dir, k, eye);
       peers->Score(image, eye, loop, score, &row);
     }

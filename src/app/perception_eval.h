@@ -59,16 +59,26 @@ std::vector<ImageDetection> FaceDetections(const std::vector<Percept>& percepts)
 enum class FacePlacement : std::uint8_t { kCentred, kBorder };
 enum class FaceMotion : std::uint8_t { kStanding, kWalking };
 
+/// The faces the protocol prints: the 100 LFW crops of python3-skimage (faces 0-49 tuned on, 50-99
+/// held out), or dlib's 55 colour face chips of five people (libdlib19.1), none of them tuned on.
+enum class FaceSet { kLfw, kDlib };
+inline constexpr int kLfwFaceCount = 100;
+inline constexpr int kDlibFaceCount = 55;
+int FaceCount(FaceSet set);
+/// The face's texture: lfw:<n>, or photo:dlib_<nn> (data/faces/dlib_<nn>.png, tools/extract_faces.py).
+std::string FaceTexture(FaceSet set, int face);
+
 struct FaceProtocolOptions {
+  FaceSet face_set = FaceSet::kLfw;
   std::vector<double> distances_m{0.5, 1.0, 1.5, 2.0};  // from the eyes' midpoint (the truth's)
   int standing_ticks = 4;                               // ticks per standing segment
   int walking_ticks = 8;                                // ticks per walking segment
   double walk_speed_m_s = 0.6;                          // sideways
   double border_margin_deg = 2.0;                       // the face's outer edge this far inside the image's edge
-  std::vector<int> faces;                               // LFW indices (0-99)
+  std::vector<int> faces;                               // indices into face_set
   bool haar = true;                                     // run the Haar peer on the same frames (both eyes)
   std::string blazeface_model;                          // run the BlazeFace peer too (empty: not)
-  int tuned_faces_below = 50;                           // faces [0, this) are the half the detector was tuned on
+  int tuned_faces_below = 50;                           // LFW faces [0, this) are the half tuned on
   bool save_misses = false;                             // write eye images with a missed face (debug overlay)
 };
 

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <filesystem>
 #include <memory>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "app/closed_loop.h"
@@ -27,9 +28,10 @@ using Clock = std::chrono::steady_clock;
 struct EvalArgs {
   std::string scenario, config, out_dir;
   bool json = false, check = false;
-  bool faces = false;   // the face protocol instead of a scenario
-  int face_stride = 1;  // every n-th LFW face (a reduced protocol)
-  std::vector<int> face_list;  // these LFW faces only (instead of the stride)
+  bool faces = false;          // the face protocol instead of a scenario
+  int face_stride = 1;         // every n-th LFW face (a reduced protocol)
+  std::vector<int> face_list;  // these faces only (instead of the stride)
+  FaceSet face_set = FaceSet::kLfw;
   bool no_haar = false;
   bool save_misses = false;
 };
@@ -127,7 +129,10 @@ nlohmann::json FaceRowJson(const FaceProtocolRow& row, const FaceProtocolOptions
 // the three halves: tuned, held out, all
 struct FaceHalves {
   HalfSummary tuned, held, all;
-  bool met() const { return TargetsMet(tuned) && TargetsMet(held); }
+  // every half that has faces (dlib's set has no tuned half)
+  bool met() const {
+    return all.faces > 0 && (tuned.faces == 0 || TargetsMet(tuned)) && (held.faces == 0 || TargetsMet(held));
+  }
 };
 
 FaceHalves SummariseHalves(const FaceProtocolResult& r) {
@@ -169,8 +174,8 @@ void PrintFaceProtocol(const FaceProtocolResult& r, const FaceHalves& h) {
         "    face %3d %s recall %.3f  Haar %.3f  BlazeFace %.3f  (c/s %.2f c/w %.2f b/s %.2f b/w %.2f; by "
         "distance%s)  precision %.3f\n",
         row.face, row.tuned ? "T" : "H", row.ours.recall(), row.haar.recall(), row.blazeface.recall(),
-        row.ours_by[0][0].recall(), row.ours_by[0][1].recall(), row.ours_by[1][0].recall(),
-        row.ours_by[1][1].recall(), by_d.c_str(), row.ours.precision());
+        row.ours_by[0][0].recall(), row.ours_by[0][1].recall(), row.ours_by[1][0].recall(), row.ours_by[1][1].recall(),
+        by_d.c_str(), row.ours.precision());
   }
   PrintHalf("tuned", h.tuned);
   PrintHalf("held-out", h.held);
@@ -184,9 +189,14 @@ int EvaluateFaces(const EvalArgs& a) {
   const RunConfig config = a.config.empty() ? DefaultRunConfig() : LoadRunConfig(a.config);
   const std::string out = a.out_dir.empty() ? "out/face_protocol" : a.out_dir;
   FaceProtocolOptions o;
+  o.face_set = a.face_set;
   o.faces = a.face_list;
+  const int count = FaceCount(a.face_set);
+  for (int f : o.faces) {
+    if (f >= count) throw InputError("--face", 0, fmt::format("face {} is not in the set (0-{})", f, count - 1));
+  }
   if (o.faces.empty()) {
-    for (int f = 0; f < 100; f += std::max(1, a.face_stride)) o.faces.push_back(f);
+    for (int f = 0; f < count; f += std::max(1, a.face_stride)) o.faces.push_back(f);
   }
   o.save_misses = a.save_misses;
   o.haar = !a.no_haar;
@@ -318,7 +328,12 @@ Command AddEvalPerceptionCommand(CLI::App& mexi) {
               "standing and walking (docs/perception.md#the-face-protocol)");
   c->add_option("--face-stride", args->face_stride, "with --faces: every n-th face only (a reduced protocol)")
       ->check(CLI::Range(1, 100));
-  c->add_option("--face", args->face_list, "with --faces: this LFW face only (repeatable)")->check(CLI::Range(0, 99));
+  c->add_option("--face", args->face_list, "with --faces: this face only (repeatable)")->check(CLI::Range(0, 99));
+  c->add_option("--face-set", args->face_set,
+                "with --faces: lfw (python3-skimage's 100 LFW crops, 0-49 tuned on) or dlib (libdlib19.1's 55 "
+                "colour face chips, none tuned on)")
+      ->transform(CLI::CheckedTransformer(
+          std::map<std::string, FaceSet>{{"lfw", FaceSet::kLfw}, {"dlib", FaceSet::kDlib}}, CLI::ignore_case));
   c->add_flag("--no-haar", args->no_haar, "with --faces: leave the Haar peer out");
   c->add_flag("--save-misses", args->save_misses,
               "with --faces: write every eye image where a face was missed, with the debug overlay, "
