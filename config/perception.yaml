@@ -26,10 +26,12 @@ color_classes:
     min: [270, 0.45, 0.2]
     max: [330, 1.0, 1.0]
     draw_bgr: [255, 0, 255]
-  - name: skin                # Chai & Ngan YCrCb box with a luminance gate, AND normalised rg
-    rules:
-      - {space: ycrcb, min: [50, 133, 77], max: [240, 173, 127]}
-      - {space: rg, min: [0.36, 0.28, 90], max: [0.465, 0.363, 765]}
+  - name: skin                # Chai & Ngan YCrCb box with a luminance gate, AND one of two
+    rules:                    # normalised-rg boxes: light skin's (narrow, drops the astronaut's
+      - {space: ycrcb, min: [50, 133, 77], max: [240, 173, 127]}   # orange suit), or darker
+    any_of:                   # skin's, whose r reaches 0.54-0.6, below Y 120 only
+      - [{space: rg, min: [0.36, 0.28, 90], max: [0.465, 0.363, 765]}]
+      - [{space: rg, min: [0.36, 0.25, 90], max: [0.60, 0.363, 765]}, {space: ycrcb, min: [0, 0, 0], max: [120, 255, 255]}]
     draw_bgr: [180, 105, 255]
   - name: tux_black
     space: hsv

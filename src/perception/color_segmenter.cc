@@ -53,11 +53,12 @@ bool RuleHolds(const ColorRule& rule, double b, double g, double r) {
 }  // namespace
 
 bool ColorLut::Matches(const ColorClassConfig& cls, double b, double g, double r) {
-  if (cls.rules.empty()) return false;
-  for (const auto& rule : cls.rules) {
-    if (!RuleHolds(rule, b, g, r)) return false;
-  }
-  return true;
+  if (cls.rules.empty() && cls.any_of.empty()) return false;
+  const auto all_hold = [&](const std::vector<ColorRule>& rules) {
+    return std::all_of(rules.begin(), rules.end(), [&](const ColorRule& rule) { return RuleHolds(rule, b, g, r); });
+  };
+  if (!all_hold(cls.rules)) return false;
+  return cls.any_of.empty() || std::any_of(cls.any_of.begin(), cls.any_of.end(), all_hold);
 }
 
 ColorLut::ColorLut(const std::vector<ColorClassConfig>& classes) {

@@ -47,14 +47,17 @@ PerceptionConfig DefaultPerceptionConfig() {
   PerceptionConfig c;
   // order = priority: toy and tux colours first, so yellow/orange never becomes skin
   c.color_classes = {
-      {"tux_yellow", {{"hsv", {40, 0.55, 0.45}, {70, 1.0, 1.0}}}, {0, 255, 255}},
-      {"toy_a", {{"hsv", {90, 0.45, 0.2}, {150, 1.0, 1.0}}}, {0, 200, 0}},
-      {"toy_b", {{"hsv", {270, 0.45, 0.2}, {330, 1.0, 1.0}}}, {255, 0, 255}},
+      {"tux_yellow", {{"hsv", {40, 0.55, 0.45}, {70, 1.0, 1.0}}}, {0, 255, 255}, {}},
+      {"toy_a", {{"hsv", {90, 0.45, 0.2}, {150, 1.0, 1.0}}}, {0, 200, 0}, {}},
+      {"toy_b", {{"hsv", {270, 0.45, 0.2}, {330, 1.0, 1.0}}}, {255, 0, 255}, {}},
+      // light skin in the narrow rg box; darker skin (below Y 120) reaches a higher r
       {"skin",
-       {{"ycrcb", {50, 133, 77}, {240, 173, 127}}, {"rg", {0.36, 0.28, 90}, {0.465, 0.363, 765}}},
-       {180, 105, 255}},
-      {"tux_black", {{"hsv", {0, 0, 0}, {360, 1.0, 0.18}}}, {90, 90, 90}},
-      {"tux_white", {{"hsv", {0, 0, 0.64}, {360, 0.15, 1.0}}}, {255, 255, 255}},
+       {{"ycrcb", {50, 133, 77}, {240, 173, 127}}},
+       {180, 105, 255},
+       {{{"rg", {0.36, 0.28, 90}, {0.465, 0.363, 765}}},
+        {{"rg", {0.36, 0.25, 90}, {0.60, 0.363, 765}}, {"ycrcb", {0, 0, 0}, {120, 255, 255}}}}},
+      {"tux_black", {{"hsv", {0, 0, 0}, {360, 1.0, 0.18}}}, {90, 90, 90}, {}},
+      {"tux_white", {{"hsv", {0, 0, 0.64}, {360, 0.15, 1.0}}}, {255, 255, 255}, {}},
   };
   c.face.ratio_template.relations = DefaultTemplateRelations();
   return c;
@@ -106,7 +109,7 @@ void ReadColorClasses(const Reader& r, const YAML::Node& n, PerceptionConfig* c)
   y::List(r.file, n, "color_classes", 1);
   c->color_classes.clear();
   for (const auto& item : n) {
-    y::CheckKeys(r.file, item, "colour class", {"name", "rules", "space", "min", "max", "draw_bgr"});
+    y::CheckKeys(r.file, item, "colour class", {"name", "rules", "any_of", "space", "min", "max", "draw_bgr"});
     ColorClassConfig cls;
     cls.name = y::String(r.file, y::Require(r.file, item, "name", "colour class"), "name");
     r.Check(!cls.name.empty(), item, "a colour class needs a name");
@@ -116,10 +119,19 @@ void ReadColorClasses(const Reader& r, const YAML::Node& n, PerceptionConfig* c)
         y::CheckKeys(r.file, rule, "colour rule", {"space", "min", "max"});
         cls.rules.push_back(ReadRule(r, rule));
       }
-    } else {
+    } else if (!item["any_of"].IsDefined()) {
       r.Check(item["space"].IsDefined() || item["min"].IsDefined() || item["max"].IsDefined(), item,
-              "colour class '" + cls.name + "' needs rules or min/max");
+              "colour class '" + cls.name + "' needs rules, any_of or min/max");
       cls.rules.push_back(ReadRule(r, item));
+    }
+    if (const YAML::Node any_of = item["any_of"]; any_of.IsDefined()) {
+      for (const auto& alternative : y::List(r.file, any_of, "any_of", 1)) {
+        std::vector<ColorRule>& rules = cls.any_of.emplace_back();
+        for (const auto& rule : y::List(r.file, alternative, "any_of alternative", 1)) {
+          y::CheckKeys(r.file, rule, "colour rule", {"space", "min", "max"});
+          rules.push_back(ReadRule(r, rule));
+        }
+      }
     }
     y::Get(r.file, item, "draw_bgr", &cls.draw_bgr, 0, 255);
     c->color_classes.push_back(std::move(cls));
@@ -154,9 +166,9 @@ void ReadRatioTemplate(const Reader& r, const YAML::Node& t, RatioTemplateConfig
   const std::string& file = r.file;
   y::CheckKeys(file, t, "face.template",
                {"ratio_threshold", "accept_score", "scale_step", "min_cell_px", "min_window_fraction",
-                "max_window_fraction", "position_steps", "refine_top", "black_level_percentile",
-                "above_fraction", "above_accept_score", "small_black_level_percentile", "small_below_px",
-                "small_first_look_score", "small_accept_score", "group_weights", "relations"});
+                "max_window_fraction", "position_steps", "refine_top", "black_level_percentile", "above_fraction",
+                "above_accept_score", "small_black_level_percentile", "small_below_px", "small_first_look_score",
+                "small_accept_score", "group_weights", "relations"});
   auto& k = *ratio_template;
   y::Get(file, t, "refine_top", &k.refine_top, 0, 16);
   y::Get(file, t, "black_level_percentile", &k.black_level_percentile, 0.0, 50.0);

@@ -36,12 +36,14 @@ struct ColorRule {
   std::array<double, 3> max{255, 255, 255};
 };
 
-/// A colour class: a pixel belongs to it when all its rules hold (AND). Classes are tried in
-/// config order; the first that holds wins.
+/// A colour class: a pixel belongs to it when all its rules hold (AND) and, where any_of is
+/// given, all rules of one of its alternatives too. Classes are tried in config order; the first
+/// that holds wins.
 struct ColorClassConfig {
   std::string name;
   std::vector<ColorRule> rules;
   std::array<int, 3> draw_bgr{255, 255, 255};  // overlay colour
+  std::vector<std::vector<ColorRule>> any_of;
 };
 
 struct SegmentationConfig {

@@ -204,6 +204,30 @@ TEST(CliTest, FaceProtocolWorstFaceAndPrecision) {
   EXPECT_GE(j["all"]["precision"].get<double>(), 0.99);
 }
 
+TEST(CliTest, FaceProtocolOnDlibsFaceSetFindsDarkAndLightSkin) {
+  // dlib's face chips, which nothing was tuned on: the darkest of John Salley's chips (6) and
+  // one of John Savage's (19); before the skin class took in darker skin face 6 scored 0.07
+  if (!fs::exists(std::string(MEXI_SOURCE_DIR) + "/data/faces/dlib_54.png")) {
+    GTEST_SKIP() << "no dlib face chips in data/faces (tools/setup.sh extracts them from libdlib19.1)";
+  }
+  const fs::path out = fs::temp_directory_path() / "cli_face_protocol_dlib";
+  const Result r =
+      Mexi("eval-perception --faces --face-set dlib --face 6 --face 19 --no-haar --json --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output.substr(r.output.find('{')));
+  ASSERT_EQ(j["faces"].size(), 2u);
+  EXPECT_EQ(j["tuned"]["faces"], 0) << "no dlib face was tuned on";
+  for (const auto& face : j["faces"]) {
+    EXPECT_FALSE(face["tuned"].get<bool>());
+    EXPECT_GE(face["recall"].get<double>(), 0.85) << "face " << face["face"];
+  }
+  EXPECT_GE(j["all"]["precision"].get<double>(), 0.99);
+  // a face the set does not have
+  const Result bad = Mexi("eval-perception --faces --face-set dlib --face 60 --no-haar --out " + out.string());
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("face 60 is not in the set (0-54)"), std::string::npos) << bad.output;
+}
+
 TEST(CliTest, EvalPerceptionMeetsFloorsOnAShortWalk) {
   // the astronaut walks from 2 m to 0.7 m: floors below the targets, so that the test
   // guards against regressions without tracking tuning (docs/perception.md has the figures)

@@ -34,7 +34,7 @@ photos:
   - {file: /usr/share/doc/opencv-doc/examples/data/smarties.png, package: opencv-doc, objects: []}
   - {file: /usr/share/doc/opencv-doc/examples/data/fruits.jpg, package: opencv-doc, objects: []}
   - {file: /usr/share/doc/opencv-doc/examples/data/home.jpg, package: opencv-doc, objects: []}
-  - {file: /usr/share/doc/opencv-doc/examples/data/HappyFish.jpg, package: opencv-doc, objects: []}
+  - {file: /usr/share/doc/opencv-doc/examples/data/HappyFish.jpg, package: opencv-doc, objects: [], known_false: 1}  # false: face 9x10 at 13,23
   - {file: /usr/share/doc/opencv-doc/examples/data/squirrel_cls.jpg, package: opencv-doc, objects: []}
   - {file: /usr/share/doc/opencv-doc/examples/data/stuff.jpg, package: opencv-doc, objects: []}
   # dlib's example photographs (libdlib19.1): nine from PASCAL VOC 2011 with every face boxed in
@@ -51,10 +51,10 @@ photos:
       - {box: [94, 191, 37, 48], note: "dlib training.xml"}
       - {box: [178, 207, 37, 48], note: "dlib training.xml"}
       - {box: [294, 79, 37, 48], note: "dlib training.xml"}
-      - {box: [309, 224, 45, 58], missed: true, note: "dlib training.xml"}
+      - {box: [309, 224, 45, 58], note: "dlib training.xml"}
   - file: /usr/share/doc/libdlib19.1/examples/faces/2008_002079.jpg
     package: libdlib19.1
-    known_false: 1  # a window on the chin and neck below a face
+    known_false: 1  # face 24x27 at 335,168
     objects: [face]
     faces:
       - {box: [407, 159, 37, 48], note: "dlib training.xml"}
@@ -78,10 +78,11 @@ photos:
       - {box: [344, 137, 90, 117], missed: true, note: "dlib training.xml"}
   - file: /usr/share/doc/libdlib19.1/examples/faces/2008_002470.jpg
     package: libdlib19.1
+    known_false: 2  # face 40x46 at 289,81; face 13x15 at 408,294
     objects: [face]
     faces:
       - {box: [274, 171, 52, 69], note: "dlib testing.xml"}
-      - {box: [55, 147, 44, 57], note: "dlib testing.xml"}
+      - {box: [55, 147, 44, 57], missed: true, note: "dlib testing.xml"}
       - {box: [146, 159, 37, 48], note: "dlib testing.xml"}
       - {box: [329, 46, 44, 57], missed: true, note: "dlib testing.xml"}
       - {box: [233, 65, 44, 57], note: "dlib testing.xml"}
@@ -95,7 +96,7 @@ photos:
       - {box: [125, 47, 90, 118], missed: true, note: "dlib testing.xml"}
   - file: /usr/share/doc/libdlib19.1/examples/faces/2008_004176.jpg
     package: libdlib19.1
-    known_false: 1  # a 15 px window off the faces
+    known_false: 1  # face 15x17 at 324,321
     objects: [face]
     faces:
       - {box: [206, 223, 37, 48], note: "dlib testing.xml"}
@@ -107,16 +108,15 @@ photos:
       - {box: [282, 95, 37, 48], note: "dlib testing.xml"}
   - file: /usr/share/doc/libdlib19.1/examples/faces/2008_007676.jpg
     package: libdlib19.1
-    known_false: 1  # an 11 px window off the faces
     objects: [face]
     faces:
       - {box: [226, 55, 37, 48], note: "dlib testing.xml"}
-      - {box: [194, 104, 44, 57], note: "dlib testing.xml"}
+      - {box: [194, 104, 44, 57], missed: true, note: "dlib testing.xml"}
       - {box: [262, 123, 37, 48], note: "dlib testing.xml"}
       - {box: [366, 127, 37, 48], note: "dlib testing.xml"}
       - {box: [314, 115, 37, 48], note: "dlib testing.xml"}
       - {box: [107, 131, 52, 69], missed: true, note: "dlib testing.xml"}
-      - {box: [137, 75, 44, 57], note: "dlib testing.xml"}
+      - {box: [137, 75, 44, 57], missed: true, note: "dlib testing.xml"}
   - file: /usr/share/doc/libdlib19.1/examples/faces/2009_004587.jpg
     package: libdlib19.1
     objects: [face]
@@ -140,24 +140,24 @@ photos:
       - {box: [55, 350, 185, 225], missed: true}
       - {box: [307, 420, 180, 200], missed: true}
       - {box: [547, 395, 206, 220], missed: true}
-      - {box: [873, 390, 174, 197], missed: true}
+      - {box: [873, 390, 174, 197]}
       - {box: [60, 690, 167, 187], missed: true}
-      - {box: [387, 770, 240, 307], missed: true}
+      - {box: [387, 770, 240, 307]}
       - {box: [760, 783, 193, 247]}
       - {box: [47, 950, 166, 200], missed: true}
       - {box: [60, 1263, 193, 240], missed: true}
-      - {box: [347, 1223, 240, 294]}
+      - {box: [347, 1223, 240, 294], missed: true}
       - {box: [753, 1210, 200, 253], missed: true}
       - {box: [1463, 125, 287, 310], missed: true}
       - {box: [1814, 400, 112, 153], missed: true}
       - {box: [1641, 703, 98, 114], missed: true}
-      - {box: [1063, 703, 194, 234], missed: true}
-      - {box: [1127, 1037, 127, 166]}
-      - {box: [1077, 1290, 186, 207]}
+      - {box: [1063, 703, 194, 234]}
+      - {box: [1127, 1037, 127, 166], missed: true}
+      - {box: [1077, 1290, 186, 207], missed: true}
       - {box: [1447, 1310, 127, 147], missed: true}
       - {box: [1777, 1303, 166, 187], missed: true}
-  - {file: /usr/share/doc/libdlib19.1/examples/faces/dogs.jpg, package: libdlib19.1, objects: [], known_false: 1}  # dogs' faces, no person; a 28 px window
-  - {file: /usr/share/doc/libdlib19.1/examples/mmod_cars_test_image.jpg, package: libdlib19.1, objects: [], known_false: 1}  # a 21 px window on a car
+  - {file: /usr/share/doc/libdlib19.1/examples/faces/dogs.jpg, package: libdlib19.1, objects: [], known_false: 1}  # dogs, no person; false: face 28x31 at 185,448
+  - {file: /usr/share/doc/libdlib19.1/examples/mmod_cars_test_image.jpg, package: libdlib19.1, objects: [], known_false: 1}  # false: face 21x23 at 744,97
   - {file: /usr/share/doc/libdlib19.1/examples/mmod_cars_test_image2.jpg, package: libdlib19.1, objects: []}  # a pedestrian far off, face ~2 px
   # the same portrait of Grace Hopper in two crops, from two packages
   - file: /usr/share/matplotlib/mpl-data/sample_data/grace_hopper.jpg
@@ -167,7 +167,7 @@ photos:
       - {box: [172, 140, 180, 188], missed: true, note: "frontal, glasses, a dark cap over the forehead"}
   - file: /usr/share/doc/facedetect/examples/grace_hopper_512x512.jpg
     package: facedetect
-    known_false: 1  # a 16 px window on the flag
+    known_false: 1  # face 16x18 at 95,173
     objects: [face]
     faces:
       - {box: [172, 122, 180, 185], missed: true, note: "the same portrait cropped square"}

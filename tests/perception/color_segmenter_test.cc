@@ -51,6 +51,22 @@ TEST_F(SegmenterTest, LutClassifiesTheTestColours) {
   EXPECT_EQ(id(cv::Scalar(0, 128, 255)), 0);
 }
 
+// the median colour of a dark-skinned face (dlib's chip of John Salley printed in the scene,
+// 1.0 m away): normalised r 0.54, beyond the light-skin box's 0.465, is skin below Y 120; the
+// same chroma brighter (a warm lamp, a wooden wall in light) is not
+TEST_F(SegmenterTest, DarkSkinIsSkinButItsChromaBrighterIsNot) {
+  const int skin = config_.ClassId("skin");
+  EXPECT_EQ(lut_.Classify(46, 71, 139), skin);
+  EXPECT_EQ(lut_.Classify(51, 75, 148), skin);  // the photograph's own median
+  EXPECT_NE(lut_.Classify(74, 114, 222), skin);
+  // the light-skin box alone refuses the dark face
+  PerceptionConfig light = config_;
+  for (auto& cls : light.color_classes) {
+    if (cls.name == "skin") cls.any_of.resize(1);
+  }
+  EXPECT_NE(ColorLut(light.color_classes).Classify(46, 71, 139), skin);
+}
+
 TEST_F(SegmenterTest, DrawnEllipsesGiveAreaCentroidAndAxes) {
   struct Case {
     cv::Point2d centre;

@@ -31,12 +31,17 @@ TEST(PerceptionConfigTest, ShippedFileEqualsTheDefaults) {
     const auto& a = file.color_classes[i];
     const auto& b = def.color_classes[i];
     EXPECT_EQ(a.name, b.name);
-    ASSERT_EQ(a.rules.size(), b.rules.size()) << a.name;
-    for (size_t k = 0; k < a.rules.size(); ++k) {
-      EXPECT_EQ(a.rules[k].space, b.rules[k].space);
-      EXPECT_EQ(a.rules[k].min, b.rules[k].min) << a.name;
-      EXPECT_EQ(a.rules[k].max, b.rules[k].max) << a.name;
-    }
+    const auto same_rules = [&](const std::vector<ColorRule>& x, const std::vector<ColorRule>& y) {
+      ASSERT_EQ(x.size(), y.size()) << a.name;
+      for (size_t k = 0; k < x.size(); ++k) {
+        EXPECT_EQ(x[k].space, y[k].space) << a.name;
+        EXPECT_EQ(x[k].min, y[k].min) << a.name;
+        EXPECT_EQ(x[k].max, y[k].max) << a.name;
+      }
+    };
+    same_rules(a.rules, b.rules);
+    ASSERT_EQ(a.any_of.size(), b.any_of.size()) << a.name;
+    for (size_t k = 0; k < a.any_of.size(); ++k) same_rules(a.any_of[k], b.any_of[k]);
     EXPECT_EQ(a.draw_bgr, b.draw_bgr);
   }
   const auto& ft = file.face.ratio_template;
@@ -131,6 +136,14 @@ TEST(PerceptionConfigTest, BadValuesNameTheLine) {
                       "  - name: skin\n    rules:\n      - {space: ycrcb, min: [0, 140, 0], "
                       "max: [255, 130, 255]}\n"),
             9);
+  // any_of: a list of rule lists; an alternative that is empty or holds a bad rule names its line
+  EXPECT_EQ(ErrorLine("color_classes:\n" + skin_etc + "  - name: skin\n    any_of:\n      - []\n"), 9);
+  EXPECT_EQ(ErrorLine("color_classes:\n" + skin_etc +
+                      "  - name: skin\n    any_of:\n      - [{space: rg, min: [0.5, 0, 0], max: [0.4, 1, 765]}]\n"),
+            9);
+  EXPECT_EQ(ErrorLine("color_classes:\n" + skin_etc +
+                      "  - name: skin\n    any_of:\n      - [{space: rg, min: [0.3, 0, 0], max: [0.4, 1, 765]}]\n"),
+            -1);
   // a missing required class has no line of its own
   EXPECT_EQ(ErrorLine("color_classes:\n" + skin_etc, &msg), 0);
   EXPECT_NE(msg.find("skin"), std::string::npos);
