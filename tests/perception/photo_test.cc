@@ -40,29 +40,38 @@ struct Photo {
   int known_false = 0;  // false percepts of the shipped detector
 };
 
-// found and false against a photo's faces: a detection is on a face when its centre lies in the
-// face's box
+// a detector's faces on one photo: a detection is on a face when its centre lies in the face's box
+struct Scored {
+  std::vector<int> hits;        // per annotated face
+  std::vector<cv::Rect2d> off;  // detections on no face
+};
+
+Scored Score(const Photo& photo, const std::vector<cv::Rect2d>& faces_found) {
+  Scored s;
+  s.hits.assign(photo.faces.size(), 0);
+  for (const cv::Rect2d& d : faces_found) {
+    const cv::Point2d centre = (d.tl() + d.br()) * 0.5;
+    bool on_a_face = false;
+    for (std::size_t f = 0; f < photo.faces.size(); ++f) {
+      if (!photo.faces[f].box.contains(centre)) continue;
+      ++s.hits[f];
+      on_a_face = true;
+    }
+    if (!on_a_face) s.off.push_back(d);
+  }
+  return s;
+}
+
+// found and false over the photographs
 struct Tally {
   int counted = 0, found = 0, false_ones = 0;
-  // returns the detections off every face
-  std::vector<cv::Rect2d> Add(const Photo& photo, const std::vector<cv::Rect2d>& faces_found) {
-    std::vector<cv::Rect2d> off;
-    std::vector<int> hits(photo.faces.size(), 0);
-    for (const cv::Rect2d& d : faces_found) {
-      const cv::Point2d centre = (d.tl() + d.br()) * 0.5;
-      bool on_a_face = false;
-      for (std::size_t f = 0; f < photo.faces.size(); ++f) {
-        if (photo.faces[f].box.contains(centre)) on_a_face = ++hits[f] > 0;
-      }
-      if (!on_a_face) off.push_back(d);
-    }
-    false_ones += static_cast<int>(off.size());
+  void Add(const Photo& photo, const Scored& s) {
+    false_ones += static_cast<int>(s.off.size());
     for (std::size_t f = 0; f < photo.faces.size(); ++f) {
       if (!photo.faces[f].counted()) continue;
       ++counted;
-      found += hits[f] > 0;
+      found += s.hits[f] > 0;
     }
-    return off;
   }
 };
 
@@ -115,7 +124,9 @@ TEST(PhotoTest, EveryColourFaceOf40PxNotMarkedMissedIsFoundAndNothingFalseBeyond
                     p.strength, p.box_x, p.box_y, p.box_w, p.box_h);
       }
     }
-    for (const cv::Rect2d& d : ours.Add(photo, faces_found)) {
+    const Scored scored = Score(photo, faces_found);
+    ours.Add(photo, scored);
+    for (const cv::Rect2d& d : scored.off) {
       ++false_here;
       std::printf("%s: a false face at %.0f,%.0f %.0fx%.0f\n", photo.file.c_str(), d.x, d.y, d.width, d.height);
     }
@@ -126,9 +137,9 @@ TEST(PhotoTest, EveryColourFaceOf40PxNotMarkedMissedIsFoundAndNothingFalseBeyond
       std::printf("%s: %d false percepts, %d known: lower known_false\n", photo.file.c_str(), false_here,
                   photo.known_false);
     }
-    for (const Face& face : photo.faces) {
-      bool found = false;
-      for (const cv::Rect2d& d : faces_found) found = found || face.box.contains((d.tl() + d.br()) * 0.5);
+    for (std::size_t f = 0; f < photo.faces.size(); ++f) {
+      const Face& face = photo.faces[f];
+      const bool found = scored.hits[f] > 0;
       std::printf("%s: face at %d,%d %dx%d %s%s\n", photo.file.c_str(), face.box.x, face.box.y, face.box.width,
                   face.box.height, found ? "found" : "missed", face.grey ? " (grey photograph)" : "");
       if (!face.counted()) continue;
@@ -141,15 +152,15 @@ TEST(PhotoTest, EveryColourFaceOf40PxNotMarkedMissedIsFoundAndNothingFalseBeyond
     if (haar.loaded()) {
       std::vector<cv::Rect2d> boxes;
       for (const cv::Rect& b : haar.Detect(image)) boxes.emplace_back(b);
-      haar_tally.Add(photo, boxes);
+      haar_tally.Add(photo, Score(photo, boxes));
     }
     if (blazeface.loaded()) {
       std::vector<cv::Rect2d> boxes;
       for (const BlazeFaceDetection& d : blazeface.Detect(image)) boxes.push_back(d.box);
-      blazeface_tally.Add(photo, boxes);
+      blazeface_tally.Add(photo, Score(photo, boxes));
     }
   }
-  if (looked_at == 0) GTEST_SKIP() << "python3-skimage and opencv-doc are not installed";
+  if (looked_at == 0) GTEST_SKIP() << "no photograph's package is installed (tools/setup.sh installs them)";
   std::printf("%d photographs: %d of %d colour faces >= 40 px found (%d marked missed), %d false percepts (%d known)\n",
               looked_at, ours.found, ours.counted, marked_missed, false_percepts, known_false);
   if (haar.loaded()) {

@@ -29,7 +29,7 @@ struct EvalArgs {
   std::string scenario, config, out_dir;
   bool json = false, check = false;
   bool faces = false;          // the face protocol instead of a scenario
-  int face_stride = 1;         // every n-th LFW face (a reduced protocol)
+  int face_stride = 1;         // every n-th face (a reduced protocol)
   std::vector<int> face_list;  // these faces only (instead of the stride)
   FaceSet face_set = FaceSet::kLfw;
   bool no_haar = false;
@@ -197,6 +197,11 @@ int EvaluateFaces(const EvalArgs& a) {
   }
   if (o.faces.empty()) {
     for (int f = 0; f < count; f += std::max(1, a.face_stride)) o.faces.push_back(f);
+  }
+  // dlib's chips come from another package than the LFW crops: say which
+  const std::string last_chip = ProjectRoot() + "/data/faces/dlib_54.png";
+  if (a.face_set == FaceSet::kDlib && !std::filesystem::exists(last_chip)) {
+    throw InputError(last_chip, 0, "dlib's face chips are not extracted: install libdlib19.1 and run tools/setup.sh");
   }
   o.save_misses = a.save_misses;
   o.haar = !a.no_haar;
