@@ -40,7 +40,7 @@ photos:
   # dlib's example photographs (libdlib19.1): nine from PASCAL VOC 2011 with every face boxed in
   # dlib's training.xml / testing.xml (square boxes, mid-forehead to chin); here each box is
   # grown upwards by 0.2 and downwards by 0.1 of its width to this file's forehead-to-chin
-  # convention, and checked by eye. Faces of 37 px are under the 40 px the target counts.
+  # convention (checked by eye on 2008_001322.jpg). Faces of 37 px are under the 40 px counted.
   - file: /usr/share/doc/libdlib19.1/examples/faces/2007_007763.jpg
     package: libdlib19.1
     objects: [face]
