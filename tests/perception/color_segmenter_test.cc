@@ -52,7 +52,7 @@ TEST_F(SegmenterTest, LutClassifiesTheTestColours) {
 }
 
 // the median colour of a dark-skinned face (dlib's chip of John Salley printed in the scene,
-// 1.0 m away): normalised r 0.54, beyond the light-skin box's 0.465, is skin below Y 120; the
+// 0.5 m away): normalised r 0.54, beyond the light-skin box's 0.465, is skin below Y 120; the
 // same chroma brighter (a warm lamp, a wooden wall in light) is not
 TEST_F(SegmenterTest, DarkSkinIsSkinButItsChromaBrighterIsNot) {
   const int skin = config_.ClassId("skin");
