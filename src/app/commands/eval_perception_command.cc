@@ -199,7 +199,7 @@ int EvaluateFaces(const EvalArgs& a) {
     for (int f = 0; f < count; f += std::max(1, a.face_stride)) o.faces.push_back(f);
   }
   // dlib's chips come from another package than the LFW crops: say which
-  const std::string last_chip = ProjectRoot() + "/data/faces/dlib_54.png";
+  const std::string last_chip = fmt::format("{}/data/faces/dlib_{:02d}.png", ProjectRoot(), kDlibFaceCount - 1);
   if (a.face_set == FaceSet::kDlib && !std::filesystem::exists(last_chip)) {
     throw InputError(last_chip, 0, "dlib's face chips are not extracted: install libdlib19.1 and run tools/setup.sh");
   }
@@ -332,8 +332,9 @@ Command AddEvalPerceptionCommand(CLI::App& mexi) {
               "the face protocol: every LFW face at 0.5-2.0 m, centred and at the border, "
               "standing and walking (docs/perception.md#the-face-protocol)");
   c->add_option("--face-stride", args->face_stride, "with --faces: every n-th face only (a reduced protocol)")
-      ->check(CLI::Range(1, 100));
-  c->add_option("--face", args->face_list, "with --faces: this face only (repeatable)")->check(CLI::Range(0, 99));
+      ->check(CLI::Range(1, kLfwFaceCount));
+  c->add_option("--face", args->face_list, "with --faces: this face only (repeatable)")
+      ->check(CLI::Range(0, kLfwFaceCount - 1));
   c->add_option("--face-set", args->face_set,
                 "with --faces: lfw (python3-skimage's 100 LFW crops, 0-49 tuned on) or dlib (libdlib19.1's 55 "
                 "colour face chips, none tuned on)")
