@@ -57,7 +57,7 @@ face:
   skin_fraction: 0.98   # skin region width / face width, measured on rendered faces (astronaut,
                         # LFW and drawn faces 0.88-1.0); the window's share varies 0.45-0.68
   off_axis_correction: true  # size-based depth -> range along the ray, for faces facing the eye
-  max_faces: 4          # per eye
+  max_faces: 32         # per eye, best first: a group photograph or a collage shows them all
   max_distance_m: 3.0   # farther matches are not reported
   strength: {near_m: 0.5, far_m: 3.0}   # 1 at <= near_m, linear to 0 at far_m
   candidate:            # shape checks on a skin region before the template looks

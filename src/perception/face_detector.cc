@@ -17,6 +17,7 @@ std::string_view Name(CandidateVerdict verdict) {
     case CandidateVerdict::kFace: return "face";
     case CandidateVerdict::kDuplicate: return "duplicate";
     case CandidateVerdict::kAtBorder: return "at_border";
+    case CandidateVerdict::kOverMaxFaces: return "over_max_faces";
   }
   return "?";
 }
@@ -231,7 +232,7 @@ void FaceDetector::DropOverlappingFaces(std::vector<FaceCandidate>* candidates) 
   for (size_t k = 0; k < faces.size(); ++k) {
     FaceCandidate& c = (*candidates)[faces[k]];
     const cv::Rect2d box(c.match.x_px, c.match.y_px, c.match.width_px(), c.match.height_px());
-    bool duplicate = kept >= config_.max_faces;
+    bool duplicate = false;
     for (size_t j = 0; j < k && !duplicate; ++j) {
       const FaceCandidate& o = (*candidates)[faces[j]];
       if (o.verdict != CandidateVerdict::kFace) continue;
@@ -239,8 +240,8 @@ void FaceDetector::DropOverlappingFaces(std::vector<FaceCandidate>* candidates) 
       const double overlap = (box & ob).area();
       duplicate = overlap > 0.5 * std::min(box.area(), ob.area());
     }
-    if (duplicate) {
-      c.verdict = CandidateVerdict::kDuplicate;
+    if (duplicate || kept >= config_.max_faces) {
+      c.verdict = duplicate ? CandidateVerdict::kDuplicate : CandidateVerdict::kOverMaxFaces;
       c.strength = 0;
     } else {
       ++kept;

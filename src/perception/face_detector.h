@@ -15,7 +15,7 @@
 namespace mexi {
 
 /// Why a skin region is or is not a face.
-enum class CandidateVerdict { kTooSmall, kBadShape, kRejected, kFace, kDuplicate, kAtBorder };
+enum class CandidateVerdict { kTooSmall, kBadShape, kRejected, kFace, kDuplicate, kAtBorder, kOverMaxFaces };
 std::string_view Name(CandidateVerdict verdict);
 
 /// A skin region looked at as a face candidate.
@@ -64,6 +64,10 @@ class FaceDetector {
   /// width of) a face at least candidate.part_width_ratio as wide becomes kDuplicate.
   void DropPartsOfBiggerFaces(std::vector<FaceCandidate>* candidates) const;
 
+  /// Overlapping faces are one face: the lower score becomes kDuplicate; of the rest, those
+  /// beyond the max_faces best become kOverMaxFaces.
+  void DropOverlappingFaces(std::vector<FaceCandidate>* candidates);
+
   /// Shape checks only.
   bool ShapeOk(const Region& r) const;
 
@@ -90,7 +94,6 @@ class FaceDetector {
   void MatchTemplate(const cv::Mat& bgr, const Region& r, double min_score, double focal_px, FaceCandidate* c);
   // distance, verdict and strength from the match
   void Judge(const Region& r, const cv::Size& image, double focal_px, FaceCandidate* c) const;
-  void DropOverlappingFaces(std::vector<FaceCandidate>* candidates);
 
   FaceConfig config_;
   RatioTemplate template_;

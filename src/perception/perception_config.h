@@ -136,7 +136,7 @@ struct FaceConfig {
   double skin_fraction = 0.98;      // skin region width / face width (measured on rendered faces)
   bool off_axis_correction = true;  // size-based depth -> range along the ray (faces facing the eye)
   StrengthMapping strength{0.5, 3.0};
-  int max_faces = 4;            // per eye, strongest kept
+  int max_faces = 32;           // per eye, best score first
   double max_distance_m = 3.0;  // farther matches are not reported (strength 0 there anyway)
 };
 

@@ -78,7 +78,7 @@ photos:
       - {box: [344, 137, 90, 117], missed: true, note: "dlib training.xml"}
   - file: /usr/share/doc/libdlib19.1/examples/faces/2008_002470.jpg
     package: libdlib19.1
-    known_false: 2  # face 40x46 at 289,81; face 13x15 at 408,294
+    known_false: 3  # face 40x46 at 289,81; face 13x15 at 408,294; face 9x11 at 228,260
     objects: [face]
     faces:
       - {box: [274, 171, 52, 69], note: "dlib testing.xml"}
@@ -130,32 +130,33 @@ photos:
       - {box: [95, 170, 410, 530], note: "the actor, frontal, smiling, the face fills the photograph"}
   - file: /usr/share/doc/libdlib19.1/examples/faces/bald_guys.jpg
     package: libdlib19.1
+    known_false: 1  # face 64x73 at 595,1455: the hand holding a telephone
     objects: [face]
     faces:  # a collage of 24 portraits of four actors, frontal to three-quarter
       - {box: [60, 55, 167, 225], missed: true}
       - {box: [338, 30, 100, 135], missed: true}
-      - {box: [560, 65, 175, 222], missed: true}
-      - {box: [873, 78, 155, 205], missed: true}
-      - {box: [327, 230, 120, 137], missed: true}
-      - {box: [55, 350, 185, 225], missed: true}
-      - {box: [307, 420, 180, 200], missed: true}
-      - {box: [547, 395, 206, 220], missed: true}
+      - {box: [560, 65, 175, 222]}
+      - {box: [873, 78, 155, 205]}
+      - {box: [327, 230, 120, 137]}
+      - {box: [55, 350, 185, 225]}
+      - {box: [307, 420, 180, 200]}
+      - {box: [547, 395, 206, 220]}
       - {box: [873, 390, 174, 197]}
       - {box: [60, 690, 167, 187], missed: true}
       - {box: [387, 770, 240, 307]}
       - {box: [760, 783, 193, 247]}
       - {box: [47, 950, 166, 200], missed: true}
-      - {box: [60, 1263, 193, 240], missed: true}
-      - {box: [347, 1223, 240, 294], missed: true}
-      - {box: [753, 1210, 200, 253], missed: true}
+      - {box: [60, 1263, 193, 240]}
+      - {box: [347, 1223, 240, 294]}
+      - {box: [753, 1210, 200, 253]}
       - {box: [1463, 125, 287, 310], missed: true}
-      - {box: [1814, 400, 112, 153], missed: true}
+      - {box: [1814, 400, 112, 153]}
       - {box: [1641, 703, 98, 114], missed: true}
       - {box: [1063, 703, 194, 234]}
-      - {box: [1127, 1037, 127, 166], missed: true}
-      - {box: [1077, 1290, 186, 207], missed: true}
-      - {box: [1447, 1310, 127, 147], missed: true}
-      - {box: [1777, 1303, 166, 187], missed: true}
+      - {box: [1127, 1037, 127, 166]}
+      - {box: [1077, 1290, 186, 207]}
+      - {box: [1447, 1310, 127, 147]}
+      - {box: [1777, 1303, 166, 187]}
   - {file: /usr/share/doc/libdlib19.1/examples/faces/dogs.jpg, package: libdlib19.1, objects: [], known_false: 1}  # dogs, no person; false: face 28x31 at 185,448
   - {file: /usr/share/doc/libdlib19.1/examples/mmod_cars_test_image.jpg, package: libdlib19.1, objects: [], known_false: 1}  # false: face 21x23 at 744,97
   - {file: /usr/share/doc/libdlib19.1/examples/mmod_cars_test_image2.jpg, package: libdlib19.1, objects: []}  # a pedestrian far off, face ~2 px

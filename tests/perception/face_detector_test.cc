@@ -248,6 +248,29 @@ TEST(FaceDetectorTest, TwoEyesAreNotTwoFaces) {
   EXPECT_EQ(c[4].verdict, CandidateVerdict::kFace);
 }
 
+// a collage of portraits shows every face up to max_faces, the best first; a face over
+// another is one face
+TEST(FaceDetectorTest, OverlappingFacesAreOneAndOnlyTheBestMaxFacesAreKept) {
+  FaceConfig config = DefaultPerceptionConfig().face;
+  config.max_faces = 3;
+  FaceDetector detector(config);
+  std::vector<FaceCandidate> c;
+  for (int k = 0; k < 5; ++k) {
+    c.push_back(AcceptedAt(100.0 * k, 0, 80));
+    c.back().match.score = 0.9 + 0.01 * k;  // the rightmost best
+  }
+  c.push_back(AcceptedAt(410, 10, 80));  // over the best face, scoring lower
+  c.back().match.score = 0.85;
+  detector.DropOverlappingFaces(&c);
+  EXPECT_EQ(c[5].verdict, CandidateVerdict::kDuplicate);
+  for (int k : {2, 3, 4}) EXPECT_EQ(c[k].verdict, CandidateVerdict::kFace) << k;
+  for (int k : {0, 1}) {
+    EXPECT_EQ(c[k].verdict, CandidateVerdict::kOverMaxFaces) << k;
+    EXPECT_EQ(c[k].strength, 0.0);
+  }
+  EXPECT_EQ(Name(c[0].verdict), "over_max_faces");
+}
+
 // an LFW face (78, of the held-out half) as the twin's left eye renders it 1.0 m away, the rest
 // of the image flattened: the crop cuts the forehead, so the template's forehead cells lie on
 // the wall above the print, outside the skin region; the taller look finds it

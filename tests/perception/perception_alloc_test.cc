@@ -57,7 +57,7 @@ TEST_P(PerceptionAllocations, OnlyOpenCvsResizeAllocatesInAWarmTick) {
   const auto count_scaled_up = [&](const EyeResult& eye) {
     for (const FaceCandidate& c : eye.face_candidates) {
       const bool searched = c.verdict == CandidateVerdict::kFace || c.verdict == CandidateVerdict::kRejected ||
-                            c.verdict == CandidateVerdict::kDuplicate;
+                            c.verdict == CandidateVerdict::kDuplicate || c.verdict == CandidateVerdict::kOverMaxFaces;
       if (searched && c.region_box.width < config.face.candidate.upsample_to_px) ++scaled_up;
     }
   };
