@@ -52,10 +52,13 @@ segmentation:
 face:
   width_m: 0.15         # real face width, cheek to cheek (the twin's face pictures)
   window_fraction: 0.62 # template window width / face width, measured on the astronaut crop
-  distance_from: window # window: the template's matching scale gives the distance (the paper's);
-                        # skin: the skin region's width
+  distance_from: skin_within_window  # window: the template's matching scale gives the distance
+                        # (the paper's); skin: the skin region's width; skin_within_window: the
+                        # skin's, kept between the window's distances at the two shares below
   skin_fraction: 0.98   # skin region width / face width, measured on rendered faces (astronaut,
-                        # LFW and drawn faces 0.88-1.0); the window's share varies 0.45-0.68
+                        # LFW and drawn faces 0.88-1.0)
+  window_fraction_min: 0.45  # the window's share of a face, measured: LFW crops 0.45-0.50,
+  window_fraction_max: 0.70  # drawn faces 0.5-0.7, the astronaut 0.62
   off_axis_correction: true  # size-based depth -> range along the ray, for faces facing the eye
   max_faces: 32         # per eye, best first: a group photograph or a collage shows them all
   max_distance_m: 3.0   # farther matches are not reported

@@ -98,8 +98,23 @@ bool FaceDetector::CloseUp(const Region& r, const cv::Size& image) const {
          std::abs(r.cx_px - 0.5 * image.width) <= image.width / 6.0;
 }
 
+double FaceDetector::DepthM(double skin_width_px, double window_px, double focal_px) const {
+  switch (config_.distance_from) {
+    case DistanceSource::kWindow: return DistanceM(window_px, focal_px);
+    case DistanceSource::kSkin: return DistanceFromSkinM(skin_width_px, focal_px);
+    case DistanceSource::kSkinWithinWindow:
+      // the skin region spans a face board but not a face joined to a neighbour or cut by a
+      // hairline: the window bounds it by the shares it spans of faces of any proportions
+      return std::clamp(DistanceFromSkinM(skin_width_px, focal_px),
+                        DistanceM(window_px, focal_px, config_.window_fraction_min),
+                        DistanceM(window_px, focal_px, config_.window_fraction_max));
+  }
+  return 0.0;
+}
+
 double FaceDetector::FarthestWindowPx(const Region& r, const cv::Size& image, double focal_px) const {
-  if (config_.distance_from != DistanceSource::kWindow) return 0.0;
+  // skin_within_window searches the windows `window` does: only the distance differs
+  if (config_.distance_from == DistanceSource::kSkin) return 0.0;
   const double on_axis_px = WindowPx(config_.max_distance_m, focal_px);
   return config_.off_axis_correction ? on_axis_px * OffAxisRange(1.0, r.cx_px, r.cy_px, image, focal_px) : on_axis_px;
 }
@@ -201,10 +216,7 @@ void FaceDetector::SubtractBlackLevel(double percentile, cv::Mat* grey) {
 
 void FaceDetector::Judge(const Region& r, const cv::Size& image, double focal_px, FaceCandidate* c) const {
   if (c->match.valid) {
-    // the skin region spans the face board; the window spans a share that depends on the
-    // face's proportions (astronaut 0.62, LFW crops 0.5, drawn faces 0.5-0.7)
-    c->distance_m = config_.distance_from == DistanceSource::kSkin ? DistanceFromSkinM(r.width_px(), focal_px)
-                                                                   : DistanceM(c->match.width_px(), focal_px);
+    c->distance_m = DepthM(r.width_px(), c->match.width_px(), focal_px);
     if (config_.off_axis_correction) {
       c->distance_m = OffAxisRange(c->distance_m, c->match.x_px + 0.5 * c->match.width_px(),
                                    c->match.y_px + 0.5 * c->match.height_px(), image, focal_px);

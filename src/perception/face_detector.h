@@ -42,9 +42,12 @@ class FaceDetector {
   TemplateMatch SearchGrey(const cv::Mat& grey, const cv::Rect& roi, double min_width_px);
 
   /// Pinhole distance of a face whose template window is `width_px` wide; the window spans
-  /// window_fraction of the face's width_m.
+  /// `window_fraction` (by default the config's) of the face's width_m.
   double DistanceM(double width_px, double focal_px) const {
-    return focal_px * config_.width_m * config_.window_fraction / width_px;
+    return DistanceM(width_px, focal_px, config_.window_fraction);
+  }
+  double DistanceM(double width_px, double focal_px, double window_fraction) const {
+    return focal_px * config_.width_m * window_fraction / width_px;
   }
 
   /// The template window width of a face `distance_m` away on the optical axis (DistanceM's
@@ -55,6 +58,10 @@ class FaceDetector {
   double DistanceFromSkinM(double skin_width_px, double focal_px) const {
     return focal_px * config_.width_m * config_.skin_fraction / skin_width_px;
   }
+
+  /// Depth (on the optical axis) of a face found in a skin region `skin_width_px` wide with a
+  /// window `window_px` wide, by the config's distance_from.
+  double DepthM(double skin_width_px, double window_px, double focal_px) const;
 
   /// Size-based depth of a face centred at (u, v) -> range along its ray, for a face turned
   /// towards the eye: its width shrinks by cos^2 of the horizontal angle and cos of the vertical.

@@ -205,8 +205,8 @@ void ReadFace(const Reader& r, const YAML::Node& n, FaceConfig* f) {
   const std::string& file = r.file;
   y::CheckKeys(file, n, "face",
                {"candidate", "template", "width_m", "window_fraction", "strength", "max_faces", "max_distance_m",
-                "distance_from", "skin_fraction", "off_axis_correction", "detector", "blazeface_model",
-                "blazeface_min_score", "blazeface_box_fraction"});
+                "distance_from", "skin_fraction", "window_fraction_min", "window_fraction_max", "off_axis_correction",
+                "detector", "blazeface_model", "blazeface_min_score", "blazeface_box_fraction"});
   if (const YAML::Node d = n["detector"]; d.IsDefined()) {
     std::string kind;
     y::Get(file, n, "detector", &kind);
@@ -219,10 +219,18 @@ void ReadFace(const Reader& r, const YAML::Node& n, FaceConfig* f) {
   if (const YAML::Node d = n["distance_from"]; d.IsDefined()) {
     std::string source;
     y::Get(file, n, "distance_from", &source);
-    r.Check(source == "skin" || source == "window", d, "distance_from must be 'window' or 'skin'");
-    f->distance_from = source == "skin" ? DistanceSource::kSkin : DistanceSource::kWindow;
+    r.Check(source == "skin" || source == "window" || source == "skin_within_window", d,
+            "distance_from must be 'window', 'skin' or 'skin_within_window'");
+    f->distance_from = source == "skin"     ? DistanceSource::kSkin
+                       : source == "window" ? DistanceSource::kWindow
+                                            : DistanceSource::kSkinWithinWindow;
   }
   y::Get(file, n, "skin_fraction", &f->skin_fraction, 1e-3, 2.0);
+  y::Get(file, n, "window_fraction_min", &f->window_fraction_min, 1e-3, 2.0);
+  y::Get(file, n, "window_fraction_max", &f->window_fraction_max, 1e-3, 2.0);
+  r.Check(f->window_fraction_min <= f->window_fraction_max,
+          n["window_fraction_max"].IsDefined() ? n["window_fraction_max"] : n,
+          "face window fractions need window_fraction_min <= window_fraction_max");
   y::Get(file, n, "off_axis_correction", &f->off_axis_correction);
   y::Get(file, n, "max_distance_m", &f->max_distance_m, 1e-3, 1000.0);
   y::Get(file, n, "width_m", &f->width_m, 1e-3, 10.0);

@@ -116,8 +116,9 @@ struct StrengthMapping {
 };
 
 /// Where a face's distance comes from: the ratio template's matching window (the paper's
-/// scale, the default) or the width of the skin region the window was found in.
-enum class DistanceSource : std::uint8_t { kWindow, kSkin };
+/// scale), the width of the skin region the window was found in, or that width kept within the
+/// distances the window allows for any share of the face it may span (the default).
+enum class DistanceSource : std::uint8_t { kWindow, kSkin, kSkinWithinWindow };
 
 /// Which detector finds faces: the paper's skin + ratio template (the default, and the one every
 /// scenario uses), or BlazeFace through OpenCV's DNN (for a real camera with real people).
@@ -132,8 +133,11 @@ struct FaceConfig {
   RatioTemplateConfig ratio_template;
   double width_m = 0.15;          // real face width (cheek to cheek; the twin's face pictures)
   double window_fraction = 0.62;  // template window width / face width (measured)
-  DistanceSource distance_from = DistanceSource::kWindow;
-  double skin_fraction = 0.98;      // skin region width / face width (measured on rendered faces)
+  DistanceSource distance_from = DistanceSource::kSkinWithinWindow;
+  double skin_fraction = 0.98;  // skin region width / face width (measured on rendered faces)
+  // the shares of a face the window spans on faces of other proportions (skin_within_window)
+  double window_fraction_min = 0.45;
+  double window_fraction_max = 0.70;
   bool off_axis_correction = true;  // size-based depth -> range along the ray (faces facing the eye)
   StrengthMapping strength{0.5, 3.0};
   int max_faces = 32;           // per eye, best score first

@@ -182,8 +182,9 @@ TEST(CliTest, PerceiveUnreadableInputExitsTwo) {
 TEST(CliTest, FaceProtocolWorstFaceAndPrecision) {
   // the reduced face protocol (LFW faces 0, 10, ..., 90 at 0.5-2.0 m, centred and at the
   // border, standing and walking) holds issue 13's targets: every face >= 0.90, mean >= 0.98,
-  // precision >= 0.99 (measured 2026-12-23: worst 0.974, face 20; mean 0.992;
-  // docs/perception.md#the-face-protocol)
+  // precision >= 0.99, and issue 14's median distance error <= 15 % at every distance (measured
+  // 2026-12-23: worst 0.993, face 0; mean 0.994; distance error 3.6 %, 19 % with the window's
+  // distance; docs/perception.md#the-face-protocol)
   const fs::path out = fs::temp_directory_path() / "cli_face_protocol";
   const Result r = Mexi("eval-perception --faces --face-stride 10 --no-haar --json --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -202,6 +203,10 @@ TEST(CliTest, FaceProtocolWorstFaceAndPrecision) {
   EXPECT_DOUBLE_EQ(j["all"]["worst_recall"].get<double>(), worst);
   EXPECT_GE(j["all"]["mean_recall"].get<double>(), 0.98);
   EXPECT_GE(j["all"]["precision"].get<double>(), 0.99);
+  const auto& by_distance = j["all"]["median_distance_rel_error_by_distance"];
+  ASSERT_EQ(by_distance.size(), 4u);
+  for (const auto& error : by_distance) EXPECT_LE(error.get<double>(), 0.15);
+  EXPECT_TRUE(j["targets_met"].get<bool>());
 }
 
 TEST(CliTest, FaceProtocolOnDlibsFaceSetFindsDarkAndLightSkin) {

@@ -114,6 +114,25 @@ TEST(FaceDetectorTest, DistanceFromTheSkinWidth) {
   EXPECT_NEAR(d.DistanceFromSkinM(f * 0.15 * config.skin_fraction / 2, f), 2.0, 1e-12);
 }
 
+// skin_within_window: the skin width's distance where the window allows it, else the nearest
+// distance the window allows (a face whose skin joins a neighbour's, one cut by a hairline)
+TEST(FaceDetectorTest, TheSkinDistanceIsKeptWithinWhatTheWindowAllows) {
+  FaceConfig config;
+  ASSERT_EQ(config.distance_from, DistanceSource::kSkinWithinWindow);
+  FaceDetector d(config);
+  const double f = 200, window_px = f * 0.15 * 0.55;  // a window spanning 0.55 of a face 1 m away
+  const double near_m = config.window_fraction_min / 0.55, far_m = config.window_fraction_max / 0.55;
+  const double skin_1m_px = f * 0.15 * config.skin_fraction;
+  EXPECT_NEAR(d.DepthM(skin_1m_px, window_px, f), 1.0, 1e-12);
+  EXPECT_NEAR(d.DepthM(skin_1m_px * 1.1, window_px, f), 1 / 1.1, 1e-12);
+  EXPECT_NEAR(d.DepthM(skin_1m_px * 2.5, window_px, f), near_m, 1e-12);  // two faces' skin
+  EXPECT_NEAR(d.DepthM(skin_1m_px * 0.5, window_px, f), far_m, 1e-12);   // half a face's
+  config.distance_from = DistanceSource::kWindow;
+  EXPECT_NEAR(FaceDetector(config).DepthM(skin_1m_px * 2.5, window_px, f), config.window_fraction / 0.55, 1e-12);
+  config.distance_from = DistanceSource::kSkin;
+  EXPECT_NEAR(FaceDetector(config).DepthM(skin_1m_px * 2.5, window_px, f), 1 / 2.5, 1e-12);
+}
+
 TEST(FaceDetectorTest, FaceCutByTheImageEdgeIsNoCandidate) {
   const cv::Mat img = cv::imread(test::kAstronautPath, cv::IMREAD_COLOR);
   if (img.empty()) GTEST_SKIP() << "astronaut.png missing";
@@ -320,6 +339,8 @@ TEST(FaceDetectorTest, ASmallFaceIsNotOutscoredByAWindowTooFarToReport) {
     return best;
   };
   PerceptionConfig config = DefaultPerceptionConfig();
+  // the window's own distance (the skin's is 2.7 m: the skin region is 11 px of a 16 px face)
+  config.face.distance_from = DistanceSource::kWindow;
   const FaceCandidate found = best_window(config);
   ASSERT_EQ(found.verdict, CandidateVerdict::kFace);
   EXPECT_NEAR(found.match.x_px + 0.5 * found.match.width_px(), 162, 3);  // the print's middle, 158..166

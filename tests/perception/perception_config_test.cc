@@ -59,7 +59,10 @@ TEST(PerceptionConfigTest, ShippedFileEqualsTheDefaults) {
   EXPECT_EQ(file.face.width_m, def.face.width_m);
   EXPECT_EQ(file.face.window_fraction, def.face.window_fraction);
   EXPECT_EQ(file.face.distance_from, def.face.distance_from);
-  EXPECT_EQ(file.face.distance_from, DistanceSource::kWindow) << "the paper's: the template's scale";
+  EXPECT_EQ(file.face.distance_from, DistanceSource::kSkinWithinWindow) << "the skin's, bounded by the window's";
+  EXPECT_EQ(file.face.window_fraction_min, def.face.window_fraction_min);
+  EXPECT_EQ(file.face.window_fraction_max, def.face.window_fraction_max);
+  EXPECT_EQ(file.face.max_faces, def.face.max_faces);
   EXPECT_EQ(file.face.detector, FaceDetectorKind::kRatioTemplate);
   EXPECT_EQ(file.face.candidate.part_width_ratio, def.face.candidate.part_width_ratio);
   EXPECT_EQ(file.face.candidate.border_exempt_height, def.face.candidate.border_exempt_height);
@@ -111,6 +114,7 @@ TEST(PerceptionConfigTest, BadValuesNameTheLine) {
   EXPECT_EQ(ErrorLine("toy:\n  ball_diameter_m: -1\n"), 2);
   EXPECT_EQ(ErrorLine("face:\n  strength: {near_m: 3, far_m: 1}\n"), 2);
   EXPECT_EQ(ErrorLine("face:\n  distance_from: stereo\n"), 2);
+  EXPECT_EQ(ErrorLine("face:\n  window_fraction_min: 0.8\n  window_fraction_max: 0.5\n"), 3);
   EXPECT_EQ(ErrorLine("face:\n  detector: haar\n"), 2);
   EXPECT_EQ(ErrorLine("tracking:\n  max_missed_ticks: -1\n"), 2);
   EXPECT_EQ(ErrorLine("tracking:\n  enabled: true\n  gate: 3\n"), 3);

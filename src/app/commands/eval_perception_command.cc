@@ -39,12 +39,19 @@ struct EvalArgs {
 struct HalfSummary {
   double mean = 0, worst = 1, precision = 1, haar_mean = 0, blaze_mean = 0, distance_error = 0;
   int worst_face = -1, below_haar = 0, faces = 0;
+  std::vector<double> distance_error_by_distance;  // median, per protocol distance
 };
 
 HalfSummary Summarise(const std::vector<const FaceProtocolRow*>& rows) {
   HalfSummary h;
   DetectionCounts all;
+  std::vector<DetectionCounts> by_distance;
   for (const FaceProtocolRow* r : rows) {
+    by_distance.resize(std::max(by_distance.size(), r->ours_by_distance.size()));
+    for (std::size_t d = 0; d < r->ours_by_distance.size(); ++d) {
+      const auto& errors = r->ours_by_distance[d].distance_rel_errors;
+      by_distance[d].distance_rel_errors.insert(by_distance[d].distance_rel_errors.end(), errors.begin(), errors.end());
+    }
     h.mean += r->ours.recall();
     h.haar_mean += r->haar.recall();
     h.blaze_mean += r->blazeface.recall();
@@ -66,6 +73,7 @@ HalfSummary Summarise(const std::vector<const FaceProtocolRow*>& rows) {
   }
   h.precision = all.precision();
   h.distance_error = all.median_distance_rel_error();
+  for (const DetectionCounts& d : by_distance) h.distance_error_by_distance.push_back(d.median_distance_rel_error());
   return h;
 }
 
@@ -78,7 +86,8 @@ nlohmann::json HalfJson(const HalfSummary& h) {
           {"haar_mean_recall", h.haar_mean},
           {"blazeface_mean_recall", h.blaze_mean},
           {"faces_below_haar", h.below_haar},
-          {"median_distance_rel_error", h.distance_error}};
+          {"median_distance_rel_error", h.distance_error},
+          {"median_distance_rel_error_by_distance", h.distance_error_by_distance}};
 }
 
 // the face protocol's targets (issue 13): per face >= 0.90, mean >= 0.98, precision >= 0.99,
@@ -94,6 +103,9 @@ void PrintHalf(const char* label, const HalfSummary& h) {
       "BlazeFace mean %.3f  below Haar %d  distance error %.1f %%\n",
       label, h.faces, h.mean, h.worst, h.worst_face, h.precision, h.haar_mean, h.blaze_mean, h.below_haar,
       100 * h.distance_error);
+  std::string by_d;
+  for (double e : h.distance_error_by_distance) by_d += fmt::format(" {:.1f}", 100 * e);
+  std::printf("  %-10s distance error by distance (%%):%s\n", "", by_d.c_str());
 }
 
 // the protocol's faces ranked worst first: the first `n`
