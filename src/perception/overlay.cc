@@ -1,6 +1,8 @@
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <string>
 
 #include <opencv2/imgproc.hpp>
 
@@ -28,23 +30,55 @@ cv::Scalar PerceptColor(PerceptType type) {
 
 }  // namespace
 
-void DrawPercepts(cv::Mat& bgr, const std::vector<Percept>& percepts) {
-  if (bgr.empty()) return;
-  const double font = std::max(0.35, bgr.rows / 600.0);
+std::vector<PerceptLabel> PlacePerceptLabels(const cv::Size& size, const std::vector<Percept>& percepts) {
+  // the font of a label: the image's, smaller where the text would be much wider than its box
+  // (a collage of small faces), but not below what stays legible
+  constexpr double kLeastFont = 0.35, kWidthPerBox = 2.0;  // the twin's eye images keep 0.35-0.4
+  const double image_font = std::max(kLeastFont, size.height / 600.0);
+  std::vector<PerceptLabel> labels;
   char text[96];
   for (const Percept& p : percepts) {
     if (p.box_w <= 0 || p.box_h <= 0) continue;
-    const cv::Scalar color = PerceptColor(p.type);
-    const cv::Rect box(p.box_x, p.box_y, p.box_w, p.box_h);
-    cv::rectangle(bgr, box, color, p.missed_ticks > 0 ? 1 : 2, cv::LINE_8);
     if (p.track_id >= 0) {
       std::snprintf(text, sizeof(text), "%s #%d %.2f %.2fm", std::string(Name(p.type)).c_str(), p.track_id, p.strength,
                     p.distance_m);
     } else {
       std::snprintf(text, sizeof(text), "%s %.2f %.2fm", std::string(Name(p.type)).c_str(), p.strength, p.distance_m);
     }
-    const int y = box.y > 20 ? box.y - 7 : box.y + box.height + static_cast<int>(18 * font);
-    DrawLabel(bgr, text, cv::Point(box.x, y), font, color);
+    int baseline = 0;
+    const cv::Size at_one = cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, 1.0, 3, &baseline);
+    const double font = std::clamp(kWidthPerBox * p.box_w / std::max(1, at_one.width), kLeastFont, image_font);
+    const cv::Size text_px = cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, font, 3, &baseline);
+    const int w = text_px.width, h = text_px.height + baseline;
+    const int x = std::clamp(p.box_x, 0, std::max(0, size.width - w));
+    const auto free = [&](const cv::Rect& r) {
+      for (const PerceptLabel& l : labels) {
+        if ((l.box & r).area() > 0) return false;
+      }
+      return true;
+    };
+    const cv::Rect above(x, p.box_y - 4 - h, w, h), below(x, p.box_y + p.box_h + 4, w, h);
+    const bool above_fits = above.y >= 0;
+    const bool below_fits = below.y + h <= size.height;
+    cv::Rect box = above_fits ? above : below;
+    if ((!above_fits || !free(above)) && below_fits && free(below)) box = below;
+    labels.push_back({text, font, box});
+  }
+  return labels;
+}
+
+void DrawPercepts(cv::Mat& bgr, const std::vector<Percept>& percepts) {
+  if (bgr.empty()) return;
+  const std::vector<PerceptLabel> labels = PlacePerceptLabels(bgr.size(), percepts);
+  std::size_t next = 0;
+  for (const Percept& p : percepts) {
+    if (p.box_w <= 0 || p.box_h <= 0) continue;
+    const cv::Scalar color = PerceptColor(p.type);
+    cv::rectangle(bgr, cv::Rect(p.box_x, p.box_y, p.box_w, p.box_h), color, p.missed_ticks > 0 ? 1 : 2, cv::LINE_8);
+    const PerceptLabel& l = labels[next++];
+    int baseline = 0;
+    cv::getTextSize(l.text, cv::FONT_HERSHEY_SIMPLEX, l.font, 3, &baseline);
+    DrawLabel(bgr, l.text.c_str(), cv::Point(l.box.x, l.box.y + l.box.height - baseline), l.font, color);
   }
 }
 

@@ -214,4 +214,16 @@ void DrawOverlay(cv::Mat& bgr, const EyeResult& result, OverlayDetail detail = O
 /// Boxes and labels of percepts (an eye's, or the tracks when their boxes are in this image).
 void DrawPercepts(cv::Mat& bgr, const std::vector<Percept>& percepts);
 
+/// A percept's label as DrawPercepts writes it: the text, its font scale and the box it covers.
+struct PerceptLabel {
+  std::string text;
+  double font = 0;
+  cv::Rect box;  // image pixels, the outline included
+};
+
+/// Where the labels of `percepts` go in an image of `size` (one per percept with a box, in
+/// order): no wider than about its box allows (down to a legible least size), inside the image,
+/// above its box, or below it where that would cover a label placed before.
+std::vector<PerceptLabel> PlacePerceptLabels(const cv::Size& size, const std::vector<Percept>& percepts);
+
 }  // namespace mexi

@@ -100,8 +100,8 @@ TEST(PerceptionTest, EachEyeGivesTheDirectionFromTheEyesMidpoint) {
       const EyePlacement eye{{0.0, side * 0.045, 0.0}, 0.027};
       const EyePose pose{yaw, -0.05};
       // the point as this eye's camera sees it: a ray and the range along it
-      const double lens[3] = {0.027 * std::cos(-0.05) * std::cos(yaw), side * 0.045 + 0.027 * std::cos(-0.05) * std::sin(yaw),
-                              0.027 * std::sin(-0.05)};
+      const double lens[3] = {0.027 * std::cos(-0.05) * std::cos(yaw),
+                              side * 0.045 + 0.027 * std::cos(-0.05) * std::sin(yaw), 0.027 * std::sin(-0.05)};
       const double dx = target[0] - lens[0], dy = target[1] - lens[1], dz = target[2] - lens[2];
       const double az = std::atan2(dy, dx), el = std::atan2(dz, std::hypot(dx, dy));
       Percept p;
@@ -159,6 +159,40 @@ TEST(PerceptionTest, OverlayDrawsOnTheImage) {
   cv::absdiff(debug, img, debug_diff);
   cv::cvtColor(debug_diff, debug_diff, cv::COLOR_BGR2GRAY);
   EXPECT_GT(cv::countNonZero(debug_diff), cv::countNonZero(diff) + 200);
+}
+
+// a collage: a row of small faces side by side in a large photograph, and one big face; each
+// label stays near its box, inside the image, and covers no other label
+TEST(PerceptionTest, LabelsOfFacesSideBySideCoverNoOtherLabel) {
+  const cv::Size size(1200, 900);
+  std::vector<Percept> percepts;
+  const auto face = [](int x, int y, int w) {
+    Percept p;
+    p.type = PerceptType::kFace;
+    p.box_x = x;
+    p.box_y = y;
+    p.box_w = w;
+    p.box_h = w * 8 / 7;
+    p.strength = 0.85;
+    p.distance_m = 1.12;
+    return p;
+  };
+  for (int k = 0; k < 8; ++k) percepts.push_back(face(20 + 70 * k, 300, 60));
+  percepts.push_back(face(900, 10, 250));              // at the top: its label goes below
+  percepts.push_back(face(size.width - 40, 600, 40));  // at the right edge
+  const std::vector<PerceptLabel> labels = PlacePerceptLabels(size, percepts);
+  ASSERT_EQ(labels.size(), percepts.size());
+  const double image_font = size.height / 600.0;
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    const cv::Rect& l = labels[i].box;
+    EXPECT_EQ(l & cv::Rect(cv::Point(), size), l) << "label " << i << " leaves the image";
+    EXPECT_LT(std::abs(l.x - percepts[i].box_x), l.width) << "label " << i << " is near its box";
+    for (std::size_t j = 0; j < i; ++j) EXPECT_EQ((l & labels[j].box).area(), 0) << i << " covers " << j;
+  }
+  EXPECT_LT(labels[0].font, 0.5 * image_font) << "a small face's label is smaller than the image's";
+  EXPECT_DOUBLE_EQ(labels[8].font, image_font) << "a big face's label keeps the image's size";
+  EXPECT_GT(labels[8].box.y, percepts[8].box_y + percepts[8].box_h);
+  EXPECT_NE(labels[0].text.find("face 0.85 1.12m"), std::string::npos);
 }
 
 TEST(PerceptionTest, ParallelEyesGiveTheSamePerceptsAsOneAfterTheOther) {
