@@ -62,7 +62,7 @@ std::vector<PerceptLabel> PlacePerceptLabels(const cv::Size& size, const std::ve
     const bool below_fits = below.y + h <= size.height;
     cv::Rect box = above_fits ? above : below;
     if ((!above_fits || !free(above)) && below_fits && free(below)) box = below;
-    labels.push_back({text, font, box});
+    labels.push_back({text, font, box, baseline});
   }
   return labels;
 }
@@ -76,9 +76,7 @@ void DrawPercepts(cv::Mat& bgr, const std::vector<Percept>& percepts) {
     const cv::Scalar color = PerceptColor(p.type);
     cv::rectangle(bgr, cv::Rect(p.box_x, p.box_y, p.box_w, p.box_h), color, p.missed_ticks > 0 ? 1 : 2, cv::LINE_8);
     const PerceptLabel& l = labels[next++];
-    int baseline = 0;
-    cv::getTextSize(l.text, cv::FONT_HERSHEY_SIMPLEX, l.font, 3, &baseline);
-    DrawLabel(bgr, l.text.c_str(), cv::Point(l.box.x, l.box.y + l.box.height - baseline), l.font, color);
+    DrawLabel(bgr, l.text.c_str(), cv::Point(l.box.x, l.box.y + l.box.height - l.baseline_px), l.font, color);
   }
 }
 

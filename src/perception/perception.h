@@ -218,7 +218,8 @@ void DrawPercepts(cv::Mat& bgr, const std::vector<Percept>& percepts);
 struct PerceptLabel {
   std::string text;
   double font = 0;
-  cv::Rect box;  // image pixels, the outline included
+  cv::Rect box;         // image pixels, the outline included
+  int baseline_px = 0;  // the text's baseline lies this far above the box's bottom
 };
 
 /// Where the labels of `percepts` go in an image of `size` (one per percept with a box, in
