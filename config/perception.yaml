@@ -52,9 +52,10 @@ segmentation:
 face:
   width_m: 0.15         # real face width, cheek to cheek (the twin's face pictures)
   window_fraction: 0.62 # template window width / face width, measured on the astronaut crop
-  distance_from: skin_within_window  # window: the template's matching scale gives the distance
-                        # (the paper's); skin: the skin region's width; skin_within_window: the
-                        # skin's, kept between the window's distances at the two shares below
+  distance_from: window # window: the template's matching scale gives the distance (the paper's,
+                        # SPEC's); skin: the skin region's width; skin_within_window: the skin's,
+                        # kept between the window's distances at the two shares below (the
+                        # accurate one: docs/perception.md, section 2.5)
   skin_fraction: 0.98   # skin region width / face width, measured on rendered faces (astronaut,
                         # LFW and drawn faces 0.88-1.0)
   window_fraction_min: 0.45  # the window's share of a face, measured: LFW crops 0.45-0.50,

@@ -116,8 +116,8 @@ struct StrengthMapping {
 };
 
 /// Where a face's distance comes from: the ratio template's matching window (the paper's
-/// scale), the width of the skin region the window was found in, or that width kept within the
-/// distances the window allows for any share of the face it may span (the default).
+/// scale, the default), the width of the skin region the window was found in, or that width
+/// kept within the distances the window allows for any share of the face it may span.
 enum class DistanceSource : std::uint8_t { kWindow, kSkin, kSkinWithinWindow };
 
 /// Which detector finds faces: the paper's skin + ratio template (the default, and the one every
@@ -133,7 +133,7 @@ struct FaceConfig {
   RatioTemplateConfig ratio_template;
   double width_m = 0.15;          // real face width (cheek to cheek; the twin's face pictures)
   double window_fraction = 0.62;  // template window width / face width (measured)
-  DistanceSource distance_from = DistanceSource::kSkinWithinWindow;
+  DistanceSource distance_from = DistanceSource::kWindow;
   double skin_fraction = 0.98;  // skin region width / face width (measured on rendered faces)
   // the shares of a face the window spans on faces of other proportions (skin_within_window)
   double window_fraction_min = 0.45;

@@ -96,7 +96,7 @@ photos:
       - {box: [125, 47, 90, 118], missed: true, note: "dlib testing.xml"}
   - file: /usr/share/doc/libdlib19.1/examples/faces/2008_004176.jpg
     package: libdlib19.1
-    known_false: 2  # face 15x17 at 324,321; face 13x15 at 284,16
+    known_false: 1  # face 15x17 at 324,321
     objects: [face]
     faces:
       - {box: [206, 223, 37, 48], note: "dlib testing.xml"}
@@ -157,8 +157,8 @@ photos:
       - {box: [1077, 1290, 186, 207]}
       - {box: [1447, 1310, 127, 147]}
       - {box: [1777, 1303, 166, 187]}
-  - {file: /usr/share/doc/libdlib19.1/examples/faces/dogs.jpg, package: libdlib19.1, objects: []}  # dogs, no person
-  - {file: /usr/share/doc/libdlib19.1/examples/mmod_cars_test_image.jpg, package: libdlib19.1, objects: []}
+  - {file: /usr/share/doc/libdlib19.1/examples/faces/dogs.jpg, package: libdlib19.1, objects: [], known_false: 1}  # dogs, no person; false: face 28x31 at 185,448
+  - {file: /usr/share/doc/libdlib19.1/examples/mmod_cars_test_image.jpg, package: libdlib19.1, objects: [], known_false: 1}  # false: face 21x23 at 744,97
   - {file: /usr/share/doc/libdlib19.1/examples/mmod_cars_test_image2.jpg, package: libdlib19.1, objects: []}  # a pedestrian far off, face ~2 px
   # the same portrait of Grace Hopper in two crops, from two packages
   - file: /usr/share/matplotlib/mpl-data/sample_data/grace_hopper.jpg
@@ -168,6 +168,7 @@ photos:
       - {box: [172, 140, 180, 188], missed: true, note: "frontal, glasses, a dark cap over the forehead"}
   - file: /usr/share/doc/facedetect/examples/grace_hopper_512x512.jpg
     package: facedetect
+    known_false: 1  # face 16x18 at 95,173
     objects: [face]
     faces:
       - {box: [172, 122, 180, 185], missed: true, note: "the same portrait cropped square"}

@@ -118,7 +118,7 @@ TEST(FaceDetectorTest, DistanceFromTheSkinWidth) {
 // distance the window allows (a face whose skin joins a neighbour's, one cut by a hairline)
 TEST(FaceDetectorTest, TheSkinDistanceIsKeptWithinWhatTheWindowAllows) {
   FaceConfig config;
-  ASSERT_EQ(config.distance_from, DistanceSource::kSkinWithinWindow);
+  config.distance_from = DistanceSource::kSkinWithinWindow;
   FaceDetector d(config);
   const double f = 200, window_px = f * 0.15 * 0.55;  // a window spanning 0.55 of a face 1 m away
   const double near_m = config.window_fraction_min / 0.55, far_m = config.window_fraction_max / 0.55;
@@ -339,8 +339,6 @@ TEST(FaceDetectorTest, ASmallFaceIsNotOutscoredByAWindowTooFarToReport) {
     return best;
   };
   PerceptionConfig config = DefaultPerceptionConfig();
-  // the window's own distance (the skin's is 2.7 m: the skin region is 11 px of a 16 px face)
-  config.face.distance_from = DistanceSource::kWindow;
   const FaceCandidate found = best_window(config);
   ASSERT_EQ(found.verdict, CandidateVerdict::kFace);
   EXPECT_NEAR(found.match.x_px + 0.5 * found.match.width_px(), 162, 3);  // the print's middle, 158..166

@@ -59,7 +59,7 @@ TEST(PerceptionConfigTest, ShippedFileEqualsTheDefaults) {
   EXPECT_EQ(file.face.width_m, def.face.width_m);
   EXPECT_EQ(file.face.window_fraction, def.face.window_fraction);
   EXPECT_EQ(file.face.distance_from, def.face.distance_from);
-  EXPECT_EQ(file.face.distance_from, DistanceSource::kSkinWithinWindow) << "the skin's, bounded by the window's";
+  EXPECT_EQ(file.face.distance_from, DistanceSource::kWindow) << "the paper's: the template's scale";
   EXPECT_EQ(file.face.window_fraction_min, def.face.window_fraction_min);
   EXPECT_EQ(file.face.window_fraction_max, def.face.window_fraction_max);
   EXPECT_EQ(file.face.max_faces, def.face.max_faces);
