@@ -37,7 +37,8 @@ std::vector<PerceptLabel> PlacePerceptLabels(const cv::Size& size, const std::ve
   const double image_font = std::max(kLeastFont, size.height / 600.0);
   std::vector<PerceptLabel> labels;
   char text[96];
-  for (const Percept& p : percepts) {
+  for (std::size_t i = 0; i < percepts.size(); ++i) {
+    const Percept& p = percepts[i];
     if (p.box_w <= 0 || p.box_h <= 0) continue;
     if (p.track_id >= 0) {
       std::snprintf(text, sizeof(text), "%s #%d %.2f %.2fm", std::string(Name(p.type)).c_str(), p.track_id, p.strength,
@@ -62,20 +63,17 @@ std::vector<PerceptLabel> PlacePerceptLabels(const cv::Size& size, const std::ve
     const bool below_fits = below.y + h <= size.height;
     cv::Rect box = above_fits ? above : below;
     if ((!above_fits || !free(above)) && below_fits && free(below)) box = below;
-    labels.push_back({text, font, box, baseline});
+    labels.push_back({text, font, box, baseline, i});
   }
   return labels;
 }
 
 void DrawPercepts(cv::Mat& bgr, const std::vector<Percept>& percepts) {
   if (bgr.empty()) return;
-  const std::vector<PerceptLabel> labels = PlacePerceptLabels(bgr.size(), percepts);
-  std::size_t next = 0;
-  for (const Percept& p : percepts) {
-    if (p.box_w <= 0 || p.box_h <= 0) continue;
+  for (const PerceptLabel& l : PlacePerceptLabels(bgr.size(), percepts)) {
+    const Percept& p = percepts[l.percept];
     const cv::Scalar color = PerceptColor(p.type);
     cv::rectangle(bgr, cv::Rect(p.box_x, p.box_y, p.box_w, p.box_h), color, p.missed_ticks > 0 ? 1 : 2, cv::LINE_8);
-    const PerceptLabel& l = labels[next++];
     DrawLabel(bgr, l.text.c_str(), cv::Point(l.box.x, l.box.y + l.box.height - l.baseline_px), l.font, color);
   }
 }

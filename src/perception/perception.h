@@ -218,12 +218,13 @@ void DrawPercepts(cv::Mat& bgr, const std::vector<Percept>& percepts);
 struct PerceptLabel {
   std::string text;
   double font = 0;
-  cv::Rect box;         // image pixels, the outline included
-  int baseline_px = 0;  // the text's baseline lies this far above the box's bottom
+  cv::Rect box;             // image pixels, the outline included
+  int baseline_px = 0;      // the text's baseline lies this far above the box's bottom
+  std::size_t percept = 0;  // whose label: an index into the percepts
 };
 
 /// Where the labels of `percepts` go in an image of `size` (one per percept with a box, in
-/// order): no wider than about its box allows (down to a legible least size), inside the image,
+/// their order): no wider than about its box allows (down to a legible least size), inside the image,
 /// above its box, or below it where that would cover a label placed before.
 std::vector<PerceptLabel> PlacePerceptLabels(const cv::Size& size, const std::vector<Percept>& percepts);
 
