@@ -83,6 +83,16 @@ face:
     border_exempt_height: 0.5 # a region this share of the image tall, centred in its middle third,
     close_up_accept_score: 0.85 # is searched at the edges too (a close-up's face meets them), and
                         # accepted there at this score; border_exempt_height 0 = never
+  verifier:             # a second opinion on each accepted window, for real photographs and
+    model: ""           # cameras: face_verifier.yaml (from tools/train_face_verifier.py, relative
+                        # to this file) or `mexi perceive --verify` turns it on; off for the
+                        # renders, which it was not trained on (docs/perception.md, 2.6)
+    min_score: -0.5     # an accepted window the verifier scores lower is looked for nearby,
+    relocate: true      # and the best window there (shifted, rescaled) is the face if it scores
+    relocate_min_score: 1.0  # at least this; else the candidate is "unverified"
+    min_window_px: 8    # narrower windows are not looked at: too few pixels for a face's edges
+    search_refused_min_px: 24     # skin regions this wide refused for their shape or the border
+    search_refused_min_score: 1.5 # are searched too, a window there verified at this score
   template:
     ratio_threshold: 1.1
     accept_score: 0.8   # weighted fraction of satisfied relations

@@ -3,6 +3,7 @@ mexi_add_library(mexi_perception
     blazeface_detector.cc
     color_segmenter.cc
     face_detector.cc
+    face_verifier.cc
     haar_face_detector.cc
     object_detectors.cc
     overlay.cc

@@ -18,11 +18,16 @@ std::string_view Name(CandidateVerdict verdict) {
     case CandidateVerdict::kDuplicate: return "duplicate";
     case CandidateVerdict::kAtBorder: return "at_border";
     case CandidateVerdict::kOverMaxFaces: return "over_max_faces";
+    case CandidateVerdict::kUnverified: return "unverified";
   }
   return "?";
 }
 
-FaceDetector::FaceDetector(const FaceConfig& config) : config_(config), template_(config.ratio_template) {}
+FaceDetector::FaceDetector(const FaceConfig& config) : config_(config), template_(config.ratio_template) {
+  if (!config_.verifier.model.empty()) {
+    verifier_.emplace(LoadFaceVerifierModel(config_.verifier.model), config_.verifier.model);
+  }
+}
 
 bool FaceDetector::ShapeOk(const Region& r) const {
   const auto& c = config_.candidate;
@@ -63,7 +68,16 @@ void FaceDetector::Detect(const cv::Mat& bgr, const std::vector<Region>& regions
     if (c.verdict == CandidateVerdict::kFace) {
       const double min_score = TouchesEdge(r, bgr.size()) ? config_.candidate.close_up_accept_score : 0.0;
       MatchTemplate(bgr, r, min_score, focal_px, &c);
+      Verify(bgr, &c);
       Judge(r, bgr.size(), focal_px, &c);
+    } else if (SearchRefused(r, c.verdict)) {
+      // a face joined by skin to its neck or a neighbour, or cut by the edge: the verifier,
+      // not the region's shape, tells it from clutter; where it does not, the verdict stays
+      MatchTemplate(bgr, r, 0.0, focal_px, &c);
+      Verify(bgr, &c);
+      if (c.match.accepted && c.verifier_score && *c.verifier_score >= config_.verifier.search_refused_min_score) {
+        Judge(r, bgr.size(), focal_px, &c);
+      }
     }
     candidates->push_back(c);
   }
@@ -214,6 +228,29 @@ void FaceDetector::SubtractBlackLevel(double percentile, cv::Mat* grey) {
   }
 }
 
+bool FaceDetector::SearchRefused(const Region& r, CandidateVerdict verdict) const {
+  const auto& v = config_.verifier;
+  return verifier_ && v.search_refused_min_px > 0 && r.width_px() >= v.search_refused_min_px &&
+         (verdict == CandidateVerdict::kBadShape || verdict == CandidateVerdict::kAtBorder);
+}
+
+void FaceDetector::Verify(const cv::Mat& bgr, FaceCandidate* c) {
+  if (!verifier_ || !c->match.accepted || c->match.width_px() < config_.verifier.min_window_px) return;
+  const cv::Rect2d window(c->match.x_px, c->match.y_px, c->match.width_px(), c->match.height_px());
+  c->verifier_score = verifier_->Score(bgr, window);
+  if (*c->verifier_score >= config_.verifier.min_score) return;
+  cv::Rect2d moved;
+  const double score = config_.verifier.relocate ? verifier_->BestNearby(bgr, window, &moved) : -1e9;
+  if (score >= config_.verifier.relocate_min_score) {
+    c->verifier_score = score;
+    c->match.x_px = moved.x;
+    c->match.y_px = moved.y;
+    c->match.cell_px = moved.width / kTemplateCols;
+    return;
+  }
+  c->match.accepted = false;
+}
+
 void FaceDetector::Judge(const Region& r, const cv::Size& image, double focal_px, FaceCandidate* c) const {
   if (c->match.valid) {
     c->distance_m = DepthM(r.width_px(), c->match.width_px(), focal_px);
@@ -223,7 +260,10 @@ void FaceDetector::Judge(const Region& r, const cv::Size& image, double focal_px
     }
   }
   const bool face = c->match.accepted && c->distance_m <= config_.max_distance_m;
-  c->verdict = face ? CandidateVerdict::kFace : CandidateVerdict::kRejected;
+  const bool unverified = c->verifier_score && !c->match.accepted;  // the template took it
+  c->verdict = face         ? CandidateVerdict::kFace
+               : unverified ? CandidateVerdict::kUnverified
+                            : CandidateVerdict::kRejected;
   c->strength = face ? config_.strength.Strength(c->distance_m) : 0.0;
 }
 

@@ -2,12 +2,14 @@
 // Faces: skin regions that pass shape checks are candidates; the ratio template searches the
 // cut-out around each (bbox + slack) at several scales; the window width gives the distance.
 
+#include <optional>
 #include <string_view>
 #include <vector>
 
 #include <opencv2/core.hpp>
 
 #include "perception/color_segmenter.h"
+#include "perception/face_verifier.h"
 #include "perception/growing_image.h"
 #include "perception/perception_config.h"
 #include "perception/ratio_template.h"
@@ -15,7 +17,16 @@
 namespace mexi {
 
 /// Why a skin region is or is not a face.
-enum class CandidateVerdict { kTooSmall, kBadShape, kRejected, kFace, kDuplicate, kAtBorder, kOverMaxFaces };
+enum class CandidateVerdict {
+  kTooSmall,
+  kBadShape,
+  kRejected,
+  kFace,
+  kDuplicate,
+  kAtBorder,
+  kOverMaxFaces,
+  kUnverified,  // the template accepted it, the verifier did not
+};
 std::string_view Name(CandidateVerdict verdict);
 
 /// A skin region looked at as a face candidate.
@@ -24,13 +35,15 @@ struct FaceCandidate {
   cv::Rect region_box;    // the skin region's bbox
   cv::Rect search_roi;    // where the template was scanned (image pixels)
   CandidateVerdict verdict = CandidateVerdict::kTooSmall;
-  TemplateMatch match;    // best window, image coordinates
-  double distance_m = 0;  // from the window width (pinhole)
-  double strength = 0;    // StrengthMapping of distance_m
+  TemplateMatch match;                   // best window, image coordinates
+  double distance_m = 0;                 // from the window width (pinhole)
+  double strength = 0;                   // StrengthMapping of distance_m
+  std::optional<double> verifier_score;  // where the verifier looked at the window
 };
 
 class FaceDetector {
  public:
+  /// @throws InputError when config.verifier names a model that cannot be read.
   explicit FaceDetector(const FaceConfig& config);
 
   /// Examines every region of class `skin_id`; fills `candidates` (cleared first). Faces are
@@ -99,11 +112,16 @@ class FaceDetector {
   // the best ratio-template window over the region's cut-out (image coordinates); every look
   // accepts at min_score at least
   void MatchTemplate(const cv::Mat& bgr, const Region& r, double min_score, double focal_px, FaceCandidate* c);
+  // a region refused for its shape or the border is searched all the same (verifier on)
+  bool SearchRefused(const Region& r, CandidateVerdict verdict) const;
+  // the verifier's opinion of an accepted window wide enough for it: too low, not accepted
+  void Verify(const cv::Mat& bgr, FaceCandidate* c);
   // distance, verdict and strength from the match
   void Judge(const Region& r, const cv::Size& image, double focal_px, FaceCandidate* c) const;
 
   FaceConfig config_;
   RatioTemplate template_;
+  std::optional<FaceVerifier> verifier_;
   GrowingImage grey_, scaled_;  // the cut-out, and scaled up
   std::vector<int> faces_;      // candidates that are faces, best first
 };

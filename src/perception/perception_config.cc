@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 
 #include "common/input_error.h"
@@ -201,12 +202,30 @@ void ReadRatioTemplate(const Reader& r, const YAML::Node& t, RatioTemplateConfig
   }
 }
 
+void ReadVerifier(const Reader& r, const YAML::Node& v, FaceVerifierConfig* verifier) {
+  const std::string& file = r.file;
+  y::CheckKeys(file, v, "face.verifier",
+               {"model", "min_score", "min_window_px", "relocate", "relocate_min_score", "search_refused_min_px",
+                "search_refused_min_score"});
+  if (y::Get(file, v, "model", &verifier->model) && !verifier->model.empty()) {
+    const std::filesystem::path model(verifier->model);
+    if (model.is_relative()) verifier->model = (std::filesystem::path(file).parent_path() / model).string();
+  }
+  y::Get(file, v, "min_score", &verifier->min_score, -100.0, 100.0);
+  y::Get(file, v, "min_window_px", &verifier->min_window_px, 0.0, 1e5);
+  y::Get(file, v, "relocate", &verifier->relocate);
+  y::Get(file, v, "relocate_min_score", &verifier->relocate_min_score, -100.0, 100.0);
+  y::Get(file, v, "search_refused_min_px", &verifier->search_refused_min_px, 0, 1 << 20);
+  y::Get(file, v, "search_refused_min_score", &verifier->search_refused_min_score, -100.0, 100.0);
+}
+
 void ReadFace(const Reader& r, const YAML::Node& n, FaceConfig* f) {
   const std::string& file = r.file;
   y::CheckKeys(file, n, "face",
                {"candidate", "template", "width_m", "window_fraction", "strength", "max_faces", "max_distance_m",
                 "distance_from", "skin_fraction", "window_fraction_min", "window_fraction_max", "off_axis_correction",
-                "detector", "blazeface_model", "blazeface_min_score", "blazeface_box_fraction"});
+                "detector", "blazeface_model", "blazeface_min_score", "blazeface_box_fraction", "verifier"});
+  if (const YAML::Node v = n["verifier"]; v.IsDefined()) ReadVerifier(r, v, &f->verifier);
   if (const YAML::Node d = n["detector"]; d.IsDefined()) {
     std::string kind;
     y::Get(file, n, "detector", &kind);

@@ -124,6 +124,19 @@ enum class DistanceSource : std::uint8_t { kWindow, kSkin, kSkinWithinWindow };
 /// scenario uses), or BlazeFace through OpenCV's DNN (for a real camera with real people).
 enum class FaceDetectorKind : std::uint8_t { kRatioTemplate, kBlazeFace };
 
+/// The verifier's place in the ratio-template detector (perception/face_verifier.h).
+struct FaceVerifierConfig {
+  std::string model;                // the model file (a relative path is from the config's folder); empty: none
+  double min_score = -0.5;          // an accepted window the verifier scores lower is looked for nearby,
+  bool relocate = true;             // and the best window there is the face if it scores at least
+  double relocate_min_score = 1.0;  // this; else the candidate is "unverified"
+  double min_window_px = 8;         // narrower windows are not verified: too few pixels for a face's edges
+  // skin regions at least this wide that fail the shape checks or meet the image's edge are
+  // searched too, their windows verified (a face joined to its neck or a neighbour); 0 = never
+  int search_refused_min_px = 24;
+  double search_refused_min_score = 1.5;  // and such a window must score at least this
+};
+
 struct FaceConfig {
   FaceDetectorKind detector = FaceDetectorKind::kRatioTemplate;
   std::string blazeface_model = "data/blazeface/face_detection_front_128x128_barracuda.onnx";
@@ -131,6 +144,7 @@ struct FaceConfig {
   double blazeface_box_fraction = 1.0;  // BlazeFace box width / face width
   FaceCandidateConfig candidate;
   RatioTemplateConfig ratio_template;
+  FaceVerifierConfig verifier;
   double width_m = 0.15;          // real face width (cheek to cheek; the twin's face pictures)
   double window_fraction = 0.62;  // template window width / face width (measured)
   DistanceSource distance_from = DistanceSource::kWindow;

@@ -6,6 +6,7 @@
 
 #include "common/bad_number_cases.h"
 #include "common/input_error.h"
+#include "perception/perception.h"
 #include "perception/test_util.h"
 
 namespace mexi {
@@ -64,6 +65,13 @@ TEST(PerceptionConfigTest, ShippedFileEqualsTheDefaults) {
   EXPECT_EQ(file.face.window_fraction_max, def.face.window_fraction_max);
   EXPECT_EQ(file.face.max_faces, def.face.max_faces);
   EXPECT_EQ(file.face.detector, FaceDetectorKind::kRatioTemplate);
+  EXPECT_EQ(file.face.verifier.model, "") << "the verifier is for photographs: off for the renders";
+  EXPECT_EQ(file.face.verifier.min_score, def.face.verifier.min_score);
+  EXPECT_EQ(file.face.verifier.relocate, def.face.verifier.relocate);
+  EXPECT_EQ(file.face.verifier.relocate_min_score, def.face.verifier.relocate_min_score);
+  EXPECT_EQ(file.face.verifier.min_window_px, def.face.verifier.min_window_px);
+  EXPECT_EQ(file.face.verifier.search_refused_min_px, def.face.verifier.search_refused_min_px);
+  EXPECT_EQ(file.face.verifier.search_refused_min_score, def.face.verifier.search_refused_min_score);
   EXPECT_EQ(file.face.candidate.part_width_ratio, def.face.candidate.part_width_ratio);
   EXPECT_EQ(file.face.candidate.border_exempt_height, def.face.candidate.border_exempt_height);
   EXPECT_EQ(file.face.candidate.close_up_accept_score, def.face.candidate.close_up_accept_score);
@@ -99,6 +107,20 @@ TEST(PerceptionConfigTest, ShippedFileEqualsTheDefaults) {
   EXPECT_EQ(file.segmentation.connectivity, def.segmentation.connectivity);
 }
 
+TEST(PerceptionConfigTest, TheVerifiersModelIsFoundBesideTheConfigThatNamesIt) {
+  const std::string text = "face:\n  verifier:\n    model: face_verifier.yaml\n";
+  EXPECT_EQ(ParsePerceptionConfig(text, "/etc/mexi/perception.yaml").face.verifier.model,
+            "/etc/mexi/face_verifier.yaml");
+  EXPECT_EQ(ParsePerceptionConfig("face:\n  verifier:\n    model: /opt/v.yaml\n", "c/p.yaml").face.verifier.model,
+            "/opt/v.yaml");
+  // the shipped config with the verifier on: its model loads
+  PerceptionConfig c = LoadPerceptionConfig(test::SourcePath("config/perception.yaml"));
+  c.face.verifier.model = test::SourcePath("config/face_verifier.yaml");
+  EXPECT_NO_THROW(Perception{c});
+  c.face.verifier.model = test::SourcePath("config/no_such_verifier.yaml");
+  EXPECT_THROW(Perception{c}, InputError);
+}
+
 TEST(PerceptionConfigTest, BadValuesNameTheLine) {
   std::string msg;
   EXPECT_EQ(ErrorLine("camera:\n  fovy_deg: 60\n  fovx_deg: 60\n", &msg), 3);
@@ -116,6 +138,8 @@ TEST(PerceptionConfigTest, BadValuesNameTheLine) {
   EXPECT_EQ(ErrorLine("face:\n  distance_from: stereo\n"), 2);
   EXPECT_EQ(ErrorLine("face:\n  window_fraction_min: 0.8\n  window_fraction_max: 0.5\n"), 3);
   EXPECT_EQ(ErrorLine("face:\n  detector: haar\n"), 2);
+  EXPECT_EQ(ErrorLine("face:\n  verifier:\n    min_scor: 1\n"), 3);
+  EXPECT_EQ(ErrorLine("face:\n  verifier:\n    relocate: maybe\n"), 3);
   EXPECT_EQ(ErrorLine("tracking:\n  max_missed_ticks: -1\n"), 2);
   EXPECT_EQ(ErrorLine("tracking:\n  enabled: true\n  gate: 3\n"), 3);
   EXPECT_EQ(ErrorLine("face:\n  skin_fraction: 0\n"), 2);

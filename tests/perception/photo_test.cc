@@ -173,6 +173,38 @@ TEST(PhotoTest, EveryColourFaceOf40PxNotMarkedMissedIsFoundAndNothingFalseBeyond
   }
 }
 
+// the verifier (config/face_verifier.yaml, off in the shipped config; docs/perception.md, 2.6)
+// on the same photographs: half the false faces, and faces joined to their necks or
+// neighbours found in the regions the shape checks refuse
+TEST(PhotoTest, TheVerifierHalvesTheFalseFacesAndFindsMoreFaces) {
+  PerceptionConfig config = LoadPerceptionConfig(test::SourcePath("config/perception.yaml"));
+  ASSERT_TRUE(config.face.verifier.model.empty()) << "the shipped config has it off";
+  Tally off, on;
+  for (const Photo& photo : LoadPhotos()) {
+    const cv::Mat image = cv::imread(photo.file, cv::IMREAD_COLOR);
+    if (image.empty()) GTEST_SKIP() << photo.file << " is not installed (tools/setup.sh installs it)";
+    for (Tally* tally : {&off, &on}) {
+      config.face.verifier.model = tally == &on ? test::SourcePath(kFaceVerifierModelRelPath) : "";
+      Perception perception(config, CameraIntrinsics{image.cols, image.rows, 60.0});
+      EyeResult r;
+      perception.ProcessEye(image, Eye::kLeft, &r);
+      std::vector<cv::Rect2d> faces_found;
+      for (const Percept& p : r.percepts) {
+        if (p.type == PerceptType::kFace) {
+          faces_found.emplace_back(p.image_x_px - 0.5 * p.box_w, p.image_y_px - 0.5 * p.box_h, p.box_w, p.box_h);
+        }
+      }
+      tally->Add(photo, Score(photo, faces_found));
+    }
+  }
+  std::printf("colour faces >= 40 px found: %d of %d without the verifier, %d with; false faces %d and %d\n", off.found,
+              off.counted, on.found, off.false_ones, on.false_ones);
+  EXPECT_LE(on.false_ones, 5);
+  EXPECT_LE(2 * on.false_ones, off.false_ones);
+  EXPECT_GE(on.found, 29);
+  EXPECT_GT(on.found, off.found);
+}
+
 // a face that fills a 512 px portrait: its skin (hair included) meets the image's edges, and only
 // the close-up rule lets the template look at it (docs/perception.md, "Close-ups")
 TEST(PhotoTest, AFaceFillingA512PxPortraitIsFoundThoughItsSkinMeetsTheEdges) {

@@ -30,7 +30,8 @@ struct PerceiveArgs {
   std::string input, out_dir = "out/perceive", config;
   double fovy_deg = 60.0;
   int max_frames = 0;
-  bool debug = false;  // overlays show candidates and regions too
+  bool debug = false;   // overlays show candidates and regions too
+  bool verify = false;  // the face verifier on, where the config has none
 };
 
 bool IsImageFile(const std::string& path) {
@@ -51,6 +52,7 @@ nlohmann::json CandidatesJson(const EyeResult& r) {
                       std::lround(c.match.height_px())};
       cj["score"] = c.match.score;
     }
+    if (c.verifier_score) cj["verifier_score"] = *c.verifier_score;
     candidates.push_back(cj);
   }
   return candidates;
@@ -151,8 +153,10 @@ void PerceiveVideo(const PerceiveArgs& a, const PerceptionConfig& config, const 
 }
 
 int Perceive(const PerceiveArgs& a) {
-  const PerceptionConfig config =
-      LoadPerceptionConfig(a.config.empty() ? DefaultRunConfig().perception_config : a.config);
+  PerceptionConfig config = LoadPerceptionConfig(a.config.empty() ? DefaultRunConfig().perception_config : a.config);
+  if (a.verify && config.face.verifier.model.empty()) {
+    config.face.verifier.model = ProjectRoot() + "/" + kFaceVerifierModelRelPath;
+  }
   fs::create_directories(a.out_dir);
   nlohmann::json frames = nlohmann::json::array();
   const fs::path out(a.out_dir);
@@ -174,6 +178,9 @@ Command AddPerceiveCommand(CLI::App& mexi) {
   c->add_flag("--debug", args->debug,
               "overlays show the colour regions and every face candidate too; percepts.json lists the candidates");
   c->add_option("--config", args->config, "perception config (default config/perception.yaml)");
+  c->add_flag("--verify", args->verify,
+              "faces need the face verifier's word too (config/face_verifier.yaml): fewer false faces on "
+              "photographs and real cameras");
   c->add_option("--fovy", args->fovy_deg, "the camera's vertical field of view in degrees (for distances)")
       ->check(CLI::Range(5.0, 170.0));
   c->add_option("--max-frames", args->max_frames, "stop after this many frames (0 = all)")
