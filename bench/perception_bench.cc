@@ -1,11 +1,13 @@
 // Perception micro-benchmarks: segmentation of a 320 x 240 frame, the face search in one
-// candidate, Perception::Process on two eyes, and OpenCV's Haar cascade on one eye (the peer).
+// candidate, Perception::Process on two eyes, OpenCV's Haar cascade on one eye (the peer), and
+// the face verifier's score of one window and its search nearby.
 //   build-perc/bench/mexi_micro_bench --benchmark_filter=Perception
 
 #include <benchmark/benchmark.h>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "perception/face_verifier.h"
 #include "perception/haar_face_detector.h"
 #include "perception/perception.h"
 
@@ -130,6 +132,22 @@ void BM_PerceptionHaarOneEye(benchmark::State& state) {
   state.counters["faces"] = static_cast<double>(faces.size());
 }
 BENCHMARK(BM_PerceptionHaarOneEye)->Unit(benchmark::kMicrosecond);
+
+// Arg 0: one window's score; 1: the search nearby (175 windows), on the eye frame's face
+void BM_PerceptionFaceVerifier(benchmark::State& state) {
+  const std::string path = std::string(MEXI_SOURCE_DIR) + "/" + kFaceVerifierModelRelPath;
+  FaceVerifier verifier(LoadFaceVerifierModel(path), path);
+  const cv::Mat img = EyeFrame(0);
+  const cv::Rect2d window(148, 50, 22, 25);
+  cv::Rect2d best;
+  double score = 0;
+  for (auto _ : state) {
+    score = state.range(0) == 0 ? verifier.Score(img, window) : verifier.BestNearby(img, window, &best);
+    benchmark::DoNotOptimize(score);
+  }
+  state.counters["score"] = score;
+}
+BENCHMARK(BM_PerceptionFaceVerifier)->ArgName("nearby")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace mexi

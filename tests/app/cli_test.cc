@@ -169,6 +169,31 @@ TEST(CliTest, PerceiveDebugListsEveryCandidateWithItsVerdict) {
   EXPECT_FALSE(nlohmann::json::parse(plain).at(0).contains("face_candidates"));
 }
 
+TEST(CliTest, PerceiveVerifyTakesTheFalseFacesOffABookCover) {
+  // the letters on the book cover of opencv-doc's left.jpg satisfy the template's relations;
+  // the face verifier (--verify) sees no face's shape there and says why in --debug
+  const std::string photo = "/usr/share/doc/opencv-doc/examples/data/left.jpg";
+  if (!fs::exists(photo)) GTEST_SKIP() << "opencv-doc is not installed (tools/setup.sh installs it)";
+  const auto faces = [&](const std::string& flags, int* unverified) {
+    const fs::path out = fs::temp_directory_path() / "cli_perceive_verify";
+    fs::remove_all(out);
+    const Result r = Mexi("perceive " + photo + " --out " + out.string() + " --debug " + flags);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    std::ifstream in(out / "percepts.json");
+    const auto frame = nlohmann::json::parse(in).at(0);
+    *unverified = 0;
+    for (const auto& c : frame.at("face_candidates")) *unverified += c.at("verdict") == "unverified";
+    int n = 0;
+    for (const auto& p : frame.at("percepts")) n += p.at("type") == "face";
+    return n;
+  };
+  int unverified = 0;
+  EXPECT_GE(faces("", &unverified), 3);
+  EXPECT_EQ(unverified, 0);
+  EXPECT_EQ(faces("--verify", &unverified), 0);
+  EXPECT_GE(unverified, 3);
+}
+
 TEST(CliTest, PerceiveUnreadableInputExitsTwo) {
   const auto garbage = Write("cli_garbage.png", "this is not a PNG");
   Result r = Mexi("perceive " + garbage + " --out " + (fs::temp_directory_path() / "cli_perceive_bad").string());
