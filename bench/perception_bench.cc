@@ -133,7 +133,7 @@ void BM_PerceptionHaarOneEye(benchmark::State& state) {
 }
 BENCHMARK(BM_PerceptionHaarOneEye)->Unit(benchmark::kMicrosecond);
 
-// Arg 0: one window's score; 1: the search nearby (175 windows), on the eye frame's face
+// Arg 0: one window's score; 1: the search nearby (315 windows), on the eye frame's face
 void BM_PerceptionFaceVerifier(benchmark::State& state) {
   const std::string path = std::string(MEXI_SOURCE_DIR) + "/" + kFaceVerifierModelRelPath;
   FaceVerifier verifier(LoadFaceVerifierModel(path), path);

@@ -68,16 +68,15 @@ void FaceDetector::Detect(const cv::Mat& bgr, const std::vector<Region>& regions
     if (c.verdict == CandidateVerdict::kFace) {
       const double min_score = TouchesEdge(r, bgr.size()) ? config_.candidate.close_up_accept_score : 0.0;
       MatchTemplate(bgr, r, min_score, focal_px, &c);
-      Verify(bgr, &c);
+      Verify(bgr, config_.verifier.min_score, config_.verifier.relocate_min_score, &c);
       Judge(r, bgr.size(), focal_px, &c);
     } else if (SearchRefused(r, c.verdict)) {
       // a face joined by skin to its neck or a neighbour, or cut by the edge: the verifier,
       // not the region's shape, tells it from clutter; where it does not, the verdict stays
       MatchTemplate(bgr, r, 0.0, focal_px, &c);
-      Verify(bgr, &c);
-      if (c.match.accepted && c.verifier_score && *c.verifier_score >= config_.verifier.search_refused_min_score) {
-        Judge(r, bgr.size(), focal_px, &c);
-      }
+      const double need = config_.verifier.search_refused_min_score;
+      Verify(bgr, need, need, &c);
+      if (c.match.accepted && c.verifier_score) Judge(r, bgr.size(), focal_px, &c);
     }
     candidates->push_back(c);
   }
@@ -234,14 +233,14 @@ bool FaceDetector::SearchRefused(const Region& r, CandidateVerdict verdict) cons
          (verdict == CandidateVerdict::kBadShape || verdict == CandidateVerdict::kAtBorder);
 }
 
-void FaceDetector::Verify(const cv::Mat& bgr, FaceCandidate* c) {
+void FaceDetector::Verify(const cv::Mat& bgr, double min_score, double relocate_min_score, FaceCandidate* c) {
   if (!verifier_ || !c->match.accepted || c->match.width_px() < config_.verifier.min_window_px) return;
   const cv::Rect2d window(c->match.x_px, c->match.y_px, c->match.width_px(), c->match.height_px());
   c->verifier_score = verifier_->Score(bgr, window);
-  if (*c->verifier_score >= config_.verifier.min_score) return;
+  if (*c->verifier_score >= min_score) return;
   cv::Rect2d moved;
   const double score = config_.verifier.relocate ? verifier_->BestNearby(bgr, window, &moved) : -1e9;
-  if (score >= config_.verifier.relocate_min_score) {
+  if (score >= relocate_min_score) {
     c->verifier_score = score;
     c->match.x_px = moved.x;
     c->match.y_px = moved.y;

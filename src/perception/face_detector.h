@@ -114,8 +114,9 @@ class FaceDetector {
   void MatchTemplate(const cv::Mat& bgr, const Region& r, double min_score, double focal_px, FaceCandidate* c);
   // a region refused for its shape or the border is searched all the same (verifier on)
   bool SearchRefused(const Region& r, CandidateVerdict verdict) const;
-  // the verifier's opinion of an accepted window wide enough for it: too low, not accepted
-  void Verify(const cv::Mat& bgr, FaceCandidate* c);
+  // the verifier's opinion of an accepted window wide enough for it: below min_score, the
+  // best window nearby takes its place if it scores relocate_min_score; else not accepted
+  void Verify(const cv::Mat& bgr, double min_score, double relocate_min_score, FaceCandidate* c);
   // distance, verdict and strength from the match
   void Judge(const Region& r, const cv::Size& image, double focal_px, FaceCandidate* c) const;
 

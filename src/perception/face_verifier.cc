@@ -74,7 +74,7 @@ double FaceVerifier::Score(const cv::Mat& bgr, const cv::Rect2d& window) {
 
 double FaceVerifier::BestNearby(const cv::Mat& bgr, const cv::Rect2d& window, cv::Rect2d* best) {
   constexpr double kScales[] = {0.8, 0.9, 1.0, 1.15, 1.3};
-  constexpr int kSide = 2, kUp = 4, kDown = 2;  // steps of a sixth of the width
+  constexpr int kSide = 3, kUp = 6, kDown = 2;  // steps of a sixth of the width
   double best_score = -1e9;
   const cv::Point2d centre(window.x + 0.5 * window.width, window.y + 0.5 * window.height);
   for (const double k : kScales) {

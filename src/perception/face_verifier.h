@@ -43,9 +43,9 @@ class FaceVerifier {
   /// The classifier's margin on the face around `window` (image pixels): > 0 is face-like.
   double Score(const cv::Mat& bgr, const cv::Rect2d& window);
 
-  /// The best-scoring window near `window`: shifted by up to a third of its width sideways,
-  /// two thirds up and a third down, 0.8-1.3 times as wide (a template window on a face's
-  /// mouth and chin, or half off it, moves onto the face). Returns the score, fills *best.
+  /// The best-scoring window near `window`: shifted by up to half its width sideways, a whole
+  /// width up and a third down, in sixths, 0.8-1.3 times as wide (a template window on a face's
+  /// mouth and chin or neck, or half off it, moves onto the face). Returns the score, fills *best.
   double BestNearby(const cv::Mat& bgr, const cv::Rect2d& window, cv::Rect2d* best);
 
   /// The crop's square in image pixels (it may reach past the image: the edge is repeated).

@@ -201,7 +201,7 @@ TEST(PhotoTest, TheVerifierHalvesTheFalseFacesAndFindsMoreFaces) {
               off.counted, on.found, off.false_ones, on.false_ones);
   EXPECT_LE(on.false_ones, 5);
   EXPECT_LE(2 * on.false_ones, off.false_ones);
-  EXPECT_GE(on.found, 29);
+  EXPECT_GE(on.found, 32);
   EXPECT_GT(on.found, off.found);
 }
 
