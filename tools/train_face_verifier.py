@@ -12,7 +12,8 @@ section 2.6):
   /usr/bin/python3 tools/train_face_verifier.py [--mexi build/mexi] [--out config/face_verifier.yaml]
 
 The windows are the template's own: `mexi perceive --debug` on each picture with the verifier
-off. Needs python3-opencv and python3-yaml besides the photo packages (tools/setup.sh test).
+off. Needs python3-opencv and python3-yaml (apt-get install python3-opencv python3-yaml) besides
+the photo packages that tools/setup.sh test installs.
 """
 import argparse
 import json

@@ -1,10 +1,13 @@
 #include "perception/face_verifier.h"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 #include <utility>
 
 #include <opencv2/imgproc.hpp>
 
+#include "common/input_error.h"
 #include "common/yaml_fields.h"
 
 namespace mexi {

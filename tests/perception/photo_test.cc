@@ -205,6 +205,36 @@ TEST(PhotoTest, TheVerifierHalvesTheFalseFacesAndFindsMoreFaces) {
   EXPECT_GT(on.found, off.found);
 }
 
+// in dlib's 2008_001009.jpg the boy's face is joined by skin to his neck: the shape checks refuse
+// the region, and only the verifier's search of refused regions finds the face, its window
+// moved up from the template's on mouth and chin
+TEST(PhotoTest, WithTheVerifierAFaceInARegionRefusedForItsShapeIsFound) {
+  const std::string file = "/usr/share/doc/libdlib19.1/examples/faces/2008_001009.jpg";
+  const cv::Mat image = cv::imread(file, cv::IMREAD_COLOR);
+  if (image.empty()) GTEST_SKIP() << "libdlib19.1 is not installed (tools/setup.sh installs it)";
+  const cv::Rect face(145, 64, 76, 99);  // tests/data/photos.yaml
+  PerceptionConfig config = LoadPerceptionConfig(test::SourcePath("config/perception.yaml"));
+  const auto look = [&](bool verify, CandidateVerdict* region_verdict) {
+    config.face.verifier.model = verify ? test::SourcePath(kFaceVerifierModelRelPath) : "";
+    Perception perception(config, CameraIntrinsics{image.cols, image.rows, 60.0});
+    EyeResult r;
+    perception.ProcessEye(image, Eye::kLeft, &r);
+    for (const FaceCandidate& c : r.face_candidates) {
+      if (c.region_box.contains((face.tl() + face.br()) / 2)) *region_verdict = c.verdict;
+    }
+    int on_face = 0;
+    for (const Percept& p : r.percepts) {
+      on_face += p.type == PerceptType::kFace && face.contains(cv::Point2d(p.image_x_px, p.image_y_px));
+    }
+    return on_face;
+  };
+  CandidateVerdict without = CandidateVerdict::kTooSmall, with = CandidateVerdict::kTooSmall;
+  EXPECT_EQ(look(false, &without), 0);
+  EXPECT_EQ(without, CandidateVerdict::kBadShape);
+  EXPECT_EQ(look(true, &with), 1);
+  EXPECT_EQ(with, CandidateVerdict::kFace);
+}
+
 // a face that fills a 512 px portrait: its skin (hair included) meets the image's edges, and only
 // the close-up rule lets the template look at it (docs/perception.md, "Close-ups")
 TEST(PhotoTest, AFaceFillingA512PxPortraitIsFoundThoughItsSkinMeetsTheEdges) {
