@@ -241,6 +241,7 @@ void FaceDetector::Verify(const cv::Mat& bgr, double min_score, double relocate_
   cv::Rect2d moved;
   const double score = config_.verifier.relocate ? verifier_->BestNearby(bgr, window, &moved) : -1e9;
   if (score >= relocate_min_score) {
+    // the window moves; match.score stays the template's score of the window it found
     c->verifier_score = score;
     c->match.x_px = moved.x;
     c->match.y_px = moved.y;
