@@ -48,12 +48,10 @@ class FaceVerifier {
   /// mouth and chin or neck, or half off it, moves onto the face). Returns the score, fills *best.
   double BestNearby(const cv::Mat& bgr, const cv::Rect2d& window, cv::Rect2d* best);
 
-  /// The crop's square in image pixels (it may reach past the image: the edge is repeated).
+ private:
+  // the crop's square in image pixels (it may reach past the image: the edge is repeated)
   cv::Rect CropRect(const cv::Rect2d& window) const;
 
-  const FaceVerifierModel& model() const { return model_; }
-
- private:
   FaceVerifierModel model_;
   cv::HOGDescriptor hog_;
   cv::Mat patch_, grey_, scaled_;

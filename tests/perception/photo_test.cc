@@ -46,6 +46,12 @@ struct Scored {
   std::vector<cv::Rect2d> off;  // detections on no face
 };
 
+// a face percept's box in image pixels
+cv::Rect2d FaceBox(const Percept& p) {
+  return {p.image_x_px - 0.5 * p.box_w, p.image_y_px - 0.5 * p.box_h, static_cast<double>(p.box_w),
+          static_cast<double>(p.box_h)};
+}
+
 Scored Score(const Photo& photo, const std::vector<cv::Rect2d>& faces_found) {
   Scored s;
   s.hits.assign(photo.faces.size(), 0);
@@ -117,7 +123,7 @@ TEST(PhotoTest, EveryColourFaceOf40PxNotMarkedMissedIsFoundAndNothingFalseBeyond
     int false_here = 0;  // percepts of a type the photo does not show, then faces off its faces
     for (const Percept& p : r.percepts) {
       if (p.type == PerceptType::kFace) {
-        faces_found.emplace_back(p.image_x_px - 0.5 * p.box_w, p.image_y_px - 0.5 * p.box_h, p.box_w, p.box_h);
+        faces_found.push_back(FaceBox(p));
       } else if (!Shows(photo, p.type)) {
         ++false_here;
         std::printf("%s: a false %s (%.2f) at %d,%d %dx%d\n", photo.file.c_str(), std::string(Name(p.type)).c_str(),
@@ -191,7 +197,7 @@ TEST(PhotoTest, TheVerifierHalvesTheFalseFacesAndFindsMoreFaces) {
       std::vector<cv::Rect2d> faces_found;
       for (const Percept& p : r.percepts) {
         if (p.type == PerceptType::kFace) {
-          faces_found.emplace_back(p.image_x_px - 0.5 * p.box_w, p.image_y_px - 0.5 * p.box_h, p.box_w, p.box_h);
+          faces_found.push_back(FaceBox(p));
         }
       }
       tally->Add(photo, Score(photo, faces_found));
