@@ -50,6 +50,17 @@ segmentation:
   max_regions: 1024     # the largest kept
 
 face:
+  detector: ratio_template  # the paper's skin + ratio template: every scenario's renders
+  camera_detector: skin_haar # real images (`mexi perceive`, `mexi run --camera`): each skin region
+                        # searched by OpenCV's Haar cascade (docs/perception.md, section 2.7);
+                        # ratio_template or blazeface there too on request
+  skin_haar:
+    cascade: /usr/share/opencv4/haarcascades/haarcascade_frontalface_default.xml
+    min_region_px: 24   # narrower skin regions are not searched
+    slack: 0.5          # the search reaches half the region's size past its box
+    min_face_fraction: 0.3  # faces from this share of the region's shorter side,
+    min_face_px: 24     # and at least this wide
+    min_neighbours: 8   # the cascade's detections a face needs (5 gives more false faces)
   width_m: 0.15         # real face width, cheek to cheek (the twin's face pictures)
   window_fraction: 0.62 # template window width / face width, measured on the astronaut crop
   distance_from: window # window: the template's matching scale gives the distance (the paper's,

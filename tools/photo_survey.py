@@ -6,6 +6,9 @@ Tux is no false one). The annotated set of tests/data/photos.yaml is a part of
 these; this is the wider survey of docs/perception.md ("Beyond the annotated photographs").
 
   /usr/bin/python3 tools/photo_survey.py [--mexi build/mexi] [--config config/perception.yaml]
+                                        [--detector skin_haar|ratio_template|blazeface] [--verify]
+
+By default `mexi perceive`'s own face detector (the config's camera_detector) finds the faces.
 
 Needs python3-opencv (apt-get install python3-opencv) besides the two photo packages.
 """
@@ -49,6 +52,9 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument('--mexi', default='build/mexi')
     parser.add_argument('--config', default='config/perception.yaml')
+    parser.add_argument('--detector', choices=['skin_haar', 'ratio_template', 'blazeface'],
+                        help="passed to mexi perceive (default: the config's camera_detector)")
+    parser.add_argument('--verify', action='store_true', help='passed to mexi perceive')
     args = parser.parse_args()
     counts = {(t, s): 0 for t in TYPES for s in SCALES}
     found = []
@@ -62,7 +68,8 @@ def main():
                                                                 interpolation=cv2.INTER_AREA)
                 name = os.path.join(tmp, 'in.png')
                 cv2.imwrite(name, scaled)
-                subprocess.run([args.mexi, 'perceive', name, '--config', args.config, '--out', tmp],
+                extra = (['--detector', args.detector] if args.detector else []) + (['--verify'] if args.verify else [])
+                subprocess.run([args.mexi, 'perceive', name, '--config', args.config, '--out', tmp] + extra,
                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
                 with open(os.path.join(tmp, 'percepts.json')) as f:
                     false = [p for p in json.load(f)[0]['percepts'] if p['type'] not in shows]

@@ -11,8 +11,8 @@ section 2.6):
 
   /usr/bin/python3 tools/train_face_verifier.py [--mexi build/mexi] [--out config/face_verifier.yaml]
 
-The windows are the template's own: `mexi perceive --debug` on each picture with the verifier
-off. Needs python3-opencv and python3-yaml (apt-get install python3-opencv python3-yaml) besides
+The windows are the template's own: `mexi perceive --debug --detector ratio_template` on each
+picture with the verifier off. Needs python3-opencv and python3-yaml (apt-get install python3-opencv python3-yaml) besides
 the photo packages that tools/setup.sh test installs.
 """
 import argparse
@@ -119,8 +119,8 @@ def windows(mexi, config, tmp, key, image):
     path = os.path.join(tmp, key + '.png')
     cv2.imwrite(path, image)
     out = os.path.join(tmp, key)
-    subprocess.run([mexi, 'perceive', path, '--out', out, '--config', config, '--debug'], check=True,
-                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    subprocess.run([mexi, 'perceive', path, '--out', out, '--config', config, '--debug', '--detector', 'ratio_template'],
+                   check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     with open(os.path.join(out, 'percepts.json')) as f:
         frame = json.load(f)[0]
     return [(c['window'], c['score'], c['verdict']) for c in frame['face_candidates'] if 'window' in c]

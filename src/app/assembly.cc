@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include "app/speech_director.h"
 #include "app/startup_timer.h"
@@ -96,17 +97,20 @@ std::unique_ptr<Rig> AssembleRig(const RigSpec& spec) {
   rig->world = BuildWorld(spec);
   Mark(spec, "model_load");
   MujocoWorld& world = rig->world->world();
-  std::unique_ptr<GlContext> gl = spec.make_gl                       ? spec.make_gl(world.model())
+  std::unique_ptr<GlContext> gl = spec.make_gl                    ? spec.make_gl(world.model())
                                   : config.gl == GlPlatform::kEgl ? MakeEglContext()
                                                                   : MakeOsMesaContext();
   Mark(spec, "gl_context");
   rig->renderer = std::make_unique<OffscreenRenderer>(world.model(), config.render, std::move(gl));
   Mark(spec, "renderer");
 
-  // perception sees through the model's eye cameras and hears through its microphones
+  // perception sees through the model's eye cameras (or a real camera: its own face detector)
+  // and hears through its microphones
   rig->head = ResolveHeadSensors(world, config.render);
-  rig->perception = std::make_unique<Perception>(LoadPerceptionConfig(config.perception_config), rig->head,
-                                                 PerceptionExecution{config.parallel_eyes});
+  PerceptionConfig perception_config = LoadPerceptionConfig(config.perception_config);
+  if (!spec.camera.empty()) perception_config = ForCameraImages(std::move(perception_config));
+  rig->perception =
+      std::make_unique<Perception>(perception_config, rig->head, PerceptionExecution{config.parallel_eyes});
   Mark(spec, "perception");
 
   rig->tower = ModelTower::FromFiles(config.behavior_config, config.emotion_config);

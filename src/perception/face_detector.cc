@@ -7,6 +7,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "common/input_error.h"
+
 namespace mexi {
 
 std::string_view Name(CandidateVerdict verdict) {
@@ -24,7 +26,10 @@ std::string_view Name(CandidateVerdict verdict) {
 }
 
 FaceDetector::FaceDetector(const FaceConfig& config) : config_(config), template_(config.ratio_template) {
-  if (!config_.verifier.model.empty()) {
+  if (config_.detector == FaceDetectorKind::kSkinHaar) {
+    haar_.emplace(config_.skin_haar.cascade);
+    if (!haar_->loaded()) throw InputError(config_.skin_haar.cascade, 0, "face.skin_haar: cannot load the cascade");
+  } else if (!config_.verifier.model.empty()) {
     verifier_.emplace(LoadFaceVerifierModel(config_.verifier.model), config_.verifier.model);
   }
 }
@@ -58,9 +63,14 @@ TemplateMatch FaceDetector::SearchGrey(const cv::Mat& grey, const cv::Rect& roi,
 void FaceDetector::Detect(const cv::Mat& bgr, const std::vector<Region>& regions, int skin_id, double focal_px,
                           std::vector<FaceCandidate>* candidates) {
   candidates->clear();
+  if (haar_) haar_->SetImage(bgr);
   for (int i = 0; i < static_cast<int>(regions.size()); ++i) {
     const Region& r = regions[i];
     if (r.color != skin_id) continue;
+    if (haar_) {
+      FindHaarFaces(r, i, bgr.size(), focal_px, candidates);
+      continue;
+    }
     FaceCandidate c;
     c.region_index = i;
     c.region_box = r.box();
@@ -249,6 +259,50 @@ void FaceDetector::Verify(const cv::Mat& bgr, double min_score, double relocate_
     return;
   }
   c->match.accepted = false;
+}
+
+void FaceDetector::FindHaarFaces(const Region& r, int index, const cv::Size& image, double focal_px,
+                                 std::vector<FaceCandidate>* candidates) {
+  // the template's window on a face the cascade boxes: window_fraction of its width (the box
+  // spans a face's width), centred, from this share of the width below the box's top
+  constexpr double kWindowTop = 0.15;
+  const SkinHaarConfig& h = config_.skin_haar;
+  const auto& cc = config_.candidate;
+  FaceCandidate c;
+  c.region_index = index;
+  c.region_box = r.box();
+  const bool small = r.area_px < cc.min_area_px || r.width_px() < std::max(cc.min_width_px, h.min_region_px);
+  if (small) {
+    c.verdict = CandidateVerdict::kTooSmall;
+    candidates->push_back(c);
+    return;
+  }
+  const int gx = static_cast<int>(h.slack * r.width_px() + 0.5), gy = static_cast<int>(h.slack * r.height_px() + 0.5);
+  c.search_roi = cv::Rect(r.x_min - gx, r.y_min - gy, r.width_px() + 2 * gx, r.height_px() + 2 * gy) &
+                 cv::Rect(0, 0, image.width, image.height);
+  const int min_face_px =
+      std::max(h.min_face_px, static_cast<int>(h.min_face_fraction * std::min(r.width_px(), r.height_px())));
+  haar_->DetectIn(c.search_roi, min_face_px, h.min_neighbours, &haar_faces_, &haar_detections_);
+  bool any = false;
+  for (std::size_t k = 0; k < haar_faces_.size(); ++k) {
+    const cv::Rect& box = haar_faces_[k];
+    const double cx = box.x + 0.5 * box.width, cy = box.y + 0.5 * box.height;
+    if (cx < r.x_min || cx > r.x_max + 1 || cy < r.y_min || cy > r.y_max + 1) continue;  // another region's
+    FaceCandidate f = c;
+    const double w = config_.window_fraction * box.width;
+    f.match.valid = f.match.accepted = true;
+    f.match.score = haar_detections_[k];
+    f.match.x_px = box.x + 0.5 * (box.width - w);
+    f.match.y_px = box.y + kWindowTop * box.width;
+    f.match.cell_px = w / kTemplateCols;
+    Judge(r, image, focal_px, &f);
+    candidates->push_back(f);
+    any = true;
+  }
+  if (!any) {
+    c.verdict = CandidateVerdict::kRejected;
+    candidates->push_back(c);
+  }
 }
 
 void FaceDetector::Judge(const Region& r, const cv::Size& image, double focal_px, FaceCandidate* c) const {

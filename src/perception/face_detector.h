@@ -11,6 +11,7 @@
 #include "perception/color_segmenter.h"
 #include "perception/face_verifier.h"
 #include "perception/growing_image.h"
+#include "perception/haar_face_detector.h"
 #include "perception/perception_config.h"
 #include "perception/ratio_template.h"
 
@@ -43,11 +44,13 @@ struct FaceCandidate {
 
 class FaceDetector {
  public:
-  /// @throws InputError when config.verifier names a model that cannot be read.
+  /// @throws InputError when config.verifier names a model that cannot be read, or
+  /// config.detector is skin_haar and its cascade cannot be loaded.
   explicit FaceDetector(const FaceConfig& config);
 
-  /// Examines every region of class `skin_id`; fills `candidates` (cleared first). Faces are
-  /// those with verdict kFace, at most max_faces, best score first.
+  /// Examines every region of class `skin_id` with the ratio template, or (detector skin_haar)
+  /// the Haar cascade; fills `candidates` (cleared first). Faces are those with verdict kFace,
+  /// at most max_faces, best score first.
   void Detect(const cv::Mat& bgr, const std::vector<Region>& regions, int skin_id, double focal_px,
               std::vector<FaceCandidate>* candidates);
 
@@ -117,12 +120,19 @@ class FaceDetector {
   // the verifier's opinion of an accepted window wide enough for it: below min_score, the
   // best window nearby takes its place if it scores relocate_min_score; else not accepted
   void Verify(const cv::Mat& bgr, double min_score, double relocate_min_score, FaceCandidate* c);
+  // skin_haar: the cascade's faces centred in region `index`, one candidate each (or one
+  // rejected candidate for the region), their windows as the template's would lie
+  void FindHaarFaces(const Region& r, int index, const cv::Size& image, double focal_px,
+                     std::vector<FaceCandidate>* candidates);
   // distance, verdict and strength from the match
   void Judge(const Region& r, const cv::Size& image, double focal_px, FaceCandidate* c) const;
 
   FaceConfig config_;
   RatioTemplate template_;
   std::optional<FaceVerifier> verifier_;
+  std::optional<HaarFaceDetector> haar_;  // detector skin_haar
+  std::vector<cv::Rect> haar_faces_;
+  std::vector<int> haar_detections_;
   GrowingImage grey_, scaled_;  // the cut-out, and scaled up
   std::vector<int> faces_;      // candidates that are faces, best first
 };

@@ -1,6 +1,6 @@
 #pragma once
-// OpenCV's Haar cascade, only as the peer our ratio-template detector is measured against;
-// the pipeline never uses it.
+// OpenCV's Haar cascade: the peer our ratio-template detector is measured against, and the
+// search inside skin regions of face.detector skin_haar (face_detector.h).
 
 #include <string>
 #include <vector>
@@ -22,6 +22,13 @@ class HaarFaceDetector {
 
   /// Faces in a BGR or grey image: equalised grey, scale 1.1, 5 neighbours, min_size_px.
   std::vector<cv::Rect> Detect(const cv::Mat& image, int min_size_px = 24);
+
+  /// The image that DetectIn searches, equalised grey as Detect's.
+  void SetImage(const cv::Mat& image);
+  /// Faces within `roi` of the last SetImage (image pixels), each with the number of the
+  /// cascade's detections it merges (its confidence).
+  void DetectIn(const cv::Rect& roi, int min_size_px, int min_neighbours, std::vector<cv::Rect>* faces,
+                std::vector<int>* detections);
 
  private:
   cv::CascadeClassifier cascade_;

@@ -44,6 +44,23 @@ std::vector<TemplateRelation> DefaultTemplateRelations() {
   };
 }
 
+std::string_view Name(FaceDetectorKind kind) {
+  switch (kind) {
+    case FaceDetectorKind::kRatioTemplate: return "ratio_template";
+    case FaceDetectorKind::kBlazeFace: return "blazeface";
+    case FaceDetectorKind::kSkinHaar: return "skin_haar";
+  }
+  return "?";
+}
+
+std::optional<FaceDetectorKind> FaceDetectorKindNamed(std::string_view name) {
+  for (const FaceDetectorKind k :
+       {FaceDetectorKind::kRatioTemplate, FaceDetectorKind::kSkinHaar, FaceDetectorKind::kBlazeFace}) {
+    if (name == Name(k)) return k;
+  }
+  return std::nullopt;
+}
+
 PerceptionConfig DefaultPerceptionConfig() {
   PerceptionConfig c;
   // order = priority: toy and tux colours first, so yellow/orange never becomes skin
@@ -219,19 +236,40 @@ void ReadVerifier(const Reader& r, const YAML::Node& v, FaceVerifierConfig* veri
   y::Get(file, v, "search_refused_min_score", &verifier->search_refused_min_score, -100.0, 100.0);
 }
 
+void ReadSkinHaar(const Reader& r, const YAML::Node& n, SkinHaarConfig* h) {
+  const std::string& file = r.file;
+  y::CheckKeys(file, n, "face.skin_haar",
+               {"cascade", "min_region_px", "slack", "min_face_fraction", "min_face_px", "min_neighbours"});
+  y::Get(file, n, "cascade", &h->cascade);
+  y::Get(file, n, "min_region_px", &h->min_region_px, 1, 1 << 20);
+  y::Get(file, n, "slack", &h->slack, 0.0, 5.0);
+  y::Get(file, n, "min_face_fraction", &h->min_face_fraction, 0.0, 1.0);
+  y::Get(file, n, "min_face_px", &h->min_face_px, 1, 1 << 20);
+  y::Get(file, n, "min_neighbours", &h->min_neighbours, 0, 1000);
+}
+
+// face.detector and face.camera_detector
+void ReadDetectorKind(const Reader& r, const YAML::Node& n, const char* key, FaceDetectorKind* kind) {
+  const YAML::Node d = n[key];
+  if (!d.IsDefined()) return;
+  std::string name;
+  y::Get(r.file, n, key, &name);
+  const std::optional<FaceDetectorKind> named = FaceDetectorKindNamed(name);
+  r.Check(named.has_value(), d, std::string(key) + " must be 'ratio_template', 'skin_haar' or 'blazeface'");
+  *kind = *named;
+}
+
 void ReadFace(const Reader& r, const YAML::Node& n, FaceConfig* f) {
   const std::string& file = r.file;
   y::CheckKeys(file, n, "face",
                {"candidate", "template", "width_m", "window_fraction", "strength", "max_faces", "max_distance_m",
                 "distance_from", "skin_fraction", "window_fraction_min", "window_fraction_max", "off_axis_correction",
-                "detector", "blazeface_model", "blazeface_min_score", "blazeface_box_fraction", "verifier"});
+                "detector", "camera_detector", "skin_haar", "blazeface_model", "blazeface_min_score",
+                "blazeface_box_fraction", "verifier"});
   if (const YAML::Node v = n["verifier"]; v.IsDefined()) ReadVerifier(r, v, &f->verifier);
-  if (const YAML::Node d = n["detector"]; d.IsDefined()) {
-    std::string kind;
-    y::Get(file, n, "detector", &kind);
-    r.Check(kind == "ratio_template" || kind == "blazeface", d, "detector must be 'ratio_template' or 'blazeface'");
-    f->detector = kind == "blazeface" ? FaceDetectorKind::kBlazeFace : FaceDetectorKind::kRatioTemplate;
-  }
+  if (const YAML::Node h = n["skin_haar"]; h.IsDefined()) ReadSkinHaar(r, h, &f->skin_haar);
+  ReadDetectorKind(r, n, "detector", &f->detector);
+  ReadDetectorKind(r, n, "camera_detector", &f->camera_detector);
   y::Get(file, n, "blazeface_model", &f->blazeface_model);
   y::Get(file, n, "blazeface_min_score", &f->blazeface_min_score, 0.01, 0.99);
   y::Get(file, n, "blazeface_box_fraction", &f->blazeface_box_fraction, 0.1, 5.0);
@@ -372,6 +410,11 @@ PerceptionConfig ParsePerceptionConfig(const std::string& yaml_text, const std::
 
 PerceptionConfig LoadPerceptionConfig(const std::string& path) {
   return ParsePerceptionConfig(y::ReadTextFile(path), path);
+}
+
+PerceptionConfig ForCameraImages(PerceptionConfig config) {
+  config.face.detector = config.face.camera_detector;
+  return config;
 }
 
 void ValidatePerceptionConfig(const PerceptionConfig& c, const std::string& file) {

@@ -5,7 +5,9 @@
 #include <array>
 #include <cstdint>
 #include <numbers>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace mexi {
@@ -121,8 +123,13 @@ struct StrengthMapping {
 enum class DistanceSource : std::uint8_t { kWindow, kSkin, kSkinWithinWindow };
 
 /// Which detector finds faces: the paper's skin + ratio template (the default, and the one every
-/// scenario uses), or BlazeFace through OpenCV's DNN (for a real camera with real people).
-enum class FaceDetectorKind : std::uint8_t { kRatioTemplate, kBlazeFace };
+/// scenario uses), skin regions searched by OpenCV's Haar cascade (real photographs and cameras),
+/// or BlazeFace through OpenCV's DNN.
+enum class FaceDetectorKind : std::uint8_t { kRatioTemplate, kBlazeFace, kSkinHaar };
+
+/// face.detector's name for a kind ("ratio_template", "blazeface", "skin_haar"), and back.
+std::string_view Name(FaceDetectorKind kind);
+std::optional<FaceDetectorKind> FaceDetectorKindNamed(std::string_view name);
 
 /// The verifier's place in the ratio-template detector (perception/face_verifier.h).
 struct FaceVerifierConfig {
@@ -137,8 +144,21 @@ struct FaceVerifierConfig {
   double search_refused_min_score = 1.5;  // and such a window must score at least this
 };
 
+/// skin_haar: each skin region searched by a Haar cascade, a face needing its centre in the region.
+struct SkinHaarConfig {
+  std::string cascade = "/usr/share/opencv4/haarcascades/haarcascade_frontalface_default.xml";
+  int min_region_px = 24;          // narrower skin regions are not searched
+  double slack = 0.5;              // the search reaches this share of the region's size past its box
+  double min_face_fraction = 0.3;  // the smallest face searched: this share of the region's shorter side,
+  int min_face_px = 24;            // and at least this
+  int min_neighbours = 8;          // the cascade's detections a face needs (OpenCV's minNeighbors)
+};
+
 struct FaceConfig {
   FaceDetectorKind detector = FaceDetectorKind::kRatioTemplate;
+  // the detector for real images (`mexi perceive`, `mexi run --camera`); the renders use `detector`
+  FaceDetectorKind camera_detector = FaceDetectorKind::kSkinHaar;
+  SkinHaarConfig skin_haar;
   std::string blazeface_model = "data/blazeface/face_detection_front_128x128_barracuda.onnx";
   double blazeface_min_score = 0.5;
   double blazeface_box_fraction = 1.0;  // BlazeFace box width / face width
@@ -247,6 +267,9 @@ PerceptionConfig DefaultPerceptionConfig();
 PerceptionConfig LoadPerceptionConfig(const std::string& path);
 /// Same from YAML text; `file` names it in errors.
 PerceptionConfig ParsePerceptionConfig(const std::string& yaml_text, const std::string& file);
+
+/// The config for real images (a camera, a photograph): face.camera_detector finds the faces.
+PerceptionConfig ForCameraImages(PerceptionConfig config);
 
 /// Throws InputError(file, 0, what) when a value is out of range.
 void ValidatePerceptionConfig(const PerceptionConfig& config, const std::string& file);

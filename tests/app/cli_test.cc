@@ -141,12 +141,13 @@ TEST(CliTest, PerceiveFindsTheAstronautsFaceAndWritesPercepts) {
 }
 
 TEST(CliTest, PerceiveDebugListsEveryCandidateWithItsVerdict) {
-  // with --debug, percepts.json says why each skin region is or is not a face
+  // with --debug, percepts.json says why each skin region is or is not a face (here the
+  // paper's ratio template's verdicts and scores)
   const std::string photo = "/usr/lib/python3/dist-packages/skimage/data/astronaut.png";
   if (!fs::exists(photo)) GTEST_SKIP() << "python3-skimage is not installed (tools/setup.sh installs it)";
   const fs::path out = fs::temp_directory_path() / "cli_perceive_debug";
   fs::remove_all(out);
-  ASSERT_EQ(Mexi("perceive " + photo + " --out " + out.string() + " --debug").exit_code, 0);
+  ASSERT_EQ(Mexi("perceive " + photo + " --out " + out.string() + " --debug --detector ratio_template").exit_code, 0);
   std::ifstream in(out / "percepts.json");
   const auto frame = nlohmann::json::parse(in).at(0);
   const auto& face = frame.at("percepts").at(0);
@@ -169,9 +170,10 @@ TEST(CliTest, PerceiveDebugListsEveryCandidateWithItsVerdict) {
   EXPECT_FALSE(nlohmann::json::parse(plain).at(0).contains("face_candidates"));
 }
 
-TEST(CliTest, PerceiveVerifyTakesTheFalseFacesOffABookCover) {
+TEST(CliTest, PerceiveVerifyAndTheCameraDetectorTakeTheFalseFacesOffABookCover) {
   // the letters on the book cover of opencv-doc's left.jpg satisfy the template's relations;
-  // the face verifier (--verify) sees no face's shape in most of them and says so in --debug
+  // the face verifier (--verify) sees no face's shape in most of them and says so in --debug,
+  // and the Haar cascade that real images use by default (skin_haar) finds no face in them
   const std::string photo = "/usr/share/doc/opencv-doc/examples/data/left.jpg";
   if (!fs::exists(photo)) GTEST_SKIP() << "opencv-doc is not installed (tools/setup.sh installs it)";
   const auto faces = [&](const std::string& flags, int* unverified) {
@@ -188,10 +190,12 @@ TEST(CliTest, PerceiveVerifyTakesTheFalseFacesOffABookCover) {
     return n;
   };
   int unverified = 0;
-  EXPECT_GE(faces("", &unverified), 3);
+  EXPECT_GE(faces("--detector ratio_template", &unverified), 3);
   EXPECT_EQ(unverified, 0);
   EXPECT_LE(faces("--verify", &unverified), 1);  // an 18 px window on the letters stays
   EXPECT_GE(unverified, 2);
+  EXPECT_EQ(faces("", &unverified), 0);
+  EXPECT_EQ(unverified, 0);
 }
 
 TEST(CliTest, PerceiveUnreadableInputExitsTwo) {
@@ -307,29 +311,33 @@ actors:
 namespace {
 
 TEST(CliTest, PerceiveFindsMessiButNotTheCrowd) {
-  // opencv-doc's messi5.jpg: Haar also reports a face in the crowd; ours must report only his
+  // opencv-doc's messi5.jpg: Haar on the whole photograph also reports a face in the crowd; ours
+  // must report only his, with the real images' detector (Haar in skin regions) and the template
   const std::string photo = "/usr/share/doc/opencv-doc/examples/data/messi5.jpg";
   if (!fs::exists(photo)) GTEST_SKIP() << "opencv-doc is not installed (tools/setup.sh installs it)";
-  const fs::path out = fs::temp_directory_path() / "cli_messi";
-  fs::remove_all(out);
-  const Result r = Mexi("perceive " + photo + " --out " + out.string());
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  std::ifstream in(out / "percepts.json");
-  const auto frames = nlohmann::json::parse(in);
-  ASSERT_EQ(frames.size(), 1u);
-  int faces = 0;
-  for (const auto& p : frames[0]["percepts"]) {
-    if (p["type"] != "face") continue;
-    ++faces;
-    // the face's centre lies in Haar's box of his face (226, 94, 37, 37)
-    const double cx = p["box"][0].get<double>() + 0.5 * p["box"][2].get<double>();
-    const double cy = p["box"][1].get<double>() + 0.5 * p["box"][3].get<double>();
-    EXPECT_GE(cx, 226);
-    EXPECT_LE(cx, 263);
-    EXPECT_GE(cy, 94);
-    EXPECT_LE(cy, 131);
+  for (const std::string flags : {"", " --detector ratio_template"}) {
+    SCOPED_TRACE(flags);
+    const fs::path out = fs::temp_directory_path() / "cli_messi";
+    fs::remove_all(out);
+    const Result r = Mexi("perceive " + photo + " --out " + out.string() + flags);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    std::ifstream in(out / "percepts.json");
+    const auto frames = nlohmann::json::parse(in);
+    ASSERT_EQ(frames.size(), 1u);
+    int faces = 0;
+    for (const auto& p : frames[0]["percepts"]) {
+      if (p["type"] != "face") continue;
+      ++faces;
+      // the face's centre lies in Haar's box of his face (226, 94, 37, 37)
+      const double cx = p["box"][0].get<double>() + 0.5 * p["box"][2].get<double>();
+      const double cy = p["box"][1].get<double>() + 0.5 * p["box"][3].get<double>();
+      EXPECT_GE(cx, 226);
+      EXPECT_LE(cx, 263);
+      EXPECT_GE(cy, 94);
+      EXPECT_LE(cy, 131);
+    }
+    EXPECT_EQ(faces, 1);
   }
-  EXPECT_EQ(faces, 1);
 }
 
 }  // namespace

@@ -157,6 +157,46 @@ TEST(FaceDetectorTest, FaceCutByTheImageEdgeIsNoCandidate) {
   EXPECT_EQ(faces, 1);
 }
 
+// skin_haar, the real images' detector: the cascade inside the skin region, its box reported as
+// the template's window would lie on the face (window_fraction of the box's width, centred)
+TEST(FaceDetectorTest, SkinHaarFindsTheAstronautWithATemplatesWindow) {
+  const cv::Mat img = cv::imread(test::kAstronautPath, cv::IMREAD_COLOR);
+  if (img.empty()) GTEST_SKIP() << test::kAstronautPath << " missing (python3-skimage)";
+  const PerceptionConfig config = ForCameraImages(LoadPerceptionConfig(test::SourcePath("config/perception.yaml")));
+  ASSERT_EQ(config.face.detector, FaceDetectorKind::kSkinHaar);
+  Perception perception(config);
+  EyeResult r;
+  perception.ProcessEye(img, Eye::kLeft, &r);
+  const cv::Rect2d haar(177, 67, 93, 93);  // the peer's box on the whole photograph
+  int faces = 0;
+  for (const FaceCandidate& c : r.face_candidates) {
+    if (c.verdict != CandidateVerdict::kFace) continue;
+    ++faces;
+    const cv::Point2d centre(c.match.x_px + 0.5 * c.match.width_px(), c.match.y_px + 0.5 * c.match.height_px());
+    EXPECT_TRUE(haar.contains(centre));
+    EXPECT_TRUE(cv::Rect2d(c.region_box).contains(centre)) << "a face of its own skin region";
+    EXPECT_NEAR(c.match.width_px(), config.face.window_fraction * haar.width, 5.0);
+    EXPECT_GE(c.match.score, config.face.skin_haar.min_neighbours) << "the cascade's detections";
+  }
+  EXPECT_EQ(faces, 1);
+}
+
+TEST(FaceDetectorTest, SkinHaarLooksOnlyWhereTheSkinIs) {
+  // the astronaut in grey: the cascade on the whole image still finds her, but there is no skin
+  // region to search, so skin_haar reports nothing (the crowd, the dogs, the cars of the photo set)
+  const cv::Mat colour = cv::imread(test::kAstronautPath, cv::IMREAD_COLOR);
+  HaarFaceDetector haar;
+  if (colour.empty() || !haar.loaded()) GTEST_SKIP() << "astronaut.png or the Haar cascade missing";
+  cv::Mat grey, img;
+  cv::cvtColor(colour, grey, cv::COLOR_BGR2GRAY);
+  cv::cvtColor(grey, img, cv::COLOR_GRAY2BGR);
+  ASSERT_EQ(haar.Detect(img).size(), 1u);
+  Perception perception(ForCameraImages(LoadPerceptionConfig(test::SourcePath("config/perception.yaml"))));
+  EyeResult r;
+  perception.ProcessEye(img, Eye::kLeft, &r);
+  EXPECT_TRUE(r.percepts.empty());
+}
+
 TEST(FaceDetectorTest, OrangeDiscIsNoFace) {
   // a skin-coloured disc passes the colour rule and the shape checks; the template refuses it
   PerceptionConfig config = DefaultPerceptionConfig();

@@ -65,6 +65,14 @@ TEST(PerceptionConfigTest, ShippedFileEqualsTheDefaults) {
   EXPECT_EQ(file.face.window_fraction_max, def.face.window_fraction_max);
   EXPECT_EQ(file.face.max_faces, def.face.max_faces);
   EXPECT_EQ(file.face.detector, FaceDetectorKind::kRatioTemplate);
+  EXPECT_EQ(file.face.camera_detector, def.face.camera_detector);
+  EXPECT_EQ(file.face.camera_detector, FaceDetectorKind::kSkinHaar) << "real images: the cascade in skin regions";
+  EXPECT_EQ(file.face.skin_haar.cascade, def.face.skin_haar.cascade);
+  EXPECT_EQ(file.face.skin_haar.min_region_px, def.face.skin_haar.min_region_px);
+  EXPECT_EQ(file.face.skin_haar.slack, def.face.skin_haar.slack);
+  EXPECT_EQ(file.face.skin_haar.min_face_fraction, def.face.skin_haar.min_face_fraction);
+  EXPECT_EQ(file.face.skin_haar.min_face_px, def.face.skin_haar.min_face_px);
+  EXPECT_EQ(file.face.skin_haar.min_neighbours, def.face.skin_haar.min_neighbours);
   EXPECT_EQ(file.face.verifier.model, "") << "the verifier is for photographs: off for the renders";
   EXPECT_EQ(file.face.verifier.min_score, def.face.verifier.min_score);
   EXPECT_EQ(file.face.verifier.relocate, def.face.verifier.relocate);
@@ -121,6 +129,22 @@ TEST(PerceptionConfigTest, TheVerifiersModelIsFoundBesideTheConfigThatNamesIt) {
   EXPECT_THROW(Perception{c}, InputError);
 }
 
+TEST(PerceptionConfigTest, RealImagesGetTheCameraDetector) {
+  const PerceptionConfig c = ParsePerceptionConfig("face:\n  camera_detector: blazeface\n", "p.yaml");
+  EXPECT_EQ(c.face.detector, FaceDetectorKind::kRatioTemplate) << "the renders keep the template";
+  EXPECT_EQ(ForCameraImages(c).face.detector, FaceDetectorKind::kBlazeFace);
+  for (const FaceDetectorKind k :
+       {FaceDetectorKind::kRatioTemplate, FaceDetectorKind::kSkinHaar, FaceDetectorKind::kBlazeFace}) {
+    EXPECT_EQ(FaceDetectorKindNamed(Name(k)), k);
+  }
+  EXPECT_FALSE(FaceDetectorKindNamed("haar").has_value());
+  // skin_haar needs its cascade
+  PerceptionConfig haar = ForCameraImages(LoadPerceptionConfig(test::SourcePath("config/perception.yaml")));
+  EXPECT_NO_THROW(Perception{haar});
+  haar.face.skin_haar.cascade = "/nonexistent/cascade.xml";
+  EXPECT_THROW(Perception{haar}, InputError);
+}
+
 TEST(PerceptionConfigTest, BadValuesNameTheLine) {
   std::string msg;
   EXPECT_EQ(ErrorLine("camera:\n  fovy_deg: 60\n  fovx_deg: 60\n", &msg), 3);
@@ -138,6 +162,10 @@ TEST(PerceptionConfigTest, BadValuesNameTheLine) {
   EXPECT_EQ(ErrorLine("face:\n  distance_from: stereo\n"), 2);
   EXPECT_EQ(ErrorLine("face:\n  window_fraction_min: 0.8\n  window_fraction_max: 0.5\n"), 3);
   EXPECT_EQ(ErrorLine("face:\n  detector: haar\n"), 2);
+  EXPECT_EQ(ErrorLine("face:\n  camera_detector: yunet\n", &msg), 2);
+  EXPECT_NE(msg.find("skin_haar"), std::string::npos) << msg;
+  EXPECT_EQ(ErrorLine("face:\n  skin_haar:\n    min_neighbors: 3\n"), 3);
+  EXPECT_EQ(ErrorLine("face:\n  skin_haar:\n    slack: -1\n"), 3);
   EXPECT_EQ(ErrorLine("face:\n  verifier:\n    min_scor: 1\n"), 3);
   EXPECT_EQ(ErrorLine("face:\n  verifier:\n    relocate: maybe\n"), 3);
   EXPECT_EQ(ErrorLine("tracking:\n  max_missed_ticks: -1\n"), 2);

@@ -1,10 +1,12 @@
 // Real photographs from Debian packages with hand-annotated faces (tests/data/photos.yaml), run
 // through the pipeline `mexi perceive` runs (Perception::ProcessEye, the camera's field of view
-// 60 degrees). The target is every colour face at least 40 px wide found and no percept of a
-// type a photo does not show, nor a face off its annotated faces. It is not met on every
-// photograph: faces marked `missed` and a photo's `known_false` percepts are what the shipped
-// detector gets wrong (docs/perception.md, "Real photographs"); any other miss or false
-// percept fails, and a marked face that is found is reported so that its mark can go.
+// 60 degrees, the real images' face detector), and through the paper's ratio template. The
+// target is every colour face at least 40 px wide found and no percept of a type a photo does
+// not show, nor a face off its annotated faces. It is not met on every photograph: faces marked
+// `missed` and a photo's `known_false` percepts are what the real images' detector gets wrong,
+// `template_missed` and `template_false` the template's (docs/perception.md, "Real
+// photographs"); any other miss or false percept fails, and a marked face that is found is
+// reported so that its mark can go.
 
 #include <gtest/gtest.h>
 
@@ -28,7 +30,8 @@ namespace {
 struct Face {
   cv::Rect box;
   bool grey = false;
-  bool missed = false;  // the shipped detector misses it
+  bool missed = false;           // the real images' detector misses it
+  bool template_missed = false;  // the ratio template misses it
   // the target counts it: colour, at least 40 px wide
   bool counted() const { return box.width >= 40 && !grey; }
 };
@@ -37,7 +40,8 @@ struct Photo {
   std::string file;
   std::vector<std::string> objects;
   std::vector<Face> faces;
-  int known_false = 0;  // false percepts of the shipped detector
+  int known_false = 0;     // false percepts of the real images' detector
+  int template_false = 0;  // and of the ratio template
 };
 
 // a detector's faces on one photo: a detection is on a face when its centre lies in the face's box
@@ -90,10 +94,11 @@ std::vector<Photo> LoadPhotos() {
     for (const auto& o : n["objects"]) p.objects.push_back(o.as<std::string>());
     for (const auto& f : n["faces"]) {
       const auto b = f["box"].as<std::vector<int>>();
-      p.faces.push_back(
-          {cv::Rect(b.at(0), b.at(1), b.at(2), b.at(3)), f["grey"].as<bool>(false), f["missed"].as<bool>(false)});
+      p.faces.push_back({cv::Rect(b.at(0), b.at(1), b.at(2), b.at(3)), f["grey"].as<bool>(false),
+                         f["missed"].as<bool>(false), f["template_missed"].as<bool>(false)});
     }
     p.known_false = n["known_false"].as<int>(0);
+    p.template_false = n["template_false"].as<int>(0);
     photos.push_back(p);
   }
   return photos;
@@ -106,12 +111,17 @@ bool Shows(const Photo& p, PerceptType type) {
   return false;
 }
 
-TEST(PhotoTest, EveryColourFaceOf40PxNotMarkedMissedIsFoundAndNothingFalseBeyondTheKnown) {
-  const PerceptionConfig config = LoadPerceptionConfig(test::SourcePath("config/perception.yaml"));
-  HaarFaceDetector haar;
-  BlazeFaceDetector blazeface(test::SourcePath(kBlazeFaceModelRelPath));
+// a detector's marks in tests/data/photos.yaml
+struct Marks {
+  bool Face::*missed;
+  int Photo::*known_false;
+};
+
+// `config` on every installed photograph: each counted face not marked missed is found, and no
+// photograph has more false percepts than it is marked with
+Tally CheckEveryPhoto(const PerceptionConfig& config, const Marks& marks) {
   int looked_at = 0, marked_missed = 0, known_false = 0, false_percepts = 0;
-  Tally ours, haar_tally, blazeface_tally;
+  Tally tally;
   for (const Photo& photo : LoadPhotos()) {
     const cv::Mat image = cv::imread(photo.file, cv::IMREAD_COLOR);
     if (image.empty()) continue;  // its package is not installed
@@ -131,30 +141,48 @@ TEST(PhotoTest, EveryColourFaceOf40PxNotMarkedMissedIsFoundAndNothingFalseBeyond
       }
     }
     const Scored scored = Score(photo, faces_found);
-    ours.Add(photo, scored);
+    tally.Add(photo, scored);
     for (const cv::Rect2d& d : scored.off) {
       ++false_here;
       std::printf("%s: a false face at %.0f,%.0f %.0fx%.0f\n", photo.file.c_str(), d.x, d.y, d.width, d.height);
     }
+    const int known = photo.*marks.known_false;
     false_percepts += false_here;
-    known_false += photo.known_false;
-    EXPECT_LE(false_here, photo.known_false) << photo.file << ": " << false_here << " false percepts";
-    if (false_here < photo.known_false) {
-      std::printf("%s: %d false percepts, %d known: lower known_false\n", photo.file.c_str(), false_here,
-                  photo.known_false);
+    known_false += known;
+    EXPECT_LE(false_here, known) << photo.file << ": " << false_here << " false percepts";
+    if (false_here < known) {
+      std::printf("%s: %d false percepts, %d known: lower its mark\n", photo.file.c_str(), false_here, known);
     }
     for (std::size_t f = 0; f < photo.faces.size(); ++f) {
       const Face& face = photo.faces[f];
-      const bool found = scored.hits[f] > 0;
+      const bool found = scored.hits[f] > 0, missed = face.*marks.missed;
       std::printf("%s: face at %d,%d %dx%d %s%s\n", photo.file.c_str(), face.box.x, face.box.y, face.box.width,
                   face.box.height, found ? "found" : "missed", face.grey ? " (grey photograph)" : "");
       if (!face.counted()) continue;
-      marked_missed += face.missed;
-      if (face.missed && found) std::printf("  marked missed but found: remove its mark\n");
-      EXPECT_TRUE(found || face.missed) << photo.file << ": the face at " << face.box.x << "," << face.box.y
-                                        << " is missed";
+      marked_missed += missed;
+      if (missed && found) std::printf("  marked missed but found: remove its mark\n");
+      EXPECT_TRUE(found || missed) << photo.file << ": the face at " << face.box.x << "," << face.box.y << " is missed";
     }
-    // the peers on the same photographs, for the figures beside ours
+  }
+  if (looked_at == 0) return tally;
+  std::printf("%d photographs: %d of %d colour faces >= 40 px found (%d marked missed), %d false percepts (%d known)\n",
+              looked_at, tally.found, tally.counted, marked_missed, false_percepts, known_false);
+  return tally;
+}
+
+// what `mexi perceive` and `mexi run --camera` run: face.camera_detector (skin_haar as shipped)
+TEST(PhotoTest, EveryColourFaceOf40PxNotMarkedMissedIsFoundAndNothingFalseBeyondTheKnown) {
+  const PerceptionConfig config = ForCameraImages(LoadPerceptionConfig(test::SourcePath("config/perception.yaml")));
+  ASSERT_EQ(config.face.detector, FaceDetectorKind::kSkinHaar) << "the shipped camera detector";
+  const Tally ours = CheckEveryPhoto(config, {&Face::missed, &Photo::known_false});
+  if (ours.counted == 0) GTEST_SKIP() << "no photograph's package is installed (tools/setup.sh installs them)";
+  // the peers on the same photographs, for the figures beside ours
+  HaarFaceDetector haar;
+  BlazeFaceDetector blazeface(test::SourcePath(kBlazeFaceModelRelPath));
+  Tally haar_tally, blazeface_tally;
+  for (const Photo& photo : LoadPhotos()) {
+    const cv::Mat image = cv::imread(photo.file, cv::IMREAD_COLOR);
+    if (image.empty()) continue;
     if (haar.loaded()) {
       std::vector<cv::Rect2d> boxes;
       for (const cv::Rect& b : haar.Detect(image)) boxes.emplace_back(b);
@@ -166,17 +194,24 @@ TEST(PhotoTest, EveryColourFaceOf40PxNotMarkedMissedIsFoundAndNothingFalseBeyond
       blazeface_tally.Add(photo, Score(photo, boxes));
     }
   }
-  if (looked_at == 0) GTEST_SKIP() << "no photograph's package is installed (tools/setup.sh installs them)";
-  std::printf("%d photographs: %d of %d colour faces >= 40 px found (%d marked missed), %d false percepts (%d known)\n",
-              looked_at, ours.found, ours.counted, marked_missed, false_percepts, known_false);
   if (haar.loaded()) {
     std::printf("  Haar: %d of %d found, %d false faces\n", haar_tally.found, haar_tally.counted,
                 haar_tally.false_ones);
+    // the skin regions keep the cascade off the crowd, the dogs and the cars
+    EXPECT_LT(ours.false_ones, haar_tally.false_ones);
   }
   if (blazeface.loaded()) {
     std::printf("  BlazeFace: %d of %d found, %d false faces\n", blazeface_tally.found, blazeface_tally.counted,
                 blazeface_tally.false_ones);
   }
+}
+
+// the paper's ratio template (face.detector, every scenario's) on the same photographs
+TEST(PhotoTest, WithTheRatioTemplateOnlyTheFacesMarkedForItAreMissed) {
+  const PerceptionConfig config = LoadPerceptionConfig(test::SourcePath("config/perception.yaml"));
+  ASSERT_EQ(config.face.detector, FaceDetectorKind::kRatioTemplate);
+  const Tally ours = CheckEveryPhoto(config, {&Face::template_missed, &Photo::template_false});
+  if (ours.counted == 0) GTEST_SKIP() << "no photograph's package is installed (tools/setup.sh installs them)";
 }
 
 // the verifier (config/face_verifier.yaml, off in the shipped config; docs/perception.md, 2.6)

@@ -28,6 +28,7 @@ namespace fs = std::filesystem;
 
 struct PerceiveArgs {
   std::string input, out_dir = "out/perceive", config;
+  std::string detector;  // empty: the config's camera_detector (ratio_template with --verify)
   double fovy_deg = 60.0;
   int max_frames = 0;
   bool debug = false;   // overlays show candidates and regions too
@@ -153,7 +154,14 @@ void PerceiveVideo(const PerceiveArgs& a, const PerceptionConfig& config, const 
 }
 
 int Perceive(const PerceiveArgs& a) {
-  PerceptionConfig config = LoadPerceptionConfig(a.config.empty() ? DefaultRunConfig().perception_config : a.config);
+  // real images: the config's camera detector, unless named here
+  PerceptionConfig config =
+      ForCameraImages(LoadPerceptionConfig(a.config.empty() ? DefaultRunConfig().perception_config : a.config));
+  if (!a.detector.empty()) {
+    config.face.detector = *FaceDetectorKindNamed(a.detector);
+  } else if (a.verify) {
+    config.face.detector = FaceDetectorKind::kRatioTemplate;  // the verifier checks the template's windows
+  }
   if (a.verify && config.face.verifier.model.empty()) {
     config.face.verifier.model = ProjectRoot() + "/" + kFaceVerifierModelRelPath;
   }
@@ -178,9 +186,13 @@ Command AddPerceiveCommand(CLI::App& mexi) {
   c->add_flag("--debug", args->debug,
               "overlays show the colour regions and every face candidate too; percepts.json lists the candidates");
   c->add_option("--config", args->config, "perception config (default config/perception.yaml)");
+  c->add_option("--detector", args->detector,
+                "the face detector: skin_haar, ratio_template (the paper's, as in every scenario) or blazeface "
+                "(default: the config's camera_detector, skin_haar as shipped)")
+      ->check(CLI::IsMember({"skin_haar", "ratio_template", "blazeface"}));
   c->add_flag("--verify", args->verify,
-              "faces need the face verifier's word too (config/face_verifier.yaml): fewer false faces on "
-              "photographs and real cameras");
+              "the ratio template's faces need the face verifier's word too (config/face_verifier.yaml): fewer "
+              "false faces on photographs; implies --detector ratio_template unless another is named");
   c->add_option("--fovy", args->fovy_deg, "the camera's vertical field of view in degrees (for distances)")
       ->check(CLI::Range(5.0, 170.0));
   c->add_option("--max-frames", args->max_frames, "stop after this many frames (0 = all)")
