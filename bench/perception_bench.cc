@@ -1,6 +1,7 @@
 // Perception micro-benchmarks: segmentation of a 320 x 240 frame, the face search in one
-// candidate, Perception::Process on two eyes, OpenCV's Haar cascade on one eye (the peer), and
-// the face verifier's score of one window and its search nearby.
+// candidate, Perception::Process on two eyes (rendered-like frames; and a photograph as a
+// camera's, with the template or the real images' skin_haar), OpenCV's Haar cascade on one eye
+// (the peer), and the face verifier's score of one window and its search nearby.
 //   build-perc/bench/mexi_micro_bench --benchmark_filter=Perception
 
 #include <benchmark/benchmark.h>
@@ -116,6 +117,28 @@ BENCHMARK(BM_PerceptionProcessTwoEyes)
     ->Arg(1)
     ->Unit(benchmark::kMicrosecond)
     ->UseRealTime();
+
+// a camera's frames: the astronaut photograph at 320 x 240 in both eyes, one after the other;
+// Arg 0: the ratio template (face.detector), 1: skin_haar (face.camera_detector, as shipped)
+void BM_PerceptionCameraTwoEyes(benchmark::State& state) {
+  const cv::Mat photo = cv::imread(kAstronaut, cv::IMREAD_COLOR);
+  if (photo.empty()) {
+    state.SkipWithError("astronaut.png missing");
+    return;
+  }
+  cv::Mat img;
+  cv::resize(photo, img, cv::Size(320, 240), 0, 0, cv::INTER_AREA);
+  const PerceptionConfig shipped = DefaultPerceptionConfig();
+  Perception perception(state.range(0) == 0 ? shipped : ForCameraImages(shipped), shipped.camera,
+                        PerceptionExecution{false});
+  PerceptFrame frame;
+  for (auto _ : state) {
+    perception.Process(img, img, SoundInput{}, SensorPoses{}, &frame);
+    benchmark::DoNotOptimize(frame.percepts.data());
+  }
+  state.counters["percepts"] = static_cast<double>(frame.percepts.size());
+}
+BENCHMARK(BM_PerceptionCameraTwoEyes)->ArgName("skin_haar")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 void BM_PerceptionHaarOneEye(benchmark::State& state) {
   HaarFaceDetector haar;

@@ -51,7 +51,7 @@ segmentation:
 
 face:
   detector: ratio_template  # the paper's skin + ratio template: every scenario's renders
-  camera_detector: skin_haar # real images (`mexi perceive`, `mexi run --camera`): each skin region
+  camera_detector: skin_haar # real images (`mexi perceive`, `mexi live --camera`): each skin region
                         # searched by OpenCV's Haar cascade (docs/perception.md, section 2.7);
                         # ratio_template or blazeface there too on request
   skin_haar:

@@ -156,7 +156,7 @@ struct SkinHaarConfig {
 
 struct FaceConfig {
   FaceDetectorKind detector = FaceDetectorKind::kRatioTemplate;
-  // the detector for real images (`mexi perceive`, `mexi run --camera`); the renders use `detector`
+  // the detector for real images (`mexi perceive`, `mexi live --camera`); the renders use `detector`
   FaceDetectorKind camera_detector = FaceDetectorKind::kSkinHaar;
   SkinHaarConfig skin_haar;
   std::string blazeface_model = "data/blazeface/face_detection_front_128x128_barracuda.onnx";

@@ -16,6 +16,9 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+#include <sstream>
 #include <vector>
 
 namespace {
@@ -196,6 +199,53 @@ TEST(CliTest, PerceiveVerifyAndTheCameraDetectorTakeTheFalseFacesOffABookCover) 
   EXPECT_GE(unverified, 2);
   EXPECT_EQ(faces("", &unverified), 0);
   EXPECT_EQ(unverified, 0);
+}
+
+// ticks of a run's trace.csv with a face percept
+int TicksWithAFace(const fs::path& trace) {
+  std::ifstream in(trace);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  for (std::stringstream cells(line); std::getline(cells, line, ',');) header.push_back(line);
+  const auto column = std::find(header.begin(), header.end(), "percept.face.strength") - header.begin();
+  int ticks = 0;
+  while (std::getline(in, line)) {
+    std::stringstream cells(line);
+    std::string cell;
+    for (long i = 0; i <= column && std::getline(cells, cell, ','); ++i) {
+    }
+    ticks += !cell.empty() && std::stod(cell) > 0;
+  }
+  return ticks;
+}
+
+TEST(CliTest, LiveOnACameraUsesTheCameraDetector) {
+  // hardware mode's camera is a real image: a clip of the book cover of left.jpg, whose letters
+  // the ratio template takes for faces, gives no face with the real images' detector
+  const std::string photo = "/usr/share/doc/opencv-doc/examples/data/left.jpg";
+  if (!fs::exists(photo)) GTEST_SKIP() << "opencv-doc is not installed (tools/setup.sh installs it)";
+  const fs::path clip = fs::temp_directory_path() / "cli_live_book_cover.mp4";
+  {
+    cv::Mat frame;
+    cv::resize(cv::imread(photo, cv::IMREAD_COLOR), frame, cv::Size(320, 240), 0, 0, cv::INTER_AREA);
+    cv::VideoWriter writer(clip.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), 25.0,
+                           frame.size());
+    for (int i = 0; i < 25; ++i) writer.write(frame);
+  }
+  const auto live = [&](const std::string& flags) {
+    const fs::path out = fs::temp_directory_path() / "cli_live_camera";
+    fs::remove_all(out);
+    const Result r =
+        Mexi("live --camera " + clip.string() + " --backend mock --no-speech --out " + out.string() + flags);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return TicksWithAFace(out / "trace.csv");
+  };
+  EXPECT_EQ(live(""), 0);
+  // the same clip with the template as the camera's detector
+  const auto perception = Write("cli_live_template.yaml", "face:\n  camera_detector: ratio_template\n");
+  const auto run = Write("cli_live_run.yaml", "perception_config: " + perception + "\n");
+  EXPECT_GE(live(" --config " + run), 20);
 }
 
 TEST(CliTest, PerceiveUnreadableInputExitsTwo) {

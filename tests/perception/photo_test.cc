@@ -170,7 +170,7 @@ Tally CheckEveryPhoto(const PerceptionConfig& config, const Marks& marks) {
   return tally;
 }
 
-// what `mexi perceive` and `mexi run --camera` run: face.camera_detector (skin_haar as shipped)
+// what `mexi perceive` and `mexi live --camera` run: face.camera_detector (skin_haar as shipped)
 TEST(PhotoTest, EveryColourFaceOf40PxNotMarkedMissedIsFoundAndNothingFalseBeyondTheKnown) {
   const PerceptionConfig config = ForCameraImages(LoadPerceptionConfig(test::SourcePath("config/perception.yaml")));
   ASSERT_EQ(config.face.detector, FaceDetectorKind::kSkinHaar) << "the shipped camera detector";
