@@ -38,6 +38,14 @@ cv::Mat EyeFrame(int shift_px) {
   return img;
 }
 
+// the astronaut photograph scaled to 320 x 240, as a camera's frame (empty where it is missing)
+cv::Mat PhotoFrame() {
+  const cv::Mat photo = cv::imread(kAstronaut, cv::IMREAD_COLOR);
+  cv::Mat img;
+  if (!photo.empty()) cv::resize(photo, img, cv::Size(320, 240), 0, 0, cv::INTER_AREA);
+  return img;
+}
+
 void BM_PerceptionSegment320x240(benchmark::State& state) {
   const PerceptionConfig config = DefaultPerceptionConfig();
   const ColorLut lut(config.color_classes);
@@ -54,13 +62,11 @@ BENCHMARK(BM_PerceptionSegment320x240)->Unit(benchmark::kMicrosecond);
 
 // the astronaut photo scaled to 320 x 240: many more runs and regions than a rendered frame
 void BM_PerceptionSegmentPhoto320x240(benchmark::State& state) {
-  const cv::Mat photo = cv::imread(kAstronaut, cv::IMREAD_COLOR);
-  if (photo.empty()) {
+  const cv::Mat img = PhotoFrame();
+  if (img.empty()) {
     state.SkipWithError("astronaut.png missing");
     return;
   }
-  cv::Mat img;
-  cv::resize(photo, img, cv::Size(320, 240), 0, 0, cv::INTER_AREA);
   const PerceptionConfig config = DefaultPerceptionConfig();
   const ColorLut lut(config.color_classes);
   ColorSegmenter seg(&lut, config.segmentation);
@@ -121,13 +127,11 @@ BENCHMARK(BM_PerceptionProcessTwoEyes)
 // a camera's frames: the astronaut photograph at 320 x 240 in both eyes, one after the other;
 // Arg 0: the ratio template (face.detector), 1: skin_haar (face.camera_detector, as shipped)
 void BM_PerceptionCameraTwoEyes(benchmark::State& state) {
-  const cv::Mat photo = cv::imread(kAstronaut, cv::IMREAD_COLOR);
-  if (photo.empty()) {
+  const cv::Mat img = PhotoFrame();
+  if (img.empty()) {
     state.SkipWithError("astronaut.png missing");
     return;
   }
-  cv::Mat img;
-  cv::resize(photo, img, cv::Size(320, 240), 0, 0, cv::INTER_AREA);
   const PerceptionConfig shipped = DefaultPerceptionConfig();
   Perception perception(state.range(0) == 0 ? shipped : ForCameraImages(shipped), shipped.camera,
                         PerceptionExecution{false});
