@@ -14,6 +14,7 @@ layer=${1:-test}
 run_packages=(
   ffmpeg                                            # the video's sound muxed in, ffprobe
   python3-skimage python3-numpy python3-pil         # the astronaut photograph and the LFW face crops
+  opencv-data                                       # the Haar cascade: real images' faces, and the peer
 )
 build_packages=(
   cmake ninja-build pkg-config g++ git
@@ -27,9 +28,9 @@ build_packages=(
 test_packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libmujoco-samples                                 # mujoco-testspeed: the model loads in MuJoCo's own tools
-  opencv-data                                       # Haar cascades (the peer detector)
   opencv-doc                                        # messi5.jpg: a real photo with a crowd (perception test)
   libdlib19.1 facedetect python-matplotlib-data     # more real photographs of people (perception test)
+  petsc3.18-doc                                     # its developers' portraits (perception test)
   xvfb xauth xdotool                                # the live viewer's tests (a virtual X display, keys)
   clang libclang-rt-14-dev                          # libFuzzer targets
   slurmctld slurmd slurm-client munge               # a single-node Slurm (the cluster test)

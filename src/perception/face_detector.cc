@@ -28,7 +28,8 @@ std::string_view Name(CandidateVerdict verdict) {
 FaceDetector::FaceDetector(const FaceConfig& config) : config_(config), template_(config.ratio_template) {
   if (config_.detector == FaceDetectorKind::kSkinHaar) {
     haar_.emplace(config_.skin_haar.cascade);
-    if (!haar_->loaded()) throw InputError(config_.skin_haar.cascade, 0, "face.skin_haar: cannot load the cascade");
+    if (!haar_->loaded())
+      throw InputError(config_.skin_haar.cascade, 0, "face.skin_haar: cannot load the cascade (Debian's opencv-data)");
   } else if (!config_.verifier.model.empty()) {
     verifier_.emplace(LoadFaceVerifierModel(config_.verifier.model), config_.verifier.model);
   }

@@ -12,6 +12,7 @@
 #   libdlib19.1 19.24:             /usr/share/doc/libdlib19.1/examples/
 #   python-matplotlib-data 3.6.3:  /usr/share/matplotlib/mpl-data/sample_data/
 #   facedetect 0.1:                /usr/share/doc/facedetect/examples/
+#   petsc3.18-doc 3.18.5:          /usr/share/doc/petsc3.18-doc/docs/_images/
 photos:
   - file: /usr/lib/python3/dist-packages/skimage/data/astronaut.png
     package: python3-skimage
@@ -175,3 +176,55 @@ photos:
     faces:
       - {box: [172, 122, 180, 185], template_missed: true, note: "the same portrait cropped square"}
   - {file: /usr/share/doc/facedetect/examples/640px-IceBlockNearJoekullsarlon.jpg, package: facedetect, objects: []}
+  # petsc3.18-doc's portraits of PETSc's developers (docs/_images/), boxed by hand on
+  # 2026-12-24 after the detectors' settings were chosen: held out, nothing was tuned on them
+  - file: /usr/share/doc/petsc3.18-doc/docs/_images/buschelman.jpg
+    package: petsc3.18-doc
+    objects: [face]
+    faces:
+      - {box: [444, 121, 238, 282], template_missed: true, note: "frontal, smiling, a poster of letters behind"}
+  - file: /usr/share/doc/petsc3.18-doc/docs/_images/dave.jpg
+    package: petsc3.18-doc
+    objects: [face]
+    faces:
+      - {box: [137, 160, 415, 656], template_missed: true, note: "frontal, beard, a passport photograph"}
+  - file: /usr/share/doc/petsc3.18-doc/docs/_images/dinesh.jpg
+    package: petsc3.18-doc
+    objects: [face]
+    faces:
+      - {box: [183, 118, 205, 229], template_missed: true, note: "frontal, darker skin, moustache"}
+  - file: /usr/share/doc/petsc3.18-doc/docs/_images/dmitry.jpg
+    package: petsc3.18-doc
+    objects: [face]
+    faces:
+      - {box: [113, 149, 244, 253], note: "frontal, glasses"}
+  - file: /usr/share/doc/petsc3.18-doc/docs/_images/peter.jpg
+    package: petsc3.18-doc
+    objects: [face]
+    faces:
+      - {box: [17, 14, 39, 48], note: "75 px thumbnail, turned a little"}
+  - file: /usr/share/doc/petsc3.18-doc/docs/_images/sarich.jpg
+    package: petsc3.18-doc
+    objects: [face]
+    faces:
+      - {box: [26, 19, 31, 36], note: "89 px thumbnail, glasses, leaves behind"}
+  - file: /usr/share/doc/petsc3.18-doc/docs/_images/sean.jpg
+    package: petsc3.18-doc
+    objects: [face]
+    faces:
+      - {box: [32, 21, 125, 165], grey: true, note: "a grey photograph, tilted, glasses"}
+  - file: /usr/share/doc/petsc3.18-doc/docs/_images/todd.jpg
+    package: petsc3.18-doc
+    objects: [face]
+    faces:
+      - {box: [56, 24, 66, 90], note: "frontal, glasses, suit"}
+  - file: /usr/share/doc/petsc3.18-doc/docs/_images/victor.jpg
+    package: petsc3.18-doc
+    objects: [face]
+    faces:
+      - {box: [59, 53, 63, 74], note: "glasses, curly hair, a monitor beside"}
+  - file: /usr/share/doc/petsc3.18-doc/docs/_images/victorminden.jpg
+    package: petsc3.18-doc
+    objects: [face]
+    faces:
+      - {box: [15, 20, 38, 42], note: "75 px thumbnail, blurred, glasses"}
