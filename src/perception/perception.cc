@@ -184,42 +184,40 @@ void Perception::Look(const cv::Mat& bgr, Eye eye, const EyePose& pose, const Ey
   } else {
     pipeline->faces.Detect(bgr, r->regions, skin_id_, r->focal_px, &r->face_candidates);
   }
-  for (const auto& c : r->face_candidates) {
-    if (c.verdict != CandidateVerdict::kFace) continue;
-    Percept p;
-    p.type = PerceptType::kFace;
-    p.strength = c.strength;
-    p.box_x = static_cast<int>(std::lround(c.match.x_px));
-    p.box_y = static_cast<int>(std::lround(c.match.y_px));
-    p.box_w = static_cast<int>(std::lround(c.match.width_px()));
-    p.box_h = static_cast<int>(std::lround(c.match.height_px()));
-    p.image_x_px = c.match.x_px + 0.5 * c.match.width_px();
-    p.image_y_px = c.match.y_px + 0.5 * c.match.height_px();
-    p.distance_m = c.distance_m;
-    p.eye = eye;
-    HeadDirection(p.image_x_px, p.image_y_px, r->image_size, r->focal_px, pose, placement, &p);
-    r->percepts.push_back(p);
-  }
-
   DetectToys(r->regions, toy_a_id_, toy_b_id_, config_.toy, r->focal_px, &pipeline->objects, &r->toys);
   DetectTux(r->regions, black_id_, white_id_, yellow_id_, config_.tux, r->focal_px, &pipeline->objects, &r->tuxes);
-  auto add_object = [&](PerceptType type, const ObjectDetection& d) {
+  MakePercepts(eye, pose, placement, r);
+}
+
+// the eye's percepts from its faces, toys and Tux, their directions head-relative
+void Perception::MakePercepts(Eye eye, const EyePose& pose, const EyePlacement& placement, EyeResult* r) {
+  r->percepts.clear();
+  const auto add = [&](PerceptType type, double strength, const cv::Rect& box, double cx_px, double cy_px,
+                       double distance_m) {
     Percept p;
     p.type = type;
-    p.strength = d.strength;
-    p.box_x = d.box.x;
-    p.box_y = d.box.y;
-    p.box_w = d.box.width;
-    p.box_h = d.box.height;
-    p.image_x_px = d.cx_px;
-    p.image_y_px = d.cy_px;
-    p.distance_m = d.distance_m;
+    p.strength = strength;
+    p.box_x = box.x;
+    p.box_y = box.y;
+    p.box_w = box.width;
+    p.box_h = box.height;
+    p.image_x_px = cx_px;
+    p.image_y_px = cy_px;
+    p.distance_m = distance_m;
     p.eye = eye;
     HeadDirection(p.image_x_px, p.image_y_px, r->image_size, r->focal_px, pose, placement, &p);
     r->percepts.push_back(p);
   };
-  for (const auto& t : r->toys) add_object(PerceptType::kToy, t);
-  for (const auto& t : r->tuxes) add_object(PerceptType::kTux, t);
+  for (const auto& c : r->face_candidates) {
+    if (c.verdict != CandidateVerdict::kFace) continue;
+    const cv::Rect box(static_cast<int>(std::lround(c.match.x_px)), static_cast<int>(std::lround(c.match.y_px)),
+                       static_cast<int>(std::lround(c.match.width_px())),
+                       static_cast<int>(std::lround(c.match.height_px())));
+    add(PerceptType::kFace, c.strength, box, c.match.x_px + 0.5 * c.match.width_px(),
+        c.match.y_px + 0.5 * c.match.height_px(), c.distance_m);
+  }
+  for (const auto& t : r->toys) add(PerceptType::kToy, t.strength, t.box, t.cx_px, t.cy_px, t.distance_m);
+  for (const auto& t : r->tuxes) add(PerceptType::kTux, t.strength, t.box, t.cx_px, t.cy_px, t.distance_m);
 }
 
 // hardware mode's optional detector: its boxes as face candidates, the distance from the box
@@ -250,7 +248,12 @@ void Perception::LookAtLeftEye(void* job) {
 
 void Perception::Process(const cv::Mat& left_bgr, const cv::Mat& right_bgr, const SoundInput& sound,
                          const SensorPoses& poses, PerceptFrame* out) {
-  if (helper_) {
+  const bool one_image = !left_bgr.empty() && left_bgr.data == right_bgr.data && left_bgr.size == right_bgr.size &&
+                         left_bgr.step == right_bgr.step && left_bgr.type() == right_bgr.type();
+  if (one_image) {
+    Examine(left_bgr, Eye::kLeft, poses.left_eye, left_placement_, &left_);
+    SeeWithTheRightEyeToo(poses.right_eye);
+  } else if (helper_) {
     // the left eye on the helper thread, the right one here; each with its own pipeline
     EyeJob left_job{this, &left_bgr, poses.left_eye};
     helper_->Post(&LookAtLeftEye, &left_job);
@@ -279,6 +282,13 @@ void Perception::Process(const cv::Mat& left_bgr, const cv::Mat& right_bgr, cons
   } else {
     out->percepts.assign(fused_.begin(), fused_.end());
   }
+}
+
+void Perception::SeeWithTheRightEyeToo(const EyePose& right_pose) {
+  right_ = left_;  // the vectors keep their capacity
+  right_.eye = Eye::kRight;
+  right_pipeline_.fault_detail = left_pipeline_.fault_detail;
+  if (right_.fault == FrameFault::kNone) MakePercepts(Eye::kRight, right_pose, right_placement_, &right_);
 }
 
 void Perception::Fuse(PerceptType type, std::vector<Percept>* out) {

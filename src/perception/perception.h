@@ -124,7 +124,9 @@ class Perception {
   /// `out->t_s` is left to the caller. Directions are head-relative through the eye poses;
   /// tracks are kept in the neck base's frame, so that one that coasts through missed
   /// detections stays on its object while the head turns. An eye image that is empty, black,
-  /// too small or not 8-bit BGR gives no percepts (see FrameFault); nothing throws.
+  /// too small or not 8-bit BGR gives no percepts (see FrameFault); nothing throws. One image
+  /// given as both eyes' (hardware mode's one camera) is looked at once, and the right eye's
+  /// percepts are the left's seen from the right eye.
   void Process(const cv::Mat& left_bgr, const cv::Mat& right_bgr, const SoundInput& sound, const SensorPoses& poses,
                PerceptFrame* out);
 
@@ -181,6 +183,11 @@ class Perception {
   void Examine(const cv::Mat& bgr, Eye eye, const EyePose& pose, const EyePlacement& placement, EyeResult* result);
   void Look(const cv::Mat& bgr, Eye eye, const EyePose& pose, const EyePlacement& placement, EyePipeline* pipeline,
             EyeResult* result);
+  // the eye's percepts from its face candidates, toys and Tux
+  void MakePercepts(Eye eye, const EyePose& pose, const EyePlacement& placement, EyeResult* result);
+  // the right eye's result from the left's, for the same image: its percepts' directions
+  // from the right eye's pose and placement
+  void SeeWithTheRightEyeToo(const EyePose& right_pose);
   // counts and logs a refused image (on the caller's thread, in eye order)
   void CountRefusal(const cv::Mat& bgr, const EyeResult& result);
   EyePipeline& PipelineFor(Eye eye) { return eye == Eye::kRight ? right_pipeline_ : left_pipeline_; }

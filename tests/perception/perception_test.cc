@@ -237,6 +237,53 @@ TEST(PerceptionTest, ParallelEyesGiveTheSamePerceptsAsOneAfterTheOther) {
   }
 }
 
+TEST(PerceptionTest, OneImageForBothEyesIsSeenByEachFromItsPlace) {
+  // hardware mode's one camera gives both eyes the same image: looked at once, it gives the
+  // percepts of two looks at two copies, each eye's directions from its own place and pose;
+  // with the template on the scene and with skin_haar on the astronaut's photograph
+  const cv::Mat photo = cv::imread(test::kAstronautPath, cv::IMREAD_COLOR);
+  if (photo.empty()) GTEST_SKIP() << test::kAstronautPath << " missing (python3-skimage)";
+  const PerceptionConfig shipped = LoadPerceptionConfig(test::SourcePath("config/perception.yaml"));
+  cv::Mat camera_frame;
+  cv::resize(photo, camera_frame, cv::Size(320, 240), 0, 0, cv::INTER_AREA);
+  for (const bool real : {false, true}) {
+    const PerceptionConfig config = real ? ForCameraImages(shipped) : shipped;
+    HeadSensors head;
+    head.eye = config.camera;
+    head.left_eye = {{0.0, 0.045, 0.0}, 0.027};
+    head.right_eye = {{0.0, -0.045, 0.0}, 0.027};
+    Perception once(config, head), twice(config, head);
+    PerceptFrame a, b;
+    int faces = 0;
+    for (int k = 0; k < 6; ++k) {
+      const cv::Mat img = real ? camera_frame : Scene(10 * k - 20, photo);
+      const SensorPoses poses{{0.1, -0.05}, {0.12, -0.04}, {}};
+      once.Process(img, img, SoundInput{}, poses, &a);
+      twice.Process(img, img.clone(), SoundInput{}, poses, &b);
+      ASSERT_EQ(a.percepts.size(), b.percepts.size()) << "tick " << k;
+      for (std::size_t i = 0; i < a.percepts.size(); ++i) {
+        const Percept &p = a.percepts[i], &q = b.percepts[i];
+        EXPECT_EQ(p.type, q.type);
+        EXPECT_EQ(p.eye, q.eye);
+        EXPECT_EQ(p.strength, q.strength);
+        EXPECT_EQ(p.azimuth_rad, q.azimuth_rad);
+        EXPECT_EQ(p.elevation_rad, q.elevation_rad);
+        EXPECT_EQ(p.distance_m, q.distance_m);
+        faces += p.type == PerceptType::kFace;
+      }
+      ASSERT_EQ(once.right().percepts.size(), twice.right().percepts.size());
+      for (std::size_t i = 0; i < once.right().percepts.size(); ++i) {
+        EXPECT_EQ(once.right().percepts[i].eye, Eye::kRight);
+        EXPECT_EQ(once.right().percepts[i].azimuth_rad, twice.right().percepts[i].azimuth_rad);
+        EXPECT_EQ(once.right().percepts[i].distance_m, twice.right().percepts[i].distance_m);
+        EXPECT_NE(once.right().percepts[i].azimuth_rad, once.left().percepts[i].azimuth_rad);
+      }
+      EXPECT_EQ(once.right().face_candidates.size(), twice.right().face_candidates.size());
+    }
+    EXPECT_GT(faces, 0) << Name(config.face.detector);
+  }
+}
+
 TEST(PerceptionTest, InvalidConfigThrowsAtConstruction) {
   PerceptionConfig c = DefaultPerceptionConfig();
   c.color_classes.erase(c.color_classes.begin());  // no tux_yellow
