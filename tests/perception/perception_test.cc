@@ -195,6 +195,26 @@ TEST(PerceptionTest, LabelsOfFacesSideBySideCoverNoOtherLabel) {
   EXPECT_NE(labels[0].text.find("face 0.85 1.12m"), std::string::npos);
 }
 
+// two frames' percepts (of the same size) are the same, bit for bit; returns the faces among them
+int ExpectSamePercepts(const PerceptFrame& a, const PerceptFrame& b) {
+  int faces = 0;
+  for (std::size_t i = 0; i < a.percepts.size() && i < b.percepts.size(); ++i) {
+    const Percept &p = a.percepts[i], &q = b.percepts[i];
+    EXPECT_EQ(p.type, q.type);
+    EXPECT_EQ(p.eye, q.eye);
+    EXPECT_EQ(p.strength, q.strength);
+    EXPECT_EQ(p.azimuth_rad, q.azimuth_rad);
+    EXPECT_EQ(p.elevation_rad, q.elevation_rad);
+    EXPECT_EQ(p.box_x, q.box_x);
+    EXPECT_EQ(p.box_w, q.box_w);
+    if (std::isfinite(p.distance_m) || std::isfinite(q.distance_m)) {
+      EXPECT_EQ(p.distance_m, q.distance_m);
+    }
+    faces += p.type == PerceptType::kFace;
+  }
+  return faces;
+}
+
 TEST(PerceptionTest, ParallelEyesGiveTheSamePerceptsAsOneAfterTheOther) {
   const cv::Mat photo = cv::imread(test::kAstronautPath, cv::IMREAD_COLOR);
   const PerceptionConfig config = LoadPerceptionConfig(test::SourcePath("config/perception.yaml"));
@@ -212,20 +232,7 @@ TEST(PerceptionTest, ParallelEyesGiveTheSamePerceptsAsOneAfterTheOther) {
     serial.Process(left, right, sound, SensorPoses{}, &a);
     parallel.Process(left, right, sound, SensorPoses{}, &b);
     ASSERT_EQ(a.percepts.size(), b.percepts.size()) << "tick " << k;
-    for (std::size_t i = 0; i < a.percepts.size(); ++i) {
-      const Percept &p = a.percepts[i], &q = b.percepts[i];
-      EXPECT_EQ(p.type, q.type);
-      EXPECT_EQ(p.eye, q.eye);
-      EXPECT_EQ(p.strength, q.strength);
-      EXPECT_EQ(p.azimuth_rad, q.azimuth_rad);
-      EXPECT_EQ(p.elevation_rad, q.elevation_rad);
-      EXPECT_EQ(p.box_x, q.box_x);
-      EXPECT_EQ(p.box_w, q.box_w);
-      if (std::isfinite(p.distance_m) || std::isfinite(q.distance_m)) {
-        EXPECT_EQ(p.distance_m, q.distance_m);
-      }
-      faces += p.type == PerceptType::kFace;
-    }
+    faces += ExpectSamePercepts(a, b);
     EXPECT_EQ(serial.left().fault, parallel.left().fault);
     EXPECT_EQ(serial.left().regions.size(), parallel.left().regions.size());
     EXPECT_EQ(serial.right().face_candidates.size(), parallel.right().face_candidates.size());
@@ -261,16 +268,7 @@ TEST(PerceptionTest, OneImageForBothEyesIsSeenByEachFromItsPlace) {
       once.Process(img, img, SoundInput{}, poses, &a);
       twice.Process(img, img.clone(), SoundInput{}, poses, &b);
       ASSERT_EQ(a.percepts.size(), b.percepts.size()) << "tick " << k;
-      for (std::size_t i = 0; i < a.percepts.size(); ++i) {
-        const Percept &p = a.percepts[i], &q = b.percepts[i];
-        EXPECT_EQ(p.type, q.type);
-        EXPECT_EQ(p.eye, q.eye);
-        EXPECT_EQ(p.strength, q.strength);
-        EXPECT_EQ(p.azimuth_rad, q.azimuth_rad);
-        EXPECT_EQ(p.elevation_rad, q.elevation_rad);
-        EXPECT_EQ(p.distance_m, q.distance_m);
-        faces += p.type == PerceptType::kFace;
-      }
+      faces += ExpectSamePercepts(a, b);
       ASSERT_EQ(once.right().percepts.size(), twice.right().percepts.size());
       for (std::size_t i = 0; i < once.right().percepts.size(); ++i) {
         EXPECT_EQ(once.right().percepts[i].eye, Eye::kRight);
