@@ -8,7 +8,7 @@ mexi_add_library(mexi_app
     # the reports read back from a run's folder: JUnit XML, HTML
     run_report.cc junit_xml.cc html_report.cc
     # the rest
-    batch.cc perception_eval.cc run_config.cc runner.cc speech_director.cc startup_timer.cc stop_signals.cc
+    batch.cc perception_eval.cc photo_eval.cc run_config.cc runner.cc speech_director.cc startup_timer.cc stop_signals.cc
     wall_clock_pacer.cc
   DEPS mexi_common mexi_scenario mexi_sim mexi_perception mexi_behavior mexi_emotion mexi_hardware mexi_speech mexi_viewer
        opencv_videoio nlohmann_json::nlohmann_json fmt::fmt spdlog::spdlog)

@@ -248,6 +248,43 @@ TEST(CliTest, LiveOnACameraUsesTheCameraDetector) {
   EXPECT_GE(live(" --config " + run), 20);
 }
 
+TEST(CliTest, EvalPerceptionPhotosScoresAnnotatedPhotographs) {
+  // a user's own photographs in tests/data/photos.yaml's format, scored as mexi perceive sees them
+  const std::string astronaut = "/usr/lib/python3/dist-packages/skimage/data/astronaut.png";
+  const std::string coffee = "/usr/lib/python3/dist-packages/skimage/data/coffee.png";
+  if (!fs::exists(astronaut) || !fs::exists(coffee)) GTEST_SKIP() << "python3-skimage is not installed";
+  const auto eval = [&](const std::string& face_box, const std::string& flags, int* exit_code) {
+    const auto photos =
+        Write("cli_photos.yaml", "photos:\n  - {file: " + astronaut + ", objects: [face], faces: [{box: " + face_box +
+                                     "}]}\n  - {file: " + coffee +
+                                     ", objects: []}\n  - {file: /nonexistent/p.jpg, objects: []}\n");
+    const Result r = Mexi("eval-perception --photos " + photos + " --json --check" + flags);
+    *exit_code = r.exit_code;
+    return nlohmann::json::parse(r.output.substr(r.output.find('{')));
+  };
+  int code = -1;
+  const auto right = eval("[178, 70, 90, 115]", "", &code);
+  EXPECT_EQ(code, 0) << right;
+  EXPECT_EQ(right["detector"], "skin_haar");
+  EXPECT_EQ(right["looked_at"], 2) << "the missing photograph is skipped";
+  EXPECT_EQ(right["faces_counted"], 1);
+  EXPECT_EQ(right["faces_found"], 1);
+  EXPECT_EQ(right["false_faces"], 0);
+  EXPECT_TRUE(right["targets_met"].get<bool>());
+  // a box where her face is not: the face there is missed and hers is a false one
+  const auto wrong = eval("[10, 300, 90, 115]", " --detector ratio_template", &code);
+  EXPECT_EQ(code, 1);
+  EXPECT_EQ(wrong["detector"], "ratio_template");
+  EXPECT_EQ(wrong["faces_found"], 0);
+  EXPECT_EQ(wrong["false_faces"], 1);
+  EXPECT_EQ(wrong["photos"][0]["missed"].size(), 1u);
+  // a malformed file: its line
+  const auto bad = Write("cli_photos_bad.yaml", "photos:\n  - {file: a.png, objects: [cat]}\n");
+  const Result r = Mexi("eval-perception --photos " + bad);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("cli_photos_bad.yaml:2"), std::string::npos) << r.output;
+}
+
 TEST(CliTest, PerceiveUnreadableInputExitsTwo) {
   const auto garbage = Write("cli_garbage.png", "this is not a PNG");
   Result r = Mexi("perceive " + garbage + " --out " + (fs::temp_directory_path() / "cli_perceive_bad").string());

@@ -11,6 +11,7 @@ mexi_add_test(perception_test
     bad_frames_test.cc
     perception_alloc_test.cc
     percept_tracker_test.cc
+    photo_annotations_test.cc
     photo_test.cc
   NO_UNITY percept_tracker_test.cc
   DEPS mexi_perception

@@ -17,99 +17,20 @@
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-#include <yaml-cpp/yaml.h>
 
 #include "perception/blazeface_detector.h"
 #include "perception/haar_face_detector.h"
 #include "perception/perception.h"
+#include "perception/photo_annotations.h"
 #include "perception/test_util.h"
 
 namespace mexi {
 namespace {
 
-struct Face {
-  cv::Rect box;
-  bool grey = false;
-  bool missed = false;           // the real images' detector misses it
-  bool template_missed = false;  // the ratio template misses it
-  // the target counts it: colour, at least 40 px wide
-  bool counted() const { return box.width >= 40 && !grey; }
-};
+using Face = AnnotatedFace;
+using Photo = AnnotatedPhoto;
 
-struct Photo {
-  std::string file;
-  std::vector<std::string> objects;
-  std::vector<Face> faces;
-  int known_false = 0;     // false percepts of the real images' detector
-  int template_false = 0;  // and of the ratio template
-};
-
-// a detector's faces on one photo: a detection is on a face when its centre lies in the face's box
-struct Scored {
-  std::vector<int> hits;        // per annotated face
-  std::vector<cv::Rect2d> off;  // detections on no face
-};
-
-// a face percept's box in image pixels
-cv::Rect2d FaceBox(const Percept& p) {
-  return {p.image_x_px - 0.5 * p.box_w, p.image_y_px - 0.5 * p.box_h, static_cast<double>(p.box_w),
-          static_cast<double>(p.box_h)};
-}
-
-Scored Score(const Photo& photo, const std::vector<cv::Rect2d>& faces_found) {
-  Scored s;
-  s.hits.assign(photo.faces.size(), 0);
-  for (const cv::Rect2d& d : faces_found) {
-    const cv::Point2d centre = (d.tl() + d.br()) * 0.5;
-    bool on_a_face = false;
-    for (std::size_t f = 0; f < photo.faces.size(); ++f) {
-      if (!photo.faces[f].box.contains(centre)) continue;
-      ++s.hits[f];
-      on_a_face = true;
-    }
-    if (!on_a_face) s.off.push_back(d);
-  }
-  return s;
-}
-
-// found and false over the photographs
-struct Tally {
-  int counted = 0, found = 0, false_ones = 0;
-  void Add(const Photo& photo, const Scored& s) {
-    false_ones += static_cast<int>(s.off.size());
-    for (std::size_t f = 0; f < photo.faces.size(); ++f) {
-      if (!photo.faces[f].counted()) continue;
-      ++counted;
-      found += s.hits[f] > 0;
-    }
-  }
-};
-
-std::vector<Photo> LoadPhotos() {
-  const YAML::Node root = YAML::LoadFile(test::SourcePath("tests/data/photos.yaml"));
-  std::vector<Photo> photos;
-  for (const auto& n : root["photos"]) {
-    Photo p;
-    p.file = n["file"].as<std::string>();
-    for (const auto& o : n["objects"]) p.objects.push_back(o.as<std::string>());
-    for (const auto& f : n["faces"]) {
-      const auto b = f["box"].as<std::vector<int>>();
-      p.faces.push_back({cv::Rect(b.at(0), b.at(1), b.at(2), b.at(3)), f["grey"].as<bool>(false),
-                         f["missed"].as<bool>(false), f["template_missed"].as<bool>(false)});
-    }
-    p.known_false = n["known_false"].as<int>(0);
-    p.template_false = n["template_false"].as<int>(0);
-    photos.push_back(p);
-  }
-  return photos;
-}
-
-bool Shows(const Photo& p, PerceptType type) {
-  for (const auto& o : p.objects) {
-    if (o == Name(type)) return true;
-  }
-  return false;
-}
+std::vector<Photo> LoadPhotos() { return LoadAnnotatedPhotos(test::SourcePath("tests/data/photos.yaml")); }
 
 // a detector's marks in tests/data/photos.yaml
 struct Marks {
@@ -119,9 +40,9 @@ struct Marks {
 
 // `config` on every installed photograph: each counted face not marked missed is found, and no
 // photograph has more false percepts than it is marked with
-Tally CheckEveryPhoto(const PerceptionConfig& config, const Marks& marks) {
+PhotoTally CheckEveryPhoto(const PerceptionConfig& config, const Marks& marks) {
   int looked_at = 0, marked_missed = 0, known_false = 0, false_percepts = 0;
-  Tally tally;
+  PhotoTally tally;
   for (const Photo& photo : LoadPhotos()) {
     const cv::Mat image = cv::imread(photo.file, cv::IMREAD_COLOR);
     if (image.empty()) continue;  // its package is not installed
@@ -134,13 +55,13 @@ Tally CheckEveryPhoto(const PerceptionConfig& config, const Marks& marks) {
     for (const Percept& p : r.percepts) {
       if (p.type == PerceptType::kFace) {
         faces_found.push_back(FaceBox(p));
-      } else if (!Shows(photo, p.type)) {
+      } else if (!photo.Shows(p.type)) {
         ++false_here;
         std::printf("%s: a false %s (%.2f) at %d,%d %dx%d\n", photo.file.c_str(), std::string(Name(p.type)).c_str(),
                     p.strength, p.box_x, p.box_y, p.box_w, p.box_h);
       }
     }
-    const Scored scored = Score(photo, faces_found);
+    const PhotoScore scored = ScoreFaces(photo, faces_found);
     tally.Add(photo, scored);
     for (const cv::Rect2d& d : scored.off) {
       ++false_here;
@@ -158,7 +79,7 @@ Tally CheckEveryPhoto(const PerceptionConfig& config, const Marks& marks) {
       const bool found = scored.hits[f] > 0, missed = face.*marks.missed;
       std::printf("%s: face at %d,%d %dx%d %s%s\n", photo.file.c_str(), face.box.x, face.box.y, face.box.width,
                   face.box.height, found ? "found" : "missed", face.grey ? " (grey photograph)" : "");
-      if (!face.counted()) continue;
+      if (face.grey || face.box.width < 40) continue;  // the target counts colour faces of 40 px
       marked_missed += missed;
       if (missed && found) std::printf("  marked missed but found: remove its mark\n");
       EXPECT_TRUE(found || missed) << photo.file << ": the face at " << face.box.x << "," << face.box.y << " is missed";
@@ -174,35 +95,35 @@ Tally CheckEveryPhoto(const PerceptionConfig& config, const Marks& marks) {
 TEST(PhotoTest, EveryColourFaceOf40PxNotMarkedMissedIsFoundAndNothingFalseBeyondTheKnown) {
   const PerceptionConfig config = ForCameraImages(LoadPerceptionConfig(test::SourcePath("config/perception.yaml")));
   ASSERT_EQ(config.face.detector, FaceDetectorKind::kSkinHaar) << "the shipped camera detector";
-  const Tally ours = CheckEveryPhoto(config, {&Face::missed, &Photo::known_false});
+  const PhotoTally ours = CheckEveryPhoto(config, {&Face::missed, &Photo::known_false});
   if (ours.counted == 0) GTEST_SKIP() << "no photograph's package is installed (tools/setup.sh installs them)";
   // the peers on the same photographs, for the figures beside ours
   HaarFaceDetector haar;
   BlazeFaceDetector blazeface(test::SourcePath(kBlazeFaceModelRelPath));
-  Tally haar_tally, blazeface_tally;
+  PhotoTally haar_tally, blazeface_tally;
   for (const Photo& photo : LoadPhotos()) {
     const cv::Mat image = cv::imread(photo.file, cv::IMREAD_COLOR);
     if (image.empty()) continue;
     if (haar.loaded()) {
       std::vector<cv::Rect2d> boxes;
       for (const cv::Rect& b : haar.Detect(image)) boxes.emplace_back(b);
-      haar_tally.Add(photo, Score(photo, boxes));
+      haar_tally.Add(photo, ScoreFaces(photo, boxes));
     }
     if (blazeface.loaded()) {
       std::vector<cv::Rect2d> boxes;
       for (const BlazeFaceDetection& d : blazeface.Detect(image)) boxes.push_back(d.box);
-      blazeface_tally.Add(photo, Score(photo, boxes));
+      blazeface_tally.Add(photo, ScoreFaces(photo, boxes));
     }
   }
   if (haar.loaded()) {
     std::printf("  Haar: %d of %d found, %d false faces\n", haar_tally.found, haar_tally.counted,
-                haar_tally.false_ones);
+                haar_tally.false_faces);
     // the skin regions keep the cascade off the crowd, the dogs and the cars
-    EXPECT_LT(ours.false_ones, haar_tally.false_ones);
+    EXPECT_LT(ours.false_faces, haar_tally.false_faces);
   }
   if (blazeface.loaded()) {
     std::printf("  BlazeFace: %d of %d found, %d false faces\n", blazeface_tally.found, blazeface_tally.counted,
-                blazeface_tally.false_ones);
+                blazeface_tally.false_faces);
   }
 }
 
@@ -210,7 +131,7 @@ TEST(PhotoTest, EveryColourFaceOf40PxNotMarkedMissedIsFoundAndNothingFalseBeyond
 TEST(PhotoTest, WithTheRatioTemplateOnlyTheFacesMarkedForItAreMissed) {
   const PerceptionConfig config = LoadPerceptionConfig(test::SourcePath("config/perception.yaml"));
   ASSERT_EQ(config.face.detector, FaceDetectorKind::kRatioTemplate);
-  const Tally ours = CheckEveryPhoto(config, {&Face::template_missed, &Photo::template_false});
+  const PhotoTally ours = CheckEveryPhoto(config, {&Face::template_missed, &Photo::template_false});
   if (ours.counted == 0) GTEST_SKIP() << "no photograph's package is installed (tools/setup.sh installs them)";
 }
 
@@ -220,11 +141,11 @@ TEST(PhotoTest, WithTheRatioTemplateOnlyTheFacesMarkedForItAreMissed) {
 TEST(PhotoTest, TheVerifierHalvesTheFalseFacesAndFindsMoreFaces) {
   PerceptionConfig config = LoadPerceptionConfig(test::SourcePath("config/perception.yaml"));
   ASSERT_TRUE(config.face.verifier.model.empty()) << "the shipped config has it off";
-  Tally off, on;
+  PhotoTally off, on;
   for (const Photo& photo : LoadPhotos()) {
     const cv::Mat image = cv::imread(photo.file, cv::IMREAD_COLOR);
     if (image.empty()) GTEST_SKIP() << photo.file << " is not installed (tools/setup.sh installs it)";
-    for (Tally* tally : {&off, &on}) {
+    for (PhotoTally* tally : {&off, &on}) {
       config.face.verifier.model = tally == &on ? test::SourcePath(kFaceVerifierModelRelPath) : "";
       Perception perception(config, CameraIntrinsics{image.cols, image.rows, 60.0});
       EyeResult r;
@@ -235,13 +156,13 @@ TEST(PhotoTest, TheVerifierHalvesTheFalseFacesAndFindsMoreFaces) {
           faces_found.push_back(FaceBox(p));
         }
       }
-      tally->Add(photo, Score(photo, faces_found));
+      tally->Add(photo, ScoreFaces(photo, faces_found));
     }
   }
   std::printf("colour faces >= 40 px found: %d of %d without the verifier, %d with; false faces %d and %d\n", off.found,
-              off.counted, on.found, off.false_ones, on.false_ones);
-  EXPECT_LE(on.false_ones, 5);
-  EXPECT_LE(2 * on.false_ones, off.false_ones);
+              off.counted, on.found, off.false_faces, on.false_faces);
+  EXPECT_LE(on.false_faces, 5);
+  EXPECT_LE(2 * on.false_faces, off.false_faces);
   EXPECT_GE(on.found, 32);
   EXPECT_GT(on.found, off.found);
 }

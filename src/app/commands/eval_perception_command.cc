@@ -14,6 +14,7 @@
 #include "app/closed_loop.h"
 #include "app/commands/command.h"
 #include "app/perception_eval.h"
+#include "app/photo_eval.h"
 #include "app/run_config.h"
 #include "common/input_error.h"
 #include "perception/blazeface_detector.h"
@@ -34,6 +35,8 @@ struct EvalArgs {
   FaceSet face_set = FaceSet::kLfw;
   bool no_haar = false;
   bool save_misses = false;
+  std::string photos;    // annotated photographs instead (tests/data/photos.yaml's format)
+  std::string detector;  // with photos: the face detector (default: the camera_detector)
 };
 
 struct HalfSummary {
@@ -314,9 +317,25 @@ void PrintScenario(const std::string& name, const ScenarioScores& s, const std::
   std::printf("  targets %s\n", ScenarioTargetsMet(s) ? "met" : "NOT met");
 }
 
+// the photographs through the real images' detector (or the one named), as `mexi perceive` runs it
+int EvaluateAnnotatedPhotos(const EvalArgs& a) {
+  const RunConfig run = a.config.empty() ? DefaultRunConfig() : LoadRunConfig(a.config);
+  PerceptionConfig config = ForCameraImages(LoadPerceptionConfig(run.perception_config));
+  if (!a.detector.empty()) config.face.detector = *FaceDetectorKindNamed(a.detector);
+  const std::vector<AnnotatedPhoto> photos = LoadAnnotatedPhotos(a.photos);
+  const PhotoEvalResult r = EvaluatePhotos(photos, config);
+  if (a.json) {
+    std::printf("%s\n", PhotoEvalJson(r, config).dump(2).c_str());
+  } else {
+    PrintPhotoEval(r, config);
+  }
+  return a.check && !r.TargetsMet() ? kExitFailed : kExitOk;
+}
+
 int Evaluate(const EvalArgs& a) {
+  if (!a.photos.empty()) return EvaluateAnnotatedPhotos(a);
   if (a.faces) return EvaluateFaces(a);
-  if (a.scenario.empty()) throw InputError("eval-perception", 0, "give a scenario file, or --faces");
+  if (a.scenario.empty()) throw InputError("eval-perception", 0, "give a scenario file, --faces or --photos FILE");
   const Scenario scenario = LoadScenario(a.scenario);
   const RunConfig config = a.config.empty() ? DefaultRunConfig() : LoadRunConfig(a.config);
   const std::string out =
@@ -356,6 +375,11 @@ Command AddEvalPerceptionCommand(CLI::App& mexi) {
   c->add_flag("--save-misses", args->save_misses,
               "with --faces: write every eye image where a face was missed, with the debug overlay, "
               "into the face's folder under --out");
+  c->add_option("--photos", args->photos,
+                "annotated photographs instead (a file in tests/data/photos.yaml's format): faces >= 40 px found, "
+                "false faces and objects, with the real images' detector as mexi perceive runs it");
+  c->add_option("--detector", args->detector, "with --photos: skin_haar, ratio_template or blazeface")
+      ->check(CLI::IsMember({"skin_haar", "ratio_template", "blazeface"}));
   c->add_option("--config", args->config, "run settings (YAML)");
   c->add_option("--out", args->out_dir, "folder for the scene files (default out/<scenario>/eval)");
   c->add_flag("--json", args->json, "print one JSON object");

@@ -76,25 +76,7 @@ nlohmann::json FrameJson(int index, double t_s, const EyeResult& r, bool debug) 
 }
 
 // an image or a video file is read only if it is a regular file of at most this size
-constexpr std::size_t kMaxImageBytes = 256u << 20;
 constexpr std::size_t kMaxVideoBytes = std::size_t{16} << 30;
-
-// the file's own check (missing, a FIFO, a device, too large) with "cannot read the image" /
-// "cannot open the video" in front, so that the message says what it was taken for
-void CheckMediaFile(const std::string& path, std::size_t max_bytes, const char* taken_for) {
-  try {
-    CheckInputFile(path, max_bytes);
-  } catch (const InputError& e) {
-    throw InputError(path, 0, fmt::format("{}: {}", taken_for, e.message()));
-  }
-}
-
-cv::Mat ReadImage(const std::string& path) {
-  CheckMediaFile(path, kMaxImageBytes, "cannot read the image");
-  cv::Mat image = DecodeImageQuietly(ReadInputFile(path, kMaxImageBytes), cv::IMREAD_COLOR);
-  if (image.empty()) throw InputError(path, 0, "cannot read the image: cannot decode it (corrupt or not an image)");
-  return image;
-}
 
 // each kind of input with its own backend: V4L2 for a camera, OpenCV's image sequence for a
 // pattern (frame_%04d.png), FFmpeg for a file. CAP_ANY would probe GStreamer and libgphoto2
@@ -120,7 +102,7 @@ media::VideoReader OpenVideo(const std::string& input) {
 }
 
 void PerceiveImage(const PerceiveArgs& a, const PerceptionConfig& config, const fs::path& out, nlohmann::json* frames) {
-  cv::Mat image = ReadImage(a.input);
+  cv::Mat image = ReadImageFile(a.input);
   Perception perception(config, CameraIntrinsics{image.cols, image.rows, a.fovy_deg});
   EyeResult result;
   perception.ProcessEye(image, Eye::kLeft, &result);
