@@ -60,7 +60,7 @@ nlohmann::json PhotoEvalJson(const PhotoEvalResult& r, const PerceptionConfig& c
       nlohmann::json missed = nlohmann::json::array();
       for (std::size_t f = 0; f < row.photo->faces.size(); ++f) {
         const AnnotatedFace& face = row.photo->faces[f];
-        if (row.score.hits[f] == 0 && !face.grey && face.box.width >= 40) {
+        if (row.score.hits[f] == 0 && face.Counted()) {
           missed.push_back({face.box.x, face.box.y, face.box.width, face.box.height});
         }
       }
@@ -72,7 +72,7 @@ nlohmann::json PhotoEvalJson(const PhotoEvalResult& r, const PerceptionConfig& c
 }
 
 void PrintPhotoEval(const PhotoEvalResult& r, const PerceptionConfig& config) {
-  std::printf("photographs: %zu, %d looked at (the others' packages are not installed); detector %s\n", r.rows.size(),
+  std::printf("photographs: %zu, %d looked at (the others are not there: skipped); detector %s\n", r.rows.size(),
               r.looked_at, std::string(Name(config.face.detector)).c_str());
   for (const PhotoEvalRow& row : r.rows) {
     if (!row.installed) continue;

@@ -70,8 +70,7 @@ cv::Rect2d FaceBox(const Percept& p) {
 void PhotoTally::Add(const AnnotatedPhoto& photo, const PhotoScore& score, int min_width_px) {
   false_faces += static_cast<int>(score.off.size());
   for (std::size_t f = 0; f < photo.faces.size(); ++f) {
-    const AnnotatedFace& face = photo.faces[f];
-    if (face.grey || face.box.width < min_width_px) continue;
+    if (!photo.faces[f].Counted(min_width_px)) continue;
     ++counted;
     found += score.hits[f] > 0;
   }

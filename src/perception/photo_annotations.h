@@ -13,11 +13,16 @@
 
 namespace mexi {
 
+/// The least width of a face the photographs' target counts.
+inline constexpr int kCountedFacePx = 40;
+
 struct AnnotatedFace {
   cv::Rect box;                  // forehead or hairline to chin, cheek to cheek (image pixels)
   bool grey = false;             // in a grey photograph: no skin for a colour detector
   bool missed = false;           // marks of what the shipped detectors miss (the tests' only)
   bool template_missed = false;  // (`missed`: the real images' detector; the ratio template's)
+  /// The target counts it: a colour face at least min_width_px wide.
+  bool Counted(int min_width_px = kCountedFacePx) const { return !grey && box.width >= min_width_px; }
 };
 
 struct AnnotatedPhoto {
@@ -46,7 +51,7 @@ cv::Rect2d FaceBox(const Percept& p);
 /// Found and false faces over photographs, counting the colour faces at least min_width_px wide.
 struct PhotoTally {
   int counted = 0, found = 0, false_faces = 0;
-  void Add(const AnnotatedPhoto& photo, const PhotoScore& score, int min_width_px = 40);
+  void Add(const AnnotatedPhoto& photo, const PhotoScore& score, int min_width_px = kCountedFacePx);
 };
 
 }  // namespace mexi

@@ -79,7 +79,7 @@ PhotoTally CheckEveryPhoto(const PerceptionConfig& config, const Marks& marks) {
       const bool found = scored.hits[f] > 0, missed = face.*marks.missed;
       std::printf("%s: face at %d,%d %dx%d %s%s\n", photo.file.c_str(), face.box.x, face.box.y, face.box.width,
                   face.box.height, found ? "found" : "missed", face.grey ? " (grey photograph)" : "");
-      if (face.grey || face.box.width < 40) continue;  // the target counts colour faces of 40 px
+      if (!face.Counted()) continue;
       marked_missed += missed;
       if (missed && found) std::printf("  marked missed but found: remove its mark\n");
       EXPECT_TRUE(found || missed) << photo.file << ": the face at " << face.box.x << "," << face.box.y << " is missed";
