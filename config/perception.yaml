@@ -55,7 +55,7 @@ face:
                         # searched by OpenCV's Haar cascade (docs/perception.md, section 2.7);
                         # ratio_template or blazeface there too on request
   skin_haar:
-    cascade: /usr/share/opencv4/haarcascades/haarcascade_frontalface_default.xml
+    cascade: /usr/share/opencv4/haarcascades/haarcascade_frontalface_default.xml  # relative: to this file
     min_region_px: 24   # narrower skin regions are not searched
     slack: 0.5          # the search reaches half the region's size past its box
     min_face_fraction: 0.3  # faces from this share of the region's shorter side,

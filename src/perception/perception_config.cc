@@ -240,7 +240,9 @@ void ReadSkinHaar(const Reader& r, const YAML::Node& n, SkinHaarConfig* h) {
   const std::string& file = r.file;
   y::CheckKeys(file, n, "face.skin_haar",
                {"cascade", "min_region_px", "slack", "min_face_fraction", "min_face_px", "min_neighbours"});
-  y::Get(file, n, "cascade", &h->cascade);
+  if (y::Get(file, n, "cascade", &h->cascade) && std::filesystem::path(h->cascade).is_relative()) {
+    h->cascade = (std::filesystem::path(file).parent_path() / h->cascade).string();  // beside the config
+  }
   y::Get(file, n, "min_region_px", &h->min_region_px, 1, 1 << 20);
   y::Get(file, n, "slack", &h->slack, 0.0, 5.0);
   y::Get(file, n, "min_face_fraction", &h->min_face_fraction, 0.0, 1.0);

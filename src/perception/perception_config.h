@@ -146,6 +146,7 @@ struct FaceVerifierConfig {
 
 /// skin_haar: each skin region searched by a Haar cascade, a face needing its centre in the region.
 struct SkinHaarConfig {
+  // a relative path is from the config's folder
   std::string cascade = "/usr/share/opencv4/haarcascades/haarcascade_frontalface_default.xml";
   int min_region_px = 24;          // narrower skin regions are not searched
   double slack = 0.5;              // the search reaches this share of the region's size past its box

@@ -138,6 +138,10 @@ TEST(PerceptionConfigTest, RealImagesGetTheCameraDetector) {
     EXPECT_EQ(FaceDetectorKindNamed(Name(k)), k);
   }
   EXPECT_FALSE(FaceDetectorKindNamed("haar").has_value());
+  // a relative cascade is found beside the config, as the verifier's model is
+  EXPECT_EQ(
+      ParsePerceptionConfig("face:\n  skin_haar:\n    cascade: c.xml\n", "/etc/mexi/p.yaml").face.skin_haar.cascade,
+      "/etc/mexi/c.xml");
   // skin_haar needs its cascade
   PerceptionConfig haar = ForCameraImages(LoadPerceptionConfig(test::SourcePath("config/perception.yaml")));
   EXPECT_NO_THROW(Perception{haar});
