@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <filesystem>
 #include <utility>
 
 #include "common/yaml_fields.h"
@@ -20,6 +21,9 @@ std::vector<AnnotatedPhoto> LoadAnnotatedPhotos(const std::string& path) {
     yaml::CheckKeys(path, n, "photo", {"file", "package", "objects", "faces", "known_false", "template_false", "note"});
     AnnotatedPhoto p;
     p.file = yaml::String(path, yaml::Require(path, n, "file", "photo"), "file");
+    if (std::filesystem::path(p.file).is_relative()) {
+      p.file = (std::filesystem::path(path).parent_path() / p.file).string();  // beside the file
+    }
     p.objects = yaml::Strings(path, yaml::Require(path, n, "objects", "photo"), "objects");
     for (const std::string& o : p.objects) {
       if (o != "face" && o != "toy" && o != "tux") {

@@ -34,8 +34,9 @@ struct AnnotatedPhoto {
   bool Shows(PerceptType type) const;
 };
 
-/// Reads a photographs file; a malformed one is an InputError naming file and line. The
-/// photographs' own paths are not checked here (a missing one is skipped where they are read).
+/// Reads a photographs file; a malformed one is an InputError naming file and line. A relative
+/// photograph path is from the file's folder; the photographs themselves are not looked at here
+/// (a missing one is skipped where they are read).
 std::vector<AnnotatedPhoto> LoadAnnotatedPhotos(const std::string& path);
 
 /// A detector's faces on one photograph.

@@ -66,5 +66,15 @@ TEST(PhotoAnnotationsTest, BadFilesNameTheLine) {
   EXPECT_EQ(ErrorLine("photos:\n  - {file: a.png, objects: []}\n"), -1);
 }
 
+TEST(PhotoAnnotationsTest, ARelativePhotographIsFoundBesideTheFile) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "photo_annotations_dir";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "set.yaml") << "photos:\n  - {file: a.png, objects: []}\n  - {file: /abs/b.png, objects: []}\n";
+  const auto photos = LoadAnnotatedPhotos((dir / "set.yaml").string());
+  ASSERT_EQ(photos.size(), 2u);
+  EXPECT_EQ(photos[0].file, (dir / "a.png").string());
+  EXPECT_EQ(photos[1].file, "/abs/b.png");
+}
+
 }  // namespace
 }  // namespace mexi
