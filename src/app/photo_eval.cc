@@ -20,15 +20,8 @@ PhotoEvalResult EvaluatePhotos(const std::vector<AnnotatedPhoto>& photos, const 
       Perception perception(config, CameraIntrinsics{image.cols, image.rows, fovy_deg});
       EyeResult eye;
       perception.ProcessEye(image, Eye::kLeft, &eye);
-      std::vector<cv::Rect2d> faces;
-      for (const Percept& p : eye.percepts) {
-        if (p.type == PerceptType::kFace) {
-          faces.push_back(FaceBox(p));
-        } else {
-          row.false_objects += !photo.Shows(p.type);
-        }
-      }
-      row.score = ScoreFaces(photo, faces);
+      for (const Percept& p : eye.percepts) row.false_objects += p.type != PerceptType::kFace && !photo.Shows(p.type);
+      row.score = ScoreFaces(photo, FaceBoxes(eye.percepts));
       row.tally.Add(photo, row.score);
       r.all.Add(photo, row.score);
       r.false_objects += row.false_objects;

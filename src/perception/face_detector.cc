@@ -143,15 +143,19 @@ double FaceDetector::FarthestWindowPx(const Region& r, const cv::Size& image, do
   return config_.off_axis_correction ? on_axis_px * OffAxisRange(1.0, r.cx_px, r.cy_px, image, focal_px) : on_axis_px;
 }
 
+cv::Rect FaceDetector::GrownBox(const Region& r, double slack, const cv::Size& image) {
+  const int gx = static_cast<int>(slack * r.width_px() + 0.5);
+  const int gy = static_cast<int>(slack * r.height_px() + 0.5);
+  return cv::Rect(r.x_min - gx, r.y_min - gy, r.width_px() + 2 * gx, r.height_px() + 2 * gy) &
+         cv::Rect(0, 0, image.width, image.height);
+}
+
 void FaceDetector::MatchTemplate(const cv::Mat& bgr, const Region& r, double min_score, double focal_px,
                                  FaceCandidate* c) {
   const auto& cc = config_.candidate;
   const auto& t = config_.ratio_template;
   // cut out the bbox grown by the slack; the integral image covers only that
-  const int gx = static_cast<int>(cc.slack * r.width_px() + 0.5);
-  const int gy = static_cast<int>(cc.slack * r.height_px() + 0.5);
-  c->search_roi = cv::Rect(r.x_min - gx, r.y_min - gy, r.width_px() + 2 * gx, r.height_px() + 2 * gy) &
-                  cv::Rect(0, 0, bgr.cols, bgr.rows);
+  c->search_roi = GrownBox(r, cc.slack, bgr.size());
   // far faces are a few pixels wide: scale the cut-out up so template cells stay >= 1 px
   const double k = std::max(1.0, static_cast<double>(cc.upsample_to_px) / r.width_px());
   // a window too narrow for a face within max_distance_m is not searched: on a small face a
@@ -278,9 +282,7 @@ void FaceDetector::FindHaarFaces(const Region& r, int index, const cv::Size& ima
     candidates->push_back(c);
     return;
   }
-  const int gx = static_cast<int>(h.slack * r.width_px() + 0.5), gy = static_cast<int>(h.slack * r.height_px() + 0.5);
-  c.search_roi = cv::Rect(r.x_min - gx, r.y_min - gy, r.width_px() + 2 * gx, r.height_px() + 2 * gy) &
-                 cv::Rect(0, 0, image.width, image.height);
+  c.search_roi = GrownBox(r, h.slack, image);
   const int min_face_px =
       std::max(h.min_face_px, static_cast<int>(h.min_face_fraction * std::min(r.width_px(), r.height_px())));
   haar_->DetectIn(c.search_roi, min_face_px, h.min_neighbours, &haar_faces_, &haar_detections_);

@@ -112,6 +112,8 @@ class FaceDetector {
   // the window width, at region r's centre, of a face max_distance_m away (0 where the
   // distance comes from the skin region): no narrower window can be reported
   double FarthestWindowPx(const Region& r, const cv::Size& image, double focal_px) const;
+  // the region's box grown by `slack` of its size on each side, within the image: what is searched
+  static cv::Rect GrownBox(const Region& r, double slack, const cv::Size& image);
   // the best ratio-template window over the region's cut-out (image coordinates); every look
   // accepts at min_score at least
   void MatchTemplate(const cv::Mat& bgr, const Region& r, double min_score, double focal_px, FaceCandidate* c);

@@ -71,6 +71,14 @@ cv::Rect2d FaceBox(const Percept& p) {
           static_cast<double>(p.box_h)};
 }
 
+std::vector<cv::Rect2d> FaceBoxes(const std::vector<Percept>& percepts) {
+  std::vector<cv::Rect2d> boxes;
+  for (const Percept& p : percepts) {
+    if (p.type == PerceptType::kFace) boxes.push_back(FaceBox(p));
+  }
+  return boxes;
+}
+
 void PhotoTally::Add(const AnnotatedPhoto& photo, const PhotoScore& score, int min_width_px) {
   false_faces += static_cast<int>(score.off.size());
   for (std::size_t f = 0; f < photo.faces.size(); ++f) {

@@ -48,6 +48,8 @@ PhotoScore ScoreFaces(const AnnotatedPhoto& photo, const std::vector<cv::Rect2d>
 
 /// A face percept's box in image pixels (centred on its image position).
 cv::Rect2d FaceBox(const Percept& p);
+/// The boxes of the face percepts among `percepts`.
+std::vector<cv::Rect2d> FaceBoxes(const std::vector<Percept>& percepts);
 
 /// Found and false faces over photographs, counting the colour faces at least min_width_px wide.
 struct PhotoTally {

@@ -50,18 +50,15 @@ PhotoTally CheckEveryPhoto(const PerceptionConfig& config, const Marks& marks) {
     Perception perception(config, CameraIntrinsics{image.cols, image.rows, 60.0});
     EyeResult r;
     perception.ProcessEye(image, Eye::kLeft, &r);
-    std::vector<cv::Rect2d> faces_found;
     int false_here = 0;  // percepts of a type the photo does not show, then faces off its faces
     for (const Percept& p : r.percepts) {
-      if (p.type == PerceptType::kFace) {
-        faces_found.push_back(FaceBox(p));
-      } else if (!photo.Shows(p.type)) {
+      if (p.type != PerceptType::kFace && !photo.Shows(p.type)) {
         ++false_here;
         std::printf("%s: a false %s (%.2f) at %d,%d %dx%d\n", photo.file.c_str(), std::string(Name(p.type)).c_str(),
                     p.strength, p.box_x, p.box_y, p.box_w, p.box_h);
       }
     }
-    const PhotoScore scored = ScoreFaces(photo, faces_found);
+    const PhotoScore scored = ScoreFaces(photo, FaceBoxes(r.percepts));
     tally.Add(photo, scored);
     for (const cv::Rect2d& d : scored.off) {
       ++false_here;
@@ -150,13 +147,7 @@ TEST(PhotoTest, TheVerifierHalvesTheFalseFacesAndFindsMoreFaces) {
       Perception perception(config, CameraIntrinsics{image.cols, image.rows, 60.0});
       EyeResult r;
       perception.ProcessEye(image, Eye::kLeft, &r);
-      std::vector<cv::Rect2d> faces_found;
-      for (const Percept& p : r.percepts) {
-        if (p.type == PerceptType::kFace) {
-          faces_found.push_back(FaceBox(p));
-        }
-      }
-      tally->Add(photo, ScoreFaces(photo, faces_found));
+      tally->Add(photo, ScoreFaces(photo, FaceBoxes(r.percepts)));
     }
   }
   std::printf("colour faces >= 40 px found: %d of %d without the verifier, %d with; false faces %d and %d\n", off.found,
