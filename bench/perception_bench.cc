@@ -46,6 +46,14 @@ cv::Mat PhotoFrame() {
   return img;
 }
 
+// a camera's frame: the photograph's middle 4:3 at 320 x 240 (its face 56 px wide, unsquashed)
+cv::Mat CameraFrame() {
+  const cv::Mat photo = cv::imread(kAstronaut, cv::IMREAD_COLOR);
+  cv::Mat img;
+  if (!photo.empty()) cv::resize(photo(cv::Rect(0, 64, 512, 384)), img, cv::Size(320, 240), 0, 0, cv::INTER_AREA);
+  return img;
+}
+
 void BM_PerceptionSegment320x240(benchmark::State& state) {
   const PerceptionConfig config = DefaultPerceptionConfig();
   const ColorLut lut(config.color_classes);
@@ -124,17 +132,19 @@ BENCHMARK(BM_PerceptionProcessTwoEyes)
     ->Unit(benchmark::kMicrosecond)
     ->UseRealTime();
 
-// a camera's frames: the astronaut photograph at 320 x 240 in both eyes, one after the other;
-// Arg 0: the ratio template (face.detector), 1: skin_haar (face.camera_detector, as shipped)
+// a camera's frames: CameraFrame in both eyes (hardware mode's one camera: one look);
+// Arg: the face detector, 0 the ratio template (face.detector), 1 skin_haar, 2 skin_hog
 void BM_PerceptionCameraTwoEyes(benchmark::State& state) {
-  const cv::Mat img = PhotoFrame();
+  const cv::Mat img = CameraFrame();
   if (img.empty()) {
     state.SkipWithError("astronaut.png missing");
     return;
   }
-  const PerceptionConfig shipped = DefaultPerceptionConfig();
-  Perception perception(state.range(0) == 0 ? shipped : ForCameraImages(shipped), shipped.camera,
-                        PerceptionExecution{false});
+  PerceptionConfig config = DefaultPerceptionConfig();
+  constexpr FaceDetectorKind kKinds[] = {FaceDetectorKind::kRatioTemplate, FaceDetectorKind::kSkinHaar,
+                                         FaceDetectorKind::kSkinHog};
+  config.face.detector = kKinds[state.range(0)];
+  Perception perception(config, config.camera, PerceptionExecution{false});
   PerceptFrame frame;
   for (auto _ : state) {
     perception.Process(img, img, SoundInput{}, SensorPoses{}, &frame);
@@ -142,7 +152,7 @@ void BM_PerceptionCameraTwoEyes(benchmark::State& state) {
   }
   state.counters["percepts"] = static_cast<double>(frame.percepts.size());
 }
-BENCHMARK(BM_PerceptionCameraTwoEyes)->ArgName("skin_haar")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PerceptionCameraTwoEyes)->ArgName("detector")->DenseRange(0, 2)->Unit(benchmark::kMicrosecond);
 
 void BM_PerceptionHaarOneEye(benchmark::State& state) {
   HaarFaceDetector haar;

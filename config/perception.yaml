@@ -51,10 +51,16 @@ segmentation:
 
 face:
   detector: ratio_template  # the paper's skin + ratio template: every scenario's renders
-  camera_detector: skin_haar # real images (`mexi perceive`, `mexi live --camera`): each skin region
-                        # searched by OpenCV's Haar cascade (docs/perception.md, section 2.7);
-                        # ratio_template or blazeface there too on request
-  skin_haar:
+  camera_detector: skin_hog # real images (`mexi perceive`, `mexi live --camera`): each skin region
+                        # searched by dlib's HOG face detector (docs/perception.md, section 2.8);
+                        # skin_haar, ratio_template or blazeface there too on request
+  skin_hog:
+    min_region_px: 24   # narrower skin regions are not searched
+    slack: 0.5          # the search reaches half the region's size past its box
+    min_face_fraction: 0  # every face from min_face_px, whatever the region's size
+    min_face_px: 32     # dlib's box is 0.96-1.2 of a face's width; the photographs count faces from 40 px
+    min_score: 0        # the classifier's score a face needs (dlib's own threshold)
+  skin_haar:              # OpenCV's Haar cascade in the skin regions (section 2.7)
     cascade: /usr/share/opencv4/haarcascades/haarcascade_frontalface_default.xml  # relative: to this file
     min_region_px: 24   # narrower skin regions are not searched
     slack: 0.5          # the search reaches half the region's size past its box

@@ -6,7 +6,8 @@ Tux is no false one). The annotated set of tests/data/photos.yaml is a part of
 these; this is the wider survey of docs/perception.md ("Beyond the annotated photographs").
 
   /usr/bin/python3 tools/photo_survey.py [--mexi build/mexi] [--config config/perception.yaml]
-                                        [--detector skin_haar|ratio_template|blazeface] [--verify]
+                                        [--detector skin_hog|skin_haar|ratio_template|blazeface]
+                                        [--verify]
 
 By default `mexi perceive`'s own face detector (the config's camera_detector) finds the faces.
 
@@ -52,7 +53,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument('--mexi', default='build/mexi')
     parser.add_argument('--config', default='config/perception.yaml')
-    parser.add_argument('--detector', choices=['skin_haar', 'ratio_template', 'blazeface'],
+    parser.add_argument('--detector', choices=['skin_hog', 'skin_haar', 'ratio_template', 'blazeface'],
                         help="passed to mexi perceive (default: the config's camera_detector)")
     parser.add_argument('--verify', action='store_true', help='passed to mexi perceive')
     args = parser.parse_args()

@@ -21,6 +21,7 @@ build_packages=(
   libmujoco-dev libqhull-dev                        # MuJoCo 2.2.2 (its CMake config needs qhull's headers)
   libosmesa6-dev                                    # headless software OpenGL
   libopencv-dev                                     # images, video, the ratio template's integral images
+  libdlib-dev libblas-dev liblapack-dev libjpeg-dev # dlib's HOG face detector (its CMake config links these)
   libpng-dev                                        # PNG files written without OpenCV's codecs
   libeigen3-dev libglfw3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
   libespeak-ng-dev libsndfile1-dev                  # speech synthesis, WAV files

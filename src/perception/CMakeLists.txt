@@ -5,6 +5,7 @@ mexi_add_library(mexi_perception
     face_detector.cc
     face_verifier.cc
     haar_face_detector.cc
+    hog_face_detector.cc
     object_detectors.cc
     overlay.cc
     perception.cc
@@ -14,3 +15,11 @@ mexi_add_library(mexi_perception
     ratio_template.cc
     sound.cc
   DEPS mexi_common opencv_core opencv_imgproc opencv_imgcodecs opencv_objdetect opencv_video opencv_dnn yaml-cpp spdlog::spdlog)
+# dlib stays inside hog_face_detector.cc: its headers are heavy and nothing else sees them
+target_link_libraries(mexi_perception PRIVATE dlib::dlib)
+set_source_files_properties(hog_face_detector.cc PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON SKIP_PRECOMPILE_HEADERS ON)
+if(MEXI_SANITIZE)
+  # dlib's detector is header templates compiled here; like OpenCV's code it is a library's,
+  # and instrumented at -O1 it made the photographs' test 8x slower (docs/reliability.md)
+  set_source_files_properties(hog_face_detector.cc PROPERTIES COMPILE_OPTIONS "-O2;-fno-sanitize=all")
+endif()

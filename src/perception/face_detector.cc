@@ -4,6 +4,8 @@
 #include <array>
 #include <cstdint>
 #include <cmath>
+#include <cstddef>
+#include <limits>
 
 #include <opencv2/imgproc.hpp>
 
@@ -30,6 +32,8 @@ FaceDetector::FaceDetector(const FaceConfig& config) : config_(config), template
     haar_.emplace(config_.skin_haar.cascade);
     if (!haar_->loaded())
       throw InputError(config_.skin_haar.cascade, 0, "face.skin_haar: cannot load the cascade (Debian's opencv-data)");
+  } else if (config_.detector == FaceDetectorKind::kSkinHog) {
+    hog_.emplace();
   } else if (!config_.verifier.model.empty()) {
     verifier_.emplace(LoadFaceVerifierModel(config_.verifier.model), config_.verifier.model);
   }
@@ -64,35 +68,36 @@ TemplateMatch FaceDetector::SearchGrey(const cv::Mat& grey, const cv::Rect& roi,
 void FaceDetector::Detect(const cv::Mat& bgr, const std::vector<Region>& regions, int skin_id, double focal_px,
                           std::vector<FaceCandidate>* candidates) {
   candidates->clear();
-  if (haar_) haar_->SetImage(bgr);
-  for (int i = 0; i < static_cast<int>(regions.size()); ++i) {
-    const Region& r = regions[i];
-    if (r.color != skin_id) continue;
-    if (haar_) {
-      FindHaarFaces(r, i, bgr.size(), focal_px, candidates);
-      continue;
+  if (haar_ || hog_) {
+    FindSkinFaces(bgr, regions, skin_id, focal_px, candidates);
+  } else {
+    for (int i = 0; i < static_cast<int>(regions.size()); ++i) {
+      if (regions[i].color == skin_id) candidates->push_back(LookWithTheTemplate(bgr, regions[i], i, focal_px));
     }
-    FaceCandidate c;
-    c.region_index = i;
-    c.region_box = r.box();
-    c.verdict = Screen(r, bgr.size());
-    if (c.verdict == CandidateVerdict::kFace) {
-      const double min_score = TouchesEdge(r, bgr.size()) ? config_.candidate.close_up_accept_score : 0.0;
-      MatchTemplate(bgr, r, min_score, focal_px, &c);
-      Verify(bgr, config_.verifier.min_score, config_.verifier.relocate_min_score, &c);
-      Judge(r, bgr.size(), focal_px, &c);
-    } else if (SearchRefused(r, c.verdict)) {
-      // a face joined by skin to its neck or a neighbour, or cut by the edge: the verifier,
-      // not the region's shape, tells it from clutter; where it does not, the verdict stays
-      MatchTemplate(bgr, r, 0.0, focal_px, &c);
-      const double need = config_.verifier.search_refused_min_score;
-      Verify(bgr, need, need, &c);
-      if (c.match.accepted && c.verifier_score) Judge(r, bgr.size(), focal_px, &c);
-    }
-    candidates->push_back(c);
   }
   DropOverlappingFaces(candidates);
   DropPartsOfBiggerFaces(candidates);
+}
+
+FaceCandidate FaceDetector::LookWithTheTemplate(const cv::Mat& bgr, const Region& r, int index, double focal_px) {
+  FaceCandidate c;
+  c.region_index = index;
+  c.region_box = r.box();
+  c.verdict = Screen(r, bgr.size());
+  if (c.verdict == CandidateVerdict::kFace) {
+    const double min_score = TouchesEdge(r, bgr.size()) ? config_.candidate.close_up_accept_score : 0.0;
+    MatchTemplate(bgr, r, min_score, focal_px, &c);
+    Verify(bgr, config_.verifier.min_score, config_.verifier.relocate_min_score, &c);
+    Judge(r, bgr.size(), focal_px, &c);
+  } else if (SearchRefused(r, c.verdict)) {
+    // a face joined by skin to its neck or a neighbour, or cut by the edge: the verifier,
+    // not the region's shape, tells it from clutter; where it does not, the verdict stays
+    MatchTemplate(bgr, r, 0.0, focal_px, &c);
+    const double need = config_.verifier.search_refused_min_score;
+    Verify(bgr, need, need, &c);
+    if (c.match.accepted && c.verifier_score) Judge(r, bgr.size(), focal_px, &c);
+  }
+  return c;
 }
 
 CandidateVerdict FaceDetector::Screen(const Region& r, const cv::Size& image) const {
@@ -266,46 +271,111 @@ void FaceDetector::Verify(const cv::Mat& bgr, double min_score, double relocate_
   c->match.accepted = false;
 }
 
-void FaceDetector::FindHaarFaces(const Region& r, int index, const cv::Size& image, double focal_px,
+const SkinSearchConfig& FaceDetector::SkinSearch() const {
+  if (haar_) return config_.skin_haar;
+  return config_.skin_hog;
+}
+
+int FaceDetector::SmallestFacePx(const Region& r) const {
+  const SkinSearchConfig& s = SkinSearch();
+  return std::max(s.min_face_px, static_cast<int>(s.min_face_fraction * std::min(r.width_px(), r.height_px())));
+}
+
+void FaceDetector::FindSkinFaces(const cv::Mat& bgr, const std::vector<Region>& regions, int skin_id, double focal_px,
                                  std::vector<FaceCandidate>* candidates) {
-  // the template's window on a face the cascade boxes: window_fraction of its width (the box
-  // spans a face's width), centred, from this share of the width below the box's top
-  constexpr double kWindowTop = 0.15;
-  const SkinHaarConfig& h = config_.skin_haar;
+  const SkinSearchConfig& s = SkinSearch();
   const auto& cc = config_.candidate;
-  FaceCandidate c;
-  c.region_index = index;
-  c.region_box = r.box();
-  const bool small = r.area_px < cc.min_area_px || r.width_px() < std::max(cc.min_width_px, h.min_region_px);
-  if (small) {
-    c.verdict = CandidateVerdict::kTooSmall;
-    candidates->push_back(c);
-    return;
+  if (haar_) haar_->SetImage(bgr);
+  if (hog_) hog_->SetImage(bgr);
+  // one candidate per skin region, rejected until a face is found in it
+  std::vector<FaceCandidate>& looked = looked_;
+  looked.clear();
+  for (int i = 0; i < static_cast<int>(regions.size()); ++i) {
+    const Region& r = regions[i];
+    if (r.color != skin_id) continue;
+    FaceCandidate c;
+    c.region_index = i;
+    c.region_box = r.box();
+    const bool small = r.area_px < cc.min_area_px || r.width_px() < std::max(cc.min_width_px, s.min_region_px);
+    c.verdict = small ? CandidateVerdict::kTooSmall : CandidateVerdict::kRejected;
+    if (!small) c.search_roi = GrownBox(r, s.slack, bgr.size());
+    looked.push_back(c);
   }
-  c.search_roi = GrownBox(r, h.slack, image);
-  const int min_face_px =
-      std::max(h.min_face_px, static_cast<int>(h.min_face_fraction * std::min(r.width_px(), r.height_px())));
-  haar_->DetectIn(c.search_roi, min_face_px, h.min_neighbours, &haar_faces_, &haar_detections_);
-  bool any = false;
-  for (std::size_t k = 0; k < haar_faces_.size(); ++k) {
-    const cv::Rect& box = haar_faces_[k];
-    const double cx = box.x + 0.5 * box.width, cy = box.y + 0.5 * box.height;
-    if (cx < r.x_min || cx > r.x_max + 1 || cy < r.y_min || cy > r.y_max + 1) continue;  // another region's
-    FaceCandidate f = c;
-    const double w = config_.window_fraction * box.width;
-    f.match.valid = f.match.accepted = true;
-    f.match.score = haar_detections_[k];
-    f.match.x_px = box.x + 0.5 * (box.width - w);
-    f.match.y_px = box.y + kWindowTop * box.width;
-    f.match.cell_px = w / kTemplateCols;
-    Judge(r, image, focal_px, &f);
-    candidates->push_back(f);
-    any = true;
+  GroupSearchBoxes(looked);
+  found_in_.assign(looked.size(), 0);
+  for (const SearchGroup& g : groups_) {
+    int min_face_px = std::numeric_limits<int>::max();
+    for (int k : g.members) min_face_px = std::min(min_face_px, SmallestFacePx(regions[looked[k].region_index]));
+    if (haar_) {
+      haar_->DetectIn(g.box, min_face_px, config_.skin_haar.min_neighbours, &found_faces_, &haar_detections_);
+      found_scores_.assign(haar_detections_.begin(), haar_detections_.end());
+    } else {
+      hog_->DetectIn(g.box, min_face_px, config_.skin_hog.min_score, &found_faces_, &found_scores_);
+    }
+    for (std::size_t f = 0; f < found_faces_.size(); ++f) {
+      for (int k : g.members) {
+        const Region& r = regions[looked[k].region_index];
+        // a region that asks for bigger faces than its group was searched for takes only those
+        const int smallest = SmallestFacePx(r);
+        if (!Holds(r, found_faces_[f]) || (smallest > min_face_px && found_faces_[f].width < smallest)) continue;
+        candidates->push_back(FaceOf(looked[k], found_faces_[f], found_scores_[f], r, bgr.size(), focal_px));
+        ++found_in_[k];
+      }
+    }
   }
-  if (!any) {
-    c.verdict = CandidateVerdict::kRejected;
-    candidates->push_back(c);
+  // and the regions without a face; all in the regions' order, as the template's
+  for (std::size_t k = 0; k < looked.size(); ++k) {
+    if (found_in_[k] == 0) candidates->push_back(looked[k]);
   }
+  std::stable_sort(candidates->begin(), candidates->end(),
+                   [](const FaceCandidate& a, const FaceCandidate& b) { return a.region_index < b.region_index; });
+}
+
+// skin_hog: overlapping search boxes are searched once, as their union's box: dlib's detector
+// looks for every face size in each box, its cost grows with the pixels, and a face's skin is
+// often several regions. The cascade searches each region alone, for faces from a share of
+// the region's size (its figures were measured so; merged, it found one face fewer)
+void FaceDetector::GroupSearchBoxes(const std::vector<FaceCandidate>& looked) {
+  groups_.clear();
+  for (int k = 0; k < static_cast<int>(looked.size()); ++k) {
+    if (looked[k].verdict == CandidateVerdict::kTooSmall) continue;
+    groups_.push_back({looked[k].search_roi, {k}});
+  }
+  for (bool merged = hog_.has_value(); merged;) {
+    merged = false;
+    for (std::size_t a = 0; a < groups_.size() && !merged; ++a) {
+      for (std::size_t b = a + 1; b < groups_.size() && !merged; ++b) {
+        if ((groups_[a].box & groups_[b].box).empty()) continue;
+        groups_[a].box |= groups_[b].box;
+        groups_[a].members.insert(groups_[a].members.end(), groups_[b].members.begin(), groups_[b].members.end());
+        groups_.erase(groups_.begin() + static_cast<std::ptrdiff_t>(b));
+        merged = true;
+      }
+    }
+  }
+}
+
+// a face is a region's when the region's box holds the face's centre
+bool FaceDetector::Holds(const Region& r, const cv::Rect& face) {
+  const double cx = face.x + 0.5 * face.width, cy = face.y + 0.5 * face.height;
+  return cx >= r.x_min && cx <= r.x_max + 1 && cy >= r.y_min && cy <= r.y_max + 1;
+}
+
+FaceCandidate FaceDetector::FaceOf(const FaceCandidate& region, const cv::Rect& box, double score, const Region& r,
+                                   const cv::Size& image, double focal_px) const {
+  // the template's window on a face the search boxes: window_fraction of its width (either box
+  // spans a face's width), centred, from this share of the width below the box's top (the
+  // cascade's box begins higher on the forehead than dlib's)
+  const double window_top = haar_ ? 0.15 : 0.0;
+  FaceCandidate f = region;
+  const double w = config_.window_fraction * box.width;
+  f.match.valid = f.match.accepted = true;
+  f.match.score = score;
+  f.match.x_px = box.x + 0.5 * (box.width - w);
+  f.match.y_px = box.y + window_top * box.width;
+  f.match.cell_px = w / kTemplateCols;
+  Judge(r, image, focal_px, &f);
+  return f;
 }
 
 void FaceDetector::Judge(const Region& r, const cv::Size& image, double focal_px, FaceCandidate* c) const {

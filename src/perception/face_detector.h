@@ -12,6 +12,7 @@
 #include "perception/face_verifier.h"
 #include "perception/growing_image.h"
 #include "perception/haar_face_detector.h"
+#include "perception/hog_face_detector.h"
 #include "perception/perception_config.h"
 #include "perception/ratio_template.h"
 
@@ -48,9 +49,9 @@ class FaceDetector {
   /// config.detector is skin_haar and its cascade cannot be loaded.
   explicit FaceDetector(const FaceConfig& config);
 
-  /// Examines every region of class `skin_id` with the ratio template, or (detector skin_haar)
-  /// the Haar cascade; fills `candidates` (cleared first). Faces are those with verdict kFace,
-  /// at most max_faces, best score first.
+  /// Examines every region of class `skin_id` with the ratio template, or (detectors skin_haar,
+  /// skin_hog) the Haar cascade or dlib's HOG detector; fills `candidates` (cleared first). Faces are those with
+  /// verdict kFace, at most max_faces, best score first.
   void Detect(const cv::Mat& bgr, const std::vector<Region>& regions, int skin_id, double focal_px,
               std::vector<FaceCandidate>* candidates);
 
@@ -101,6 +102,8 @@ class FaceDetector {
   const RatioTemplate& ratio_template() const { return template_; }
 
  private:
+  // the paper's detector on skin region `index`: screened, searched by the ratio template
+  FaceCandidate LookWithTheTemplate(const cv::Mat& bgr, const Region& r, int index, double focal_px);
   // the region's size, shape and place: kFace when it may be one, else why not
   CandidateVerdict Screen(const Region& r, const cv::Size& image) const;
   // the region comes within border_margin_px of the image edge
@@ -122,10 +125,18 @@ class FaceDetector {
   // the verifier's opinion of an accepted window wide enough for it: below min_score, the
   // best window nearby takes its place if it scores relocate_min_score; else not accepted
   void Verify(const cv::Mat& bgr, double min_score, double relocate_min_score, FaceCandidate* c);
-  // skin_haar: the cascade's faces centred in region `index`, one candidate each (or one
-  // rejected candidate for the region), their windows as the template's would lie
-  void FindHaarFaces(const Region& r, int index, const cv::Size& image, double focal_px,
+  // skin_haar and skin_hog: each skin region big enough searched over its box grown by the
+  // slack; a face is a candidate of each region whose box holds its centre, its window as the
+  // template's would lie; a region without one is one rejected candidate
+  void FindSkinFaces(const cv::Mat& bgr, const std::vector<Region>& regions, int skin_id, double focal_px,
                      std::vector<FaceCandidate>* candidates);
+  const SkinSearchConfig& SkinSearch() const;
+  // the narrowest face looked for in region r
+  int SmallestFacePx(const Region& r) const;
+  void GroupSearchBoxes(const std::vector<FaceCandidate>& looked);
+  static bool Holds(const Region& r, const cv::Rect& face);
+  FaceCandidate FaceOf(const FaceCandidate& region, const cv::Rect& box, double score, const Region& r,
+                       const cv::Size& image, double focal_px) const;
   // distance, verdict and strength from the match
   void Judge(const Region& r, const cv::Size& image, double focal_px, FaceCandidate* c) const;
 
@@ -133,7 +144,16 @@ class FaceDetector {
   RatioTemplate template_;
   std::optional<FaceVerifier> verifier_;
   std::optional<HaarFaceDetector> haar_;  // detector skin_haar
-  std::vector<cv::Rect> haar_faces_;
+  std::optional<HogFaceDetector> hog_;    // detector skin_hog
+  struct SearchGroup {
+    cv::Rect box;              // the union of its members' search boxes
+    std::vector<int> members;  // into looked_
+  };
+  std::vector<FaceCandidate> looked_;  // the skin search's regions
+  std::vector<SearchGroup> groups_;
+  std::vector<int> found_in_;          // per looked_: the faces found in it
+  std::vector<cv::Rect> found_faces_;  // by either detector, in one group
+  std::vector<double> found_scores_;
   std::vector<int> haar_detections_;
   GrowingImage grey_, scaled_;  // the cut-out, and scaled up
   std::vector<int> faces_;      // candidates that are faces, best first

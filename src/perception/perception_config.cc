@@ -1,9 +1,12 @@
 #include "perception/perception_config.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
+#include <span>
+#include <string_view>
 
 #include "common/input_error.h"
 #include "common/yaml_fields.h"
@@ -49,13 +52,14 @@ std::string_view Name(FaceDetectorKind kind) {
     case FaceDetectorKind::kRatioTemplate: return "ratio_template";
     case FaceDetectorKind::kBlazeFace: return "blazeface";
     case FaceDetectorKind::kSkinHaar: return "skin_haar";
+    case FaceDetectorKind::kSkinHog: return "skin_hog";
   }
   return "?";
 }
 
 std::optional<FaceDetectorKind> FaceDetectorKindNamed(std::string_view name) {
-  for (const FaceDetectorKind k :
-       {FaceDetectorKind::kRatioTemplate, FaceDetectorKind::kSkinHaar, FaceDetectorKind::kBlazeFace}) {
+  for (const FaceDetectorKind k : {FaceDetectorKind::kRatioTemplate, FaceDetectorKind::kSkinHaar,
+                                   FaceDetectorKind::kSkinHog, FaceDetectorKind::kBlazeFace}) {
     if (name == Name(k)) return k;
   }
   return std::nullopt;
@@ -236,18 +240,32 @@ void ReadVerifier(const Reader& r, const YAML::Node& v, FaceVerifierConfig* veri
   y::Get(file, v, "search_refused_min_score", &verifier->search_refused_min_score, -100.0, 100.0);
 }
 
+// the keys every skin search has, besides its own
+void ReadSkinSearch(const std::string& file, const YAML::Node& n, std::string_view name,
+                    std::span<const std::string_view> own, SkinSearchConfig* s) {
+  static constexpr std::array<std::string_view, 4> kKeys = {"min_region_px", "slack", "min_face_fraction",
+                                                            "min_face_px"};
+  y::CheckKeys(file, n, name, kKeys, own);
+  y::Get(file, n, "min_region_px", &s->min_region_px, 1, 1 << 20);
+  y::Get(file, n, "slack", &s->slack, 0.0, 5.0);
+  y::Get(file, n, "min_face_fraction", &s->min_face_fraction, 0.0, 1.0);
+  y::Get(file, n, "min_face_px", &s->min_face_px, 1, 1 << 20);
+}
+
 void ReadSkinHaar(const Reader& r, const YAML::Node& n, SkinHaarConfig* h) {
   const std::string& file = r.file;
-  y::CheckKeys(file, n, "face.skin_haar",
-               {"cascade", "min_region_px", "slack", "min_face_fraction", "min_face_px", "min_neighbours"});
+  static constexpr std::array<std::string_view, 2> kOwn = {"cascade", "min_neighbours"};
+  ReadSkinSearch(file, n, "face.skin_haar", kOwn, h);
   if (y::Get(file, n, "cascade", &h->cascade) && std::filesystem::path(h->cascade).is_relative()) {
     h->cascade = (std::filesystem::path(file).parent_path() / h->cascade).string();  // beside the config
   }
-  y::Get(file, n, "min_region_px", &h->min_region_px, 1, 1 << 20);
-  y::Get(file, n, "slack", &h->slack, 0.0, 5.0);
-  y::Get(file, n, "min_face_fraction", &h->min_face_fraction, 0.0, 1.0);
-  y::Get(file, n, "min_face_px", &h->min_face_px, 1, 1 << 20);
   y::Get(file, n, "min_neighbours", &h->min_neighbours, 0, 1000);
+}
+
+void ReadSkinHog(const Reader& r, const YAML::Node& n, SkinHogConfig* h) {
+  static constexpr std::array<std::string_view, 1> kOwn = {"min_score"};
+  ReadSkinSearch(r.file, n, "face.skin_hog", kOwn, h);
+  y::Get(r.file, n, "min_score", &h->min_score, -10.0, 10.0);
 }
 
 // face.detector and face.camera_detector
@@ -257,19 +275,36 @@ void ReadDetectorKind(const Reader& r, const YAML::Node& n, const char* key, Fac
   std::string name;
   y::Get(r.file, n, key, &name);
   const std::optional<FaceDetectorKind> named = FaceDetectorKindNamed(name);
-  r.Check(named.has_value(), d, std::string(key) + " must be 'ratio_template', 'skin_haar' or 'blazeface'");
+  r.Check(named.has_value(), d, std::string(key) + " must be 'ratio_template', 'skin_haar', 'skin_hog' or 'blazeface'");
   *kind = *named;
 }
 
 void ReadFace(const Reader& r, const YAML::Node& n, FaceConfig* f) {
   const std::string& file = r.file;
   y::CheckKeys(file, n, "face",
-               {"candidate", "template", "width_m", "window_fraction", "strength", "max_faces", "max_distance_m",
-                "distance_from", "skin_fraction", "window_fraction_min", "window_fraction_max", "off_axis_correction",
-                "detector", "camera_detector", "skin_haar", "blazeface_model", "blazeface_min_score",
-                "blazeface_box_fraction", "verifier"});
+               {"candidate",
+                "template",
+                "width_m",
+                "window_fraction",
+                "strength",
+                "max_faces",
+                "max_distance_m",
+                "distance_from",
+                "skin_fraction",
+                "window_fraction_min",
+                "window_fraction_max",
+                "off_axis_correction",
+                "detector",
+                "camera_detector",
+                "skin_haar",
+                "skin_hog",
+                "blazeface_model",
+                "blazeface_min_score",
+                "blazeface_box_fraction",
+                "verifier"});
   if (const YAML::Node v = n["verifier"]; v.IsDefined()) ReadVerifier(r, v, &f->verifier);
   if (const YAML::Node h = n["skin_haar"]; h.IsDefined()) ReadSkinHaar(r, h, &f->skin_haar);
+  if (const YAML::Node h = n["skin_hog"]; h.IsDefined()) ReadSkinHog(r, h, &f->skin_hog);
   ReadDetectorKind(r, n, "detector", &f->detector);
   ReadDetectorKind(r, n, "camera_detector", &f->camera_detector);
   y::Get(file, n, "blazeface_model", &f->blazeface_model);

@@ -123,11 +123,11 @@ struct StrengthMapping {
 enum class DistanceSource : std::uint8_t { kWindow, kSkin, kSkinWithinWindow };
 
 /// Which detector finds faces: the paper's skin + ratio template (the default, and the one every
-/// scenario uses), skin regions searched by OpenCV's Haar cascade (real photographs and cameras),
-/// or BlazeFace through OpenCV's DNN.
-enum class FaceDetectorKind : std::uint8_t { kRatioTemplate, kBlazeFace, kSkinHaar };
+/// scenario uses), skin regions searched by OpenCV's Haar cascade or by dlib's HOG detector (real
+/// photographs and cameras), or BlazeFace through OpenCV's DNN.
+enum class FaceDetectorKind : std::uint8_t { kRatioTemplate, kBlazeFace, kSkinHaar, kSkinHog };
 
-/// face.detector's name for a kind ("ratio_template", "blazeface", "skin_haar"), and back.
+/// face.detector's name for a kind ("ratio_template", "blazeface", "skin_haar", "skin_hog"), and back.
 std::string_view Name(FaceDetectorKind kind);
 std::optional<FaceDetectorKind> FaceDetectorKindNamed(std::string_view name);
 
@@ -144,22 +144,35 @@ struct FaceVerifierConfig {
   double search_refused_min_score = 1.5;  // and such a window must score at least this
 };
 
-/// skin_haar: each skin region searched by a Haar cascade, a face needing its centre in the region.
-struct SkinHaarConfig {
-  // a relative path is from the config's folder
-  std::string cascade = "/usr/share/opencv4/haarcascades/haarcascade_frontalface_default.xml";
+/// skin_haar and skin_hog: each skin region searched for faces, a face needing its centre in the region.
+struct SkinSearchConfig {
   int min_region_px = 24;          // narrower skin regions are not searched
   double slack = 0.5;              // the search reaches this share of the region's size past its box
   double min_face_fraction = 0.3;  // the smallest face searched: this share of the region's shorter side,
   int min_face_px = 24;            // and at least this
-  int min_neighbours = 8;          // the cascade's detections a face needs (OpenCV's minNeighbors)
+};
+
+/// skin_haar: the search by OpenCV's Haar cascade.
+struct SkinHaarConfig : SkinSearchConfig {
+  // a relative path is from the config's folder
+  std::string cascade = "/usr/share/opencv4/haarcascades/haarcascade_frontalface_default.xml";
+  int min_neighbours = 8;  // the cascade's detections a face needs (OpenCV's minNeighbors)
+};
+
+/// skin_hog: the search by dlib's frontal face detector (HOG features, a linear classifier).
+struct SkinHogConfig : SkinSearchConfig {
+  // every face from 32 px whatever the region's size: dlib's box is 0.96-1.2 of a face's width,
+  // and the target counts faces from 40 px
+  SkinHogConfig() : SkinSearchConfig{.min_face_fraction = 0.0, .min_face_px = 32} {}
+  double min_score = 0.0;  // the classifier's score a face needs (dlib's own threshold is 0)
 };
 
 struct FaceConfig {
   FaceDetectorKind detector = FaceDetectorKind::kRatioTemplate;
   // the detector for real images (`mexi perceive`, `mexi live --camera`); the renders use `detector`
-  FaceDetectorKind camera_detector = FaceDetectorKind::kSkinHaar;
+  FaceDetectorKind camera_detector = FaceDetectorKind::kSkinHog;
   SkinHaarConfig skin_haar;
+  SkinHogConfig skin_hog;
   std::string blazeface_model = "data/blazeface/face_detection_front_128x128_barracuda.onnx";
   double blazeface_min_score = 0.5;
   double blazeface_box_fraction = 1.0;  // BlazeFace box width / face width

@@ -176,7 +176,8 @@ TEST(CliTest, PerceiveDebugListsEveryCandidateWithItsVerdict) {
 TEST(CliTest, PerceiveVerifyAndTheCameraDetectorTakeTheFalseFacesOffABookCover) {
   // the letters on the book cover of opencv-doc's left.jpg satisfy the template's relations;
   // the face verifier (--verify) sees no face's shape in most of them and says so in --debug,
-  // and the Haar cascade that real images use by default (skin_haar) finds no face in them
+  // and the detector that real images use by default (dlib's in the skin, skin_hog) finds no
+  // face in them, nor does the Haar cascade there (skin_haar)
   const std::string photo = "/usr/share/doc/opencv-doc/examples/data/left.jpg";
   if (!fs::exists(photo)) GTEST_SKIP() << "opencv-doc is not installed (tools/setup.sh installs it)";
   const auto faces = [&](const std::string& flags, int* unverified) {
@@ -199,6 +200,7 @@ TEST(CliTest, PerceiveVerifyAndTheCameraDetectorTakeTheFalseFacesOffABookCover) 
   EXPECT_GE(unverified, 2);
   EXPECT_EQ(faces("", &unverified), 0);
   EXPECT_EQ(unverified, 0);
+  EXPECT_EQ(faces("--detector skin_haar", &unverified), 0);
 }
 
 // ticks of a run's trace.csv with a face percept
@@ -265,7 +267,7 @@ TEST(CliTest, EvalPerceptionPhotosScoresAnnotatedPhotographs) {
   int code = -1;
   const auto right = eval("[178, 70, 90, 115]", "", &code);
   EXPECT_EQ(code, 0) << right;
-  EXPECT_EQ(right["detector"], "skin_haar");
+  EXPECT_EQ(right["detector"], "skin_hog");
   EXPECT_EQ(right["looked_at"], 2) << "the missing photograph is skipped";
   EXPECT_EQ(right["faces_counted"], 1);
   EXPECT_EQ(right["faces_found"], 1);
@@ -399,10 +401,11 @@ namespace {
 
 TEST(CliTest, PerceiveFindsMessiButNotTheCrowd) {
   // opencv-doc's messi5.jpg: Haar on the whole photograph also reports a face in the crowd; ours
-  // must report only his, with the real images' detector (Haar in skin regions) and the template
+  // must report only his, with the real images' detector (dlib's in the skin regions), the Haar
+  // cascade there and the template
   const std::string photo = "/usr/share/doc/opencv-doc/examples/data/messi5.jpg";
   if (!fs::exists(photo)) GTEST_SKIP() << "opencv-doc is not installed (tools/setup.sh installs it)";
-  for (const std::string flags : {"", " --detector ratio_template"}) {
+  for (const std::string flags : {"", " --detector skin_haar", " --detector ratio_template"}) {
     SCOPED_TRACE(flags);
     const fs::path out = fs::temp_directory_path() / "cli_messi";
     fs::remove_all(out);

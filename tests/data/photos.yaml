@@ -2,11 +2,12 @@
 # (x, y, width, height in image pixels: forehead/hairline to chin, cheek to cheek), looked at
 # full size. `objects` lists the percept types present in the photo: any percept of another type
 # is a false one. tests/perception/photo_test.cc checks perception on them (docs/perception.md,
-# "Real photographs"). `missed: true` marks a face of at least 40 px that the detector of real
-# images (face.camera_detector, skin_haar as shipped) misses, `known_false` the false percepts it
-# makes on a photograph (measured 2026-12-24); `template_missed` and `template_false` say the same
-# of the paper's ratio template (face.detector, measured 2026-12-23). The tests fail on any other
-# miss or false percept, and say when a marked face is found.
+# "Real photographs"). `missed: true` would mark a face of at least 40 px that the detector of
+# real images (face.camera_detector, skin_hog as shipped) misses, `known_false` the false
+# percepts it makes on a photograph: it needs neither (measured 2026-12-24). `template_missed`
+# and `template_false` say the same of the paper's ratio template (face.detector, measured
+# 2026-12-23). The tests fail on any other miss or false percept, and say when a marked face is
+# found.
 #   python3-skimage 0.19.3:        /usr/lib/python3/dist-packages/skimage/data/
 #   opencv-doc 4.6.0:              /usr/share/doc/opencv-doc/examples/data/
 #   libdlib19.1 19.24:             /usr/share/doc/libdlib19.1/examples/
@@ -50,11 +51,11 @@ photos:
     faces:
       - {box: [194, 83, 37, 48], note: "dlib training.xml"}
       - {box: [158, 107, 37, 48], note: "dlib training.xml"}
-      - {box: [381, 80, 45, 58], missed: true, note: "dlib training.xml"}
+      - {box: [381, 80, 45, 58], note: "dlib training.xml"}
       - {box: [94, 191, 37, 48], note: "dlib training.xml"}
       - {box: [178, 207, 37, 48], note: "dlib training.xml"}
       - {box: [294, 79, 37, 48], note: "dlib training.xml"}
-      - {box: [309, 224, 45, 58], missed: true, note: "dlib training.xml"}
+      - {box: [309, 224, 45, 58], note: "dlib training.xml"}
   - file: /usr/share/doc/libdlib19.1/examples/faces/2008_002079.jpg
     package: libdlib19.1
     template_false: 1  # face 24x27 at 335,168
@@ -78,7 +79,7 @@ photos:
     faces:
       - {box: [104, 147, 76, 99], note: "dlib training.xml"}
       - {box: [232, 205, 63, 82], note: "dlib training.xml"}
-      - {box: [344, 137, 90, 117], missed: true, template_missed: true, note: "dlib training.xml"}
+      - {box: [344, 137, 90, 117], template_missed: true, note: "dlib training.xml"}
   - file: /usr/share/doc/libdlib19.1/examples/faces/2008_002470.jpg
     package: libdlib19.1
     template_false: 3  # face 40x46 at 289,81; face 13x15 at 408,294; face 9x11 at 228,260
@@ -119,7 +120,7 @@ photos:
       - {box: [366, 127, 37, 48], note: "dlib testing.xml"}
       - {box: [314, 115, 37, 48], note: "dlib testing.xml"}
       - {box: [107, 131, 52, 69], template_missed: true, note: "dlib testing.xml"}
-      - {box: [137, 75, 44, 57], missed: true, template_missed: true, note: "dlib testing.xml"}
+      - {box: [137, 75, 44, 57], template_missed: true, note: "dlib testing.xml"}
   - file: /usr/share/doc/libdlib19.1/examples/faces/2009_004587.jpg
     package: libdlib19.1
     objects: [face]
@@ -160,7 +161,7 @@ photos:
       - {box: [1077, 1290, 186, 207]}
       - {box: [1447, 1310, 127, 147]}
       - {box: [1777, 1303, 166, 187]}
-  - {file: /usr/share/doc/libdlib19.1/examples/faces/dogs.jpg, package: libdlib19.1, objects: [], known_false: 1, template_false: 1}  # dogs, no person; false: face 63x72 at 188,800 (template: 28x31 at 185,448)
+  - {file: /usr/share/doc/libdlib19.1/examples/faces/dogs.jpg, package: libdlib19.1, objects: [], template_false: 1}  # dogs, no person; the template's false face: 28x31 at 185,448
   - {file: /usr/share/doc/libdlib19.1/examples/mmod_cars_test_image.jpg, package: libdlib19.1, objects: [], template_false: 1}  # false: face 21x23 at 744,97
   - {file: /usr/share/doc/libdlib19.1/examples/mmod_cars_test_image2.jpg, package: libdlib19.1, objects: []}  # a pedestrian far off, face ~2 px
   # the same portrait of Grace Hopper in two crops, from two packages

@@ -3,6 +3,7 @@ mexi_add_test(perception_test
     color_segmenter_test.cc
     ratio_template_test.cc
     face_detector_test.cc
+    hog_face_detector_test.cc
     face_verifier_test.cc
     object_detectors_test.cc
     sound_test.cc

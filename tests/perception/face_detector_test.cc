@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "perception/haar_face_detector.h"
+#include "perception/hog_face_detector.h"
 #include "perception/perception.h"
 #include "perception/test_util.h"
 
@@ -162,8 +163,8 @@ TEST(FaceDetectorTest, FaceCutByTheImageEdgeIsNoCandidate) {
 TEST(FaceDetectorTest, SkinHaarFindsTheAstronautWithATemplatesWindow) {
   const cv::Mat img = cv::imread(test::kAstronautPath, cv::IMREAD_COLOR);
   if (img.empty()) GTEST_SKIP() << test::kAstronautPath << " missing (python3-skimage)";
-  const PerceptionConfig config = ForCameraImages(LoadPerceptionConfig(test::SourcePath("config/perception.yaml")));
-  ASSERT_EQ(config.face.detector, FaceDetectorKind::kSkinHaar);
+  PerceptionConfig config = LoadPerceptionConfig(test::SourcePath("config/perception.yaml"));
+  config.face.detector = FaceDetectorKind::kSkinHaar;
   Perception perception(config);
   EyeResult r;
   perception.ProcessEye(img, Eye::kLeft, &r);
@@ -181,9 +182,41 @@ TEST(FaceDetectorTest, SkinHaarFindsTheAstronautWithATemplatesWindow) {
   EXPECT_EQ(faces, 1);
 }
 
-TEST(FaceDetectorTest, SkinHaarLooksOnlyWhereTheSkinIs) {
-  // the astronaut in grey: the cascade on the whole image still finds her, but there is no skin
-  // region to search, so skin_haar reports nothing (the crowd, the dogs, the cars of the photo set)
+// skin_hog: dlib's detector inside the skin region, its square box (the face's width, from the
+// eyebrows down) reported as the template's window, its top at the box's top
+TEST(FaceDetectorTest, SkinHogFindsTheAstronautWithATemplatesWindow) {
+  const cv::Mat img = cv::imread(test::kAstronautPath, cv::IMREAD_COLOR);
+  if (img.empty()) GTEST_SKIP() << test::kAstronautPath << " missing (python3-skimage)";
+  const PerceptionConfig config = ForCameraImages(LoadPerceptionConfig(test::SourcePath("config/perception.yaml")));
+  ASSERT_EQ(config.face.detector, FaceDetectorKind::kSkinHog) << "the shipped camera detector";
+  HogFaceDetector hog;
+  hog.SetImage(img);
+  std::vector<cv::Rect> whole;
+  std::vector<double> scores;
+  hog.DetectIn(cv::Rect(0, 0, img.cols, img.rows), config.face.skin_hog.min_face_px, 0.0, &whole, &scores);
+  ASSERT_EQ(whole.size(), 1u) << "the detector on the whole photograph";
+  Perception perception(config);
+  EyeResult r;
+  perception.ProcessEye(img, Eye::kLeft, &r);
+  int faces = 0;
+  for (const FaceCandidate& c : r.face_candidates) {
+    if (c.verdict != CandidateVerdict::kFace) continue;
+    ++faces;
+    const cv::Point2d centre(c.match.x_px + 0.5 * c.match.width_px(), c.match.y_px + 0.5 * c.match.height_px());
+    EXPECT_TRUE(cv::Rect2d(whole[0]).contains(centre));
+    EXPECT_TRUE(cv::Rect2d(c.region_box).contains(centre)) << "a face of its own skin region";
+    // the skin region's box is searched at another offset: dlib's box may differ by a cell
+    EXPECT_NEAR(c.match.width_px(), config.face.window_fraction * whole[0].width, 0.1 * whole[0].width);
+    EXPECT_NEAR(c.match.y_px, whole[0].y, 0.1 * whole[0].width);
+    EXPECT_GE(c.match.score, config.face.skin_hog.min_score) << "the classifier's score";
+  }
+  EXPECT_EQ(faces, 1);
+}
+
+TEST(FaceDetectorTest, TheSkinSearchesLookOnlyWhereTheSkinIs) {
+  // the astronaut in grey: the cascade and dlib's detector on the whole image still find her,
+  // but there is no skin region to search, so skin_haar and skin_hog report nothing (the crowd,
+  // the dogs, the cars of the photo set)
   const cv::Mat colour = cv::imread(test::kAstronautPath, cv::IMREAD_COLOR);
   HaarFaceDetector haar;
   if (colour.empty() || !haar.loaded()) GTEST_SKIP() << "astronaut.png or the Haar cascade missing";
@@ -191,10 +224,20 @@ TEST(FaceDetectorTest, SkinHaarLooksOnlyWhereTheSkinIs) {
   cv::cvtColor(colour, grey, cv::COLOR_BGR2GRAY);
   cv::cvtColor(grey, img, cv::COLOR_GRAY2BGR);
   ASSERT_EQ(haar.Detect(img).size(), 1u);
-  Perception perception(ForCameraImages(LoadPerceptionConfig(test::SourcePath("config/perception.yaml"))));
-  EyeResult r;
-  perception.ProcessEye(img, Eye::kLeft, &r);
-  EXPECT_TRUE(r.percepts.empty());
+  HogFaceDetector hog;
+  hog.SetImage(img);
+  std::vector<cv::Rect> faces;
+  std::vector<double> scores;
+  hog.DetectIn(cv::Rect(0, 0, img.cols, img.rows), 40, 0.0, &faces, &scores);
+  ASSERT_EQ(faces.size(), 1u);
+  PerceptionConfig config = ForCameraImages(LoadPerceptionConfig(test::SourcePath("config/perception.yaml")));
+  for (const FaceDetectorKind kind : {FaceDetectorKind::kSkinHaar, FaceDetectorKind::kSkinHog}) {
+    config.face.detector = kind;
+    Perception perception(config);
+    EyeResult r;
+    perception.ProcessEye(img, Eye::kLeft, &r);
+    EXPECT_TRUE(r.percepts.empty()) << Name(kind);
+  }
 }
 
 TEST(FaceDetectorTest, OrangeDiscIsNoFace) {

@@ -66,13 +66,18 @@ TEST(PerceptionConfigTest, ShippedFileEqualsTheDefaults) {
   EXPECT_EQ(file.face.max_faces, def.face.max_faces);
   EXPECT_EQ(file.face.detector, FaceDetectorKind::kRatioTemplate);
   EXPECT_EQ(file.face.camera_detector, def.face.camera_detector);
-  EXPECT_EQ(file.face.camera_detector, FaceDetectorKind::kSkinHaar) << "real images: the cascade in skin regions";
+  EXPECT_EQ(file.face.camera_detector, FaceDetectorKind::kSkinHog) << "real images: dlib's detector in skin regions";
   EXPECT_EQ(file.face.skin_haar.cascade, def.face.skin_haar.cascade);
   EXPECT_EQ(file.face.skin_haar.min_region_px, def.face.skin_haar.min_region_px);
   EXPECT_EQ(file.face.skin_haar.slack, def.face.skin_haar.slack);
   EXPECT_EQ(file.face.skin_haar.min_face_fraction, def.face.skin_haar.min_face_fraction);
   EXPECT_EQ(file.face.skin_haar.min_face_px, def.face.skin_haar.min_face_px);
   EXPECT_EQ(file.face.skin_haar.min_neighbours, def.face.skin_haar.min_neighbours);
+  EXPECT_EQ(file.face.skin_hog.min_region_px, def.face.skin_hog.min_region_px);
+  EXPECT_EQ(file.face.skin_hog.slack, def.face.skin_hog.slack);
+  EXPECT_EQ(file.face.skin_hog.min_face_fraction, def.face.skin_hog.min_face_fraction);
+  EXPECT_EQ(file.face.skin_hog.min_face_px, def.face.skin_hog.min_face_px);
+  EXPECT_EQ(file.face.skin_hog.min_score, def.face.skin_hog.min_score);
   EXPECT_EQ(file.face.verifier.model, "") << "the verifier is for photographs: off for the renders";
   EXPECT_EQ(file.face.verifier.min_score, def.face.verifier.min_score);
   EXPECT_EQ(file.face.verifier.relocate, def.face.verifier.relocate);
@@ -133,8 +138,8 @@ TEST(PerceptionConfigTest, RealImagesGetTheCameraDetector) {
   const PerceptionConfig c = ParsePerceptionConfig("face:\n  camera_detector: blazeface\n", "p.yaml");
   EXPECT_EQ(c.face.detector, FaceDetectorKind::kRatioTemplate) << "the renders keep the template";
   EXPECT_EQ(ForCameraImages(c).face.detector, FaceDetectorKind::kBlazeFace);
-  for (const FaceDetectorKind k :
-       {FaceDetectorKind::kRatioTemplate, FaceDetectorKind::kSkinHaar, FaceDetectorKind::kBlazeFace}) {
+  for (const FaceDetectorKind k : {FaceDetectorKind::kRatioTemplate, FaceDetectorKind::kSkinHaar,
+                                   FaceDetectorKind::kSkinHog, FaceDetectorKind::kBlazeFace}) {
     EXPECT_EQ(FaceDetectorKindNamed(Name(k)), k);
   }
   EXPECT_FALSE(FaceDetectorKindNamed("haar").has_value());
@@ -143,7 +148,8 @@ TEST(PerceptionConfigTest, RealImagesGetTheCameraDetector) {
       ParsePerceptionConfig("face:\n  skin_haar:\n    cascade: c.xml\n", "/etc/mexi/p.yaml").face.skin_haar.cascade,
       "/etc/mexi/c.xml");
   // skin_haar needs its cascade
-  PerceptionConfig haar = ForCameraImages(LoadPerceptionConfig(test::SourcePath("config/perception.yaml")));
+  PerceptionConfig haar = LoadPerceptionConfig(test::SourcePath("config/perception.yaml"));
+  haar.face.detector = FaceDetectorKind::kSkinHaar;
   EXPECT_NO_THROW(Perception{haar});
   haar.face.skin_haar.cascade = "/nonexistent/cascade.xml";
   EXPECT_THROW(Perception{haar}, InputError);
@@ -170,6 +176,10 @@ TEST(PerceptionConfigTest, BadValuesNameTheLine) {
   EXPECT_NE(msg.find("skin_haar"), std::string::npos) << msg;
   EXPECT_EQ(ErrorLine("face:\n  skin_haar:\n    min_neighbors: 3\n"), 3);
   EXPECT_EQ(ErrorLine("face:\n  skin_haar:\n    slack: -1\n"), 3);
+  EXPECT_EQ(ErrorLine("face:\n  skin_hog:\n    min_neighbours: 3\n", &msg), 3) << "the cascade's, not dlib's";
+  EXPECT_NE(msg.find("min_score"), std::string::npos) << msg;
+  EXPECT_EQ(ErrorLine("face:\n  skin_hog:\n    min_face_fraction: 2\n"), 3);
+  EXPECT_EQ(ErrorLine("face:\n  skin_hog:\n    min_score: high\n"), 3);
   EXPECT_EQ(ErrorLine("face:\n  verifier:\n    min_scor: 1\n"), 3);
   EXPECT_EQ(ErrorLine("face:\n  verifier:\n    relocate: maybe\n"), 3);
   EXPECT_EQ(ErrorLine("tracking:\n  max_missed_ticks: -1\n"), 2);

@@ -247,12 +247,13 @@ TEST(PerceptionTest, ParallelEyesGiveTheSamePerceptsAsOneAfterTheOther) {
 TEST(PerceptionTest, OneImageForBothEyesIsSeenByEachFromItsPlace) {
   // hardware mode's one camera gives both eyes the same image: looked at once, it gives the
   // percepts of two looks at two copies, each eye's directions from its own place and pose;
-  // with the template on the scene and with skin_haar on the astronaut's photograph
+  // with the template on the scene and with the camera detector on the astronaut's photograph
+  // (its middle 4:3, as a camera frames it)
   const cv::Mat photo = cv::imread(test::kAstronautPath, cv::IMREAD_COLOR);
   if (photo.empty()) GTEST_SKIP() << test::kAstronautPath << " missing (python3-skimage)";
   const PerceptionConfig shipped = LoadPerceptionConfig(test::SourcePath("config/perception.yaml"));
   cv::Mat camera_frame;
-  cv::resize(photo, camera_frame, cv::Size(320, 240), 0, 0, cv::INTER_AREA);
+  cv::resize(photo(cv::Rect(0, 64, 512, 384)), camera_frame, cv::Size(320, 240), 0, 0, cv::INTER_AREA);
   for (const bool real : {false, true}) {
     const PerceptionConfig config = real ? ForCameraImages(shipped) : shipped;
     HeadSensors head;

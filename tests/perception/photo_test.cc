@@ -88,10 +88,10 @@ PhotoTally CheckEveryPhoto(const PerceptionConfig& config, const Marks& marks) {
   return tally;
 }
 
-// what `mexi perceive` and `mexi live --camera` run: face.camera_detector (skin_haar as shipped)
+// what `mexi perceive` and `mexi live --camera` run: face.camera_detector (skin_hog as shipped)
 TEST(PhotoTest, EveryColourFaceOf40PxNotMarkedMissedIsFoundAndNothingFalseBeyondTheKnown) {
   const PerceptionConfig config = ForCameraImages(LoadPerceptionConfig(test::SourcePath("config/perception.yaml")));
-  ASSERT_EQ(config.face.detector, FaceDetectorKind::kSkinHaar) << "the shipped camera detector";
+  ASSERT_EQ(config.face.detector, FaceDetectorKind::kSkinHog) << "the shipped camera detector";
   const PhotoTally ours = CheckEveryPhoto(config, {&Face::missed, &Photo::known_false});
   if (ours.counted == 0) GTEST_SKIP() << "no photograph's package is installed (tools/setup.sh installs them)";
   // the peers on the same photographs, for the figures beside ours
@@ -115,8 +115,9 @@ TEST(PhotoTest, EveryColourFaceOf40PxNotMarkedMissedIsFoundAndNothingFalseBeyond
   if (haar.loaded()) {
     std::printf("  Haar: %d of %d found, %d false faces\n", haar_tally.found, haar_tally.counted,
                 haar_tally.false_faces);
-    // the skin regions keep the cascade off the crowd, the dogs and the cars
+    // the skin regions keep the detector off the crowd, the dogs and the cars
     EXPECT_LT(ours.false_faces, haar_tally.false_faces);
+    EXPECT_GE(ours.found, haar_tally.found);
   }
   if (blazeface.loaded()) {
     std::printf("  BlazeFace: %d of %d found, %d false faces\n", blazeface_tally.found, blazeface_tally.counted,

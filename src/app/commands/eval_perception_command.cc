@@ -378,8 +378,8 @@ Command AddEvalPerceptionCommand(CLI::App& mexi) {
   c->add_option("--photos", args->photos,
                 "annotated photographs instead (a file in tests/data/photos.yaml's format): faces >= 40 px found, "
                 "false faces and objects, with the real images' detector as mexi perceive runs it");
-  c->add_option("--detector", args->detector, "with --photos: skin_haar, ratio_template or blazeface")
-      ->check(CLI::IsMember({"skin_haar", "ratio_template", "blazeface"}));
+  c->add_option("--detector", args->detector, "with --photos: skin_hog, skin_haar, ratio_template or blazeface")
+      ->check(CLI::IsMember({"skin_hog", "skin_haar", "ratio_template", "blazeface"}));
   c->add_option("--config", args->config, "run settings (YAML)");
   c->add_option("--out", args->out_dir, "folder for the scene files (default out/<scenario>/eval)");
   c->add_flag("--json", args->json, "print one JSON object");

@@ -169,9 +169,10 @@ Command AddPerceiveCommand(CLI::App& mexi) {
               "overlays show the colour regions and every face candidate too; percepts.json lists the candidates");
   c->add_option("--config", args->config, "perception config (default config/perception.yaml)");
   c->add_option("--detector", args->detector,
-                "the face detector: skin_haar, ratio_template (the paper's, as in every scenario) or blazeface "
+                "the face detector: skin_hog, skin_haar, ratio_template (the paper's, as in every scenario) or "
+                "blazeface "
                 "(default: the config's camera_detector, skin_haar as shipped)")
-      ->check(CLI::IsMember({"skin_haar", "ratio_template", "blazeface"}));
+      ->check(CLI::IsMember({"skin_hog", "skin_haar", "ratio_template", "blazeface"}));
   c->add_flag("--verify", args->verify,
               "the ratio template's faces need the face verifier's word too (config/face_verifier.yaml): fewer "
               "false faces on photographs; implies --detector ratio_template unless another is named");

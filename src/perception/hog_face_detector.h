@@ -1,0 +1,34 @@
+#pragma once
+// dlib's frontal face detector (HOG features, a linear classifier, an image pyramid): the
+// search inside skin regions of face.detector skin_hog (face_detector.h). dlib stays behind
+// this class; nothing else includes it.
+
+#include <memory>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+namespace mexi {
+
+class HogFaceDetector {
+ public:
+  HogFaceDetector();
+  ~HogFaceDetector();
+  HogFaceDetector(const HogFaceDetector&) = delete;
+  HogFaceDetector& operator=(const HogFaceDetector&) = delete;
+
+  /// The image that DetectIn searches (grey).
+  void SetImage(const cv::Mat& image);
+  /// Faces at least min_face_px wide within `roi` of the last SetImage (image pixels; dlib's
+  /// square box, which spans a face's width from the eyebrows down), each with the
+  /// classifier's score, those scoring min_score or more.
+  void DetectIn(const cv::Rect& roi, int min_face_px, double min_score, std::vector<cv::Rect>* faces,
+                std::vector<double>* scores);
+
+ private:
+  struct Model;
+  std::unique_ptr<Model> model_;
+  cv::Mat grey_, scaled_;
+};
+
+}  // namespace mexi
