@@ -49,9 +49,9 @@ class FaceDetector {
   /// config.detector is skin_haar and its cascade cannot be loaded.
   explicit FaceDetector(const FaceConfig& config);
 
-  /// Examines every region of class `skin_id` with the ratio template, or (detectors skin_haar,
-  /// skin_hog) the Haar cascade or dlib's HOG detector; fills `candidates` (cleared first). Faces are those with
-  /// verdict kFace, at most max_faces, best score first.
+  /// Examines every region of class `skin_id` with the ratio template, or (detectors
+  /// skin_haar, skin_hog) the Haar cascade or dlib's HOG detector; fills `candidates` (cleared
+  /// first). Faces are those with verdict kFace, at most max_faces, best score first.
   void Detect(const cv::Mat& bgr, const std::vector<Region>& regions, int skin_id, double focal_px,
               std::vector<FaceCandidate>* candidates);
 

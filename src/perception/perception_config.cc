@@ -281,27 +281,18 @@ void ReadDetectorKind(const Reader& r, const YAML::Node& n, const char* key, Fac
 
 void ReadFace(const Reader& r, const YAML::Node& n, FaceConfig* f) {
   const std::string& file = r.file;
-  y::CheckKeys(file, n, "face",
-               {"candidate",
-                "template",
-                "width_m",
-                "window_fraction",
-                "strength",
-                "max_faces",
-                "max_distance_m",
-                "distance_from",
-                "skin_fraction",
-                "window_fraction_min",
-                "window_fraction_max",
-                "off_axis_correction",
-                "detector",
-                "camera_detector",
-                "skin_haar",
-                "skin_hog",
-                "blazeface_model",
-                "blazeface_min_score",
-                "blazeface_box_fraction",
-                "verifier"});
+  // the keys packed, as clang-format packs a list of up to 19 (at 20 it goes one to a line)
+  // clang-format off
+  static constexpr std::array<std::string_view, 13> kKeys = {
+      "candidate", "template", "width_m", "window_fraction", "strength", "max_faces", "max_distance_m",
+      "distance_from", "skin_fraction", "window_fraction_min", "window_fraction_max", "off_axis_correction",
+      "verifier"};
+  // which detector finds faces, and the settings of those that are no ratio template
+  static constexpr std::array<std::string_view, 7> kDetectorKeys = {
+      "detector", "camera_detector", "skin_haar", "skin_hog", "blazeface_model", "blazeface_min_score",
+      "blazeface_box_fraction"};
+  // clang-format on
+  y::CheckKeys(file, n, "face", kKeys, kDetectorKeys);
   if (const YAML::Node v = n["verifier"]; v.IsDefined()) ReadVerifier(r, v, &f->verifier);
   if (const YAML::Node h = n["skin_haar"]; h.IsDefined()) ReadSkinHaar(r, h, &f->skin_haar);
   if (const YAML::Node h = n["skin_hog"]; h.IsDefined()) ReadSkinHog(r, h, &f->skin_hog);
