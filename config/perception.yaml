@@ -176,8 +176,12 @@ tux:
   max_white_offset: 0.35
   yellow_margin: 0.25
   min_yellow_area_px: 4
+  min_yellow_fraction: 0.01 # beak and feet together: at least this share of the body's area (the
+                        # renders' Tux 0.032-0.124; yellow specks by a black helmet 0.0005)
   min_belly_inside: 0.8 # parts in their places: the belly's box 80 % inside the body's, no wider,
   min_belly_width: 0.35 # at least 0.35 of the body's width (white spots on dark bark are no belly)
+  min_belly_fill: 0.45  # an oval, its area at least this share of its box (the renders' bellies
+                        # 0.52-0.79; the grey panels of graffiti between black bands 0.08-0.36)
   min_belly_height: 0.3 # its centre in the lower 70 %; a yellow part is the beak (above the
                         # belly's centre, near the body's column) or a foot (bottom quarter)
   min_distance_m: 0.25  # plausible size: a Tux nearer than this (taller in the image) is none

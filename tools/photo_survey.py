@@ -7,7 +7,7 @@ these; this is the wider survey of docs/perception.md ("Beyond the annotated pho
 
   /usr/bin/python3 tools/photo_survey.py [--mexi build/mexi] [--config config/perception.yaml]
                                         [--detector skin_hog|skin_haar|ratio_template|blazeface]
-                                        [--verify]
+                                        [--verify] [--scales 1 0.5 0.25]
 
 By default `mexi perceive`'s own face detector (the config's camera_detector) finds the faces.
 
@@ -56,17 +56,19 @@ def main():
     parser.add_argument('--detector', choices=['skin_hog', 'skin_haar', 'ratio_template', 'blazeface'],
                         help="passed to mexi perceive (default: the config's camera_detector)")
     parser.add_argument('--verify', action='store_true', help='passed to mexi perceive')
+    parser.add_argument('--scales', type=float, nargs='+', default=SCALES,
+                        help='the sizes each photograph is looked at, 1 its own (default 1 0.5 0.25)')
     args = parser.parse_args()
-    counts = {(t, s): 0 for t in TYPES for s in SCALES}
+    counts = {(t, s): 0 for t in TYPES for s in args.scales}
     found = []
     looked_at = 0
     with tempfile.TemporaryDirectory() as tmp:
         for path, image in photos():
             looked_at += 1
             shows = {'tux'} if os.path.basename(path) in WITH_TUX else set()
-            for scale in SCALES:
-                scaled = image if scale == 1.0 else cv2.resize(image, None, fx=scale, fy=scale,
-                                                                interpolation=cv2.INTER_AREA)
+            for scale in args.scales:
+                scaled = image if scale == 1.0 else cv2.resize(
+                    image, None, fx=scale, fy=scale, interpolation=cv2.INTER_AREA if scale < 1 else cv2.INTER_CUBIC)
                 name = os.path.join(tmp, 'in.png')
                 cv2.imwrite(name, scaled)
                 extra = (['--detector', args.detector] if args.detector else []) + (['--verify'] if args.verify else [])
@@ -81,7 +83,7 @@ def main():
     if looked_at == 0:
         sys.exit('no photographs: install python3-skimage and opencv-doc')
     print(f'{looked_at} colour photographs without people; false percepts at scale ' +
-          ', '.join(f'{s:g}: ' + ' '.join(f'{counts[(t, s)]} {t}' for t in TYPES) for s in SCALES))
+          ', '.join(f'{s:g}: ' + ' '.join(f'{counts[(t, s)]} {t}' for t in TYPES) for s in args.scales))
     for name, scale, percepts in found:
         print(f'  {name} at {scale:g}: ' + ', '.join(f'{t} {box}' for t, box in percepts))
 

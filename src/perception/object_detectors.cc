@@ -90,8 +90,8 @@ bool YellowInPlace(const Region& body, const Region& belly, const Region& y, con
   return beak || foot;
 }
 
-// the belly: the largest white region of a fitting size in the body's column, touching or
-// inside the body's box; -1 when none
+// the belly: the largest white oval of a fitting size in the body's column, touching or inside
+// the body's box; -1 when none
 int FindBelly(const std::vector<Region>& regions, const Region& body, int white_id, const TuxConfig& config,
               const std::vector<std::uint8_t>& used) {
   int belly = -1;
@@ -101,6 +101,7 @@ int FindBelly(const std::vector<Region>& regions, const Region& body, int white_
     if (w.color != white_id || used[j]) continue;
     const double fraction = static_cast<double>(w.area_px) / body.area_px;
     if (fraction < config.min_white_fraction || fraction > config.max_white_fraction) continue;
+    if (w.fill() < config.min_belly_fill) continue;
     const bool inside_rows = w.cy_px >= body.y_min && w.cy_px <= body.y_max;
     const bool near_column = std::abs(w.cx_px - body.cx_px) <= config.max_white_offset * body.width_px();
     const bool touches = (w.box() & grown).area() > 0;
@@ -123,6 +124,15 @@ void FindYellowParts(const std::vector<Region>& regions, const Region& body, con
       yellow->push_back(j);
     }
   }
+}
+
+// at least one yellow part, and all of them a share of the body's area: the yellow is a beak and
+// feet, not specks that a large image resolves
+bool EnoughYellow(const std::vector<Region>& regions, const Region& body, const std::vector<int>& yellow,
+                  const TuxConfig& config) {
+  int area_px = 0;
+  for (int j : yellow) area_px += regions[j].area_px;
+  return !yellow.empty() && area_px >= config.min_yellow_fraction * body.area_px;
 }
 
 // body, belly and yellow parts as one detection: position and height from body and belly
@@ -161,7 +171,7 @@ void DetectTux(const std::vector<Region>& regions, int black_id, int white_id, i
     const int belly = FindBelly(regions, body, white_id, config, used);
     if (belly < 0) continue;
     FindYellowParts(regions, body, regions[belly], yellow_id, config, used, &scratch->yellow);
-    if (scratch->yellow.empty() || !BellyInPlace(body, regions[belly], config)) continue;
+    if (!EnoughYellow(regions, body, scratch->yellow, config) || !BellyInPlace(body, regions[belly], config)) continue;
     used[i] = used[belly] = 1;
     for (int j : scratch->yellow) used[j] = 1;
     const ObjectDetection t = TuxFrom(regions, i, belly, scratch->yellow, config, focal_px);

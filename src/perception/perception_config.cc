@@ -363,8 +363,8 @@ void ReadTux(const Reader& r, const YAML::Node& n, TuxConfig* tux) {
   const std::string& file = r.file;
   y::CheckKeys(file, n, "tux",
                {"height_m", "min_black_area_px", "min_white_fraction", "max_white_fraction", "max_white_offset",
-                "yellow_margin", "min_yellow_area_px", "min_belly_inside", "min_belly_height", "min_belly_width",
-                "min_distance_m", "strength", "max_tilt_deg", "round_axis_ratio"});
+                "yellow_margin", "min_yellow_area_px", "min_yellow_fraction", "min_belly_inside", "min_belly_height",
+                "min_belly_width", "min_belly_fill", "min_distance_m", "strength", "max_tilt_deg", "round_axis_ratio"});
   auto& t = *tux;
   y::Get(file, n, "height_m", &t.height_m, 1e-3, 10.0);
   y::Get(file, n, "min_black_area_px", &t.min_black_area_px, 0, kMaxPx);
@@ -374,9 +374,11 @@ void ReadTux(const Reader& r, const YAML::Node& n, TuxConfig* tux) {
   y::Get(file, n, "max_white_offset", &t.max_white_offset, 0.0, 1000.0);
   y::Get(file, n, "yellow_margin", &t.yellow_margin, 0.0, 1000.0);
   y::Get(file, n, "min_yellow_area_px", &t.min_yellow_area_px, 0, kMaxPx);
+  y::Get(file, n, "min_yellow_fraction", &t.min_yellow_fraction, 0.0, 1.0);
   y::Get(file, n, "min_belly_inside", &t.min_belly_inside, 0.0, 1.0);
   y::Get(file, n, "min_belly_height", &t.min_belly_height, 0.0, 1.0);
   y::Get(file, n, "min_belly_width", &t.min_belly_width, 0.0, 1.0);
+  y::Get(file, n, "min_belly_fill", &t.min_belly_fill, 0.0, 1.0);
   y::Get(file, n, "min_distance_m", &t.min_distance_m, 0.0, 100.0);
   y::Get(file, n, "max_tilt_deg", &t.max_tilt_deg, 0.0, 90.0);
   y::Get(file, n, "round_axis_ratio", &t.round_axis_ratio, 1.0, 100.0);

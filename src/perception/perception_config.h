@@ -209,9 +209,13 @@ struct TuxConfig {
   double max_white_offset = 0.35;  // |white cx - black cx| / black width
   double yellow_margin = 0.25;     // yellow centre within the black bbox grown by this fraction
   int min_yellow_area_px = 4;
+  // the beak and feet together at least this share of the body's area: a size in pixels alone
+  // lets specks of yellow near a black helmet make a Tux in a large photograph
+  double min_yellow_fraction = 0.01;
   double min_belly_inside = 0.8;  // share of the belly's box inside the body's (0 = no part checks)
   double min_belly_height = 0.3;  // the belly's centre at least this far down the body (of its height)
   double min_belly_width = 0.35;  // the belly spans at least this share of the body's width
+  double min_belly_fill = 0.45;   // the belly is an oval: its area at least this share of its box
   double min_distance_m = 0.25;   // nearer (larger) is no Tux
   // Tux stands: a body longer than round_axis_ratio times its width whose long axis leans more
   // than max_tilt_deg from the vertical is a slanted band, no Tux (0 = no check)

@@ -1,5 +1,7 @@
 #include "perception/object_detectors.h"
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
@@ -99,6 +101,42 @@ TEST_F(ObjectsTest, TuxIsFoundAndABlackBallIsNot) {
   cv::ellipse(no_beak, cv::Point(160, 120), cv::Size(30, 50), 0, 0, 360, test::kBlack, cv::FILLED);
   cv::ellipse(no_beak, cv::Point(160, 130), cv::Size(20, 30), 0, 0, 360, test::kWhite, cv::FILLED);
   EXPECT_TRUE(Tux(no_beak).empty());
+}
+
+// the beak and feet are parts of a size with the body, not specks that a large photograph
+// resolves (a black helmet's yellow glints in the astronaut's photograph at twice its size)
+TEST_F(ObjectsTest, YellowSpecksBesideABlackBodyAreNoBeak) {
+  cv::Mat specks = Blank();
+  const cv::Point c(160, 120);
+  cv::ellipse(specks, c, cv::Size(40, 70), 0, 0, 360, test::kBlack, cv::FILLED);
+  cv::ellipse(specks, c + cv::Point(0, 14), cv::Size(26, 42), 0, 0, 360, test::kWhite, cv::FILLED);
+  // two 4x4 specks where the beak would be: each over the segmentation's and the Tux's least
+  // areas, 32 px in all, under 1 % of the body's 5 400
+  for (int dx : {-6, 6}) cv::rectangle(specks, cv::Rect(c.x + dx - 2, c.y - 47, 4, 4), test::kYellow, cv::FILLED);
+  ASSERT_GE(16, std::max(config_.tux.min_yellow_area_px, config_.segmentation.min_area_px));
+  EXPECT_TRUE(Tux(specks).empty());
+  config_.tux.min_yellow_fraction = 0;  // the pixel count alone
+  EXPECT_EQ(Tux(specks).size(), 1u);
+  // the twin's Tux twice as large is still one: the share does not change with the size
+  config_.tux.min_yellow_fraction = DefaultPerceptionConfig().tux.min_yellow_fraction;
+  cv::Mat big = Blank();
+  DrawTux(big, c, 200);
+  EXPECT_EQ(Tux(big).size(), 1u);
+}
+
+// the belly is an oval: a white shape that fills little of its box (the grey panels between the
+// black bands of graffiti) is none
+TEST_F(ObjectsTest, AWhiteShapeThatIsNoOvalIsNoBelly) {
+  cv::Mat img = Blank();
+  const cv::Point c(160, 120);
+  cv::ellipse(img, c, cv::Size(40, 70), 0, 0, 360, test::kBlack, cv::FILLED);
+  // an L of two 6 px bars, 40 x 50: a quarter of its box
+  cv::rectangle(img, cv::Rect(c.x - 20, c.y - 15, 6, 50), test::kWhite, cv::FILLED);
+  cv::rectangle(img, cv::Rect(c.x - 20, c.y + 29, 40, 6), test::kWhite, cv::FILLED);
+  cv::ellipse(img, c + cv::Point(0, -40), cv::Size(8, 5), 0, 0, 360, test::kYellow, cv::FILLED);
+  EXPECT_TRUE(Tux(img).empty());
+  config_.tux.min_belly_fill = 0;  // any white shape of the size and place
+  EXPECT_EQ(Tux(img).size(), 1u);
 }
 
 // Tux stands: a body much longer than wide whose long axis leans far from the vertical is a

@@ -106,6 +106,8 @@ TEST(PerceptionConfigTest, ShippedFileEqualsTheDefaults) {
   EXPECT_EQ(file.tux.max_tilt_deg, def.tux.max_tilt_deg);
   EXPECT_EQ(file.tux.round_axis_ratio, def.tux.round_axis_ratio);
   EXPECT_EQ(file.tux.min_distance_m, def.tux.min_distance_m);
+  EXPECT_EQ(file.tux.min_yellow_fraction, def.tux.min_yellow_fraction);
+  EXPECT_EQ(file.tux.min_belly_fill, def.tux.min_belly_fill);
   EXPECT_EQ(file.face.skin_fraction, def.face.skin_fraction);
   EXPECT_EQ(file.face.off_axis_correction, def.face.off_axis_correction);
   EXPECT_EQ(file.face.candidate.border_margin_px, def.face.candidate.border_margin_px);
