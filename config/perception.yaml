@@ -60,6 +60,8 @@ face:
     min_face_fraction: 0  # every face from min_face_px, whatever the region's size
     min_face_px: 32     # dlib's box is 0.96-1.2 of a face's width; the photographs count faces from 40 px
     min_score: 0        # the classifier's score a face needs (dlib's own threshold)
+    max_search_px: 12000000  # a search box scaled to at most this many pixels: in a larger one
+                        # (a big photograph's big skin) only bigger faces are looked for
   skin_haar:              # OpenCV's Haar cascade in the skin regions (section 2.7)
     cascade: /usr/share/opencv4/haarcascades/haarcascade_frontalface_default.xml  # relative: to this file
     min_region_px: 24   # narrower skin regions are not searched

@@ -310,7 +310,8 @@ void FaceDetector::FindSkinFaces(const cv::Mat& bgr, const std::vector<Region>& 
       haar_->DetectIn(g.box, min_face_px, config_.skin_haar.min_neighbours, &found_faces_, &haar_detections_);
       found_scores_.assign(haar_detections_.begin(), haar_detections_.end());
     } else {
-      hog_->DetectIn(g.box, min_face_px, config_.skin_hog.min_score, &found_faces_, &found_scores_);
+      const SkinHogConfig& h = config_.skin_hog;
+      hog_->DetectIn(g.box, min_face_px, h.min_score, h.max_search_px, &found_faces_, &found_scores_);
     }
     for (std::size_t f = 0; f < found_faces_.size(); ++f) {
       for (int k : g.members) {

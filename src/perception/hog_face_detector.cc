@@ -35,14 +35,17 @@ void HogFaceDetector::SetImage(const cv::Mat& image) {
   }
 }
 
-void HogFaceDetector::DetectIn(const cv::Rect& roi, int min_face_px, double min_score, std::vector<cv::Rect>* faces,
-                               std::vector<double>* scores) {
+void HogFaceDetector::DetectIn(const cv::Rect& roi, int min_face_px, double min_score, double max_search_px,
+                               std::vector<cv::Rect>* faces, std::vector<double>* scores) {
   faces->clear();
   scores->clear();
   const cv::Rect inside = roi & cv::Rect(0, 0, grey_.cols, grey_.rows);
   if (min_face_px <= 0 || inside.width < min_face_px || inside.height < min_face_px) return;
   // scaled so that a face min_face_px wide fills the window; the pyramid finds the bigger ones
-  const double scale = kWindowPx / min_face_px;
+  double scale = kWindowPx / min_face_px;
+  if (max_search_px > 0 && scale * scale * inside.area() > max_search_px) {
+    scale = std::sqrt(max_search_px / inside.area());  // a large photograph's large skin regions
+  }
   cv::resize(grey_(inside), scaled_, cv::Size(), scale, scale, scale > 1 ? cv::INTER_LINEAR : cv::INTER_AREA);
   if (scaled_.cols < kWindowPx || scaled_.rows < kWindowPx) return;
   model_->found.clear();

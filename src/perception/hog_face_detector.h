@@ -21,9 +21,11 @@ class HogFaceDetector {
   void SetImage(const cv::Mat& image);
   /// Faces at least min_face_px wide within `roi` of the last SetImage (image pixels; dlib's
   /// square box, which spans a face's width from the eyebrows down), each with the
-  /// classifier's score, those scoring min_score or more.
-  void DetectIn(const cv::Rect& roi, int min_face_px, double min_score, std::vector<cv::Rect>* faces,
-                std::vector<double>* scores);
+  /// classifier's score, those scoring min_score or more. The box is scaled so that the
+  /// detector's window holds a face min_face_px wide, to at most max_search_px pixels: a larger
+  /// box is searched for bigger faces only (0: no limit).
+  void DetectIn(const cv::Rect& roi, int min_face_px, double min_score, double max_search_px,
+                std::vector<cv::Rect>* faces, std::vector<double>* scores);
 
  private:
   struct Model;

@@ -263,9 +263,10 @@ void ReadSkinHaar(const Reader& r, const YAML::Node& n, SkinHaarConfig* h) {
 }
 
 void ReadSkinHog(const Reader& r, const YAML::Node& n, SkinHogConfig* h) {
-  static constexpr std::array<std::string_view, 1> kOwn = {"min_score"};
+  static constexpr std::array<std::string_view, 2> kOwn = {"min_score", "max_search_px"};
   ReadSkinSearch(r.file, n, "face.skin_hog", kOwn, h);
   y::Get(r.file, n, "min_score", &h->min_score, -10.0, 10.0);
+  y::Get(r.file, n, "max_search_px", &h->max_search_px, 0.0, 1e9);
 }
 
 // face.detector and face.camera_detector

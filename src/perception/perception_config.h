@@ -165,6 +165,9 @@ struct SkinHogConfig : SkinSearchConfig {
   // and the target counts faces from 40 px
   SkinHogConfig() : SkinSearchConfig{.min_face_fraction = 0.0, .min_face_px = 32} {}
   double min_score = 0.0;  // the classifier's score a face needs (dlib's own threshold is 0)
+  // a search box is scaled to at most this many pixels; a larger one is searched for bigger
+  // faces only (a 16 Mpx photograph's skin took 10 s and 0.9 GB without it); 0 = no limit
+  double max_search_px = 12e6;
 };
 
 struct FaceConfig {

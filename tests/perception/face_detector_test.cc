@@ -193,7 +193,7 @@ TEST(FaceDetectorTest, SkinHogFindsTheAstronautWithATemplatesWindow) {
   hog.SetImage(img);
   std::vector<cv::Rect> whole;
   std::vector<double> scores;
-  hog.DetectIn(cv::Rect(0, 0, img.cols, img.rows), config.face.skin_hog.min_face_px, 0.0, &whole, &scores);
+  hog.DetectIn(cv::Rect(0, 0, img.cols, img.rows), config.face.skin_hog.min_face_px, 0.0, 0.0, &whole, &scores);
   ASSERT_EQ(whole.size(), 1u) << "the detector on the whole photograph";
   Perception perception(config);
   EyeResult r;
@@ -228,7 +228,7 @@ TEST(FaceDetectorTest, TheSkinSearchesLookOnlyWhereTheSkinIs) {
   hog.SetImage(img);
   std::vector<cv::Rect> faces;
   std::vector<double> scores;
-  hog.DetectIn(cv::Rect(0, 0, img.cols, img.rows), 40, 0.0, &faces, &scores);
+  hog.DetectIn(cv::Rect(0, 0, img.cols, img.rows), 40, 0.0, 0.0, &faces, &scores);
   ASSERT_EQ(faces.size(), 1u);
   PerceptionConfig config = ForCameraImages(LoadPerceptionConfig(test::SourcePath("config/perception.yaml")));
   for (const FaceDetectorKind kind : {FaceDetectorKind::kSkinHaar, FaceDetectorKind::kSkinHog}) {

@@ -18,8 +18,9 @@ class HogFaceDetectorTest : public ::testing::Test {
     if (image_.empty()) GTEST_SKIP() << test::kAstronautPath << " missing (python3-skimage)";
     hog_.SetImage(image_);
   }
-  std::vector<cv::Rect> Faces(const cv::Rect& roi, int min_face_px, double min_score = 0.0) {
-    hog_.DetectIn(roi, min_face_px, min_score, &faces_, &scores_);
+  std::vector<cv::Rect> Faces(const cv::Rect& roi, int min_face_px, double min_score = 0.0,
+                              double max_search_px = 0.0) {
+    hog_.DetectIn(roi, min_face_px, min_score, max_search_px, &faces_, &scores_);
     EXPECT_EQ(faces_.size(), scores_.size());
     return faces_;
   }
@@ -56,6 +57,17 @@ TEST_F(HogFaceDetectorTest, LooksOnlyInsideTheBoxAndAtTheSizesAsked) {
   EXPECT_TRUE(Faces(Whole(), 160).empty()) << "her face is 90 px wide";
   EXPECT_TRUE(Faces(Whole(), 40, 5.0).empty()) << "no face scores that high";
   EXPECT_TRUE(Faces(cv::Rect(200, 100, 30, 30), 40).empty()) << "a box smaller than the smallest face";
+}
+
+TEST_F(HogFaceDetectorTest, ALargeBoxIsSearchedForBiggerFacesOnly) {
+  // the 512 x 512 photograph searched from 40 px is scaled to 1 Mpx; at most 300 000 px it is
+  // searched from 75 px, and her 90 px face is found; at most 50 000 px, from 180 px, and not
+  ASSERT_EQ(Faces(Whole(), 40).size(), 1u);
+  const std::vector<cv::Rect> capped = Faces(Whole(), 40, 0.0, 300'000);
+  ASSERT_EQ(capped.size(), 1u);
+  const cv::Rect whole = Faces(Whole(), 40)[0];
+  EXPECT_LE(std::abs(capped[0].x + capped[0].width / 2 - (whole.x + whole.width / 2)), 0.1 * whole.width);
+  EXPECT_TRUE(Faces(Whole(), 40, 0.0, 50'000).empty());
 }
 
 }  // namespace
