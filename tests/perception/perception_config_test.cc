@@ -78,6 +78,7 @@ TEST(PerceptionConfigTest, ShippedFileEqualsTheDefaults) {
   EXPECT_EQ(file.face.skin_hog.min_face_fraction, def.face.skin_hog.min_face_fraction);
   EXPECT_EQ(file.face.skin_hog.min_face_px, def.face.skin_hog.min_face_px);
   EXPECT_EQ(file.face.skin_hog.min_score, def.face.skin_hog.min_score);
+  EXPECT_EQ(file.face.skin_hog.max_search_px, def.face.skin_hog.max_search_px);
   EXPECT_EQ(file.face.verifier.model, "") << "the verifier is for photographs: off for the renders";
   EXPECT_EQ(file.face.verifier.min_score, def.face.verifier.min_score);
   EXPECT_EQ(file.face.verifier.relocate, def.face.verifier.relocate);

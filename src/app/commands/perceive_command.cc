@@ -170,8 +170,7 @@ Command AddPerceiveCommand(CLI::App& mexi) {
   c->add_option("--config", args->config, "perception config (default config/perception.yaml)");
   c->add_option("--detector", args->detector,
                 "the face detector: skin_hog, skin_haar, ratio_template (the paper's, as in every scenario) or "
-                "blazeface "
-                "(default: the config's camera_detector, skin_haar as shipped)")
+                "blazeface (default: the config's camera_detector, skin_hog as shipped)")
       ->check(CLI::IsMember({"skin_hog", "skin_haar", "ratio_template", "blazeface"}));
   c->add_flag("--verify", args->verify,
               "the ratio template's faces need the face verifier's word too (config/face_verifier.yaml): fewer "
