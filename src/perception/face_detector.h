@@ -130,11 +130,14 @@ class FaceDetector {
   // template's would lie; a region without one is one rejected candidate
   void FindSkinFaces(const cv::Mat& bgr, const std::vector<Region>& regions, int skin_id, double focal_px,
                      std::vector<FaceCandidate>* candidates);
+  // the settings of the skin search in use (skin_haar's or skin_hog's)
   const SkinSearchConfig& SkinSearch() const;
   // the narrowest face looked for in region r
   int SmallestFacePx(const Region& r) const;
+  // the search boxes of `looked` into groups_, overlapping ones together (skin_hog only)
   void GroupSearchBoxes(const std::vector<FaceCandidate>& looked);
   static bool Holds(const Region& r, const cv::Rect& face);
+  // region's candidate with the face `box` found in it, its window as the template's would lie
   FaceCandidate FaceOf(const FaceCandidate& region, const cv::Rect& box, double score, const Region& r,
                        const cv::Size& image, double focal_px) const;
   // distance, verdict and strength from the match
