@@ -54,7 +54,8 @@ RunConfig LoadRunConfig(const std::string& path) {
   if (const YAML::Node gl = y::Field(root, "gl"); gl.IsDefined()) {
     std::string platform;
     y::Get(path, root, "gl", &platform);
-    if (platform != "osmesa" && platform != "egl") throw InputError(path, y::LineOf(gl), "gl must be 'osmesa' or 'egl'");
+    if (platform != "osmesa" && platform != "egl")
+      throw InputError(path, y::LineOf(gl), "gl must be 'osmesa' or 'egl'");
     c.gl = platform == "egl" ? GlPlatform::kEgl : GlPlatform::kOsMesa;
   }
   MakeAbsolute(&c);

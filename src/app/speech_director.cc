@@ -32,14 +32,16 @@ SpeechDirector::SpeechDirector(const std::string& speech_config_path, double dur
     if (speak == nullptr) continue;
     for (const SpeechCue& cue : speak->cues()) {
       if (config_.Find(cue.utterance) == nullptr) {
-        throw InputError(speech_config_path, 0,
-                         fmt::format("behaviour {} says '{}', which has no utterances here", speak->name(), cue.utterance));
+        throw InputError(
+            speech_config_path, 0,
+            fmt::format("behaviour {} says '{}', which has no utterances here", speak->name(), cue.utterance));
       }
     }
     // one envelope follower per run: a second Speak would advance it twice a tick
     if (!speakers_.empty()) {
-      throw InputError(speech_config_path, 0,
-                       fmt::format("behaviours {} and {} both speak; list one Speak", speakers_[0]->name(), speak->name()));
+      throw InputError(
+          speech_config_path, 0,
+          fmt::format("behaviours {} and {} both speak; list one Speak", speakers_[0]->name(), speak->name()));
     }
     speak->Connect(this);
     speakers_.push_back(speak);

@@ -136,10 +136,9 @@ void MotorAccumulator::AccumulateServo(std::size_t s, std::span<const BehaviorOu
     v.velocity = weight[b] > 0.0 ? std::clamp(sv.velocity_rad_s, 0.0, kMaxVelocityRadS) : 0.0;
   }
   const ChannelResult hold{commands_.target_rad[s], commands_.velocity_rad_s[s], top_[s]};
-  const ChannelResult r =
-      AccumulateChannel(channel_votes_, CooperativeMerge::kWeightedMedian, hold,
-                        std::span<double>(servo_influence_).subspan(s * behavior_count_, behavior_count_), &order_,
-                        switch_margin_);
+  const ChannelResult r = AccumulateChannel(
+      channel_votes_, CooperativeMerge::kWeightedMedian, hold,
+      std::span<double>(servo_influence_).subspan(s * behavior_count_, behavior_count_), &order_, switch_margin_);
   top_[s] = r.top;
   commands_.target_rad[s] = r.value;
   commands_.velocity_rad_s[s] = std::clamp(r.velocity, 0.0, kMaxVelocityRadS);  // rounding

@@ -21,8 +21,7 @@ double WeightedMedian(std::span<const ChannelVote> votes, const std::vector<std:
 }  // namespace
 
 ChannelResult AccumulateChannel(std::span<const ChannelVote> votes, CooperativeMerge merge, const ChannelResult& hold,
-                                std::span<double> influence, std::vector<std::size_t>* order,
-                                double switch_margin) {
+                                std::span<double> influence, std::vector<std::size_t>* order, double switch_margin) {
   std::fill(influence.begin(), influence.end(), 0.0);
   // rank: strict '>' keeps the first listed on ties
   int top = -1;

@@ -81,7 +81,8 @@ void EmotionEngine::CheckNamesAndPriorities() const {
   const auto& emotions = params_.emotions;
   for (std::size_t e = 0; e < emotions.size(); ++e) {
     for (std::size_t k = 0; k < e; ++k) {
-      if (emotions[k].name == emotions[e].name) fail(emotions[e].line, fmt::format("emotion '{}' twice", emotions[e].name));
+      if (emotions[k].name == emotions[e].name)
+        fail(emotions[e].line, fmt::format("emotion '{}' twice", emotions[e].name));
     }
   }
   const auto& drives = params_.drives;
@@ -174,8 +175,8 @@ void EmotionEngine::BuildComponents() {
   std::vector<std::string> channels;
   for (const auto& e : params_.emotions) channels.push_back(e.name);
   for (const auto& d : params_.drives) channels.push_back(d.name);
-  excitation_ = std::make_unique<EngineComponent>("excitation", channels, ExcitationBehaviors(),
-                                                  CooperativeMerge::kWeightedSum);
+  excitation_ =
+      std::make_unique<EngineComponent>("excitation", channels, ExcitationBehaviors(), CooperativeMerge::kWeightedSum);
   evaluation_ = std::make_unique<EngineComponent>("evaluation", channels, EvaluationBehaviors(channels),
                                                   CooperativeMerge::kWeightedSum);
   std::vector<ComponentBehavior> claims;

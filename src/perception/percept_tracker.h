@@ -65,7 +65,7 @@ class PerceptTracker {
   Track* FreeSlot(PerceptType type, double strength);
 
   TrackingConfig config_;
-  NeckPose neck_;  // the neck during the current Update
+  NeckPose neck_;              // the neck during the current Update
   std::vector<Track> tracks_;  // kTrackedTypes.size() * max_tracks slots
   std::vector<Pair> pairs_;
   std::vector<std::uint8_t> joined_, used_;

@@ -36,7 +36,8 @@ void Quiet(png_structp, png_const_charp) {}
 }  // namespace
 
 bool PngWritable(const cv::Mat& image) {
-  return !image.empty() && image.depth() == CV_8U && (image.channels() == 1 || image.channels() == 3 || image.channels() == 4);
+  return !image.empty() && image.depth() == CV_8U &&
+         (image.channels() == 1 || image.channels() == 3 || image.channels() == 4);
 }
 
 bool WritePng(const std::string& path, const cv::Mat& image) {

@@ -54,7 +54,8 @@ RgbLevel NextMipLevel(const RgbLevel& src) {
 std::vector<RgbLevel> MipChain(const std::uint8_t* rgb, int width, int height) {
   std::vector<RgbLevel> levels;
   if (width <= 1 && height <= 1) return levels;
-  levels.push_back(NextMipLevel({width, height, std::vector<std::uint8_t>(rgb, rgb + static_cast<size_t>(width) * height * 3)}));
+  levels.push_back(
+      NextMipLevel({width, height, std::vector<std::uint8_t>(rgb, rgb + static_cast<size_t>(width) * height * 3)}));
   while (levels.back().width > 1 || levels.back().height > 1) levels.push_back(NextMipLevel(levels.back()));
   return levels;
 }

@@ -116,7 +116,8 @@ TEST(BatchTest, LongestRunsStartFirstTiesInRunOrder) {
   EXPECT_EQ(LongestFirst(runs), (std::vector<std::size_t>{3, 1, 4, 0, 2}));
 }
 
-TEST(BatchTest, EfficiencyIsTheBatchAgainstJobsSingleRuns) {  // 210 s simulated in 10 s wall = 21x; two cores of 12x alone would give 24x
+TEST(BatchTest, EfficiencyIsTheBatchAgainstJobsSingleRuns) {  // 210 s simulated in 10 s wall = 21x; two cores of 12x
+                                                              // alone would give 24x
   EXPECT_DOUBLE_EQ(BatchEfficiency(210.0, 10.0, 2, 12.0), 0.875);
   EXPECT_DOUBLE_EQ(BatchEfficiency(210.0, 10.0, 1, 21.0), 1.0);
   EXPECT_EQ(BatchEfficiency(210.0, 0.0, 2, 12.0), 0.0);

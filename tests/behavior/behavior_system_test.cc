@@ -27,8 +27,8 @@ int ErrorLine(F f, std::string* message = nullptr) {
 
 GTEST_TEST(BehaviorSystem, LoadsTheShippedConfig) {
   const BehaviorSystem dut(LoadBehaviorSystemConfig(MEXI_SOURCE_DIR "/config/behavior.yaml"));
-  const std::vector<std::string> expected = {"LookAround", "FollowFace", "FollowToy",     "TurnToSound",
-                                             "AvoidTux",   "Speak",      "Smile",         "LookSad",
+  const std::vector<std::string> expected = {"LookAround", "FollowFace",    "FollowToy", "TurnToSound",
+                                             "AvoidTux",   "Speak",         "Smile",     "LookSad",
                                              "LookAngry",  "LookDisgusted", "Neutral"};
   EXPECT_EQ(dut.Names(), expected);
   EXPECT_EQ(dut.gain(*dut.Find("LookAround")), 1.0);

@@ -108,7 +108,8 @@ TEST(BadFrameTest, DarkButNotBlackAndRoisAreLookedAt) {
   // a view that is a region of a larger image (as the renderer's two eyes are) is fine
   cv::Mat wide(240, 640, CV_8UC3, test::kBackground);
   GoodView().copyTo(wide(cv::Rect(320, 0, 320, 240)));
-  perception.Process(wide(cv::Rect(0, 0, 320, 240)), wide(cv::Rect(320, 0, 320, 240)), SoundInput{}, SensorPoses{}, &frame);
+  perception.Process(wide(cv::Rect(0, 0, 320, 240)), wide(cv::Rect(320, 0, 320, 240)), SoundInput{}, SensorPoses{},
+                     &frame);
   EXPECT_EQ(perception.right().fault, FrameFault::kNone);
   EXPECT_EQ(test::CountPercepts(frame, PerceptType::kToy), 1);
   EXPECT_EQ(perception.rejected_frames(), 0u);

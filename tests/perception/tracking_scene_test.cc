@@ -23,9 +23,9 @@ using Column = std::vector<double>;
 
 // the neck's motion over ticks [from, to) of a trace
 struct PanMotion {
-  int turn_backs = 0;     // the pan turns back by more than the threshold from its last extreme
-  int sign_changes = 0;   // the pan velocity changes sign, each side beyond 0.02 rad/s
-  double rms_rad_s = 0;   // RMS pan velocity
+  int turn_backs = 0;    // the pan turns back by more than the threshold from its last extreme
+  int sign_changes = 0;  // the pan velocity changes sign, each side beyond 0.02 rad/s
+  double rms_rad_s = 0;  // RMS pan velocity
 };
 
 PanMotion MotionOf(const Column& t, const Column& pan, std::size_t from, std::size_t to, double turn_back_rad) {
@@ -62,9 +62,9 @@ TEST(TrackingSceneTest, AStillVisitorIsHeldWithoutFlicker) {
                                   out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   testing::TraceColumns trace = testing::ReadTraceColumns((out / "trace.csv").string());
-  for (const char* name : {"t", "percept.face.strength", "servo.neck_pan.position", "percept.face.azimuth",
-                           "truth.visitor.azimuth", "truth.bystander.azimuth", "truth.visitor.visible",
-                           "behavior.FollowFace.influence"}) {
+  for (const char* name :
+       {"t", "percept.face.strength", "servo.neck_pan.position", "percept.face.azimuth", "truth.visitor.azimuth",
+        "truth.bystander.azimuth", "truth.visitor.visible", "behavior.FollowFace.influence"}) {
     ASSERT_TRUE(trace.count(name)) << "no column " << name;
   }
   const Column &t = trace["t"], &face = trace["percept.face.strength"], &pan = trace["servo.neck_pan.position"];
@@ -82,7 +82,8 @@ TEST(TrackingSceneTest, AStillVisitorIsHeldWithoutFlicker) {
     if (first == 0) first = k;
     dropouts += visible[k] >= 1 && face[k - 1] > 0 && !(face[k] > 0);
     hand_overs += k > first && (follow[k] >= 1) != (follow[k - 1] >= 1);
-    if (face[k] > 0) azimuth_error.push_back(std::min(std::abs(azimuth[k] - visitor[k]), std::abs(azimuth[k] - bystander[k])));
+    if (face[k] > 0)
+      azimuth_error.push_back(std::min(std::abs(azimuth[k] - visitor[k]), std::abs(azimuth[k] - bystander[k])));
   }
   const double seconds = t.back() - kFrom;
   RecordProperty("face_dropouts", dropouts);

@@ -49,8 +49,8 @@ TEST(TextureMipmapsTest, AnOddSideSamplesBetweenTexels) {
   // five to two: centres at 0.75 and 3.25, weights 192 and 64 of 256
   const RgbLevel below = NextMipLevel(Grey(5, 1, {0, 100, 0, 40, 200}));
   ASSERT_EQ(below.width, 2);
-  EXPECT_EQ(below.rgb[0], 75);   // 0 + 100 * 0.75
-  EXPECT_EQ(below.rgb[3], 80);   // 40 + 160 * 0.25
+  EXPECT_EQ(below.rgb[0], 75);  // 0 + 100 * 0.75
+  EXPECT_EQ(below.rgb[3], 80);  // 40 + 160 * 0.25
 }
 
 // glGenerateMipmap of a random texture on the current GL context, every level read back

@@ -32,12 +32,12 @@ inline double Correlation(const std::vector<double>& a, const std::vector<double
 }
 
 struct LipSync {
-  int sound_tick = -1;       // first row with speech.speaking = 1
-  int first_move_tick = -1;  // first row from a quiet start where the lower-left target moves
-  int end_tick = -1;         // last row of the utterance's sound
-  double first_drop_rad = 0.0;        // how far the lower lip dropped in sound_tick
-  std::vector<double> loudness;       // per tick of the utterance: speech.wav's level in [0, 1]
-  std::vector<double> drop_rad;       // per tick of the utterance: rest - lower-left target
+  int sound_tick = -1;           // first row with speech.speaking = 1
+  int first_move_tick = -1;      // first row from a quiet start where the lower-left target moves
+  int end_tick = -1;             // last row of the utterance's sound
+  double first_drop_rad = 0.0;   // how far the lower lip dropped in sound_tick
+  std::vector<double> loudness;  // per tick of the utterance: speech.wav's level in [0, 1]
+  std::vector<double> drop_rad;  // per tick of the utterance: rest - lower-left target
   double correlation(int lag = 0) const { return Correlation(loudness, drop_rad, lag); }
 };
 

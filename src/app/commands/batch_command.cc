@@ -111,8 +111,10 @@ void WriteBatchJson(const BatchArgs& a, const std::vector<BatchResult>& results,
   j["shard"] = {{"index", a.plan.shard.index}, {"count", a.plan.shard.count}};
   j["wall_s"] = wall_s;
   if (efficiency) {
-    j["efficiency"] = {{"efficiency", efficiency->efficiency}, {"batch_rtf", efficiency->batch_rtf},
-                       {"jobs", efficiency->jobs},           {"single_rtf", efficiency->single_rtf},
+    j["efficiency"] = {{"efficiency", efficiency->efficiency},
+                       {"batch_rtf", efficiency->batch_rtf},
+                       {"jobs", efficiency->jobs},
+                       {"single_rtf", efficiency->single_rtf},
                        {"runs_alone", efficiency->runs}};
   }
   auto& runs = j["runs"] = nlohmann::json::array();
@@ -204,8 +206,9 @@ Command AddBatchCommand(CLI::App& mexi) {
   batch->add_option("--config", args->config, "run settings passed to every run (YAML)");
   batch->add_flag("--record", args->record, "every run also writes video.mp4");
   batch->add_option("--junit", args->junit, "also write every run's result as JUnit XML (a suite per run)");
-  batch->add_flag("--efficiency", args->efficiency,
-                  "then run each of the batch's runs alone, one at a time, and print the batch's efficiency against them");
+  batch->add_flag(
+      "--efficiency", args->efficiency,
+      "then run each of the batch's runs alone, one at a time, and print the batch's efficiency against them");
   return {batch, [args] { return Batch(*args); }};
 }
 

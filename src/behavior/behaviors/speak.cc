@@ -43,7 +43,8 @@ SpeechCue ReadCue(const std::string& file, const YAML::Node& node) {
     cue.when = SpeechCue::When::kPercept;
     const std::string name = yaml::String(file, when["percept"], "percept");
     const auto type = PerceptByName(name);
-    if (!type) yaml::Fail(file, when["percept"], fmt::format("percept: unknown type '{}' (face, toy, tux, noise)", name));
+    if (!type)
+      yaml::Fail(file, when["percept"], fmt::format("percept: unknown type '{}' (face, toy, tux, noise)", name));
     cue.percept = *type;
     if (when["level"]) yaml::Fail(file, when["level"], "when: a percept takes a strength, not a level");
     if (yaml::Get(file, when, "strength", &level, 0.0, 1.0)) cue.level = level;
@@ -90,19 +91,15 @@ void Speak::Connect(SpeechPort* port) {
         cue.resolved_level = cue.level.value_or(port->EmotionThreshold(*e));
         break;
       }
-      case SpeechCue::When::kPercept:
-        cue.resolved_level = cue.level.value_or(kDefaultPerceptStrength);
-        break;
+      case SpeechCue::When::kPercept: cue.resolved_level = cue.level.value_or(kDefaultPerceptStrength); break;
     }
   }
 }
 
 bool Speak::Holds(const SpeechCue& cue, const PerceptFrame& percepts) const {
   switch (cue.when) {
-    case SpeechCue::When::kBehaviorWins:
-      return port_->Influence(cue.index) >= cue.resolved_level - kEps;
-    case SpeechCue::When::kEmotionAbove:
-      return port_->Emotion(cue.index) >= cue.resolved_level - kEps;
+    case SpeechCue::When::kBehaviorWins: return port_->Influence(cue.index) >= cue.resolved_level - kEps;
+    case SpeechCue::When::kEmotionAbove: return port_->Emotion(cue.index) >= cue.resolved_level - kEps;
     case SpeechCue::When::kPercept: {
       const Percept* p = percepts.Strongest(cue.percept);
       return p != nullptr && p->strength >= cue.resolved_level - kEps;

@@ -50,7 +50,7 @@ struct SpeechCue {
   enum class When : std::uint8_t { kBehaviorWins, kEmotionAbove, kPercept };
   std::string utterance;  // trigger name in config/speech.yaml
   When when = When::kBehaviorWins;
-  std::string subject;        // behaviour or emotion name
+  std::string subject;  // behaviour or emotion name
   PerceptType percept = PerceptType::kFace;
   std::optional<double> level;  // emotion: default its threshold; percept: strength (default 0.5)
   int line = 0;

@@ -36,7 +36,8 @@ class FakePort final : public SpeechPort {
   MouthPoseRad LastMouthCommand() const override {
     if (system == nullptr) return commanded;
     MouthPoseRad pose{};
-    for (std::size_t i = 0; i < kMouthServos.size(); ++i) pose[i] = system->commands().target_rad[Index(kMouthServos[i])];
+    for (std::size_t i = 0; i < kMouthServos.size(); ++i)
+      pose[i] = system->commands().target_rad[Index(kMouthServos[i])];
     return pose;
   }
   MouthPoseRad Mouth(double t_s, const MouthPoseRad& rest_rad, double* opening) override {
@@ -55,7 +56,7 @@ class FakePort final : public SpeechPort {
   };
   double influence = 0.0, anger = 0.0, utterance_s = 0.2, busy_until_s = -1.0;
   bool talks_over_itself = false;  // a voice that would say anything at any time
-  MouthPoseRad commanded{};         // the last mouth command, unless `system` has it
+  MouthPoseRad commanded{};        // the last mouth command, unless `system` has it
   const BehaviorSystem* system = nullptr;
   std::vector<Line> said;
 };
@@ -247,8 +248,8 @@ behaviors:
     gain: 1.0
     pose: {mouth_upper_left: 0.35, mouth_upper_right: 0.35, mouth_lower_left: 0.45, mouth_lower_right: 0.45}
 )",
-                                                                  "test.yaml"),
-                                                    "test.yaml"));
+                                                                 "test.yaml"),
+                                                  "test.yaml"));
   auto& speak = dynamic_cast<Speak&>(system.behavior(*system.Find("Speak")));
   FakePort port;
   port.system = &system;
