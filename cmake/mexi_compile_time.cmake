@@ -18,9 +18,13 @@ set(mexi_pch_mexi_behavior ${mexi_pch_log})
 set(mexi_pch_mexi_speech ${mexi_pch_yaml})
 set(mexi_pch_mexi_sim ${mexi_pch_log} ${mexi_pch_cv} ${mexi_pch_sim})
 set(mexi_pch_mexi_perception ${mexi_pch_log} ${mexi_pch_cv})
-set(mexi_pch_mexi_app ${mexi_pch_log} ${mexi_pch_cv} ${mexi_pch_sim} <nlohmann/json.hpp>)
+set(mexi_pch_top ${mexi_pch_log} ${mexi_pch_cv} ${mexi_pch_sim} <nlohmann/json.hpp>)
+foreach(target mexi_loop mexi_rig mexi_outputs mexi_run mexi_evaluation)
+  set(mexi_pch_${target} ${mexi_pch_top})
+endforeach()
 if(MEXI_PCH AND NOT MEXI_FUZZ)
-  foreach(target mexi_common mexi_hardware mexi_behavior mexi_speech mexi_sim mexi_perception mexi_app)
+  foreach(target mexi_common mexi_hardware mexi_behavior mexi_speech mexi_sim mexi_perception mexi_loop mexi_rig
+                 mexi_outputs mexi_run mexi_evaluation)
     if(TARGET ${target})
       target_precompile_headers(${target} PRIVATE ${mexi_pch_std} ${mexi_pch_${target}})
     endif()
@@ -28,7 +32,7 @@ if(MEXI_PCH AND NOT MEXI_FUZZ)
 endif()
 
 # `mexi`: each subcommand's file compiles CLI11 (header-only) and most of it anew (30-80 s a
-# file, more than all of mexi_app); two groups of files share that. The groups keep apart the
+# file, more than any library of the top floor); two groups of files share that. The groups keep apart the
 # files whose file-local names clash (WriteReports: batch, run; Clock: bench, eval_perception);
 # a file in no group (a new subcommand) compiles on its own.
 set(mexi_unity_a main.cc commands/run_command.cc commands/firmware_command.cc
@@ -39,7 +43,7 @@ if(MEXI_UNITY_MEXI AND TARGET mexi)
   set_target_properties(mexi PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
   foreach(group a b)
     foreach(file ${mexi_unity_${group}})
-      set_source_files_properties(${PROJECT_SOURCE_DIR}/src/app/${file} TARGET_DIRECTORY mexi
+      set_source_files_properties(${PROJECT_SOURCE_DIR}/src/cli/${file} TARGET_DIRECTORY mexi
                                   PROPERTIES UNITY_GROUP ${group})
     endforeach()
   endforeach()
@@ -49,7 +53,8 @@ endif()
 # the heavy headers are parsed once per unity source, not once per file.
 option(MEXI_UNITY_LIBS "Build the larger libraries as unity sources" ON)
 if(MEXI_UNITY_LIBS AND NOT MEXI_FUZZ)
-  foreach(target mexi_common mexi_hardware mexi_behavior mexi_speech mexi_sim mexi_perception mexi_app)
+  foreach(target mexi_common mexi_hardware mexi_behavior mexi_speech mexi_sim mexi_perception mexi_loop mexi_rig
+                 mexi_outputs mexi_run mexi_evaluation)
     if(TARGET ${target})
       set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
     endif()

@@ -34,6 +34,7 @@ test_packages=(
   petsc3.18-doc                                     # its developers' portraits (perception test)
   xvfb xauth xdotool                                # the live viewer's tests (a virtual X display, keys)
   clang libclang-rt-14-dev                          # libFuzzer targets
+  clang-format                                      # the layout of .clang-format, checked by a test
   slurmctld slurmd slurm-client munge               # a single-node Slurm (the cluster test)
   chromium libxml2-utils                            # the HTML report in a real browser, xmllint for JUnit
 )

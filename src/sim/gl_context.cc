@@ -14,12 +14,14 @@
 #include <type_traits>
 #include <vector>
 
+#include <fmt/format.h>
+
 namespace mexi {
 
 namespace {
 
 std::mutex g_platform_mutex;
-std::string g_platform;  // the GL platform this process uses, "" until claimed
+std::optional<GlPlatform> g_platform;  // the GL platform this process uses, once claimed
 
 // loads a library once, globally, so that glad's dlopen(NULL) lookup finds its symbols
 void* LoadGlobal(const char* soname) {
@@ -73,7 +75,7 @@ class OsMesaContext final : public GlContext {
       throw std::runtime_error("OSMesa: cannot make the context current");
     }
   }
-  std::string backend() const override { return "osmesa"; }
+  GlPlatform platform() const override { return GlPlatform::kOsMesa; }
 
  private:
   static constexpr int kSize = 16;
@@ -174,7 +176,7 @@ class EglContext final : public GlContext {
       throw std::runtime_error(EglError("eglMakeCurrent"));
     }
   }
-  std::string backend() const override { return "egl"; }
+  GlPlatform platform() const override { return GlPlatform::kEgl; }
 
  private:
   static EGLDisplay OpenDisplay() {
@@ -228,13 +230,13 @@ class EglContext final : public GlContext {
 
 class WrappedContext final : public GlContext {
  public:
-  WrappedContext(std::string backend, std::function<void()> make_current)
-      : backend_(std::move(backend)), make_current_(std::move(make_current)) {}
+  WrappedContext(GlPlatform platform, std::function<void()> make_current)
+      : platform_(platform), make_current_(std::move(make_current)) {}
   void MakeCurrent() override { make_current_(); }
-  std::string backend() const override { return backend_; }
+  GlPlatform platform() const override { return platform_; }
 
  private:
-  std::string backend_;
+  GlPlatform platform_;
   std::function<void()> make_current_;
 };
 
@@ -242,7 +244,8 @@ class WrappedContext final : public GlContext {
 
 void* FindGlFunction(const char* name) {
   void* p = dlsym(RTLD_DEFAULT, name);
-  if (p == nullptr && ClaimedGlPlatform() == "egl") p = reinterpret_cast<void*>(Egl().get_proc_address(name));
+  if (p == nullptr && ClaimedGlPlatform() == GlPlatform::kEgl)
+    p = reinterpret_cast<void*>(Egl().get_proc_address(name));
   for (const char* lib : {"libGL.so.1", "libOpenGL.so.0"}) {
     if (p != nullptr) break;
     if (void* h = dlopen(lib, RTLD_LAZY | RTLD_NOLOAD)) p = dlsym(h, name);
@@ -250,32 +253,43 @@ void* FindGlFunction(const char* name) {
   return p;
 }
 
-void ClaimGlPlatform(const std::string& platform) {
+std::string_view Name(GlPlatform platform) {
+  switch (platform) {
+    case GlPlatform::kOsMesa: return "osmesa";
+    case GlPlatform::kEgl: return "egl";
+    case GlPlatform::kGlx: return "glx";
+  }
+  return "?";
+}
+
+void ClaimGlPlatform(GlPlatform platform) {
   std::lock_guard lock(g_platform_mutex);
-  if (!g_platform.empty() && g_platform != platform) {
-    throw std::runtime_error("GL platform '" + platform + "' requested, but this process already uses '" + g_platform +
-                             "': MuJoCo 2.2.2 can resolve GL functions of only one platform per process");
+  if (g_platform && *g_platform != platform) {
+    throw std::runtime_error(
+        fmt::format("GL platform '{}' requested, but this process already uses '{}': MuJoCo "
+                    "2.2.2 can resolve GL functions of only one platform per process",
+                    Name(platform), Name(*g_platform)));
   }
   g_platform = platform;
 }
 
-std::string ClaimedGlPlatform() {
+std::optional<GlPlatform> ClaimedGlPlatform() {
   std::lock_guard lock(g_platform_mutex);
   return g_platform;
 }
 
 std::unique_ptr<GlContext> MakeOsMesaContext() {
-  ClaimGlPlatform("osmesa");
+  ClaimGlPlatform(GlPlatform::kOsMesa);
   return std::make_unique<OsMesaContext>();
 }
 
 std::unique_ptr<GlContext> MakeEglContext() {
-  ClaimGlPlatform("egl");
+  ClaimGlPlatform(GlPlatform::kEgl);
   return std::make_unique<EglContext>();
 }
 
-std::unique_ptr<GlContext> WrapGlContext(std::string backend, std::function<void()> make_current) {
-  return std::make_unique<WrappedContext>(std::move(backend), std::move(make_current));
+std::unique_ptr<GlContext> WrapGlContext(GlPlatform platform, std::function<void()> make_current) {
+  return std::make_unique<WrappedContext>(platform, std::move(make_current));
 }
 
 bool GlFunctions::complete() const {

@@ -9,17 +9,26 @@
 // dlopens its library (RTLD_GLOBAL, so glad finds it) when it is first used, and a process that
 // claimed one platform refuses the others with a clear error instead of rendering garbage.
 
+#include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
+#include <string_view>
 
 namespace mexi {
+
+/// The GL platforms a process can render through; it holds one of them. GLX is the viewer's
+/// (GLFW's window contexts); the eyes render through OSMesa or EGL.
+enum class GlPlatform : std::uint8_t { kOsMesa, kEgl, kGlx };
+/// "osmesa", "egl", "glx": as the run config and the messages write them.
+std::string_view Name(GlPlatform platform);
 
 class GlContext {
  public:
   virtual ~GlContext() = default;
   virtual void MakeCurrent() = 0;
-  virtual std::string backend() const = 0;  // "osmesa", "egl" or "glfw"
+  virtual GlPlatform platform() const = 0;
 };
 
 /// Software context through libOSMesa.so.8 (loaded at first use); made current on creation.
@@ -34,13 +43,13 @@ std::unique_ptr<GlContext> MakeEglContext();
 
 /// A non-owning handle on a context owned elsewhere (the viewer's window): MakeCurrent calls
 /// `make_current`. Lets OffscreenRenderer share the viewer's context.
-std::unique_ptr<GlContext> WrapGlContext(std::string backend, std::function<void()> make_current);
+std::unique_ptr<GlContext> WrapGlContext(GlPlatform platform, std::function<void()> make_current);
 
-/// Records that this process uses GL platform `platform` ("osmesa", "egl", "glx").
+/// Records that this process uses GL platform `platform`.
 /// @throws std::runtime_error when another platform was claimed before.
-void ClaimGlPlatform(const std::string& platform);
-/// The platform claimed so far, or "" when none.
-std::string ClaimedGlPlatform();
+void ClaimGlPlatform(GlPlatform platform);
+/// The platform claimed so far, if any.
+std::optional<GlPlatform> ClaimedGlPlatform();
 
 /// The GL_RENDERER and GL_VERSION strings of the current context.
 std::string CurrentGlRenderer();

@@ -4,6 +4,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <functional>
 #include <memory>
 #include <opencv2/core.hpp>
 #include <string>
@@ -42,6 +43,10 @@ struct RenderSettings {
 /// mjr_render sets up for scene->camera[0] in `viewport` (planes, height fields and decorations
 /// stay). Call between mjv_updateScene and mjr_render, without shadows or reflections.
 void CullGeomsOutsideView(const mjModel* model, mjvScene* scene, const mjrRect& viewport);
+
+/// Makes the GL context the eyes are rendered in, once the model is loaded (the live viewer
+/// opens its window here and shares its context); none: a headless OSMesa context.
+using GlContextFactory = std::function<std::unique_ptr<GlContext>(mjModel* model)>;
 
 class OffscreenRenderer {
  public:

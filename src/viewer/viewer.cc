@@ -62,7 +62,7 @@ Viewer::Viewer(mjModel* model, const ViewerOptions& options) : model_(model), op
     throw std::runtime_error("viewer: no X display (DISPLAY is unset); run under X or xvfb-run, or drop --viewer");
   }
   // GLX from here on: OSMesa or EGL in this process would hand glad the wrong functions
-  ClaimGlPlatform("glx");
+  ClaimGlPlatform(GlPlatform::kGlx);
   glfwSetErrorCallback(&OnGlfwError);
   if (!glfwInit()) throw std::runtime_error("viewer: glfwInit failed (" + g_glfw_error + ")");
   glfwWindowHint(GLFW_VISIBLE, options.visible ? GLFW_TRUE : GLFW_FALSE);
@@ -153,7 +153,7 @@ void Viewer::PollEvents() { glfwPollEvents(); }
 
 std::unique_ptr<GlContext> Viewer::SharedGlContext() {
   GLFWwindow* w = window_;
-  return WrapGlContext("glfw", [w] { glfwMakeContextCurrent(w); });
+  return WrapGlContext(GlPlatform::kGlx, [w] { glfwMakeContextCurrent(w); });
 }
 
 void Viewer::UploadTexture(int texture_id) {

@@ -15,21 +15,11 @@
 #include <vector>
 
 #include "sim/gl_context.h"
+#include "viewer/viewer_options.h"
 
 struct GLFWwindow;
 
 namespace mexi {
-
-struct ViewerOptions {
-  int width_px = 1280;
-  int height_px = 800;
-  std::string title = "MEXI twin";
-  std::string camera = "three_quarter";  // model camera to start with; "" or unknown: free camera
-  bool vsync = false;                    // on: Show waits for the display's refresh in glfwSwapBuffers
-  bool visible = true;
-  double speed = 1.0;                // starting speed (the keys' range: 0.125x .. 4x)
-  double eye_width_fraction = 0.25;  // the eye images are scaled down to at most this window width
-};
 
 /// What the keys asked for. Keys: space pause/resume, `.` or `s` one step while paused,
 /// `-`/`+` slower/faster (0.125x .. 4x, by factors of 2), `c` next camera, `o` overlays on/off,

@@ -36,7 +36,7 @@ endforeach()
 # (real time: it runs alone, so that other tests' load does not add latency on the line)
 mexi_add_test(integration_test
   SOURCES serial_e2e_test.cc
-  DEPS mexi_app
+  DEPS mexi_run
   LABELS integration
   RUN_SERIAL
   MEXI E2E)

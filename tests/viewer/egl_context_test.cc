@@ -22,7 +22,7 @@ TEST(EglContextTest, RendersMujocoWithoutOsMesa) {
   } catch (const std::runtime_error& e) {
     GTEST_SKIP() << e.what();
   }
-  EXPECT_EQ(gl->backend(), "egl");
+  EXPECT_EQ(gl->platform(), GlPlatform::kEgl);
   const std::string renderer = CurrentGlRenderer();
   EXPECT_NE(renderer.find("OpenGL"), std::string::npos) << renderer;
   std::cout << "EGL renderer: " << renderer << "\n";

@@ -18,13 +18,13 @@ using testing::Loaded;
 
 TEST(GlContextTest, OsMesaIsLoadedOnDemandAndRendersMujoco) {
   EXPECT_FALSE(Loaded("libOSMesa")) << "libOSMesa is linked: drop it from mexi_sim's DEPS";
-  EXPECT_EQ(ClaimedGlPlatform(), "");
+  EXPECT_EQ(ClaimedGlPlatform(), std::nullopt);
   auto gl = MakeOsMesaContext();
   EXPECT_TRUE(Loaded("libOSMesa"));
   EXPECT_FALSE(Loaded("libglfw"));
   EXPECT_FALSE(Loaded("libEGL")) << "EGL would take precedence in glad";
-  EXPECT_EQ(gl->backend(), "osmesa");
-  EXPECT_EQ(ClaimedGlPlatform(), "osmesa");
+  EXPECT_EQ(gl->platform(), GlPlatform::kOsMesa);
+  EXPECT_EQ(ClaimedGlPlatform(), GlPlatform::kOsMesa);
   const std::string renderer = CurrentGlRenderer();
   EXPECT_NE(renderer.find("OpenGL"), std::string::npos) << renderer;
   EXPECT_EQ(renderer.find('?'), std::string::npos) << renderer;

@@ -78,7 +78,7 @@ TEST_F(ViewerTest, DrawsTheHeadAndTheEyesAndQuitsOnQ) {
   EXPECT_TRUE(dut.controls().quit);
   EXPECT_FALSE(dut.Show(world_->data(), left_, right_, {}));
   EXPECT_FALSE(Loaded("libOSMesa")) << "a viewer process must not load OSMesa";
-  EXPECT_EQ(ClaimedGlPlatform(), "glx");
+  EXPECT_EQ(ClaimedGlPlatform(), GlPlatform::kGlx);
 }
 
 TEST_F(ViewerTest, KeysPauseStepChangeSpeedCameraAndOverlays) {
@@ -135,7 +135,7 @@ TEST_F(ViewerTest, OffscreenRenderingSharesTheWindowContext) {
   options.height_px = 240;
   Viewer dut(world_->model(), options);
   std::unique_ptr<GlContext> shared = dut.SharedGlContext();
-  EXPECT_EQ(shared->backend(), "glfw");
+  EXPECT_EQ(shared->platform(), GlPlatform::kGlx);
   shared->MakeCurrent();
   EXPECT_NE(CurrentGlRenderer().find("OpenGL"), std::string::npos);
   EXPECT_THROW(MakeOsMesaContext(), std::runtime_error) << "OSMesa would break glad's GLX functions";
