@@ -1,4 +1,4 @@
-// Behavior System and Emotion Engine micro-benchmarks (issue 5 target: one behaviour +
+// Behavior System and Emotion Engine micro-benchmarks (target: one behaviour +
 // emotion tick <= 20 us, no allocation per tick).
 
 #include <benchmark/benchmark.h>

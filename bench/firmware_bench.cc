@@ -1,4 +1,4 @@
-// Firmware micro-benchmarks (issue 4 targets): one 1 kHz tick for 15 moving channels
+// Firmware micro-benchmarks (targets): one 1 kHz tick for 15 moving channels
 // (<= 2 us) and protocol parsing (>= 10 MB/s).
 //   build-fw/bench/mexi_micro_bench --benchmark_filter='Firmware|Parser'
 

@@ -1,9 +1,9 @@
 # A visitor (an LFW face) walks up and stands 0.9 m away, a little to the side, for 25 s, while a
-# second one stands farther off to the other side: the flicker case of issue 13. With tracks the
-# face percept holds while the visitor stands still, and the neck holds on it while FollowFace
-# has it (tests/perception/tracking_scene_test.cc counts dropouts, reversals and velocity). The
-# visitor comes from 5.5 m, beyond the 3 m a face is reported at, so that FollowFace takes the
-# neck as the visitor arrives rather than while the face is still far off.
+# second one stands farther off to the other side: the flicker case (docs/perception.md#tracks).
+# With tracks the face percept holds while the visitor stands still, and the neck holds on it
+# while FollowFace has it (tests/perception/tracking_scene_test.cc counts dropouts, reversals and
+# velocity). The visitor comes from 5.5 m, beyond the 3 m a face is reported at, so that
+# FollowFace takes the neck as the visitor arrives rather than while the face is still far off.
 name: standing_visitor
 duration: 30
 seed: 3

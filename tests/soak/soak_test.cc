@@ -1,4 +1,4 @@
-// The soak (issue 8.8): one simulated hour of visitors, Tux, the toy and noises through the whole
+// The soak: one simulated hour of visitors, Tux, the toy and noises through the whole
 // loop. Memory must stay flat, MuJoCo must not warn, no PWM frame may leave its servo's limits,
 // and the loop must still greet the last visitor as it did the first. Label "soak": not in
 // every CI run (about 12 minutes here); `ctest --test-dir build -L soak --output-on-failure`.
