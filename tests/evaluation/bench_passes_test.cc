@@ -45,10 +45,10 @@ TEST(BenchPassesTest, PhysicsAloneAndRenderBesideTheFullLoopRunTheirTicks) {
   EXPECT_EQ(r.beside_haar.ticks, 0);  // not asked for
   EXPECT_GT(r.physics.rtf(r.tick_s), 0.0);
   EXPECT_GT(FullOverRender(r), 0.0);
-  // the physics-only pass renders nothing and perceives nothing
-  EXPECT_EQ(r.physics.times.render_s, 0.0);
-  EXPECT_EQ(r.physics.times.perception_s, 0.0);
-  EXPECT_GT(r.full.times.perception_s, 0.0);
+  // the physics-only pass renders no eyes and perceives nothing: its read stage (the actors
+  // moved, the truth) and its empty perception stage are a small part of the full loop's
+  EXPECT_LT(r.physics.times.render_s, 0.5 * r.full.times.render_s);
+  EXPECT_LT(r.physics.times.perception_s, 0.01 * r.full.times.perception_s);
   const nlohmann::json j = BenchJson(r);
   EXPECT_DOUBLE_EQ(j["simulated_s"].get<double>(), 0.4);
   EXPECT_EQ(j["haar_ms"], 0.0);

@@ -22,7 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 
 // a drawn face and a ball: no photograph needed; model tower, so Speak may speak
-constexpr char kScenario[] = R"(
+constexpr char kStartupScenario[] = R"(
 name: startup_probe
 duration: 0.4
 actors:
@@ -53,7 +53,7 @@ void ExpectStages(const nlohmann::json& startup, const std::vector<std::string>&
 TEST(StartupTest, SummaryOfTheCommandLineRunHasTheProcessStages) {
   const fs::path dir = testing::FreshDir("mexi_startup", "cli");
   const fs::path scenario = dir / "startup_probe.yaml";
-  std::ofstream(scenario) << kScenario;
+  std::ofstream(scenario) << kStartupScenario;
   const auto r = testing::RunMexi("run " + scenario.string() + " --out " + (dir / "out").string() + " --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto summary = testing::ReadJson(dir / "out" / "summary.json");
@@ -67,7 +67,7 @@ TEST(StartupTest, SummaryOfAnInProcessRunStartsAtRunScenario) {
   RunOptions options;
   options.out_dir = dir.string();
   options.progress = false;
-  const RunResult r = RunScenario(ParseScenario(kScenario, "startup_probe.yaml"), DefaultRunConfig(), options);
+  const RunResult r = RunScenario(ParseScenario(kStartupScenario, "startup_probe.yaml"), DefaultRunConfig(), options);
   ASSERT_EQ(r.ticks, 10);
   const auto summary = testing::ReadJson(dir / "summary.json");
   ExpectStages(summary.at("startup_s"), kRunStages);
