@@ -11,6 +11,7 @@
 #include "perception/face_verifier.h"
 #include "perception/haar_face_detector.h"
 #include "perception/perception.h"
+#include "perception/ratio_template_finder.h"
 
 namespace mexi {
 namespace {
@@ -101,10 +102,10 @@ void BM_PerceptionFaceSearchOneCandidate(benchmark::State& state) {
       break;
     }
   }
-  FaceDetector faces(config.face);
+  RatioTemplateFinder faces(config.face);
   std::vector<FaceCandidate> candidates;
   for (auto _ : state) {
-    faces.Detect(img, skin, config.ClassId("skin"), config.camera.FocalPx(), &candidates);
+    faces.Find(img, skin, config.ClassId("skin"), config.camera.FocalPx(), &candidates);
     benchmark::DoNotOptimize(candidates.data());
   }
   state.counters["accepted"] = !candidates.empty() && candidates[0].verdict == CandidateVerdict::kFace ? 1 : 0;

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <string>
 
+#include "perception/blazeface_detector.h"
+
 namespace mexi {
 
 namespace {

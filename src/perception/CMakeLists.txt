@@ -1,8 +1,11 @@
 mexi_add_library(mexi_perception
   SOURCES
     blazeface_detector.cc
+    blazeface_finder.cc
     color_segmenter.cc
-    face_detector.cc
+    face_finder.cc
+    face_finder_registry.cc
+    face_judge.cc
     face_verifier.cc
     haar_face_detector.cc
     hog_face_detector.cc
@@ -13,7 +16,12 @@ mexi_add_library(mexi_perception
     perception_config.cc
     photo_annotations.cc
     ratio_template.cc
+    ratio_template_finder.cc
+    skin_haar_finder.cc
+    skin_hog_finder.cc
+    skin_search_finder.cc
     sound.cc
+    verified_face_finder.cc
   DEPS mexi_common opencv_core opencv_imgproc opencv_imgcodecs opencv_objdetect opencv_video opencv_dnn yaml-cpp spdlog::spdlog)
 # dlib stays inside hog_face_detector.cc: its headers are heavy and nothing else sees them
 target_link_libraries(mexi_perception PRIVATE dlib::dlib)

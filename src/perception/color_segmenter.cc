@@ -17,20 +17,8 @@ bool InBox(const ColorRule& rule, double c0, double c1, double c2) {
          c2 <= rule.max[2];
 }
 
-bool RuleHolds(const ColorRule& rule, double b, double g, double r) {
-  if (rule.space == "rgb") return InBox(rule, r, g, b);
-  if (rule.space == "ycrcb") {
-    const double y = 0.299 * r + 0.587 * g + 0.114 * b;
-    const double cr = (r - y) * 0.713 + 128.0;
-    const double cb = (b - y) * 0.564 + 128.0;
-    return InBox(rule, y, cr, cb);
-  }
-  if (rule.space == "rg") {
-    const double sum = r + g + b;
-    if (sum <= 0) return false;
-    return InBox(rule, r / sum, g / sum, sum);
-  }
-  // hsv: h in degrees, s and v in 0..1; the hue box may wrap around 360
+// h in degrees, s and v in 0..1; the hue box may wrap around 360
+bool HsvHolds(const ColorRule& rule, double b, double g, double r) {
   const double mx = std::max({r, g, b}), mn = std::min({r, g, b});
   const double v = mx / 255.0;
   const double s = mx > 0 ? (mx - mn) / mx : 0.0;
@@ -48,6 +36,25 @@ bool RuleHolds(const ColorRule& rule, double b, double g, double r) {
   const bool hue_ok =
       rule.min[0] <= rule.max[0] ? (h >= rule.min[0] && h <= rule.max[0]) : (h >= rule.min[0] || h <= rule.max[0]);
   return hue_ok && s >= rule.min[1] && s <= rule.max[1] && v >= rule.min[2] && v <= rule.max[2];
+}
+
+bool RuleHolds(const ColorRule& rule, double b, double g, double r) {
+  switch (rule.space) {
+    case ColorSpace::kRgb: return InBox(rule, r, g, b);
+    case ColorSpace::kYCrCb: {
+      const double y = 0.299 * r + 0.587 * g + 0.114 * b;
+      const double cr = (r - y) * 0.713 + 128.0;
+      const double cb = (b - y) * 0.564 + 128.0;
+      return InBox(rule, y, cr, cb);
+    }
+    case ColorSpace::kRg: {
+      const double sum = r + g + b;
+      if (sum <= 0) return false;
+      return InBox(rule, r / sum, g / sum, sum);
+    }
+    case ColorSpace::kHsv: return HsvHolds(rule, b, g, r);
+  }
+  return false;
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 #pragma once
 // OpenCV's Haar cascade: the peer our ratio-template detector is measured against, and the
-// search inside skin regions of face.detector skin_haar (face_detector.h).
+// search inside skin regions of face.detector skin_haar (skin_haar_finder.h).
 
 #include <string>
 #include <vector>

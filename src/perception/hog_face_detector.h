@@ -1,6 +1,6 @@
 #pragma once
 // dlib's frontal face detector (HOG features, a linear classifier, an image pyramid): the
-// search inside skin regions of face.detector skin_hog (face_detector.h). dlib stays behind
+// search inside skin regions of face.detector skin_hog (skin_hog_finder.h). dlib stays behind
 // this class; nothing else includes it.
 
 #include <memory>

@@ -6,7 +6,7 @@
 
 #include <spdlog/spdlog.h>
 
-#include "common/input_error.h"
+#include "perception/face_finder_registry.h"
 
 namespace mexi {
 
@@ -44,8 +44,8 @@ void HeadDirection(double u_px, double v_px, const cv::Size& size, double focal_
 Perception::Perception(const PerceptionConfig& config, const HeadSensors& sensors, PerceptionExecution execution)
     : config_(WithCamera(config, sensors.eye)),
       lut_(config_.color_classes),
-      left_pipeline_{ColorSegmenter(&lut_, config_.segmentation), FaceDetector(config_.face), {}, {}, {}},
-      right_pipeline_{ColorSegmenter(&lut_, config_.segmentation), FaceDetector(config_.face), {}, {}, {}},
+      left_pipeline_{ColorSegmenter(&lut_, config_.segmentation), MakeFaceFinder(config_.face), {}, {}},
+      right_pipeline_{ColorSegmenter(&lut_, config_.segmentation), MakeFaceFinder(config_.face), {}, {}},
       helper_(execution.parallel_eyes ? std::make_unique<HelperThread>() : nullptr),
       skin_id_(config_.ClassId("skin")),
       toy_a_id_(config_.ClassId("toy_a")),
@@ -58,15 +58,6 @@ Perception::Perception(const PerceptionConfig& config, const HeadSensors& sensor
       right_placement_(sensors.right_eye),
       tracker_(config_.tracking) {
   fused_.reserve(32);
-  if (config_.face.detector == FaceDetectorKind::kBlazeFace) {
-    for (EyePipeline* p : {&left_pipeline_, &right_pipeline_}) {
-      p->blazeface =
-          std::make_unique<BlazeFaceDetector>(config_.face.blazeface_model, config_.face.blazeface_min_score);
-      if (!p->blazeface->loaded()) {
-        throw InputError(config_.face.blazeface_model, 0, "face.detector is blazeface: " + p->blazeface->error());
-      }
-    }
-  }
   class_colors_.push_back(cv::Scalar(128, 128, 128));
   for (const auto& c : config_.color_classes) {
     class_colors_.push_back(cv::Scalar(c.draw_bgr[0], c.draw_bgr[1], c.draw_bgr[2]));
@@ -179,11 +170,7 @@ void Perception::Look(const cv::Mat& bgr, Eye eye, const EyePose& pose, const Ey
   pipeline->segmenter.Segment(bgr);
   r->regions = pipeline->segmenter.regions();
 
-  if (pipeline->blazeface) {
-    LookForBlazeFaces(bgr, eye, pipeline, r);
-  } else {
-    pipeline->faces.Detect(bgr, r->regions, skin_id_, r->focal_px, &r->face_candidates);
-  }
+  pipeline->faces->Find(bgr, r->regions, skin_id_, r->focal_px, &r->face_candidates);
   DetectToys(r->regions, toy_a_id_, toy_b_id_, config_.toy, r->focal_px, &pipeline->objects, &r->toys);
   DetectTux(r->regions, black_id_, white_id_, yellow_id_, config_.tux, r->focal_px, &pipeline->objects, &r->tuxes);
   MakePercepts(eye, pose, placement, r);
@@ -218,27 +205,6 @@ void Perception::MakePercepts(Eye eye, const EyePose& pose, const EyePlacement& 
   }
   for (const auto& t : r->toys) add(PerceptType::kToy, t.strength, t.box, t.cx_px, t.cy_px, t.distance_m);
   for (const auto& t : r->tuxes) add(PerceptType::kTux, t.strength, t.box, t.cx_px, t.cy_px, t.distance_m);
-}
-
-// hardware mode's optional detector: its boxes as face candidates, the distance from the box
-void Perception::LookForBlazeFaces(const cv::Mat& bgr, Eye eye, EyePipeline* pipeline, EyeResult* r) {
-  (void)eye;
-  const FaceConfig& f = config_.face;
-  for (const BlazeFaceDetection& d : pipeline->blazeface->Detect(bgr)) {
-    FaceCandidate c;
-    c.region_box = cv::Rect(d.box) & cv::Rect(0, 0, bgr.cols, bgr.rows);
-    c.search_roi = c.region_box;
-    c.match.valid = c.match.accepted = true;
-    c.match.score = d.score;
-    c.match.x_px = d.box.x;
-    c.match.y_px = d.box.y;
-    c.match.cell_px = d.box.width / kTemplateCols;
-    c.distance_m = r->focal_px * f.width_m * f.blazeface_box_fraction / std::max(1.0, d.box.width);
-    const bool face = c.distance_m <= f.max_distance_m && static_cast<int>(r->face_candidates.size()) < f.max_faces;
-    c.verdict = face ? CandidateVerdict::kFace : CandidateVerdict::kRejected;
-    c.strength = face ? f.strength.Strength(c.distance_m) : 0.0;
-    r->face_candidates.push_back(c);
-  }
 }
 
 void Perception::LookAtLeftEye(void* job) {

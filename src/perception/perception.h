@@ -12,9 +12,8 @@
 #include <opencv2/core.hpp>
 
 #include "common/helper_thread.h"
-#include "perception/blazeface_detector.h"
 #include "perception/color_segmenter.h"
-#include "perception/face_detector.h"
+#include "perception/face_finder.h"
 #include "perception/object_detectors.h"
 #include "common/percept.h"
 #include "perception/percept_tracker.h"
@@ -154,12 +153,10 @@ class Perception {
   // what one eye looks with: its own buffers, so that the two eyes can be looked at at once
   struct EyePipeline {
     ColorSegmenter segmenter;
-    FaceDetector faces;
+    std::unique_ptr<FaceFinder> faces;  // face.detector's
     ObjectDetectorScratch objects;
-    std::string fault_detail;                      // OpenCV's message when it threw
-    std::unique_ptr<BlazeFaceDetector> blazeface;  // face.detector: blazeface
+    std::string fault_detail;  // OpenCV's message when it threw
   };
-  void LookForBlazeFaces(const cv::Mat& bgr, Eye eye, EyePipeline* pipeline, EyeResult* r);
   // the fusion's working lists, kept so that a tick allocates nothing
   struct FusionScratch {
     struct Match {

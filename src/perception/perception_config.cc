@@ -3,13 +3,17 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <filesystem>
 #include <numbers>
 #include <span>
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include "common/input_error.h"
 #include "common/yaml_fields.h"
+#include "perception/face_finder_registry.h"
 #include "perception/ratio_template.h"
 
 namespace mexi {
@@ -48,19 +52,36 @@ std::vector<TemplateRelation> DefaultTemplateRelations() {
 }
 
 std::string_view Name(FaceDetectorKind kind) {
-  switch (kind) {
-    case FaceDetectorKind::kRatioTemplate: return "ratio_template";
-    case FaceDetectorKind::kBlazeFace: return "blazeface";
-    case FaceDetectorKind::kSkinHaar: return "skin_haar";
-    case FaceDetectorKind::kSkinHog: return "skin_hog";
+  const FaceFinderRegistration* f = FindFaceFinder(kind);
+  return f != nullptr ? f->name : "?";
+}
+
+std::optional<FaceDetectorKind> FaceDetectorKindNamed(std::string_view name) {
+  const FaceFinderRegistration* f = FindFaceFinder(name);
+  if (f == nullptr) return std::nullopt;
+  return f->kind;
+}
+
+namespace {
+
+// in the order the config's message names them
+constexpr std::array kColorSpaces = {ColorSpace::kYCrCb, ColorSpace::kHsv, ColorSpace::kRg, ColorSpace::kRgb};
+
+}  // namespace
+
+std::string_view Name(ColorSpace space) {
+  switch (space) {
+    case ColorSpace::kYCrCb: return "ycrcb";
+    case ColorSpace::kHsv: return "hsv";
+    case ColorSpace::kRg: return "rg";
+    case ColorSpace::kRgb: return "rgb";
   }
   return "?";
 }
 
-std::optional<FaceDetectorKind> FaceDetectorKindNamed(std::string_view name) {
-  for (const FaceDetectorKind k : {FaceDetectorKind::kRatioTemplate, FaceDetectorKind::kSkinHaar,
-                                   FaceDetectorKind::kSkinHog, FaceDetectorKind::kBlazeFace}) {
-    if (name == Name(k)) return k;
+std::optional<ColorSpace> ColorSpaceNamed(std::string_view name) {
+  for (const ColorSpace space : kColorSpaces) {
+    if (name == Name(space)) return space;
   }
   return std::nullopt;
 }
@@ -69,17 +90,17 @@ PerceptionConfig DefaultPerceptionConfig() {
   PerceptionConfig c;
   // order = priority: toy and tux colours first, so yellow/orange never becomes skin
   c.color_classes = {
-      {"tux_yellow", {{"hsv", {40, 0.55, 0.45}, {70, 1.0, 1.0}}}, {0, 255, 255}, {}},
-      {"toy_a", {{"hsv", {90, 0.45, 0.2}, {150, 1.0, 1.0}}}, {0, 200, 0}, {}},
-      {"toy_b", {{"hsv", {270, 0.45, 0.2}, {330, 1.0, 1.0}}}, {255, 0, 255}, {}},
+      {"tux_yellow", {{ColorSpace::kHsv, {40, 0.55, 0.45}, {70, 1.0, 1.0}}}, {0, 255, 255}, {}},
+      {"toy_a", {{ColorSpace::kHsv, {90, 0.45, 0.2}, {150, 1.0, 1.0}}}, {0, 200, 0}, {}},
+      {"toy_b", {{ColorSpace::kHsv, {270, 0.45, 0.2}, {330, 1.0, 1.0}}}, {255, 0, 255}, {}},
       // light skin in the narrow rg box; darker skin (below Y 120) reaches a higher r
       {"skin",
-       {{"ycrcb", {50, 133, 77}, {240, 173, 127}}},
+       {{ColorSpace::kYCrCb, {50, 133, 77}, {240, 173, 127}}},
        {180, 105, 255},
-       {{{"rg", {0.36, 0.28, 90}, {0.465, 0.363, 765}}},
-        {{"rg", {0.36, 0.25, 90}, {0.60, 0.363, 765}}, {"ycrcb", {0, 0, 0}, {120, 255, 255}}}}},
-      {"tux_black", {{"hsv", {0, 0, 0}, {360, 1.0, 0.18}}}, {90, 90, 90}, {}},
-      {"tux_white", {{"hsv", {0, 0, 0.64}, {360, 0.15, 1.0}}}, {255, 255, 255}, {}},
+       {{{ColorSpace::kRg, {0.36, 0.28, 90}, {0.465, 0.363, 765}}},
+        {{ColorSpace::kRg, {0.36, 0.25, 90}, {0.60, 0.363, 765}}, {ColorSpace::kYCrCb, {0, 0, 0}, {120, 255, 255}}}}},
+      {"tux_black", {{ColorSpace::kHsv, {0, 0, 0}, {360, 1.0, 0.18}}}, {90, 90, 90}, {}},
+      {"tux_white", {{ColorSpace::kHsv, {0, 0, 0.64}, {360, 0.15, 1.0}}}, {255, 255, 255}, {}},
   };
   c.face.ratio_template.relations = DefaultTemplateRelations();
   return c;
@@ -108,19 +129,46 @@ void ReadStrength(const Reader& r, const YAML::Node& n, StrengthMapping* s) {
   r.Check(s->far_m > s->near_m, n, "strength needs 0 <= near_m < far_m");
 }
 
+// "'a', 'b' or 'c'": the names a key may take
+std::string OneOf(const std::vector<std::string_view>& names) {
+  std::string list;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) list += i + 1 == names.size() ? " or " : ", ";
+    list += "'" + std::string(names[i]) + "'";
+  }
+  return list;
+}
+
+// "a, b, c"
+std::string ListOf(const std::vector<std::string_view>& names) {
+  std::string list;
+  for (std::string_view name : names) list += (list.empty() ? "" : ", ") + std::string(name);
+  return list;
+}
+
+// a rule's space, by its name (the default's where none is given)
+ColorSpace ReadColorSpace(const Reader& r, const YAML::Node& n) {
+  std::string name(Name(ColorRule{}.space));  // the default
+  y::Get(r.file, n, "space", &name);
+  const std::optional<ColorSpace> space = ColorSpaceNamed(name);
+  if (!space) {
+    std::vector<std::string_view> names;
+    for (const ColorSpace c : kColorSpaces) names.push_back(Name(c));
+    y::Fail(r.file, n["space"].IsDefined() ? n["space"] : n,
+            "unknown colour space '" + name + "' (" + ListOf(names) + ")");
+  }
+  return *space;
+}
+
 // space, min and max of `n`: a rule of a `rules` list, or a one-rule class itself
 ColorRule ReadRule(const Reader& r, const YAML::Node& n) {
   ColorRule rule;
-  y::Get(r.file, n, "space", &rule.space);
-  if (rule.space != "ycrcb" && rule.space != "hsv" && rule.space != "rg" && rule.space != "rgb") {
-    y::Fail(r.file, n["space"].IsDefined() ? n["space"] : n,
-            "unknown colour space '" + rule.space + "' (ycrcb, hsv, rg, rgb)");
-  }
+  rule.space = ReadColorSpace(r, n);
   r.Check(n["min"].IsDefined() && n["max"].IsDefined(), n, "a colour rule needs min and max");
   y::Get(r.file, n, "min", &rule.min, -1000.0, 1000.0);
   y::Get(r.file, n, "max", &rule.max, -1000.0, 1000.0);
   for (int i = 0; i < 3; ++i) {
-    const bool hue_wraps = rule.space == "hsv" && i == 0;
+    const bool hue_wraps = rule.space == ColorSpace::kHsv && i == 0;
     r.Check(hue_wraps || rule.min[i] <= rule.max[i], n["min"],
             "colour rule min must not exceed max (channel " + std::to_string(i) + ")");
   }
@@ -276,7 +324,11 @@ void ReadDetectorKind(const Reader& r, const YAML::Node& n, const char* key, Fac
   std::string name;
   y::Get(r.file, n, key, &name);
   const std::optional<FaceDetectorKind> named = FaceDetectorKindNamed(name);
-  r.Check(named.has_value(), d, std::string(key) + " must be 'ratio_template', 'skin_haar', 'skin_hog' or 'blazeface'");
+  if (!named) {
+    std::vector<std::string_view> names;
+    for (const FaceFinderRegistration& f : FaceFinderRegistry()) names.push_back(f.name);
+    y::Fail(r.file, d, std::string(key) + " must be " + OneOf(names));
+  }
   *kind = *named;
 }
 

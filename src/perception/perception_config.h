@@ -27,13 +27,20 @@ struct CameraIntrinsics {
   double FocalPxForHeight(int rows) const;
 };
 
-/// One box in one colour space; a pixel passes when every channel lies in [min, max].
+/// The colour spaces of the rules, by their names in the config:
 ///   ycrcb: Y, Cr, Cb in 0..255 (BT.601, offset 128)
 ///   hsv:   H in degrees 0..360 (min > max wraps around red), S and V in 0..1
 ///   rg:    r = R/(R+G+B), g = G/(R+G+B) in 0..1, and the sum R+G+B in 0..765
 ///   rgb:   R, G, B in 0..255
+enum class ColorSpace : std::uint8_t { kYCrCb, kHsv, kRg, kRgb };
+
+/// A colour space's name in the config ("ycrcb", "hsv", "rg", "rgb"), and back.
+std::string_view Name(ColorSpace space);
+std::optional<ColorSpace> ColorSpaceNamed(std::string_view name);
+
+/// One box in one colour space; a pixel passes when every channel lies in [min, max].
 struct ColorRule {
-  std::string space = "ycrcb";
+  ColorSpace space = ColorSpace::kYCrCb;
   std::array<double, 3> min{0, 0, 0};
   std::array<double, 3> max{255, 255, 255};
 };
@@ -127,7 +134,8 @@ enum class DistanceSource : std::uint8_t { kWindow, kSkin, kSkinWithinWindow };
 /// photographs and cameras), or BlazeFace through OpenCV's DNN.
 enum class FaceDetectorKind : std::uint8_t { kRatioTemplate, kBlazeFace, kSkinHaar, kSkinHog };
 
-/// face.detector's name for a kind ("ratio_template", "blazeface", "skin_haar", "skin_hog"), and back.
+/// face.detector's name for a kind ("ratio_template", "blazeface", "skin_haar", "skin_hog"), and
+/// back: the names the face finders are registered under (face_finder_registry.h).
 std::string_view Name(FaceDetectorKind kind);
 std::optional<FaceDetectorKind> FaceDetectorKindNamed(std::string_view name);
 

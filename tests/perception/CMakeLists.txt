@@ -14,11 +14,12 @@ mexi_add_test(perception_test
     percept_tracker_test.cc
     photo_annotations_test.cc
     photo_test.cc
+    face_finder_registry_test.cc
   NO_UNITY percept_tracker_test.cc
   DEPS mexi_perception
   LABELS perception)
 
-# the flicker case of issue 13 on a rendered scene (runs `mexi`)
+# the tracks' flicker case on a rendered scene (runs `mexi`; docs/perception.md, "Tracks")
 mexi_add_test(perception_scene_test
   SOURCES tracking_scene_test.cc
   DEPS nlohmann_json::nlohmann_json

@@ -1,4 +1,4 @@
-// Frames that go wrong (issue #8): an empty, black, too small or wrongly typed eye image gives
+// Frames that go wrong (docs/perception.md, "API"): an empty, black, too small or wrongly typed eye image gives
 // no percepts, throws nothing, is counted and logged once (then at 10, 100, ...); the other
 // eye goes on as before.
 

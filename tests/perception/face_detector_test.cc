@@ -1,4 +1,4 @@
-#include "perception/face_detector.h"
+#include "perception/face_judge.h"
 
 #include <cmath>
 #include <cstdio>
@@ -12,6 +12,7 @@
 #include "perception/haar_face_detector.h"
 #include "perception/hog_face_detector.h"
 #include "perception/perception.h"
+#include "perception/ratio_template_finder.h"
 #include "perception/test_util.h"
 
 namespace mexi {
@@ -67,21 +68,21 @@ TEST(FaceDetectorTest, BlackLevelIsTheGivenPercentile) {
   grey.rowRange(0, 1).setTo(20);
   grey.rowRange(1, 5).setTo(90);
   cv::Mat two = grey.clone(), eleven = grey.clone(), off = grey.clone();
-  FaceDetector::SubtractBlackLevel(2, &two);
+  RatioTemplateFinder::SubtractBlackLevel(2, &two);
   EXPECT_EQ(two.at<std::uint8_t>(0, 0), 0);
   EXPECT_EQ(two.at<std::uint8_t>(1, 0), 70);
   EXPECT_EQ(two.at<std::uint8_t>(9, 9), 180);
-  FaceDetector::SubtractBlackLevel(11, &eleven);
+  RatioTemplateFinder::SubtractBlackLevel(11, &eleven);
   EXPECT_EQ(eleven.at<std::uint8_t>(0, 0), 0) << "below the level stays black";
   EXPECT_EQ(eleven.at<std::uint8_t>(1, 0), 0);
   EXPECT_EQ(eleven.at<std::uint8_t>(9, 9), 110);
-  FaceDetector::SubtractBlackLevel(0, &off);
+  RatioTemplateFinder::SubtractBlackLevel(0, &off);
   EXPECT_EQ(cv::countNonZero(off != grey), 0) << "0 is off";
 }
 
 TEST(FaceDetectorTest, DistanceFromWindowWidthByPinhole) {
   FaceConfig config;
-  FaceDetector d(config);
+  FaceJudge d(config);
   CameraIntrinsics cam;  // 320 x 240, 60 deg
   const double f = cam.FocalPx();
   EXPECT_NEAR(f, 120.0 / std::tan(M_PI / 6), 1e-9);
@@ -99,17 +100,17 @@ TEST(FaceDetectorTest, OffAxisRangeUndoesTheForeshortening) {
   const cv::Size size(320, 240);
   const double f = 207.8, cx = 159.5, cy = 119.5;
   // on the axis depth and range agree
-  EXPECT_NEAR(FaceDetector::OffAxisRange(1.0, cx, cy, size, f), 1.0, 1e-12);
+  EXPECT_NEAR(FaceJudge::OffAxisRange(1.0, cx, cy, size, f), 1.0, 1e-12);
   // 20 deg to the side: a face turned to the eye looks cos^2 narrower
   const double t = std::tan(20 * M_PI / 180);
   const double c2 = 1 / (1 + t * t);
-  EXPECT_NEAR(FaceDetector::OffAxisRange(c2, cx + f * t, cy, size, f), 1.0, 1e-12);
-  EXPECT_NEAR(FaceDetector::OffAxisRange(std::sqrt(c2), cx, cy - f * t, size, f), 1.0, 1e-12);
+  EXPECT_NEAR(FaceJudge::OffAxisRange(c2, cx + f * t, cy, size, f), 1.0, 1e-12);
+  EXPECT_NEAR(FaceJudge::OffAxisRange(std::sqrt(c2), cx, cy - f * t, size, f), 1.0, 1e-12);
 }
 
 TEST(FaceDetectorTest, DistanceFromTheSkinWidth) {
   FaceConfig config;
-  FaceDetector d(config);
+  FaceJudge d(config);
   const double f = 200;
   EXPECT_NEAR(d.DistanceFromSkinM(f * 0.15 * config.skin_fraction, f), 1.0, 1e-12);
   EXPECT_NEAR(d.DistanceFromSkinM(f * 0.15 * config.skin_fraction / 2, f), 2.0, 1e-12);
@@ -120,7 +121,7 @@ TEST(FaceDetectorTest, DistanceFromTheSkinWidth) {
 TEST(FaceDetectorTest, TheSkinDistanceIsKeptWithinWhatTheWindowAllows) {
   FaceConfig config;
   config.distance_from = DistanceSource::kSkinWithinWindow;
-  FaceDetector d(config);
+  FaceJudge d(config);
   const double f = 200, window_px = f * 0.15 * 0.55;  // a window spanning 0.55 of a face 1 m away
   const double near_m = config.window_fraction_min / 0.55, far_m = config.window_fraction_max / 0.55;
   const double skin_1m_px = f * 0.15 * config.skin_fraction;
@@ -129,9 +130,9 @@ TEST(FaceDetectorTest, TheSkinDistanceIsKeptWithinWhatTheWindowAllows) {
   EXPECT_NEAR(d.DepthM(skin_1m_px * 2.5, window_px, f), near_m, 1e-12);  // two faces' skin
   EXPECT_NEAR(d.DepthM(skin_1m_px * 0.5, window_px, f), far_m, 1e-12);   // half a face's
   config.distance_from = DistanceSource::kWindow;
-  EXPECT_NEAR(FaceDetector(config).DepthM(skin_1m_px * 2.5, window_px, f), config.window_fraction / 0.55, 1e-12);
+  EXPECT_NEAR(FaceJudge(config).DepthM(skin_1m_px * 2.5, window_px, f), config.window_fraction / 0.55, 1e-12);
   config.distance_from = DistanceSource::kSkin;
-  EXPECT_NEAR(FaceDetector(config).DepthM(skin_1m_px * 2.5, window_px, f), 1 / 2.5, 1e-12);
+  EXPECT_NEAR(FaceJudge(config).DepthM(skin_1m_px * 2.5, window_px, f), 1 / 2.5, 1e-12);
 }
 
 TEST(FaceDetectorTest, FaceCutByTheImageEdgeIsNoCandidate) {
@@ -269,9 +270,9 @@ TEST(FaceDetectorTest, WindowSpansTheConfiguredFractionOfTheFace) {
   cv::Mat grey;
   cv::cvtColor(face, grey, cv::COLOR_BGR2GRAY);
   FaceConfig config;
-  FaceDetector d(config);
-  const TemplateMatch m =
-      d.SearchGrey(grey, cv::Rect(0, 0, grey.cols, grey.rows), config.ratio_template.min_window_fraction * grey.cols);
+  RatioTemplateFinder finder(config);
+  const TemplateMatch m = finder.SearchGrey(grey, cv::Rect(0, 0, grey.cols, grey.rows),
+                                            config.ratio_template.min_window_fraction * grey.cols);
   ASSERT_TRUE(m.accepted);
   const double fraction = m.width_px() / face.cols;
   std::printf("astronaut crop: window %.1f px of %d px = %.3f, score %.2f\n", m.width_px(), face.cols, fraction,
@@ -333,7 +334,7 @@ FaceCandidate AcceptedAt(double x, double y, double width) {
 }
 
 TEST(FaceDetectorTest, TwoEyesAreNotTwoFaces) {
-  FaceDetector detector(DefaultPerceptionConfig().face);
+  FaceJudge judge(DefaultPerceptionConfig().face);
   std::vector<FaceCandidate> c = {
       AcceptedAt(100, 100, 98),  // the face
       AcceptedAt(115, 125, 28),  // its left eye, inside it
@@ -341,7 +342,7 @@ TEST(FaceDetectorTest, TwoEyesAreNotTwoFaces) {
       AcceptedAt(400, 100, 28),  // far away: another (small) face
       AcceptedAt(10, 100, 84),   // a neighbour about as big: another face
   };
-  detector.DropPartsOfBiggerFaces(&c);
+  judge.DropPartsOfBiggerFaces(&c);
   EXPECT_EQ(c[0].verdict, CandidateVerdict::kFace);
   EXPECT_EQ(c[1].verdict, CandidateVerdict::kDuplicate);
   EXPECT_EQ(c[1].strength, 0.0);
@@ -355,7 +356,7 @@ TEST(FaceDetectorTest, TwoEyesAreNotTwoFaces) {
 TEST(FaceDetectorTest, OverlappingFacesAreOneAndOnlyTheBestMaxFacesAreKept) {
   FaceConfig config = DefaultPerceptionConfig().face;
   config.max_faces = 3;
-  FaceDetector detector(config);
+  FaceJudge judge(config);
   std::vector<FaceCandidate> c;
   for (int k = 0; k < 5; ++k) {
     c.push_back(AcceptedAt(100.0 * k, 0, 80));
@@ -363,7 +364,7 @@ TEST(FaceDetectorTest, OverlappingFacesAreOneAndOnlyTheBestMaxFacesAreKept) {
   }
   c.push_back(AcceptedAt(410, 10, 80));  // over the best face, scoring lower
   c.back().match.score = 0.85;
-  detector.DropOverlappingFaces(&c);
+  judge.DropOverlappingFaces(&c);
   EXPECT_EQ(c[5].verdict, CandidateVerdict::kDuplicate);
   for (int k : {2, 3, 4}) EXPECT_EQ(c[k].verdict, CandidateVerdict::kFace) << k;
   for (int k : {0, 1}) {
@@ -426,7 +427,7 @@ TEST(FaceDetectorTest, ASmallFaceIsNotOutscoredByAWindowTooFarToReport) {
   ASSERT_EQ(found.verdict, CandidateVerdict::kFace);
   EXPECT_NEAR(found.match.x_px + 0.5 * found.match.width_px(), 162, 3);  // the print's middle, 158..166
   EXPECT_NEAR(found.distance_m, 2.0, 0.5);
-  const double far_window_px = FaceDetector(config.face).WindowPx(config.face.max_distance_m, 207.8);
+  const double far_window_px = FaceJudge(config.face).WindowPx(config.face.max_distance_m, 207.8);
   EXPECT_GE(found.match.width_px(), far_window_px);
   config.face.max_distance_m = 100;  // every window searched, as before
   const FaceCandidate tiny = best_window(config);

@@ -226,6 +226,30 @@ TEST(PerceptionConfigTest, BadValuesNameTheLine) {
             -1);
 }
 
+// a rule's space is read by name, ycrcb where none is given; an unknown one names the spaces
+TEST(PerceptionConfigTest, ColourSpacesAreReadByName) {
+  for (const ColorSpace space : {ColorSpace::kYCrCb, ColorSpace::kHsv, ColorSpace::kRg, ColorSpace::kRgb}) {
+    EXPECT_EQ(ColorSpaceNamed(Name(space)), space) << Name(space);
+  }
+  EXPECT_FALSE(ColorSpaceNamed("YCrCb").has_value());
+  const PerceptionConfig c = ParsePerceptionConfig(
+      "color_classes:\n"
+      "  - {name: toy_a, space: rgb, min: [0, 200, 0], max: [50, 255, 50]}\n"
+      "  - {name: toy_b, space: rg, min: [0.4, 0, 0], max: [0.6, 0.2, 765]}\n"
+      "  - {name: tux_black, space: hsv, min: [0, 0, 0], max: [360, 1, 0.2]}\n"
+      "  - {name: tux_white, space: ycrcb, min: [200, 0, 0], max: [255, 255, 255]}\n"
+      "  - {name: tux_yellow, space: hsv, min: [40, 0.5, 0.5], max: [70, 1, 1]}\n"
+      "  - {name: skin, min: [50, 133, 77], max: [240, 173, 127]}\n",
+      "p.yaml");
+  const std::vector<ColorSpace> expected = {ColorSpace::kRgb,   ColorSpace::kRg,  ColorSpace::kHsv,
+                                            ColorSpace::kYCrCb, ColorSpace::kHsv, ColorSpace::kYCrCb};
+  ASSERT_EQ(c.color_classes.size(), expected.size());
+  for (std::size_t i = 0; i < expected.size(); ++i) EXPECT_EQ(c.color_classes[i].rules[0].space, expected[i]) << i;
+  std::string msg;
+  EXPECT_EQ(ErrorLine("color_classes:\n  - {name: skin, space: lab, min: [0, 0, 0], max: [1, 1, 1]}\n", &msg), 2);
+  EXPECT_EQ(msg, "unknown colour space 'lab' (ycrcb, hsv, rg, rgb)");
+}
+
 using testing::BadField;
 
 class BadPerceptionNumber : public ::testing::TestWithParam<testing::BadNumberCase> {};

@@ -19,6 +19,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "perception/blazeface_detector.h"
+#include "perception/face_verifier.h"
 #include "perception/haar_face_detector.h"
 #include "perception/perception.h"
 #include "perception/photo_annotations.h"

@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
-#include "perception/face_detector.h"
+#include "perception/ratio_template_finder.h"
 #include "perception/test_util.h"
 
 namespace mexi {
@@ -80,11 +80,11 @@ TEST(RatioTemplateTest, LfwFacesAcceptedNonFacesRejected) {
   const auto crops = LoadLfw();
   if (crops.empty()) GTEST_SKIP() << test::kLfwPath << " missing (python3-skimage)";
   FaceConfig config;
-  FaceDetector detector(config);
+  RatioTemplateFinder finder(config);
   int faces = 0, non_faces = 0;
   for (int i = 0; i < 200; ++i) {
     const TemplateMatch m =
-        detector.SearchGrey(crops[i], cv::Rect(0, 0, 100, 100), config.ratio_template.min_window_fraction * 100);
+        finder.SearchGrey(crops[i], cv::Rect(0, 0, 100, 100), config.ratio_template.min_window_fraction * 100);
     if (m.accepted) ++(i < 100 ? faces : non_faces);
   }
   std::printf("LFW: %d/100 faces accepted, %d/100 non-faces accepted\n", faces, non_faces);

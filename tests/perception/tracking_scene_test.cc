@@ -1,4 +1,4 @@
-// The flicker case of issue 13 (scenarios/standing_visitor.yaml): a visitor stands still 0.9 m
+// The tracks' flicker case (scenarios/standing_visitor.yaml): a visitor stands still 0.9 m
 // away, a little to the side, with a second face in the room. Read from the run's trace, after
 // the first second of standing: while the visitor is in an eye's view the face percept drops out
 // at most once per 10 s (the tracks' doing: the detections alone drop out many times a second).

@@ -19,6 +19,8 @@
 #include "evaluation/photo_eval.h"
 #include "rig/run_config.h"
 #include "common/input_error.h"
+#include "perception/blazeface_detector.h"
+#include "perception/face_finder_registry.h"
 #include "scenario/scenario.h"
 
 namespace mexi::cli {
@@ -131,7 +133,7 @@ Command AddEvalPerceptionCommand(CLI::App& mexi) {
                 "annotated photographs instead (a file in tests/data/photos.yaml's format): faces >= 40 px found, "
                 "false faces and objects, with the real images' detector as mexi perceive runs it");
   c->add_option("--detector", args->detector, "with --photos: skin_hog, skin_haar, ratio_template or blazeface")
-      ->check(CLI::IsMember({"skin_hog", "skin_haar", "ratio_template", "blazeface"}));
+      ->check(CLI::IsMember(FaceFinderNames()));
   c->add_option("--config", args->config, "run settings (YAML)");
   c->add_option("--out", args->out_dir, "folder for the scene files (default out/<scenario>/eval)");
   c->add_flag("--json", args->json, "print one JSON object");

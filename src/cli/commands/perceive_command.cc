@@ -8,6 +8,7 @@
 
 #include "cli/commands/command.h"
 #include "evaluation/perceive_media.h"
+#include "perception/face_finder_registry.h"
 
 namespace mexi::cli {
 
@@ -38,7 +39,7 @@ Command AddPerceiveCommand(CLI::App& mexi) {
   c->add_option("--detector", args->detector,
                 "the face detector: skin_hog, skin_haar, ratio_template (the paper's, as in every scenario) or "
                 "blazeface (default: the config's camera_detector, skin_hog as shipped)")
-      ->check(CLI::IsMember({"skin_hog", "skin_haar", "ratio_template", "blazeface"}));
+      ->check(CLI::IsMember(FaceFinderNames()));
   c->add_flag("--verify", args->verify,
               "the ratio template's faces need the face verifier's word too (config/face_verifier.yaml): fewer "
               "false faces on photographs; implies --detector ratio_template unless another is named");
