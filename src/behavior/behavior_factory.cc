@@ -46,17 +46,30 @@ BehaviorFactory MakeDefaultBehaviorFactory() {
   return f;
 }
 
-void CheckBehaviorKeys(const BehaviorSpec& spec, std::initializer_list<std::string_view> own) {
-  yaml::CheckKeys(spec.file, spec.node, fmt::format("behaviour {} (type {})", spec.name, spec.type),
-                  BehaviorSpec::kCommonKeys, std::span<const std::string_view>(own.begin(), own.size()));
+std::vector<yaml::Key<BehaviorSpec>> BehaviorSpecKeys() {
+  return {yaml::Required<BehaviorSpec>("name",
+                                       [](const yaml::Slot& s, BehaviorSpec* spec) {
+                                         spec->name = yaml::String(s.file, s.value, s.what);
+                                         spec->name_line = yaml::LineOf(s.value);
+                                       }),
+          // the type defaults to the name
+          yaml::Always<BehaviorSpec>("type",
+                                     [](const yaml::Slot& s, BehaviorSpec* spec) {
+                                       spec->type =
+                                           s.value.IsDefined() ? yaml::String(s.file, s.value, s.what) : spec->name;
+                                     }),
+          yaml::Optional("gain", &BehaviorSpec::gain, 0.0, 1.0)};
 }
 
-VoteMode ReadVoteMode(const BehaviorSpec& spec, const char* key, VoteMode fallback) {
-  std::string text;
-  if (!yaml::Get(spec.file, spec.node, key, &text)) return fallback;
+std::string BehaviorWhere(const BehaviorSpec& spec) {
+  return fmt::format("behaviour {} (type {})", spec.name, spec.type);
+}
+
+VoteMode ReadVoteMode(const yaml::Slot& s) {
+  const std::string text = yaml::String(s.file, s.value, s.what);
   if (text == "cooperative") return VoteMode::kCooperative;
   if (text == "competitive") return VoteMode::kCompetitive;
-  yaml::Fail(spec.file, spec.node[key], fmt::format("{}: '{}' is neither cooperative nor competitive", key, text));
+  yaml::Fail(s.file, s.value, fmt::format("{}: '{}' is neither cooperative nor competitive", s.key, text));
 }
 
 std::size_t ReadServo(const std::string& file, const YAML::Node& node) {
@@ -66,16 +79,13 @@ std::size_t ReadServo(const std::string& file, const YAML::Node& node) {
   return *index;
 }
 
-LedLevels ReadLedLevels(const BehaviorSpec& spec, const char* key) {
-  LedLevels levels{};
-  const YAML::Node node = yaml::Field(spec.node, key);
-  if (!node.IsDefined()) return levels;
-  if (!node.IsSequence() || node.size() != kLedBlockCount) {
+LedLevels ReadLedLevels(const yaml::Slot& s) {
+  if (!s.value.IsSequence() || s.value.size() != kLedBlockCount) {
     yaml::Fail(
-        spec.file, node,
-        fmt::format("{}: expected {} LED levels 0..255 (left brow inner..outer, then right)", key, kLedBlockCount));
+        s.file, s.value,
+        fmt::format("{}: expected {} LED levels 0..255 (left brow inner..outer, then right)", s.key, kLedBlockCount));
   }
-  return yaml::Vector<LedLevels>(spec.file, node, key, kLedBlockCount, 0, 255);
+  return yaml::Vector<LedLevels>(s.file, s.value, s.what, kLedBlockCount, 0, 255);
 }
 
 }  // namespace mexi

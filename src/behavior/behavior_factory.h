@@ -6,14 +6,16 @@
 #include <yaml-cpp/yaml.h>
 
 #include <functional>
-#include <initializer_list>
 #include <map>
 #include <memory>
+#include <span>
 #include <string>
 #include <string_view>
+#include <type_traits>
+#include <vector>
 
 #include "behavior/behavior.h"
-#include "common/yaml_fields.h"
+#include "common/yaml_keys.h"
 
 namespace mexi {
 
@@ -22,12 +24,13 @@ struct BehaviorSpec {
   std::string name;   // instance name (trace, Emotion Engine)
   std::string type;   // registered class; defaults to name
   double gain = 1.0;  // initial gain g[b]
-  YAML::Node node;    // the whole entry; the behaviour reads its own keys (common/yaml_fields.h)
+  YAML::Node node;    // the whole entry; the behaviour reads its own keys (ReadBehaviorKeys)
   std::string file;   // the config file, for errors
-
-  /// Keys every entry may carry besides the behaviour's own.
-  static constexpr std::string_view kCommonKeys[] = {"name", "type", "gain"};
+  int name_line = 0;  // where its name is, for errors about the entry
 };
+
+/// The keys every entry may carry besides the behaviour's own (name, type, gain).
+std::vector<yaml::Key<BehaviorSpec>> BehaviorSpecKeys();
 
 using BehaviorCreator = std::function<std::unique_ptr<Behavior>(const BehaviorSpec&)>;
 
@@ -56,16 +59,31 @@ BehaviorFactory MakeDefaultBehaviorFactory();
 
 // helpers for behaviour constructors
 
-/// Throws unless spec.node is a map and every key is a common key or in `own`.
-void CheckBehaviorKeys(const BehaviorSpec& spec, std::initializer_list<std::string_view> own);
+/// "behaviour <name> (type <type>)": how errors name an entry.
+std::string BehaviorWhere(const BehaviorSpec& spec);
 
-/// Reads spec.node[key] as "cooperative" | "competitive", or `fallback`.
-VoteMode ReadVoteMode(const BehaviorSpec& spec, const char* key, VoteMode fallback);
+/// Refuses a key of spec.node that is neither common (BehaviorSpecKeys) nor in `own`, then
+/// reads `own` into *params.
+template <typename T>
+void ReadBehaviorKeys(const BehaviorSpec& spec, std::type_identity_t<std::span<const yaml::Key<T>>> own, T* params) {
+  const std::string where = BehaviorWhere(spec);
+  yaml::CheckKeys(spec.file, spec.node, where, yaml::Names(BehaviorSpecKeys()), yaml::Names(own));
+  yaml::ReadKeys({spec.file, spec.node, where}, own, params);
+}
+
+/// The value as "cooperative" | "competitive".
+VoteMode ReadVoteMode(const yaml::Slot& s);
+
+/// An optional vote mode key, read into out->*member.
+template <typename T>
+yaml::Key<T> VoteModeKey(std::string_view key, VoteMode T::*member) {
+  return yaml::Optional<T>(key, [member](const yaml::Slot& s, T* out) { out->*member = ReadVoteMode(s); });
+}
 
 /// Resolves a servo name (SPEC §2) at `node`.
 std::size_t ReadServo(const std::string& file, const YAML::Node& node);
 
-/// Reads spec.node[key] as kLedBlockCount levels in 0..255, or all zero when absent.
-LedLevels ReadLedLevels(const BehaviorSpec& spec, const char* key);
+/// The value as kLedBlockCount levels in 0..255.
+LedLevels ReadLedLevels(const yaml::Slot& s);
 
 }  // namespace mexi

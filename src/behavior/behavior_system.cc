@@ -10,27 +10,34 @@
 
 namespace mexi {
 
-BehaviorSystemConfig ParseBehaviorSystemConfig(const YAML::Node& root, const std::string& file) {
-  yaml::CheckKeys(file, root, "behavior config", {"behaviors", "switch_margin"});
-  const YAML::Node list = yaml::List(file, yaml::Require(file, root, "behaviors", "behavior config"), "behaviors", 1);
-  BehaviorSystemConfig config;
-  for (const auto& entry : list) {
-    if (!entry.IsMap()) yaml::Fail(file, entry, "behaviors: an entry must be a mapping (key: value)");
+namespace {
+
+// every entry's own keys are checked by its behaviour, when it is built
+void ReadEntries(const yaml::Slot& s, BehaviorSystemConfig* config) {
+  const std::vector<yaml::Key<BehaviorSpec>> keys = BehaviorSpecKeys();
+  for (const auto& entry : yaml::List(s.file, s.value, s.what, 1)) {
+    if (!entry.IsMap()) yaml::Fail(s.file, entry, "behaviors: an entry must be a mapping (key: value)");
     BehaviorSpec spec;
-    spec.file = file;
+    spec.file = s.file;
     spec.node = static_cast<const YAML::Node&>(entry);
-    spec.name = yaml::String(file, yaml::Require(file, entry, "name", "a behaviour"), "name");
-    spec.type = spec.name;
-    yaml::Get(file, entry, "type", &spec.type);
-    yaml::Get(file, entry, "gain", &spec.gain, 0.0, 1.0);
-    for (const auto& other : config.behaviors) {
+    yaml::ReadKeys({s.file, entry, "a behaviour"}, keys, &spec);
+    for (const auto& other : config->behaviors) {
       if (other.name == spec.name) {
-        yaml::Fail(file, entry["name"], fmt::format("behaviour '{}' is listed twice", spec.name));
+        throw InputError(s.file, spec.name_line, fmt::format("behaviour '{}' is listed twice", spec.name));
       }
     }
-    config.behaviors.push_back(std::move(spec));
+    config->behaviors.push_back(std::move(spec));
   }
-  yaml::Get(file, root, "switch_margin", &config.switch_margin, 0.0, 1.0);
+}
+
+}  // namespace
+
+BehaviorSystemConfig ParseBehaviorSystemConfig(const YAML::Node& root, const std::string& file) {
+  const yaml::Key<BehaviorSystemConfig> keys[] = {
+      yaml::Required<BehaviorSystemConfig>("behaviors", ReadEntries),
+      yaml::Optional("switch_margin", &BehaviorSystemConfig::switch_margin, 0.0, 1.0)};
+  BehaviorSystemConfig config;
+  yaml::Read({file, root, "behavior config"}, keys, &config);
   return config;
 }
 

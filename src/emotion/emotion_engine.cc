@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string_view>
+#include <type_traits>
+#include <variant>
 
 #include <fmt/format.h>
 
@@ -12,6 +15,14 @@
 namespace mexi {
 
 namespace {
+// one callable of several lambdas, for std::visit
+template <typename... F>
+struct Overloaded : F... {
+  using F::operator()...;
+};
+template <typename... F>
+Overloaded(F...) -> Overloaded<F...>;
+
 // rounding slack for "at/above a threshold" and "influence is 1"
 constexpr double kEps = 1e-9;
 
@@ -46,13 +57,18 @@ EmotionEngine::EmotionEngine(EmotionParams params, std::vector<BehaviorInfo> beh
   CheckNamesAndPriorities();
   ResolveGainOwners();
   const std::string& file = params_.file;
-  using K = EmotionParams::StimulusKind;
   for (const auto& s : params_.stimuli) {
     Stimulus r{IndexOf(params_.emotions, s.emotion, "emotion", file, s.line), 0};
-    if (s.kind == K::kDominanceStart) r.target = BehaviorIndex(s.behavior, s.line);
-    if (s.kind == K::kDriveAbove || s.kind == K::kDriveBelow) {
-      r.target = IndexOf(params_.drives, s.drive, "drive", file, s.line);
-    }
+    std::visit(
+        [&](const auto& on) {
+          using On = std::decay_t<decltype(on)>;
+          if constexpr (std::is_same_v<On, stimulus::OnDominanceStart>) {
+            r.target = BehaviorIndex(on.behavior, s.line);
+          } else if constexpr (std::is_base_of_v<stimulus::DriveLevel, On>) {
+            r.target = IndexOf(params_.drives, on.drive, "drive", file, s.line);
+          }
+        },
+        s.on);
     stimuli_.push_back(r);
   }
   for (const auto& link : params_.interdependencies) {
@@ -144,9 +160,9 @@ int EngineComponent::Find(std::string_view behavior) const {
 }
 
 namespace {
-// the strongest percept of the stimulus' type is there (min_strength, max_distance_m)
-bool Present(const EmotionParams::Stimulus& s, const PerceptFrame& percepts) {
-  const Percept* p = percepts.Strongest(s.percept);
+// the strongest percept of the type is there (min_strength, max_distance_m)
+bool Present(const stimulus::PerceptPresence& s, const PerceptFrame& percepts) {
+  const Percept* p = percepts.Strongest(s.type);
   bool present = p != nullptr && p->strength >= s.min_strength && p->strength > 0.0;
   if (present && std::isfinite(s.max_distance_m)) {
     present = !std::isnan(p->distance_m) && p->distance_m <= s.max_distance_m;
@@ -154,16 +170,13 @@ bool Present(const EmotionParams::Stimulus& s, const PerceptFrame& percepts) {
   return present;
 }
 
+// a drive's percept, when it has one, must be present too
+bool PresentIfAny(const stimulus::DriveLevel& d, const PerceptFrame& percepts) {
+  return !d.percept || Present(*d.percept, percepts);
+}
+
 std::string StimulusName(const EmotionParams::Stimulus& s, std::size_t k) {
-  using K = EmotionParams::StimulusKind;
-  const char* on = "percept";
-  switch (s.kind) {
-    case K::kPercept: on = "percept"; break;
-    case K::kPerceptAbsent: on = "percept_absent"; break;
-    case K::kDominanceStart: on = "dominance_start"; break;
-    case K::kDriveAbove: on = "drive_above"; break;
-    case K::kDriveBelow: on = "drive_below"; break;
-  }
+  const std::string_view on = std::visit([](const auto& o) { return o.kOn; }, s.on);
   return fmt::format("stimulus{}.{}.{}", k, s.emotion, on);
 }
 }  // namespace
@@ -302,19 +315,19 @@ void EmotionEngine::ReadSignals(std::span<double> values) const {
 }
 
 bool EmotionEngine::Condition(std::size_t k, const PerceptFrame& percepts) const {
-  using K = EmotionParams::StimulusKind;
-  const EmotionParams::Stimulus& s = params_.stimuli[k];
-  switch (s.kind) {
-    case K::kPercept: return Present(s, percepts);
-    case K::kPerceptAbsent: return !Present(s, percepts);
-    case K::kDominanceStart:
-      return started_[stimuli_[k].target] && state_.dominance_gap_s[stimuli_[k].target] >= s.rearm_s - kEps;
-    case K::kDriveAbove:
-      return state_.drive[stimuli_[k].target] >= s.level - kEps && (!s.with_percept || Present(s, percepts));
-    case K::kDriveBelow:
-      return state_.drive[stimuli_[k].target] <= s.level + kEps && (!s.with_percept || Present(s, percepts));
-  }
-  return false;
+  const std::size_t t = stimuli_[k].target;
+  return std::visit(Overloaded{[&](const stimulus::OnPercept& on) { return Present(on, percepts); },
+                               [&](const stimulus::OnPerceptAbsent& on) { return !Present(on, percepts); },
+                               [&](const stimulus::OnDominanceStart& on) {
+                                 return started_[t] && state_.dominance_gap_s[t] >= on.rearm_s - kEps;
+                               },
+                               [&](const stimulus::OnDriveAbove& on) {
+                                 return state_.drive[t] >= on.level - kEps && PresentIfAny(on, percepts);
+                               },
+                               [&](const stimulus::OnDriveBelow& on) {
+                                 return state_.drive[t] <= on.level + kEps && PresentIfAny(on, percepts);
+                               }},
+                    params_.stimuli[k].on);
 }
 
 // the input of Evaluation: which behaviours dominate the actions performed (paper §5.2)

@@ -4,7 +4,10 @@
 // engine is built.
 
 #include <limits>
+#include <optional>
 #include <string>
+#include <string_view>
+#include <variant>
 #include <vector>
 
 #include <yaml-cpp/yaml.h>
@@ -12,6 +15,48 @@
 #include "common/percept.h"
 
 namespace mexi {
+
+/// What a stimulus reacts to: one type per `on:` kind (kOn names it).
+namespace stimulus {
+
+/// The strongest percept of a type counts as present: strength >= min_strength (and
+/// distance_m <= max_distance_m when given).
+struct PerceptPresence {
+  PerceptType type = PerceptType::kFace;
+  double min_strength = 0.0;
+  double max_distance_m = std::numeric_limits<double>::infinity();  // no limit unless given
+};
+
+/// A drive's strength against a level, and optionally a percept present too (e.g. forced on).
+struct DriveLevel {
+  std::string drive;
+  double level = 0.0;
+  std::optional<PerceptPresence> percept;
+};
+
+struct OnPercept : PerceptPresence {
+  static constexpr std::string_view kOn = "percept";
+};
+struct OnPerceptAbsent : PerceptPresence {
+  static constexpr std::string_view kOn = "percept_absent";
+};
+/// The behaviour starts to dominate after rearm_s without (a one-frame perception dropout is
+/// no new encounter).
+struct OnDominanceStart {
+  static constexpr std::string_view kOn = "dominance_start";
+  std::string behavior;
+  double rearm_s = 0.0;
+};
+struct OnDriveAbove : DriveLevel {  // drive >= level
+  static constexpr std::string_view kOn = "drive_above";
+};
+struct OnDriveBelow : DriveLevel {  // drive <= level
+  static constexpr std::string_view kOn = "drive_below";
+};
+
+using On = std::variant<OnPercept, OnPerceptAbsent, OnDominanceStart, OnDriveAbove, OnDriveBelow>;
+
+}  // namespace stimulus
 
 struct EmotionParams {
   /// An emotion, strength in [0, 1].
@@ -50,25 +95,12 @@ struct EmotionParams {
     int line = 0;
   };
 
-  enum class StimulusKind { kPercept, kPerceptAbsent, kDominanceStart, kDriveAbove, kDriveBelow };
-
   /// A rule that raises (rate_per_s) or sets (set_to) an emotion.
   struct Stimulus {
-    StimulusKind kind = StimulusKind::kPercept;
     std::string emotion;
-    // percept / percept_absent: "present" = strongest percept of the type has
-    // strength >= min_strength (and distance_m <= max_distance_m when given)
-    PerceptType percept = PerceptType::kFace;
-    double min_strength = 0.0;
-    double max_distance_m = std::numeric_limits<double>::infinity();
-    std::string behavior;       // dominance_start
-    double rearm_s = 0.0;       // dominance_start: only after this long without dominating
-                                // (a one-frame perception dropout is no new encounter)
-    std::string drive;          // drive_above / drive_below
-    bool with_percept = false;  // drive_*: and the percept above is present (e.g. forced on)
-    double level = 0.0;         // drive_above: drive >= level; drive_below: drive <= level
-    double after_s = 0.0;       // the condition must have held this long
-    double rate_per_s = 0.0;    // while it holds, or
+    stimulus::On on;
+    double after_s = 0.0;                                      // the condition must have held this long
+    double rate_per_s = 0.0;                                   // while it holds, or
     double set_to = std::numeric_limits<double>::quiet_NaN();  // once when it starts to hold
     double gain = 1.0;    // g of its Evaluation behaviour (rate stimuli; sets always win)
     bool enabled = true;  // false: parsed and checked, but not built

@@ -8,7 +8,7 @@
 
 #include <fmt/format.h>
 
-#include "common/yaml_fields.h"
+#include "common/yaml_keys.h"
 
 namespace mexi {
 
@@ -16,15 +16,100 @@ namespace {
 
 namespace y = mexi::yaml;
 
+using Channel = ServoChannelCalibration;
+using Coupled = CoupledLimitCalibration;
+
 // Maestro targets are 14-bit qus: 0.25 .. 4095.75 us; 0 means "off"
 constexpr double kMaxPulseUs = 4095.0;
 
-std::size_t ServoName(const std::string& file, const YAML::Node& map, const char* key, std::string_view where) {
-  const YAML::Node n = y::Require(file, map, key, where);
-  const std::string name = y::String(file, n, key);
+std::size_t ServoAt(const y::Slot& s) {
+  const std::string name = y::String(s.file, s.value, s.what);
   const std::optional<std::size_t> index = ServoIndex(name);
-  if (!index) y::Fail(file, n, fmt::format("unknown servo '{}'", name));
+  if (!index) y::Fail(s.file, s.value, fmt::format("unknown servo '{}'", name));
   return *index;
+}
+
+// a servo's other fields are required as "servo <name>"
+YAML::Node RequireOf(const y::Slot& s, const Channel& c) { return s.Require("servo " + c.name); }
+
+void ReadPulseUs(const y::Slot& s, const Channel& c, double* pulse_us) {
+  *pulse_us = y::NumberIn(s.file, RequireOf(s, c), s.what, 1.0, kMaxPulseUs);
+}
+
+y::Key<Channel> PulseUs(std::string_view key, double Channel::*member) {
+  return y::Always<Channel>(key, [member](const y::Slot& s, Channel* c) { ReadPulseUs(s, *c, &(c->*member)); });
+}
+
+void ReadHomeUs(const y::Slot& s, Channel* c) {
+  ReadPulseUs(s, *c, &c->home_us);
+  if (!(c->min_us <= c->home_us && c->home_us <= c->max_us)) {
+    y::Fail(s.file, s.map,
+            fmt::format("servo '{}' needs 1 <= min_us <= home_us <= max_us <= {}", c->name, kMaxPulseUs));
+  }
+}
+
+void ReadDirection(const y::Slot& s, Channel* c) {
+  const long long direction = y::Integer(s.file, RequireOf(s, *c), s.what, std::numeric_limits<long long>::min(),
+                                         std::numeric_limits<long long>::max());
+  if (direction != 1 && direction != -1) y::Fail(s.file, s.value, "'direction' must be 1 or -1");
+  c->direction = static_cast<int>(direction);
+}
+
+// every servo once, each on a channel of its own
+void ReadServos(const y::Slot& list, std::array<Channel, kServoCount>* servos) {
+  std::array<bool, kServoCount> seen{};
+  std::set<int> channels;
+  std::size_t index = 0;
+  const y::Key<Channel> keys[] = {
+      y::Required<Channel>("name",
+                           [&](const y::Slot& s, Channel* c) {
+                             index = ServoAt(s);
+                             if (seen[index]) {
+                               y::Fail(s.file, s.map, fmt::format("servo '{}' is listed twice", kServoNames[index]));
+                             }
+                             seen[index] = true;
+                             c->name = std::string(kServoNames[index]);
+                           }),
+      y::Always<Channel>("channel",
+                         [&](const y::Slot& s, Channel* c) {
+                           c->channel =
+                               static_cast<int>(y::Integer(s.file, RequireOf(s, *c), s.what, 0, fw::kMaxChannels - 1));
+                           if (!channels.insert(c->channel).second) {
+                             y::Fail(s.file, s.value, fmt::format("channel {} is used twice", c->channel));
+                           }
+                         }),
+      PulseUs("min_us", &Channel::min_us),
+      PulseUs("max_us", &Channel::max_us),
+      y::Always<Channel>("home_us", ReadHomeUs),
+      y::Always<Channel>("direction", ReadDirection)};
+  for (const YAML::Node& node : y::List(list.file, list.value, list.what)) {
+    Channel c;
+    y::Read({list.file, node, "servo"}, keys, &c);
+    (*servos)[index] = c;
+  }
+  for (std::size_t i = 0; i < kServoCount; ++i) {
+    if (!seen[i]) y::Fail(list.file, list.value, fmt::format("servo '{}' is missing", kServoNames[i]));
+  }
+}
+
+void ReadCoupledLimits(const y::Slot& list, std::vector<Coupled>* coupled) {
+  const y::Key<Coupled> keys[] = {
+      y::Required<Coupled>("upper", [](const y::Slot& s, Coupled* l) { l->upper = ServoAt(s); }),
+      y::Required<Coupled>("lower",
+                           [](const y::Slot& s, Coupled* l) {
+                             l->lower = ServoAt(s);
+                             if (l->upper == l->lower)
+                               y::Fail(s.file, s.map, "a coupled limit needs two different servos");
+                           }),
+      y::Required("max_lower_minus_upper_rad", &Coupled::max_lower_minus_upper_rad, -3.2, 3.2)};
+  for (const YAML::Node& node : y::List(list.file, list.value, list.what)) {
+    Coupled l;
+    y::Read({list.file, node, "coupled limit"}, keys, &l);
+    coupled->push_back(l);
+  }
+  if (coupled->size() > fw::kMaxCoupledLimits) {
+    y::Fail(list.file, list.value, fmt::format("at most {} coupled limits", fw::kMaxCoupledLimits));
+  }
 }
 
 }  // namespace
@@ -33,61 +118,14 @@ ServoCalibration ServoCalibration::LoadFile(const std::string& path) { return Lo
 
 ServoCalibration ServoCalibration::LoadString(const std::string& yaml, const std::string& file) {
   const YAML::Node root = y::LoadText(yaml, file);
-  y::CheckKeys(file, root, "servo calibration", {"rad_per_us", "servos", "coupled_limits"});
-  const auto number = [&](const YAML::Node& map, const char* key, std::string_view where, double lo, double hi) {
-    return y::NumberIn(file, y::Require(file, map, key, where), key, lo, hi);
-  };
-
+  const y::Key<ServoCalibration> keys[] = {
+      y::Required("rad_per_us", &ServoCalibration::rad_per_us_, 1e-6, 1.0),
+      y::Required<ServoCalibration>("servos",
+                                    [](const y::Slot& s, ServoCalibration* cal) { ReadServos(s, &cal->servos_); }),
+      y::Optional<ServoCalibration>(
+          "coupled_limits", [](const y::Slot& s, ServoCalibration* cal) { ReadCoupledLimits(s, &cal->coupled_); })};
   ServoCalibration cal;
-  cal.rad_per_us_ = number(root, "rad_per_us", "servo calibration", 1e-6, 1.0);
-
-  const YAML::Node servos = y::List(file, y::Require(file, root, "servos", "servo calibration"), "servos");
-  std::array<bool, kServoCount> seen{};
-  std::set<int> channels;
-  for (const YAML::Node& s : servos) {
-    y::CheckKeys(file, s, "servo", {"name", "channel", "min_us", "max_us", "home_us", "direction"});
-    const std::size_t index = ServoName(file, s, "name", "servo");
-    if (seen[index]) y::Fail(file, s, fmt::format("servo '{}' is listed twice", kServoNames[index]));
-    seen[index] = true;
-    ServoChannelCalibration c;
-    c.name = std::string(kServoNames[index]);
-    const std::string where = "servo " + c.name;
-    c.channel =
-        static_cast<int>(y::Integer(file, y::Require(file, s, "channel", where), "channel", 0, fw::kMaxChannels - 1));
-    if (!channels.insert(c.channel).second) {
-      y::Fail(file, s["channel"], fmt::format("channel {} is used twice", c.channel));
-    }
-    c.min_us = number(s, "min_us", where, 1.0, kMaxPulseUs);
-    c.max_us = number(s, "max_us", where, 1.0, kMaxPulseUs);
-    c.home_us = number(s, "home_us", where, 1.0, kMaxPulseUs);
-    if (!(c.min_us <= c.home_us && c.home_us <= c.max_us)) {
-      y::Fail(file, s, fmt::format("servo '{}' needs 1 <= min_us <= home_us <= max_us <= {}", c.name, kMaxPulseUs));
-    }
-    const long long direction =
-        y::Integer(file, y::Require(file, s, "direction", where), "direction", std::numeric_limits<long long>::min(),
-                   std::numeric_limits<long long>::max());
-    if (direction != 1 && direction != -1) y::Fail(file, s["direction"], "'direction' must be 1 or -1");
-    c.direction = static_cast<int>(direction);
-    cal.servos_[index] = c;
-  }
-  for (std::size_t i = 0; i < kServoCount; ++i) {
-    if (!seen[i]) y::Fail(file, servos, fmt::format("servo '{}' is missing", kServoNames[i]));
-  }
-
-  if (const YAML::Node limits = y::Field(root, "coupled_limits"); limits.IsDefined()) {
-    for (const YAML::Node& l : y::List(file, limits, "coupled_limits")) {
-      y::CheckKeys(file, l, "coupled limit", {"upper", "lower", "max_lower_minus_upper_rad"});
-      CoupledLimitCalibration c;
-      c.upper = ServoName(file, l, "upper", "coupled limit");
-      c.lower = ServoName(file, l, "lower", "coupled limit");
-      if (c.upper == c.lower) y::Fail(file, l, "a coupled limit needs two different servos");
-      c.max_lower_minus_upper_rad = number(l, "max_lower_minus_upper_rad", "coupled limit", -3.2, 3.2);
-      cal.coupled_.push_back(c);
-    }
-    if (cal.coupled_.size() > fw::kMaxCoupledLimits) {
-      y::Fail(file, limits, fmt::format("at most {} coupled limits", fw::kMaxCoupledLimits));
-    }
-  }
+  y::Read({file, root, "servo calibration"}, keys, &cal);
   return cal;
 }
 

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <set>
 
-#include "common/yaml_fields.h"
+#include "common/yaml_keys.h"
 
 namespace mexi {
 
@@ -74,46 +74,59 @@ void CheckTexture(const std::string& file, const YAML::Node& node, const std::st
 }
 
 Keyframe ParseKeyframe(const std::string& file, const YAML::Node& node) {
-  y::CheckKeys(file, node, "keyframe", {"t", "pos", "yaw"});
+  const y::Key<Keyframe> keys[] = {
+      y::Required("t", &Keyframe::t_s, 0.0, kMaxDuration_s, "keyframe t"),
+      y::Required("pos", &Keyframe::pos_m, -kMaxCoordinate_m, kMaxCoordinate_m, "keyframe pos"),
+      y::Optional("yaw", &Keyframe::yaw_rad, -10.0, 10.0)};
   Keyframe k;
-  k.t_s = y::NumberIn(file, y::Require(file, node, "t", "keyframe"), "keyframe t", 0.0, kMaxDuration_s);
-  k.pos_m = y::Vector<Eigen::Vector3d>(file, y::Require(file, node, "pos", "keyframe"), "keyframe pos", 3,
-                                       -kMaxCoordinate_m, kMaxCoordinate_m);
-  if (auto yaw = y::Field(node, "yaw"); yaw.IsDefined()) k.yaw_rad = y::NumberIn(file, yaw, "yaw", -10, 10);
+  y::Read({file, node, "keyframe"}, keys, &k);
   return k;
 }
 
-ActorType ParseActorType(const std::string& file, const YAML::Node& node, const std::string& name) {
-  const auto type_node = y::Require(file, node, "type", "actor " + name);
-  const std::string type = y::String(file, type_node, "actor type");
-  if (type == "face") return ActorType::kFace;
-  if (type == "tux") return ActorType::kTux;
-  if (type == "toy") return ActorType::kToy;
-  if (type == "ball") return ActorType::kBall;
-  y::Fail(file, type_node, fmt::format("unknown actor type '{}' (expected face, tux, toy or ball)", type));
+void ReadActorName(const y::Slot& s, ActorSpec* a) {
+  a->name = y::String(s.file, s.value, s.what);
+  if (!IsIdentifier(a->name)) {
+    y::Fail(s.file, s.value,
+            fmt::format("actor name '{}': use letters, digits and '_' only (it names trace columns)", a->name));
+  }
 }
 
-// the fields that say how an actor looks and moves: texture, colours, size, interpolation
-void ParseActorLook(const std::string& file, const YAML::Node& node, ActorSpec* a) {
-  if (auto t = y::Field(node, "texture"); t.IsDefined()) {
-    if (a->type != ActorType::kFace) y::Fail(file, t, "only face actors carry a texture");
-    a->texture = y::String(file, t, "texture");
-    CheckTexture(file, t, a->texture);
-  } else if (a->type == ActorType::kFace) {
-    y::Fail(file, node, fmt::format("face actor '{}': missing field 'texture'", a->name));
+void ReadActorType(const y::Slot& s, ActorSpec* a) {
+  const YAML::Node node = s.Require("actor " + a->name);
+  const std::string type = y::String(s.file, node, s.what);
+  if (type == "face") {
+    a->type = ActorType::kFace;
+  } else if (type == "tux") {
+    a->type = ActorType::kTux;
+  } else if (type == "toy") {
+    a->type = ActorType::kToy;
+  } else if (type == "ball") {
+    a->type = ActorType::kBall;
+  } else {
+    y::Fail(s.file, node, fmt::format("unknown actor type '{}' (expected face, tux, toy or ball)", type));
   }
-  if (auto c = y::Field(node, "color"); c.IsDefined()) a->color = y::Vector<Eigen::Vector3d>(file, c, "color", 3, 0, 1);
-  if (auto c = y::Field(node, "color2"); c.IsDefined())
-    a->color2 = y::Vector<Eigen::Vector3d>(file, c, "color2", 3, 0, 1);
-  if (auto s = y::Field(node, "size"); s.IsDefined()) a->size_m = y::NumberIn(file, s, "size", 0.01, 2.0);
-  if (auto i = y::Field(node, "interpolation"); i.IsDefined()) {
-    const std::string v = y::String(file, i, "interpolation");
-    if (v == "linear")
-      a->interpolation = Interpolation::kLinear;
-    else if (v == "smooth")
-      a->interpolation = Interpolation::kSmooth;
-    else
-      y::Fail(file, i, fmt::format("interpolation '{}': expected linear or smooth", v));
+}
+
+// faces need a texture, nothing else carries one
+void ReadTexture(const y::Slot& s, ActorSpec* a) {
+  if (!s.value.IsDefined()) {
+    if (a->type == ActorType::kFace)
+      y::Fail(s.file, s.map, fmt::format("face actor '{}': missing field 'texture'", a->name));
+    return;
+  }
+  if (a->type != ActorType::kFace) y::Fail(s.file, s.value, "only face actors carry a texture");
+  a->texture = y::String(s.file, s.value, s.what);
+  CheckTexture(s.file, s.value, a->texture);
+}
+
+void ReadInterpolation(const y::Slot& s, ActorSpec* a) {
+  const std::string v = y::String(s.file, s.value, s.what);
+  if (v == "linear") {
+    a->interpolation = Interpolation::kLinear;
+  } else if (v == "smooth") {
+    a->interpolation = Interpolation::kSmooth;
+  } else {
+    y::Fail(s.file, s.value, fmt::format("interpolation '{}': expected linear or smooth", v));
   }
 }
 
@@ -131,74 +144,77 @@ void FillYaw(std::vector<Keyframe>* path) {
   }
 }
 
-std::vector<Keyframe> ParsePath(const std::string& file, const YAML::Node& node, const std::string& name) {
-  const auto path = y::Require(file, node, "path", "actor " + name);
+void ReadPath(const y::Slot& s, ActorSpec* a) {
+  const YAML::Node path = s.Require("actor " + a->name);
   if (!path.IsSequence() || path.size() == 0) {
-    y::Fail(file, path, fmt::format("actor '{}': path must be a list of at least one keyframe", name));
+    y::Fail(s.file, path, fmt::format("actor '{}': path must be a list of at least one keyframe", a->name));
   }
-  std::vector<Keyframe> keyframes;
   for (std::size_t i = 0; i < path.size(); ++i) {
-    CheckCount(file, path[i], i, kMaxKeyframes, fmt::format("actor '{}': path", name), "keyframes");
-    Keyframe kf = ParseKeyframe(file, path[i]);
-    if (!keyframes.empty() && kf.t_s <= keyframes.back().t_s) {
+    CheckCount(s.file, path[i], i, kMaxKeyframes, fmt::format("actor '{}': path", a->name), "keyframes");
+    Keyframe kf = ParseKeyframe(s.file, path[i]);
+    if (!a->path.empty() && kf.t_s <= a->path.back().t_s) {
       y::Fail(
-          file, path[i],
-          fmt::format("actor '{}': keyframes out of order (t = {} after t = {})", name, kf.t_s, keyframes.back().t_s));
+          s.file, path[i],
+          fmt::format("actor '{}': keyframes out of order (t = {} after t = {})", a->name, kf.t_s, a->path.back().t_s));
     }
-    keyframes.push_back(kf);
+    a->path.push_back(kf);
   }
-  FillYaw(&keyframes);
-  return keyframes;
+  FillYaw(&a->path);
 }
 
 ActorSpec ParseActor(const std::string& file, const YAML::Node& node) {
-  y::CheckKeys(file, node, "actor", {"name", "type", "texture", "color", "color2", "size", "path", "interpolation"});
+  const y::Key<ActorSpec> keys[] = {y::Required<ActorSpec>("name", ReadActorName, "actor name"),
+                                    y::Always<ActorSpec>("type", ReadActorType, "actor type"),
+                                    y::Always<ActorSpec>("texture", ReadTexture),
+                                    y::Optional("color", &ActorSpec::color, 0.0, 1.0),
+                                    y::Optional("color2", &ActorSpec::color2, 0.0, 1.0),
+                                    y::Optional("size", &ActorSpec::size_m, 0.01, 2.0),
+                                    y::Last(y::Always<ActorSpec>("path", ReadPath)),
+                                    y::Optional<ActorSpec>("interpolation", ReadInterpolation)};
   ActorSpec a;
   a.line = y::LineOf(node);
-  a.name = y::String(file, y::Require(file, node, "name", "actor"), "actor name");
-  if (!IsIdentifier(a.name)) {
-    y::Fail(file, node["name"],
-            fmt::format("actor name '{}': use letters, digits and '_' only (it names trace columns)", a.name));
-  }
-  a.type = ParseActorType(file, node, a.name);
-  ParseActorLook(file, node, &a);
-  a.path = ParsePath(file, node, a.name);
+  y::Read({file, node, "actor"}, keys, &a);
   return a;
 }
 
 SoundSpec ParseSound(const std::string& file, const YAML::Node& node) {
-  y::CheckKeys(file, node, "sound", {"t", "pos", "loudness", "duration"});
+  const y::Key<SoundSpec> keys[] = {
+      y::Required("t", &SoundSpec::t_s, 0.0, kMaxDuration_s, "sound t"),
+      y::Required("pos", &SoundSpec::pos_m, -kMaxCoordinate_m, kMaxCoordinate_m, "sound pos"),
+      y::Optional("loudness", &SoundSpec::loudness, 0.0, 10.0),
+      y::Optional("duration", &SoundSpec::duration_s, 1e-3, 3600.0)};
   SoundSpec s;
-  s.t_s = y::NumberIn(file, y::Require(file, node, "t", "sound"), "sound t", 0, kMaxDuration_s);
-  s.pos_m = y::Vector<Eigen::Vector3d>(file, y::Require(file, node, "pos", "sound"), "sound pos", 3, -kMaxCoordinate_m,
-                                       kMaxCoordinate_m);
-  if (auto l = y::Field(node, "loudness"); l.IsDefined()) s.loudness = y::NumberIn(file, l, "loudness", 0, 10);
-  if (auto d = y::Field(node, "duration"); d.IsDefined()) s.duration_s = y::NumberIn(file, d, "duration", 1e-3, 3600);
+  y::Read({file, node, "sound"}, keys, &s);
   return s;
 }
 
+void ReadTargets(const y::Slot& s, ServoKeyframe* k) {
+  if (!s.value.IsMap()) y::Fail(s.file, s.value, "targets: expected a mapping servo_name: angle_rad");
+  for (const auto& kv : s.value) {
+    if (!kv.first.IsScalar()) y::Fail(s.file, kv.first, "targets: a servo name must be a plain name");
+    const auto name = kv.first.Scalar();
+    const auto index = ServoIndex(name);
+    if (!index) y::Fail(s.file, kv.first, fmt::format("unknown servo '{}' (names: docs/model.md)", name));
+    k->target_rad[*index] = y::NumberIn(s.file, kv.second, name, -3.2, 3.2);
+  }
+}
+
+// levels are read as numbers and rounded (a scripted 127.6 is 128)
+void ReadLeds(const y::Slot& s, ServoKeyframe* k) {
+  const auto levels = y::Vector<std::array<double, kLedBlockCount>>(s.file, s.value, s.what, kLedBlockCount, 0, 255);
+  LedLevels l{};
+  for (std::size_t i = 0; i < kLedBlockCount; ++i) l[i] = static_cast<std::uint8_t>(std::lround(levels[i]));
+  k->led_level = l;
+}
+
 ServoKeyframe ParseServoKeyframe(const std::string& file, const YAML::Node& node) {
-  y::CheckKeys(file, node, "servo keyframe", {"t", "targets", "velocity", "leds"});
+  const y::Key<ServoKeyframe> keys[] = {y::Required("t", &ServoKeyframe::t_s, 0.0, kMaxDuration_s, "servo keyframe t"),
+                                        y::Optional<ServoKeyframe>("targets", ReadTargets),
+                                        y::Optional("velocity", &ServoKeyframe::velocity_rad_s, 0.0, 100.0),
+                                        y::Optional<ServoKeyframe>("leds", ReadLeds)};
   ServoKeyframe k;
   k.line = y::LineOf(node);
-  k.t_s = y::NumberIn(file, y::Require(file, node, "t", "servo keyframe"), "servo keyframe t", 0, kMaxDuration_s);
-  if (auto targets = y::Field(node, "targets"); targets.IsDefined()) {
-    if (!targets.IsMap()) y::Fail(file, targets, "targets: expected a mapping servo_name: angle_rad");
-    for (const auto& kv : targets) {
-      if (!kv.first.IsScalar()) y::Fail(file, kv.first, "targets: a servo name must be a plain name");
-      const auto name = kv.first.Scalar();
-      const auto index = ServoIndex(name);
-      if (!index) y::Fail(file, kv.first, fmt::format("unknown servo '{}' (names: docs/model.md)", name));
-      k.target_rad[*index] = y::NumberIn(file, kv.second, name, -3.2, 3.2);
-    }
-  }
-  if (auto v = y::Field(node, "velocity"); v.IsDefined()) k.velocity_rad_s = y::NumberIn(file, v, "velocity", 0, 100);
-  if (auto leds = y::Field(node, "leds"); leds.IsDefined()) {
-    const auto levels = y::Vector<std::array<double, kLedBlockCount>>(file, leds, "leds", kLedBlockCount, 0, 255);
-    LedLevels l{};
-    for (std::size_t i = 0; i < kLedBlockCount; ++i) l[i] = static_cast<std::uint8_t>(std::lround(levels[i]));
-    k.led_level = l;
-  }
+  y::Read({file, node, "servo keyframe"}, keys, &k);
   return k;
 }
 
@@ -208,140 +224,176 @@ std::pair<double, double> ParseWindow(const std::string& file, const YAML::Node&
   return {w[0], w[1]};
 }
 
-EventExpectation ParseEvent(const std::string& file, const YAML::Node& node, const YAML::Node& ev, std::string* name) {
-  y::CheckKeys(file, node, "event expectation", {"event", "name", "after", "within", "occurrence"});
-  EventExpectation e;
-  const std::string text = y::String(file, ev, "event");
+// the kind's part of an expectation (the parser sets the kind first)
+EventExpectation& EventOf(Expectation* e) { return std::get<EventExpectation>(e->check); }
+RangeExpectation& RangeOf(Expectation* e) { return std::get<RangeExpectation>(e->check); }
+
+// every kind may be given a name (its default comes with the kind's key)
+y::Key<Expectation> NameKey() {
+  return y::Last(y::Optional<Expectation>(
+      "name", [](const y::Slot& s, Expectation* e) { e->name = y::String(s.file, s.value, s.what); }));
+}
+
+void ReadCondition(const y::Slot& s, Expectation* e) {
+  const std::string text = y::String(s.file, s.value, s.what);
   std::string error;
-  auto c = ParseCondition(text, &error);
-  if (!c) y::Fail(file, ev, fmt::format("event '{}': {}", text, error));
-  e.condition = *c;
-  *name = text;
-  if (auto a = y::Field(node, "after"); a.IsDefined()) e.after_event = y::String(file, a, "after");
-  if (auto w = y::Field(node, "within"); w.IsDefined()) std::tie(e.within.from_s, e.within.to_s) = ParseWindow(file, w);
-  if (auto oc = y::Field(node, "occurrence"); oc.IsDefined())
-    e.occurrence = static_cast<int>(y::Integer(file, oc, "occurrence", 1, 100000));
-  return e;
+  const auto c = ParseCondition(text, &error);
+  if (!c) y::Fail(s.file, s.value, fmt::format("event '{}': {}", text, error));
+  EventExpectation event;
+  event.condition = *c;
+  e->check = std::move(event);
+  e->name = text;
 }
 
-// the shape fields of a range expectation (docs/scenario-format.md)
-void ParseRangeShape(const std::string& file, const YAML::Node& node, RangeExpectation* e) {
-  if (auto b = y::Field(node, "between"); b.IsDefined()) {
-    if (!b.IsSequence() || b.size() != 2) y::Fail(file, b, "between: expected [from_event, to_event]");
-    e->from_event = y::String(file, b[0], "between");
-    e->to_event = y::String(file, b[1], "between");
-  }
-  if (auto m = y::Field(node, "max_step"); m.IsDefined()) e->max_step = y::NumberIn(file, m, "max_step", 0.0, 1e9);
-  if (auto t = y::Field(node, "trend"); t.IsDefined()) {
-    const std::string trend = y::String(file, t, "trend");
-    if (trend == "rising") {
-      e->trend = RangeExpectation::Trend::kRising;
-    } else if (trend == "falling") {
-      e->trend = RangeExpectation::Trend::kFalling;
-    } else {
-      y::Fail(file, t, fmt::format("trend: '{}' is neither 'rising' nor 'falling'", trend));
-    }
-  }
-  y::Get(file, node, "min_change", &e->min_change, 0.0, 1e9);
-  y::Get(file, node, "slack", &e->slack, 0.0, 1e9);
-  if (e->trend == RangeExpectation::Trend::kNone && (node["min_change"] || node["slack"])) {
-    y::Fail(file, node, "range: min_change and slack need a trend");
+// within: [from, to], the kind's window
+template <typename Kind>
+void ReadWithin(const y::Slot& s, Expectation* e) {
+  TimeWindow& w = std::get<Kind>(e->check).within;
+  std::tie(w.from_s, w.to_s) = ParseWindow(s.file, s.value);
+}
+
+std::vector<y::Key<Expectation>> EventKeys() {
+  return {y::Optional<Expectation>("event", ReadCondition), NameKey(),
+          y::Optional<Expectation>(
+              "after",
+              [](const y::Slot& s, Expectation* e) { EventOf(e).after_event = y::String(s.file, s.value, s.what); }),
+          y::Optional<Expectation>("within", ReadWithin<EventExpectation>),
+          y::Optional<Expectation>("occurrence", [](const y::Slot& s, Expectation* e) {
+            EventOf(e).occurrence = static_cast<int>(y::Integer(s.file, s.value, s.what, 1, 100000));
+          })};
+}
+
+void ReadSignal(const y::Slot& s, Expectation* e) {
+  RangeExpectation range;
+  range.signal = y::String(s.file, s.value, s.what);
+  e->name = "range " + range.signal;
+  e->check = std::move(range);
+}
+
+// max, and min (read just before) below it
+void ReadMax(const y::Slot& s, Expectation* e) {
+  RangeExpectation& r = RangeOf(e);
+  if (s.value.IsDefined()) r.max = y::Number(s.file, s.value, s.what);
+  if (r.min > r.max) y::Fail(s.file, s.map, "range: min is above max");
+}
+
+void ReadBetween(const y::Slot& s, Expectation* e) {
+  const YAML::Node& b = s.value;
+  if (!b.IsSequence() || b.size() != 2) y::Fail(s.file, b, "between: expected [from_event, to_event]");
+  RangeOf(e).from_event = y::String(s.file, b[0], s.what);
+  RangeOf(e).to_event = y::String(s.file, b[1], s.what);
+}
+
+void ReadTrend(const y::Slot& s, Expectation* e) {
+  const std::string trend = y::String(s.file, s.value, s.what);
+  if (trend == "rising") {
+    RangeOf(e).trend = RangeExpectation::Trend::kRising;
+  } else if (trend == "falling") {
+    RangeOf(e).trend = RangeExpectation::Trend::kFalling;
+  } else {
+    y::Fail(s.file, s.value, fmt::format("trend: '{}' is neither 'rising' nor 'falling'", trend));
   }
 }
 
-RangeExpectation ParseRange(const std::string& file, const YAML::Node& node, const YAML::Node& r, std::string* name) {
-  y::CheckKeys(file, node, "range expectation",
-               {"range", "name", "min", "max", "within", "between", "max_step", "trend", "min_change", "slack"});
-  RangeExpectation e;
-  e.signal = y::String(file, r, "range");
-  *name = "range " + e.signal;
-  if (auto mn = y::Field(node, "min"); mn.IsDefined()) e.min = y::Number(file, mn, "min");
-  if (auto mx = y::Field(node, "max"); mx.IsDefined()) e.max = y::Number(file, mx, "max");
-  if (e.min > e.max) y::Fail(file, node, "range: min is above max");
-  if (auto w = y::Field(node, "within"); w.IsDefined()) std::tie(e.within.from_s, e.within.to_s) = ParseWindow(file, w);
-  ParseRangeShape(file, node, &e);
-  return e;
+// min_change and slack: a number that only a trend can use
+y::Key<Expectation> TrendTolerance(std::string_view key, double RangeExpectation::*member) {
+  return y::Optional<Expectation>(key, [member](const y::Slot& s, Expectation* e) {
+    RangeExpectation& r = RangeOf(e);
+    r.*member = y::NumberIn(s.file, s.value, s.what, 0.0, 1e9);
+    if (r.trend == RangeExpectation::Trend::kNone) y::Fail(s.file, s.map, "range: min_change and slack need a trend");
+  });
 }
 
+// the shape of a range expectation (docs/scenario-format.md)
+std::vector<y::Key<Expectation>> RangeKeys() {
+  return {y::Optional<Expectation>("range", ReadSignal),
+          NameKey(),
+          y::Optional<Expectation>(
+              "min", [](const y::Slot& s, Expectation* e) { RangeOf(e).min = y::Number(s.file, s.value, s.what); }),
+          y::Always<Expectation>("max", ReadMax),
+          y::Optional<Expectation>("within", ReadWithin<RangeExpectation>),
+          y::Optional<Expectation>("between", ReadBetween),
+          y::Optional<Expectation>("max_step",
+                                   [](const y::Slot& s, Expectation* e) {
+                                     RangeOf(e).max_step = y::NumberIn(s.file, s.value, s.what, 0.0, 1e9);
+                                   }),
+          y::Optional<Expectation>("trend", ReadTrend),
+          TrendTolerance("min_change", &RangeExpectation::min_change),
+          TrendTolerance("slack", &RangeExpectation::slack)};
+}
+
+void ReadOrder(const y::Slot& s, Expectation* e) {
+  const YAML::Node& o = s.value;
+  if (!o.IsSequence() || o.size() < 2) y::Fail(s.file, o, "order: expected a list of at least two event names");
+  OrderExpectation order;
+  for (const auto& n : o) order.events.push_back(y::String(s.file, n, "order entry"));
+  e->check = std::move(order);
+  e->name = "order";
+}
+
+std::vector<y::Key<Expectation>> OrderKeys() { return {y::Optional<Expectation>("order", ReadOrder), NameKey()}; }
+
+// the kind is the first of its keys that the entry has: event, range or order
 Expectation ParseExpectation(const std::string& file, const YAML::Node& node) {
   if (!node.IsMap()) y::Fail(file, node, "expectation: expected a mapping with event, range or order");
   Expectation e;
   e.line = y::LineOf(node);
-  if (auto ev = y::Field(node, "event"); ev.IsDefined()) {
-    e.check = ParseEvent(file, node, ev, &e.name);
-  } else if (auto r = y::Field(node, "range"); r.IsDefined()) {
-    e.check = ParseRange(file, node, r, &e.name);
-  } else if (auto o = y::Field(node, "order"); o.IsDefined()) {
-    y::CheckKeys(file, node, "order expectation", {"order", "name"});
-    if (!o.IsSequence() || o.size() < 2) y::Fail(file, o, "order: expected a list of at least two event names");
-    OrderExpectation order;
-    for (const auto& n : o) order.events.push_back(y::String(file, n, "order entry"));
-    e.check = std::move(order);
-    e.name = "order";
-  } else {
-    y::Fail(file, node, "expectation: needs one of 'event', 'range' or 'order'");
+  const std::pair<std::string_view, std::vector<y::Key<Expectation>>> kinds[] = {
+      {"event expectation", EventKeys()}, {"range expectation", RangeKeys()}, {"order expectation", OrderKeys()}};
+  for (const auto& [where, keys] : kinds) {
+    if (!y::Field(node, keys.front().name).IsDefined()) continue;
+    y::Read({file, node, where}, keys, &e);
+    return e;
   }
-  if (auto n = y::Field(node, "name"); n.IsDefined()) e.name = y::String(file, n, "name");
-  return e;
+  y::Fail(file, node, "expectation: needs one of 'event', 'range' or 'order'");
 }
 
-}  // namespace
+// the list under a root key; absent or empty: an empty sequence
+YAML::Node ListOrEmpty(const y::Slot& s) {
+  if (s.value.IsNull()) return YAML::Node(YAML::NodeType::Sequence);
+  if (!s.value.IsSequence()) y::Fail(s.file, s.value, fmt::format("{}: expected a list", s.key));
+  return s.value;
+}
 
-namespace {
-
-void ParseHeader(const std::string& file, const YAML::Node& root, Scenario* s) {
-  s->file = file;
-  s->name = std::filesystem::path(file).stem().string();
-  if (auto n = y::Field(root, "name"); n.IsDefined()) {
-    s->name = y::String(file, n, "name");
-    if (!IsIdentifier(s->name)) y::Fail(file, n, "name: use letters, digits and '_' only (it names the output folder)");
-  }
-  s->duration_s = y::NumberIn(file, y::Require(file, root, "duration", "scenario"), "duration", 0.04, kMaxDuration_s);
-  if (auto seed = y::Field(root, "seed"); seed.IsDefined()) {
-    s->seed = static_cast<std::uint64_t>(y::Integer(file, seed, "seed", 0, static_cast<long long>(kMaxSeed)));
+void ReadScenarioName(const y::Slot& s, Scenario* scenario) {
+  scenario->name = y::String(s.file, s.value, s.what);
+  if (!IsIdentifier(scenario->name)) {
+    y::Fail(s.file, s.value, "name: use letters, digits and '_' only (it names the output folder)");
   }
 }
 
-// the list under `key`; an absent or empty one: an empty sequence
-YAML::Node OptionalList(const std::string& file, const YAML::Node& root, const char* key) {
-  auto list = y::Field(root, key);
-  if (!list.IsDefined() || list.IsNull()) return YAML::Node(YAML::NodeType::Sequence);
-  if (!list.IsSequence()) y::Fail(file, list, fmt::format("{}: expected a list", key));
-  return list;
-}
-
-void ParseActors(const std::string& file, const YAML::Node& root, Scenario* s) {
-  const auto actors = OptionalList(file, root, "actors");
+void ReadActors(const y::Slot& s, Scenario* scenario) {
+  const YAML::Node actors = ListOrEmpty(s);
   std::set<std::string> names;
   for (std::size_t i = 0; i < actors.size(); ++i) {
-    CheckCount(file, actors[i], i, kMaxActors, "actors", "actors");
-    ActorSpec actor = ParseActor(file, actors[i]);
+    CheckCount(s.file, actors[i], i, kMaxActors, "actors", "actors");
+    ActorSpec actor = ParseActor(s.file, actors[i]);
     if (!names.insert(actor.name).second) {
-      y::Fail(file, actors[i], fmt::format("actor '{}' is declared twice", actor.name));
+      y::Fail(s.file, actors[i], fmt::format("actor '{}' is declared twice", actor.name));
     }
-    s->actors.push_back(std::move(actor));
+    scenario->actors.push_back(std::move(actor));
   }
 }
 
-void ParseSounds(const std::string& file, const YAML::Node& root, Scenario* s) {
-  const auto sounds = OptionalList(file, root, "sounds");
+void ReadSounds(const y::Slot& s, Scenario* scenario) {
+  const YAML::Node sounds = ListOrEmpty(s);
   for (std::size_t i = 0; i < sounds.size(); ++i) {
-    CheckCount(file, sounds[i], i, kMaxSounds, "sounds", "sounds");
-    s->sounds.push_back(ParseSound(file, sounds[i]));
+    CheckCount(s.file, sounds[i], i, kMaxSounds, "sounds", "sounds");
+    scenario->sounds.push_back(ParseSound(s.file, sounds[i]));
   }
 }
 
-void ParseServoScript(const std::string& file, const YAML::Node& root, Scenario* s) {
-  const auto script = OptionalList(file, root, "servo_script");
+void ReadServoScript(const y::Slot& s, Scenario* scenario) {
+  const YAML::Node script = ListOrEmpty(s);
+  std::vector<ServoKeyframe>& out = scenario->servo_script;
   for (std::size_t i = 0; i < script.size(); ++i) {
-    CheckCount(file, script[i], i, kMaxServoKeyframes, "servo_script", "keyframes");
-    ServoKeyframe k = ParseServoKeyframe(file, script[i]);
-    if (!s->servo_script.empty() && k.t_s < s->servo_script.back().t_s) {
-      y::Fail(
-          file, script[i],
-          fmt::format("servo_script: keyframes out of order (t = {} after t = {})", k.t_s, s->servo_script.back().t_s));
+    CheckCount(s.file, script[i], i, kMaxServoKeyframes, "servo_script", "keyframes");
+    ServoKeyframe k = ParseServoKeyframe(s.file, script[i]);
+    if (!out.empty() && k.t_s < out.back().t_s) {
+      y::Fail(s.file, script[i],
+              fmt::format("servo_script: keyframes out of order (t = {} after t = {})", k.t_s, out.back().t_s));
     }
-    s->servo_script.push_back(k);
+    out.push_back(k);
   }
 }
 
@@ -365,18 +417,18 @@ void CheckEventReferences(const std::string& file, const YAML::Node& node, const
   }
 }
 
-void ParseExpectations(const std::string& file, const YAML::Node& root, Scenario* s) {
-  const auto expect = OptionalList(file, root, "expect");
+void ReadExpectations(const y::Slot& s, Scenario* scenario) {
+  const YAML::Node expect = ListOrEmpty(s);
   std::set<std::string> events;
   for (std::size_t i = 0; i < expect.size(); ++i) {
     const YAML::Node n = expect[i];
-    CheckCount(file, n, i, kMaxExpectations, "expect", "expectations");
-    Expectation e = ParseExpectation(file, n);
-    CheckEventReferences(file, n, e, events);
+    CheckCount(s.file, n, i, kMaxExpectations, "expect", "expectations");
+    Expectation e = ParseExpectation(s.file, n);
+    CheckEventReferences(s.file, n, e, events);
     if (e.event() && !events.insert(e.name).second) {
-      y::Fail(file, n, fmt::format("event name '{}' is used twice", e.name));
+      y::Fail(s.file, n, fmt::format("event name '{}' is used twice", e.name));
     }
-    s->expectations.push_back(std::move(e));
+    scenario->expectations.push_back(std::move(e));
   }
 }
 
@@ -384,13 +436,17 @@ void ParseExpectations(const std::string& file, const YAML::Node& root, Scenario
 
 Scenario ParseScenario(const std::string& yaml_text, const std::string& file) {
   const YAML::Node root = y::LoadText(yaml_text, file);
-  y::CheckKeys(file, root, "scenario", {"name", "duration", "seed", "actors", "sounds", "servo_script", "expect"});
+  const y::Key<Scenario> keys[] = {y::Optional<Scenario>("name", ReadScenarioName),
+                                   y::Required("duration", &Scenario::duration_s, 0.04, kMaxDuration_s),
+                                   y::Optional("seed", &Scenario::seed, 0, kMaxSeed),
+                                   y::Optional<Scenario>("actors", ReadActors),
+                                   y::Optional<Scenario>("sounds", ReadSounds),
+                                   y::Optional<Scenario>("servo_script", ReadServoScript),
+                                   y::Optional<Scenario>("expect", ReadExpectations)};
   Scenario s;
-  ParseHeader(file, root, &s);
-  ParseActors(file, root, &s);
-  ParseSounds(file, root, &s);
-  ParseServoScript(file, root, &s);
-  ParseExpectations(file, root, &s);
+  s.file = file;
+  s.name = std::filesystem::path(file).stem().string();
+  y::Read({file, root, "scenario"}, keys, &s);
   return s;
 }
 

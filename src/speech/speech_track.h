@@ -5,8 +5,8 @@
 // The track is sparse: only the utterances' samples are stored, as sorted, disjoint pieces
 // (overlapping or touching utterances are merged into one piece); the silence between them is
 // not stored. MEXI speaks a few seconds a minute, and a dense track of a one-hour run at
-// 22 050 Hz was 159 MB of int16 zeros (issue 7's memory target is 300 MB a run). What it gives
-// back (Window, WriteWav, Samples) is sample for sample what the dense track gave.
+// 22 050 Hz was 159 MB of int16 zeros (a run's memory budget is 300 MB, docs/performance.md).
+// What it gives back (Window, WriteWav, Samples) is sample for sample what the dense track gave.
 
 #include <cstddef>
 #include <cstdint>

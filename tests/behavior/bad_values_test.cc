@@ -1,7 +1,7 @@
-// Numbers that go wrong (issue #8): a behaviour emitting NaN or an infinity is caught at the
-// behaviour -> accumulator boundary: that contribution is dropped for the tick, counted and
-// logged (rate-limited); a servo left without a valid vote holds its last command; the
-// commands stay finite; and the tick still allocates nothing.
+// Numbers that go wrong (docs/reliability.md, "Summary"): a behaviour emitting NaN or an
+// infinity is caught at the behaviour -> accumulator boundary: that contribution is dropped for
+// the tick, counted and logged (rate-limited); a servo left without a valid vote holds its last
+// command; the commands stay finite; and the tick still allocates nothing.
 
 #include <gtest/gtest.h>
 

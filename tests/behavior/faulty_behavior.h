@@ -13,31 +13,36 @@
 #include <vector>
 
 #include "behavior/behavior_factory.h"
-#include "common/yaml_fields.h"
+#include "common/yaml_keys.h"
 
 namespace mexi::testing {
 
 class FaultyBehavior final : public Behavior {
  public:
   explicit FaultyBehavior(const BehaviorSpec& spec) : Behavior(spec.name) {
-    CheckBehaviorKeys(spec, {"servos", "field", "value", "mode", "vote", "nominal_rad", "velocity_rad_s", "bad_from_s",
-                             "bad_until_s"});
-    const std::string& f = spec.file;
-    for (const auto& s : yaml::List(f, yaml::Require(f, spec.node, "servos", "Faulty"), "servos", 1)) {
-      servos_.push_back(ReadServo(f, s));
-    }
-    yaml::Get(f, spec.node, "field", &field_);
-    std::string value = "nan";
-    yaml::Get(f, spec.node, "value", &value);
-    bad_ = value == "inf"    ? std::numeric_limits<double>::infinity()
-           : value == "-inf" ? -std::numeric_limits<double>::infinity()
-                             : std::numeric_limits<double>::quiet_NaN();
-    mode_ = ReadVoteMode(spec, "mode", VoteMode::kCompetitive);
-    yaml::Get(f, spec.node, "vote", &vote_, 0.0, 1.0);
-    yaml::Get(f, spec.node, "nominal_rad", &nominal_rad_, -3.2, 3.2);
-    yaml::Get(f, spec.node, "velocity_rad_s", &velocity_rad_s_, 0.0, 100.0);
-    yaml::Get(f, spec.node, "bad_from_s", &bad_from_s_, 0.0, 1e9);
-    yaml::Get(f, spec.node, "bad_until_s", &bad_until_s_, 0.0, 1e9);
+    using F = FaultyBehavior;
+    const yaml::Key<F> keys[] = {
+        yaml::Always<F>("servos",
+                        [](const yaml::Slot& s, F* f) {
+                          for (const auto& servo : yaml::List(s.file, s.Require("Faulty"), s.what, 1)) {
+                            f->servos_.push_back(ReadServo(s.file, servo));
+                          }
+                        }),
+        yaml::Optional("field", &F::field_),
+        yaml::Optional<F>("value",
+                          [](const yaml::Slot& s, F* f) {
+                            const std::string value = yaml::String(s.file, s.value, s.what);
+                            f->bad_ = value == "inf"    ? std::numeric_limits<double>::infinity()
+                                      : value == "-inf" ? -std::numeric_limits<double>::infinity()
+                                                        : std::numeric_limits<double>::quiet_NaN();
+                          }),
+        VoteModeKey("mode", &F::mode_),
+        yaml::Optional("vote", &F::vote_, 0.0, 1.0),
+        yaml::Optional("nominal_rad", &F::nominal_rad_, -3.2, 3.2),
+        yaml::Optional("velocity_rad_s", &F::velocity_rad_s_, 0.0, 100.0),
+        yaml::Optional("bad_from_s", &F::bad_from_s_, 0.0, 1e9),
+        yaml::Optional("bad_until_s", &F::bad_until_s_, 0.0, 1e9)};
+    ReadBehaviorKeys(spec, keys, this);
   }
   VoteMode primary_mode() const override { return mode_; }
 
@@ -61,7 +66,7 @@ class FaultyBehavior final : public Behavior {
  private:
   std::vector<std::size_t> servos_;
   std::string field_ = "nominal";
-  double bad_ = 0.0;
+  double bad_ = std::numeric_limits<double>::quiet_NaN();  // value: nan unless inf or -inf
   VoteMode mode_ = VoteMode::kCompetitive;
   double vote_ = 1.0;
   double nominal_rad_ = 0.3;

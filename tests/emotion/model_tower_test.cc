@@ -189,9 +189,10 @@ GTEST_TEST(ModelTower, TickAllocatesNothingAndIsDeterministic) {
   EXPECT_EQ(allocations, 0);
 }
 
-// issue #8: the shipped tower plus a behaviour that votes for NaN on the neck for the first
-// 40 s: the commands stay finite, the tower moves exactly as the one without it, the counter
-// counts, and the tick still allocates nothing (its log included); then it votes sanely and wins
+// numbers that go wrong (docs/reliability.md, "Summary"): the shipped tower plus a behaviour
+// that votes for NaN on the neck for the first 40 s: the commands stay finite, the tower moves
+// exactly as the one without it, the counter counts, and the tick still allocates nothing (its
+// log included); then it votes sanely and wins
 GTEST_TEST(ModelTower, ABehaviourEmittingNaNIsDroppedAndAllocatesNothing) {
   spdlog::set_pattern("%^%l%$: %v");  // as mexi's main sets it (a time stamp pattern caches the zone once)
   const auto tower = [](bool with_faulty) {

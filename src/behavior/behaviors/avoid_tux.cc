@@ -5,20 +5,16 @@
 namespace mexi {
 
 AvoidTux::AvoidTux(const BehaviorSpec& spec) : Behavior(spec.name) {
-  CheckBehaviorKeys(spec, {"vote_scale", "min_strength", "away_rad", "eye_avert_rad", "neck_pan_limit_rad",
-                           "eye_pan_limit_rad", "neck_velocity_rad_s", "eye_velocity_rad_s", "mode"});
-  const std::string& file = spec.file;
-  const YAML::Node& n = spec.node;
-  Params& p = params_;
-  yaml::Get(file, n, "vote_scale", &p.vote_scale, 0.0, 100.0);
-  yaml::Get(file, n, "min_strength", &p.min_strength, 0.0, 1.0);
-  yaml::Get(file, n, "away_rad", &p.away_rad, 0.0, 3.2);
-  yaml::Get(file, n, "eye_avert_rad", &p.eye_avert_rad, 0.0, 3.2);
-  yaml::Get(file, n, "neck_pan_limit_rad", &p.neck_pan_limit_rad, 0.0, 3.2);
-  yaml::Get(file, n, "eye_pan_limit_rad", &p.eye_pan_limit_rad, 0.0, 3.2);
-  yaml::Get(file, n, "neck_velocity_rad_s", &p.neck_velocity_rad_s, 0.0, 100.0);
-  yaml::Get(file, n, "eye_velocity_rad_s", &p.eye_velocity_rad_s, 0.0, 100.0);
-  p.mode = ReadVoteMode(spec, "mode", p.mode);
+  const yaml::Key<Params> keys[] = {yaml::Optional("vote_scale", &Params::vote_scale, 0.0, 100.0),
+                                    yaml::Optional("min_strength", &Params::min_strength, 0.0, 1.0),
+                                    yaml::Optional("away_rad", &Params::away_rad, 0.0, 3.2),
+                                    yaml::Optional("eye_avert_rad", &Params::eye_avert_rad, 0.0, 3.2),
+                                    yaml::Optional("neck_pan_limit_rad", &Params::neck_pan_limit_rad, 0.0, 3.2),
+                                    yaml::Optional("eye_pan_limit_rad", &Params::eye_pan_limit_rad, 0.0, 3.2),
+                                    yaml::Optional("neck_velocity_rad_s", &Params::neck_velocity_rad_s, 0.0, 100.0),
+                                    yaml::Optional("eye_velocity_rad_s", &Params::eye_velocity_rad_s, 0.0, 100.0),
+                                    VoteModeKey("mode", &Params::mode)};
+  ReadBehaviorKeys(spec, keys, &params_);
 }
 
 void AvoidTux::Compute(const BehaviorInput& in, BehaviorOutput* out) {

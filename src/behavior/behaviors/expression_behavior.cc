@@ -5,37 +5,41 @@
 namespace mexi {
 
 namespace {
-void ReadPose(const BehaviorSpec& spec, const char* key, std::array<bool, kServoCount>* in, ExpressionParams* p) {
-  const YAML::Node node = spec.node[key];
-  if (!node) return;
-  if (!node.IsMap()) yaml::Fail(spec.file, node, fmt::format("{}: expected a mapping servo_name: angle_rad", key));
-  for (const auto& kv : node) {
-    const std::size_t s = ReadServo(spec.file, kv.first);
-    if (p->in_pose[s] || p->in_posture[s]) {
-      yaml::Fail(spec.file, kv.first, fmt::format("servo '{}' appears twice in pose/posture", kServoNames[s]));
+// pose and posture: servo_name: angle_rad, each servo in one of them only
+void ReadPose(const yaml::Slot& s, std::array<bool, kServoCount>* in, ExpressionParams* p) {
+  if (!s.value.IsMap()) yaml::Fail(s.file, s.value, fmt::format("{}: expected a mapping servo_name: angle_rad", s.key));
+  for (const auto& kv : s.value) {
+    const std::size_t servo = ReadServo(s.file, kv.first);
+    if (p->in_pose[servo] || p->in_posture[servo]) {
+      yaml::Fail(s.file, kv.first, fmt::format("servo '{}' appears twice in pose/posture", kServoNames[servo]));
     }
-    p->angle_rad[s] = yaml::NumberIn(spec.file, kv.second, fmt::format("{}.{}", key, kServoNames[s]), -3.2, 3.2);
-    (*in)[s] = true;
+    p->angle_rad[servo] = yaml::NumberIn(s.file, kv.second, fmt::format("{}.{}", s.key, kServoNames[servo]), -3.2, 3.2);
+    (*in)[servo] = true;
+  }
+}
+
+// the eyebrow pattern; without one the expression has no say on the eyebrows
+void ReadLeds(const yaml::Slot& s, ExpressionParams* p) {
+  if (s.value.IsDefined()) {
+    p->leds = ReadLedLevels(s);
+  } else {
+    p->led_vote = 0.0;
   }
 }
 }  // namespace
 
 ExpressionBehavior::ExpressionBehavior(const BehaviorSpec& spec) : Behavior(spec.name) {
-  CheckBehaviorKeys(spec, {"vote", "posture_vote", "led_vote", "velocity_rad_s", "mode", "pose", "posture", "leds"});
-  const std::string& file = spec.file;
-  ExpressionParams& p = params_;
-  yaml::Get(file, spec.node, "vote", &p.vote, 0.0, 1.0);
-  yaml::Get(file, spec.node, "posture_vote", &p.posture_vote, 0.0, 1.0);
-  yaml::Get(file, spec.node, "led_vote", &p.led_vote, 0.0, 1.0);
-  yaml::Get(file, spec.node, "velocity_rad_s", &p.velocity_rad_s, 0.0, 100.0);
-  p.mode = ReadVoteMode(spec, "mode", p.mode);
-  ReadPose(spec, "pose", &p.in_pose, &p);
-  ReadPose(spec, "posture", &p.in_posture, &p);
-  if (spec.node["leds"]) {
-    p.leds = ReadLedLevels(spec, "leds");
-  } else {
-    p.led_vote = 0.0;  // no pattern: no say on the eyebrows
-  }
+  using P = ExpressionParams;
+  const yaml::Key<P> keys[] = {
+      yaml::Optional("vote", &P::vote, 0.0, 1.0),
+      yaml::Optional("posture_vote", &P::posture_vote, 0.0, 1.0),
+      yaml::Optional("led_vote", &P::led_vote, 0.0, 1.0),
+      yaml::Optional("velocity_rad_s", &P::velocity_rad_s, 0.0, 100.0),
+      VoteModeKey("mode", &P::mode),
+      yaml::Optional<P>("pose", [](const yaml::Slot& s, P* p) { ReadPose(s, &p->in_pose, p); }),
+      yaml::Optional<P>("posture", [](const yaml::Slot& s, P* p) { ReadPose(s, &p->in_posture, p); }),
+      yaml::Always<P>("leds", ReadLeds)};
+  ReadBehaviorKeys(spec, keys, &params_);
 }
 
 void ExpressionBehavior::Compute(const BehaviorInput& /*in*/, BehaviorOutput* out) {

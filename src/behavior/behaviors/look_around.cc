@@ -5,25 +5,40 @@
 
 namespace mexi {
 
-LookAround::LookAround(const BehaviorSpec& spec) : Behavior(spec.name) {
-  CheckBehaviorKeys(spec, {"vote", "velocity_rad_s", "mode", "motions"});
-  const std::string& file = spec.file;
-  yaml::Get(file, spec.node, "vote", &params_.vote, 0.0, 1.0);
-  yaml::Get(file, spec.node, "velocity_rad_s", &params_.velocity_rad_s, 0.0, 100.0);
-  params_.mode = ReadVoteMode(spec, "mode", params_.mode);
-  const YAML::Node motions = yaml::List(file, yaml::Require(file, spec.node, "motions", "LookAround"), "motions", 1);
-  for (const auto& m : motions) {
-    yaml::CheckKeys(file, m, "a LookAround motion", {"servos", "amplitude_rad", "period_s", "phase_rad"});
+namespace {
+
+using Motion = LookAround::Motion;
+
+std::vector<yaml::Key<Motion>> MotionKeys() {
+  return {yaml::Required<Motion>("servos",
+                                 [](const yaml::Slot& s, Motion* m) {
+                                   for (const auto& servo : yaml::List(s.file, s.value, s.what, 1)) {
+                                     m->servos.push_back(ReadServo(s.file, servo));
+                                   }
+                                 }),
+          yaml::Required("amplitude_rad", &Motion::amplitude_rad, 0.0, 3.2),
+          yaml::Required("period_s", &Motion::period_s, 1e-3, 1e6),
+          yaml::Optional("phase_rad", &Motion::phase_rad, -100.0, 100.0)};
+}
+
+void ReadMotions(const yaml::Slot& s, LookAround::Params* p) {
+  const std::vector<yaml::Key<Motion>> keys = MotionKeys();
+  for (const auto& node : yaml::List(s.file, s.Require("LookAround"), s.what, 1)) {
     Motion motion;
-    const YAML::Node servos = yaml::List(file, yaml::Require(file, m, "servos", "a LookAround motion"), "servos", 1);
-    for (const auto& s : servos) motion.servos.push_back(ReadServo(file, s));
-    motion.amplitude_rad =
-        yaml::NumberIn(file, yaml::Require(file, m, "amplitude_rad", "a LookAround motion"), "amplitude_rad", 0.0, 3.2);
-    motion.period_s =
-        yaml::NumberIn(file, yaml::Require(file, m, "period_s", "a LookAround motion"), "period_s", 1e-3, 1e6);
-    yaml::Get(file, m, "phase_rad", &motion.phase_rad, -100.0, 100.0);
-    for (std::size_t s : motion.servos) voted_[s] = true;
-    params_.motions.push_back(std::move(motion));
+    yaml::Read({s.file, node, "a LookAround motion"}, keys, &motion);
+    p->motions.push_back(std::move(motion));
+  }
+}
+
+}  // namespace
+
+LookAround::LookAround(const BehaviorSpec& spec) : Behavior(spec.name) {
+  const yaml::Key<Params> keys[] = {yaml::Optional("vote", &Params::vote, 0.0, 1.0),
+                                    yaml::Optional("velocity_rad_s", &Params::velocity_rad_s, 0.0, 100.0),
+                                    VoteModeKey("mode", &Params::mode), yaml::Always<Params>("motions", ReadMotions)};
+  ReadBehaviorKeys(spec, keys, &params_);
+  for (const Motion& m : params_.motions) {
+    for (std::size_t s : m.servos) voted_[s] = true;
   }
 }
 

@@ -19,52 +19,61 @@ std::optional<PerceptType> PerceptByName(std::string_view name) {
   return std::nullopt;
 }
 
-// one `says:` entry: {utterance, when: {behavior_wins | emotion_above [+ level] | percept [+ strength]}}
+// a `when:`, its keys kept as nodes: which kind it is decides what the others may be
+struct WhenKeys {
+  std::optional<YAML::Node> behavior_wins, emotion_above, level, percept, strength;
+};
+
+// {behavior_wins | emotion_above [+ level] | percept [+ strength]}
+void ReadWhen(const yaml::Slot& s, SpeechCue* cue) {
+  const yaml::Key<WhenKeys> keys[] = {
+      yaml::Optional("behavior_wins", &WhenKeys::behavior_wins),
+      yaml::Optional("emotion_above", &WhenKeys::emotion_above), yaml::Optional("level", &WhenKeys::level),
+      yaml::Optional("percept", &WhenKeys::percept), yaml::Optional("strength", &WhenKeys::strength)};
+  WhenKeys w;
+  yaml::Read({s.file, s.value, "when"}, keys, &w);
+  const std::string& file = s.file;
+  const int kinds = (w.behavior_wins ? 1 : 0) + (w.emotion_above ? 1 : 0) + (w.percept ? 1 : 0);
+  if (kinds != 1) yaml::Fail(file, s.value, "when: name exactly one of behavior_wins, emotion_above, percept");
+  if (w.behavior_wins) {
+    cue->when = SpeechCue::When::kBehaviorWins;
+    cue->subject = yaml::String(file, *w.behavior_wins, "behavior_wins");
+    if (w.level || w.strength) yaml::Fail(file, s.value, "when: behavior_wins takes no level or strength");
+  } else if (w.emotion_above) {
+    cue->when = SpeechCue::When::kEmotionAbove;
+    cue->subject = yaml::String(file, *w.emotion_above, "emotion_above");
+    if (w.strength) yaml::Fail(file, *w.strength, "when: emotion_above takes a level, not a strength");
+    if (w.level) cue->level = yaml::NumberIn(file, *w.level, "level", 0.0, 1.0);
+  } else {
+    cue->when = SpeechCue::When::kPercept;
+    const std::string name = yaml::String(file, *w.percept, "percept");
+    const auto type = PerceptByName(name);
+    if (!type) yaml::Fail(file, *w.percept, fmt::format("percept: unknown type '{}' (face, toy, tux, noise)", name));
+    cue->percept = *type;
+    if (w.level) yaml::Fail(file, *w.level, "when: a percept takes a strength, not a level");
+    if (w.strength) cue->level = yaml::NumberIn(file, *w.strength, "strength", 0.0, 1.0);
+  }
+}
+
+// one `says:` entry: {utterance, when}
 SpeechCue ReadCue(const std::string& file, const YAML::Node& node) {
-  yaml::CheckKeys(file, node, "says entry", {"utterance", "when"});
+  const yaml::Key<SpeechCue> keys[] = {yaml::Required("utterance", &SpeechCue::utterance),
+                                       yaml::Required<SpeechCue>("when", ReadWhen)};
   SpeechCue cue;
   cue.line = yaml::LineOf(node);
-  cue.utterance = yaml::String(file, yaml::Require(file, node, "utterance", "says entry"), "utterance");
-  const YAML::Node& when = yaml::Require(file, node, "when", "says entry");
-  yaml::CheckKeys(file, when, "when", {"behavior_wins", "emotion_above", "level", "percept", "strength"});
-  const int kinds = (when["behavior_wins"] ? 1 : 0) + (when["emotion_above"] ? 1 : 0) + (when["percept"] ? 1 : 0);
-  if (kinds != 1) yaml::Fail(file, when, "when: name exactly one of behavior_wins, emotion_above, percept");
-  double level = 0.0;
-  if (when["behavior_wins"]) {
-    cue.when = SpeechCue::When::kBehaviorWins;
-    cue.subject = yaml::String(file, when["behavior_wins"], "behavior_wins");
-    if (when["level"] || when["strength"]) yaml::Fail(file, when, "when: behavior_wins takes no level or strength");
-  } else if (when["emotion_above"]) {
-    cue.when = SpeechCue::When::kEmotionAbove;
-    cue.subject = yaml::String(file, when["emotion_above"], "emotion_above");
-    if (when["strength"]) yaml::Fail(file, when["strength"], "when: emotion_above takes a level, not a strength");
-    if (yaml::Get(file, when, "level", &level, 0.0, 1.0)) cue.level = level;
-  } else {
-    cue.when = SpeechCue::When::kPercept;
-    const std::string name = yaml::String(file, when["percept"], "percept");
-    const auto type = PerceptByName(name);
-    if (!type)
-      yaml::Fail(file, when["percept"], fmt::format("percept: unknown type '{}' (face, toy, tux, noise)", name));
-    cue.percept = *type;
-    if (when["level"]) yaml::Fail(file, when["level"], "when: a percept takes a strength, not a level");
-    if (yaml::Get(file, when, "strength", &level, 0.0, 1.0)) cue.level = level;
-  }
+  yaml::Read({file, node, "says entry"}, keys, &cue);
   return cue;
 }
 }  // namespace
 
 Speak::Speak(const BehaviorSpec& spec) : Behavior(spec.name), file_(spec.file) {
-  CheckBehaviorKeys(spec, {"vote", "upper_vote", "mode", "min_gap_s", "says"});
-  yaml::Get(spec.file, spec.node, "vote", &vote_, 0.0, 1.0);
-  double upper = 0.0;
-  if (yaml::Get(spec.file, spec.node, "upper_vote", &upper, 0.0, 1.0)) upper_vote_ = upper;
-  yaml::Get(spec.file, spec.node, "min_gap_s", &min_gap_s_, 0.0, 3600.0);
-  mode_ = ReadVoteMode(spec, "mode", mode_);
-  const YAML::Node says = yaml::Field(spec.node, "says");
-  if (says.IsDefined()) {
-    const YAML::Node list = yaml::List(spec.file, says, "says");
-    for (const auto& entry : list) cues_.push_back(ReadCue(spec.file, entry));
-  }
+  const yaml::Key<Speak> keys[] = {
+      yaml::Optional("vote", &Speak::vote_, 0.0, 1.0), yaml::Optional("upper_vote", &Speak::upper_vote_, 0.0, 1.0),
+      VoteModeKey("mode", &Speak::mode_), yaml::Optional("min_gap_s", &Speak::min_gap_s_, 0.0, 3600.0),
+      yaml::Optional<Speak>("says", [](const yaml::Slot& s, Speak* speak) {
+        for (const auto& entry : yaml::List(s.file, s.value, s.what)) speak->cues_.push_back(ReadCue(s.file, entry));
+      })};
+  ReadBehaviorKeys(spec, keys, this);
 }
 
 void Speak::Connect(SpeechPort* port) {

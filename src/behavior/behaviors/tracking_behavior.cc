@@ -5,25 +5,22 @@
 namespace mexi {
 
 TrackingParams ReadTrackingParams(const BehaviorSpec& spec, const TrackingParams& d) {
-  CheckBehaviorKeys(spec, {"vote_scale", "min_strength", "neck_pan_gain", "neck_tilt_gain", "eye_pan_gain",
-                           "eye_tilt_gain", "neck_velocity_rad_s", "eye_velocity_rad_s", "neck_pan_limit_rad",
-                           "neck_tilt_limit_rad", "eye_pan_limit_rad", "eye_tilt_limit_rad", "mode"});
-  const std::string& file = spec.file;
-  const YAML::Node& n = spec.node;
+  using P = TrackingParams;
+  const yaml::Key<P> keys[] = {yaml::Optional("vote_scale", &P::vote_scale, 0.0, 100.0),
+                               yaml::Optional("min_strength", &P::min_strength, 0.0, 1.0),
+                               yaml::Optional("neck_pan_gain", &P::neck_pan_gain, 0.0, 10.0),
+                               yaml::Optional("neck_tilt_gain", &P::neck_tilt_gain, 0.0, 10.0),
+                               yaml::Optional("eye_pan_gain", &P::eye_pan_gain, 0.0, 10.0),
+                               yaml::Optional("eye_tilt_gain", &P::eye_tilt_gain, 0.0, 10.0),
+                               yaml::Optional("neck_velocity_rad_s", &P::neck_velocity_rad_s, 0.0, 100.0),
+                               yaml::Optional("eye_velocity_rad_s", &P::eye_velocity_rad_s, 0.0, 100.0),
+                               yaml::Optional("neck_pan_limit_rad", &P::neck_pan_limit_rad, 0.0, 3.2),
+                               yaml::Optional("neck_tilt_limit_rad", &P::neck_tilt_limit_rad, 0.0, 3.2),
+                               yaml::Optional("eye_pan_limit_rad", &P::eye_pan_limit_rad, 0.0, 3.2),
+                               yaml::Optional("eye_tilt_limit_rad", &P::eye_tilt_limit_rad, 0.0, 3.2),
+                               VoteModeKey("mode", &P::mode)};
   TrackingParams p = d;
-  yaml::Get(file, n, "vote_scale", &p.vote_scale, 0.0, 100.0);
-  yaml::Get(file, n, "min_strength", &p.min_strength, 0.0, 1.0);
-  yaml::Get(file, n, "neck_pan_gain", &p.neck_pan_gain, 0.0, 10.0);
-  yaml::Get(file, n, "neck_tilt_gain", &p.neck_tilt_gain, 0.0, 10.0);
-  yaml::Get(file, n, "eye_pan_gain", &p.eye_pan_gain, 0.0, 10.0);
-  yaml::Get(file, n, "eye_tilt_gain", &p.eye_tilt_gain, 0.0, 10.0);
-  yaml::Get(file, n, "neck_velocity_rad_s", &p.neck_velocity_rad_s, 0.0, 100.0);
-  yaml::Get(file, n, "eye_velocity_rad_s", &p.eye_velocity_rad_s, 0.0, 100.0);
-  yaml::Get(file, n, "neck_pan_limit_rad", &p.neck_pan_limit_rad, 0.0, 3.2);
-  yaml::Get(file, n, "neck_tilt_limit_rad", &p.neck_tilt_limit_rad, 0.0, 3.2);
-  yaml::Get(file, n, "eye_pan_limit_rad", &p.eye_pan_limit_rad, 0.0, 3.2);
-  yaml::Get(file, n, "eye_tilt_limit_rad", &p.eye_tilt_limit_rad, 0.0, 3.2);
-  p.mode = ReadVoteMode(spec, "mode", d.mode);
+  ReadBehaviorKeys(spec, keys, &p);
   return p;
 }
 
