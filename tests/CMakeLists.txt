@@ -1,6 +1,6 @@
 # tests mirror the source tree: tests/<component>/<file>_test.cc, one executable per component
 foreach(dir common scenario sim hardware perception behavior emotion speech viewer loop rig outputs run reports evaluation
-            cli firmware_sim integration cluster fuzz soak layering)
+            cli firmware_sim integration cluster fuzz soak layering python)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -6,12 +6,15 @@
 #include <cstdint>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "common/servo_names.h"
 #include "common/servo_types.h"
 #include "common/percept.h"
 
 namespace mexi {
+
+class SpeechPort;
 
 /// How the accumulator treats a behaviour's output on one servo.
 enum class VoteMode : std::uint8_t { kCooperative, kCompetitive };
@@ -62,6 +65,14 @@ class Behavior {
   /// The mode of the servos this behaviour usually votes on (used by Evaluation to pick
   /// the dominance rule).
   virtual VoteMode primary_mode() const = 0;
+
+  // speech: the behaviours' nominal values are for the mechanics and the audio output (paper
+  // §3); only a behaviour that speaks overrides these two
+  /// The utterances (config/speech.yaml triggers) this behaviour may say.
+  virtual std::vector<std::string> utterances() const { return {}; }
+  /// Connects the run's voice (null: disconnects); false for a behaviour that does not speak.
+  /// @throws InputError for a cue that names an unknown behaviour or emotion.
+  virtual bool ConnectSpeech(SpeechPort* /*port*/) { return false; }
 
  protected:
   virtual void Compute(const BehaviorInput& in, BehaviorOutput* out) = 0;

@@ -4,7 +4,7 @@
 // rate; the firmware's 50 Hz PWM frames are what the MuJoCo servos follow.
 //
 // How the simulator uses it (src/sim owns MuJoCo; this class knows nothing of it; the loop's
-// FirmwarePlant, src/app/servo_plants.h, is the one place that does this):
+// FirmwarePlant, src/rig/servo_plants.h, is the one place that does this):
 //   each physics step at time t:   bus.Advance(t);
 //   when bus.frame_index() changed: for each servo s with bus.pulse_us(s) > 0,
 //                                   ctrl[s] = calibration.AngleFromPulseUs(s, bus.pulse_us(s));

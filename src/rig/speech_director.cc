@@ -26,31 +26,42 @@ class VoiceTimer {
 SpeechDirector::SpeechDirector(const std::string& speech_config_path, double duration_s, ModelTower& tower)
     : config_(LoadSpeechConfig(speech_config_path)), tower_(tower) {
   speaker_ = std::make_unique<Speaker>(config_, &synth_, duration_s);
-  BehaviorSystem& behaviors = tower.behaviors();
-  for (std::size_t b = 0; b < behaviors.size(); ++b) {
-    auto* speak = dynamic_cast<Speak*>(&behaviors.behavior(b));
-    if (speak == nullptr) continue;
-    for (const SpeechCue& cue : speak->cues()) {
-      if (config_.Find(cue.utterance) == nullptr) {
-        throw InputError(
-            speech_config_path, 0,
-            fmt::format("behaviour {} says '{}', which has no utterances here", speak->name(), cue.utterance));
-      }
-    }
-    // one envelope follower per run: a second Speak would advance it twice a tick
-    if (!speakers_.empty()) {
-      throw InputError(
-          speech_config_path, 0,
-          fmt::format("behaviours {} and {} both speak; list one Speak", speakers_[0]->name(), speak->name()));
-    }
-    speak->Connect(this);
-    speakers_.push_back(speak);
+  try {
+    ConnectSpeakers(speech_config_path);
+  } catch (...) {
+    Disconnect();  // no behaviour keeps a port that is not made
+    throw;
   }
 }
 
-SpeechDirector::~SpeechDirector() {
-  for (Speak* speak : speakers_) speak->Connect(nullptr);
+void SpeechDirector::ConnectSpeakers(const std::string& speech_config_path) {
+  BehaviorSystem& behaviors = tower_.behaviors();
+  for (std::size_t b = 0; b < behaviors.size(); ++b) {
+    Behavior& behavior = behaviors.behavior(b);
+    for (const std::string& utterance : behavior.utterances()) {
+      if (config_.Find(utterance) == nullptr) {
+        throw InputError(
+            speech_config_path, 0,
+            fmt::format("behaviour {} says '{}', which has no utterances here", behavior.name(), utterance));
+      }
+    }
+    if (!behavior.ConnectSpeech(this)) continue;  // it does not speak
+    speakers_.push_back(&behavior);
+    // one envelope follower per run: a second Speak would advance it twice a tick
+    if (speakers_.size() > 1) {
+      throw InputError(
+          speech_config_path, 0,
+          fmt::format("behaviours {} and {} both speak; list one Speak", speakers_[0]->name(), behavior.name()));
+    }
+  }
 }
+
+void SpeechDirector::Disconnect() {
+  for (Behavior* behavior : speakers_) behavior->ConnectSpeech(nullptr);
+  speakers_.clear();
+}
+
+SpeechDirector::~SpeechDirector() { Disconnect(); }
 
 double SpeechDirector::TakeVoiceSeconds() {
   const double s = voice_s_;

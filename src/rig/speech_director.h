@@ -52,11 +52,16 @@ class SpeechDirector final : public SpeechPort {
   MouthPoseRad Mouth(double t_s, const MouthPoseRad& rest_rad, double* opening) override;
 
  private:
+  // connects every behaviour that speaks, after checking its utterances
+  void ConnectSpeakers(const std::string& speech_config_path);
+  void Disconnect();
+
   SpeechConfig config_;
   SpeechSynth synth_;
   std::unique_ptr<Speaker> speaker_;
   ModelTower& tower_;
-  std::vector<Speak*> speakers_;  // the tower's Speak behaviours, connected to this port
+  // the behaviours that speak (at most one), connected to this port
+  std::vector<Behavior*> speakers_;
   double voice_s_ = 0.0;
 };
 

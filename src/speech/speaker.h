@@ -1,5 +1,5 @@
 #pragma once
-// The voice the Speak behaviour uses (through app/speech_director.h): triggers become
+// The voice the Speak behaviour uses (through rig/speech_director.h): triggers become
 // utterances on the run's sound track (with cooldowns, one utterance at a time), and each
 // tick's audio moves the mouth.
 

@@ -3,7 +3,7 @@
 // when the commanded lower lip corner first moves, and how well its drop follows the audio of
 // speech.wav: the loudness per tick, computed here from the samples (RMS, gated and scaled to
 // [0, 1] as config/speech.yaml's `mouth` says, not smoothed), not taken from the twin.
-// Shared by the lip-sync tests of the sim backend (tests/app) and the pty backend
+// Shared by the lip-sync tests of the sim backend (tests/run) and the pty backend
 // (tests/integration).
 
 #include <algorithm>

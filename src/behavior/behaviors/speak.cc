@@ -76,8 +76,14 @@ Speak::Speak(const BehaviorSpec& spec) : Behavior(spec.name), file_(spec.file) {
   ReadBehaviorKeys(spec, keys, this);
 }
 
+std::vector<std::string> Speak::utterances() const {
+  std::vector<std::string> names;
+  for (const SpeechCue& cue : cues_) names.push_back(cue.utterance);
+  return names;
+}
+
 void Speak::Connect(SpeechPort* port) {
-  port_ = port;
+  port_ = nullptr;  // connected only once every cue is resolved
   speaking_cue_ = -1;
   voicing_ = false;
   opening_ = 0.0;
@@ -103,6 +109,7 @@ void Speak::Connect(SpeechPort* port) {
       case SpeechCue::When::kPercept: cue.resolved_level = cue.level.value_or(kDefaultPerceptStrength); break;
     }
   }
+  port_ = port;
 }
 
 bool Speak::Holds(const SpeechCue& cue, const PerceptFrame& percepts) const {
