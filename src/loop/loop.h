@@ -5,7 +5,7 @@
 //   perceive  both eyes and the microphones -> percepts
 //   decide    the command source: percepts and the servos as the bus reports them -> commands
 //   write     the commands go on the wire at t; physics follows the servo plant step by step
-// through three seams (app/seams.h) whose implementations it never knows. No part reads the
+// through three seams (loop/seams.h) whose implementations it never knows. No part reads the
 // clock for its logic; the loop passes t to each, and times the stages. After a tick, record()
 // holds what the tick saw and decided, as of its start.
 

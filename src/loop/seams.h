@@ -6,7 +6,7 @@
 //   CommandSource  the servo commands: the model tower (with speech), or a servo script
 //   ServoPlant     where the commands go: the emulated firmware driving the simulated servos
 //                  PWM frame by PWM frame, or a bus whose read-back the simulated servos follow
-// Implementations: eye_sources.h, command_sources.h, servo_plants.h; fakes in tests/app.
+// Implementations: eye_sources.h, command_sources.h, servo_plants.h; fakes in tests/loop.
 
 #include <cstddef>
 #include <string_view>

@@ -8,31 +8,39 @@
 #include <opencv2/imgproc.hpp>
 
 #include "common/input_error.h"
-#include "common/yaml_fields.h"
+#include "common/yaml_keys.h"
 
 namespace mexi {
 
+namespace {
+
+namespace y = mexi::yaml;
+
+void ReadWeights(const y::Slot& s, FaceVerifierModel* m) {
+  const YAML::Node w = y::List(s.file, s.value, s.what, 1);
+  m->weights.reserve(w.size());
+  for (const YAML::Node& v : w) m->weights.push_back(static_cast<float>(y::Number(s.file, v, s.what)));
+}
+
+}  // namespace
+
 FaceVerifierModel LoadFaceVerifierModel(const std::string& path) {
-  const YAML::Node root = yaml::LoadFile(path);
-  yaml::CheckKeys(path, root, "face verifier",
-                  {"side_fraction", "centre_y", "size_px", "block_px", "stride_px", "cell_px", "bins", "bias",
-                   "weights", "trained_on"});
+  const YAML::Node root = y::LoadFile(path);
+  const y::Key<FaceVerifierModel> keys[] = {
+      y::Required("side_fraction", &FaceVerifierModel::side_fraction, 0.1, 10.0),
+      y::Required("centre_y", &FaceVerifierModel::centre_y, -2.0, 3.0),
+      y::Required("size_px", &FaceVerifierModel::size_px, 8, 256),
+      y::Required("block_px", &FaceVerifierModel::block_px, 2, 256),
+      y::Required("stride_px", &FaceVerifierModel::stride_px, 1, 256),
+      y::Required("cell_px", &FaceVerifierModel::cell_px, 1, 256), y::Required("bins", &FaceVerifierModel::bins, 1, 64),
+      // any finite number: no range
+      y::Required<FaceVerifierModel>(
+          "bias", [](const y::Slot& s, FaceVerifierModel* m) { m->bias = y::Number(s.file, s.value, s.what); }),
+      y::Required<FaceVerifierModel>("weights", ReadWeights),
+      // provenance for people: allowed, not read
+      y::Optional<FaceVerifierModel>("trained_on", [](const y::Slot&, FaceVerifierModel*) {})};
   FaceVerifierModel m;
-  m.side_fraction =
-      yaml::NumberIn(path, yaml::Require(path, root, "side_fraction", "face verifier"), "side_fraction", 0.1, 10.0);
-  m.centre_y = yaml::NumberIn(path, yaml::Require(path, root, "centre_y", "face verifier"), "centre_y", -2.0, 3.0);
-  const auto whole = [&](const char* key, long long lo, long long hi) {
-    return static_cast<int>(yaml::Integer(path, yaml::Require(path, root, key, "face verifier"), key, lo, hi));
-  };
-  m.size_px = whole("size_px", 8, 256);
-  m.block_px = whole("block_px", 2, 256);
-  m.stride_px = whole("stride_px", 1, 256);
-  m.cell_px = whole("cell_px", 1, 256);
-  m.bins = whole("bins", 1, 64);
-  m.bias = yaml::Number(path, yaml::Require(path, root, "bias", "face verifier"), "bias");
-  const YAML::Node w = yaml::List(path, yaml::Require(path, root, "weights", "face verifier"), "weights", 1);
-  m.weights.reserve(w.size());
-  for (const YAML::Node& v : w) m.weights.push_back(static_cast<float>(yaml::Number(path, v, "weights")));
+  y::Read({path, root, "face verifier"}, keys, &m);
   return m;
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <numbers>
 #include <span>
 #include <string>
@@ -12,7 +13,7 @@
 #include <vector>
 
 #include "common/input_error.h"
-#include "common/yaml_fields.h"
+#include "common/yaml_keys.h"
 #include "perception/face_finder_registry.h"
 #include "perception/ratio_template.h"
 
@@ -112,21 +113,37 @@ namespace y = mexi::yaml;
 
 constexpr int kMaxPx = 1 << 30;
 
-// the reads of one file: every error names it, the line and the field
-struct Reader {
-  const std::string& file;
+template <typename T>
+using Check = std::function<void(const y::Slot&, const T&)>;
 
-  void Check(bool ok, const YAML::Node& node, const std::string& what) const {
-    if (!ok) y::Fail(file, node, what);
-  }
-};
+// the key, then a check against the keys before it, made whether the key is given or not
+template <typename T>
+y::Key<T> ThenCheck(y::Key<T> key, Check<T> check) {
+  return y::Always<T>(
+      key.name,
+      [read = std::move(key.read), check = std::move(check)](const y::Slot& s, T* out) {
+        if (s.value.IsDefined()) read(s, out);
+        check(s, *out);
+      },
+      key.what);
+}
 
-void ReadStrength(const Reader& r, const YAML::Node& n, StrengthMapping* s) {
-  if (!n.IsDefined()) return;
-  y::CheckKeys(r.file, n, "strength", {"near_m", "far_m"});
-  y::Get(r.file, n, "near_m", &s->near_m, 0.0, 1000.0);
-  y::Get(r.file, n, "far_m", &s->far_m, 0.0, 1000.0);
-  r.Check(s->far_m > s->near_m, n, "strength needs 0 <= near_m < far_m");
+// a mapping of `s`'s value read through `keys`, named as the key
+template <typename T>
+void ReadMap(const y::Slot& s, std::span<const y::Key<T>> keys, T* out) {
+  y::Read({s.file, s.value, s.key}, keys, out);
+}
+
+void ReadStrength(const y::Slot& s, StrengthMapping* m) {
+  const y::Key<StrengthMapping> keys[] = {y::Optional("near_m", &StrengthMapping::near_m, 0.0, 1000.0),
+                                          y::Optional("far_m", &StrengthMapping::far_m, 0.0, 1000.0)};
+  ReadMap<StrengthMapping>(s, keys, m);
+  if (!(m->far_m > m->near_m)) y::Fail(s.file, s.value, "strength needs 0 <= near_m < far_m");
+}
+
+template <typename T>
+y::Key<T> StrengthKey(StrengthMapping T::*member) {
+  return y::Optional<T>("strength", [member](const y::Slot& s, T* out) { ReadStrength(s, &(out->*member)); });
 }
 
 // "'a', 'b' or 'c'": the names a key may take
@@ -147,346 +164,416 @@ std::string ListOf(const std::vector<std::string_view>& names) {
 }
 
 // a rule's space, by its name (the default's where none is given)
-ColorSpace ReadColorSpace(const Reader& r, const YAML::Node& n) {
+void ReadColorSpace(const y::Slot& s, ColorRule* rule) {
   std::string name(Name(ColorRule{}.space));  // the default
-  y::Get(r.file, n, "space", &name);
+  if (s.value.IsDefined()) name = y::String(s.file, s.value, s.what);
   const std::optional<ColorSpace> space = ColorSpaceNamed(name);
   if (!space) {
     std::vector<std::string_view> names;
     for (const ColorSpace c : kColorSpaces) names.push_back(Name(c));
-    y::Fail(r.file, n["space"].IsDefined() ? n["space"] : n,
+    y::Fail(s.file, s.value.IsDefined() ? s.value : s.map,
             "unknown colour space '" + name + "' (" + ListOf(names) + ")");
   }
-  return *space;
+  rule->space = *space;
 }
 
-// space, min and max of `n`: a rule of a `rules` list, or a one-rule class itself
-ColorRule ReadRule(const Reader& r, const YAML::Node& n) {
-  ColorRule rule;
-  rule.space = ReadColorSpace(r, n);
-  r.Check(n["min"].IsDefined() && n["max"].IsDefined(), n, "a colour rule needs min and max");
-  y::Get(r.file, n, "min", &rule.min, -1000.0, 1000.0);
-  y::Get(r.file, n, "max", &rule.max, -1000.0, 1000.0);
+void ReadRuleMin(const y::Slot& s, ColorRule* rule) {
+  if (!s.value.IsDefined() || !y::Field(s.map, "max").IsDefined())
+    y::Fail(s.file, s.map, "a colour rule needs min and max");
+  rule->min = y::Value<std::array<double, 3>>(s.file, s.value, s.what, -1000.0, 1000.0);
+}
+
+void ReadRuleMax(const y::Slot& s, ColorRule* rule) {
+  rule->max = y::Value<std::array<double, 3>>(s.file, s.value, s.what, -1000.0, 1000.0);
   for (int i = 0; i < 3; ++i) {
-    const bool hue_wraps = rule.space == ColorSpace::kHsv && i == 0;
-    r.Check(hue_wraps || rule.min[i] <= rule.max[i], n["min"],
-            "colour rule min must not exceed max (channel " + std::to_string(i) + ")");
+    const bool hue_wraps = rule->space == ColorSpace::kHsv && i == 0;
+    if (!(hue_wraps || rule->min[i] <= rule->max[i])) {
+      y::Fail(s.file, y::Field(s.map, "min"),
+              "colour rule min must not exceed max (channel " + std::to_string(i) + ")");
+    }
   }
-  return rule;
 }
 
-void ReadColorClasses(const Reader& r, const YAML::Node& n, PerceptionConfig* c) {
-  y::List(r.file, n, "color_classes", 1);
+// space, min and max: a rule of a `rules` list, or a one-rule class itself
+const std::array<y::Key<ColorRule>, 3>& RuleKeys() {
+  static const std::array<y::Key<ColorRule>, 3> keys = {y::Always<ColorRule>("space", ReadColorSpace),
+                                                        y::Always<ColorRule>("min", ReadRuleMin),
+                                                        y::Always<ColorRule>("max", ReadRuleMax)};
+  return keys;
+}
+
+// a list of rules, each a mapping of RuleKeys
+std::vector<ColorRule> ReadRules(const std::string& file, const YAML::Node& list, std::string_view what) {
+  std::vector<ColorRule> rules;
+  for (const auto& node : y::List(file, list, what, 1)) {
+    y::Read<ColorRule>({file, node, "colour rule"}, RuleKeys(), &rules.emplace_back());
+  }
+  return rules;
+}
+
+void ReadAnyOf(const y::Slot& s, ColorClassConfig* cls) {
+  for (const auto& alternative : y::List(s.file, s.value, s.what, 1)) {
+    cls->any_of.push_back(ReadRules(s.file, alternative, "any_of alternative"));
+  }
+}
+
+// a rule key of the class itself: read only when it has neither `rules` nor `any_of` (ignored then)
+y::Key<ColorClassConfig> OwnRuleKey(const y::Key<ColorRule>& key) {
+  return y::Always<ColorClassConfig>(key.name, [read = key.read](const y::Slot& s, ColorClassConfig* cls) {
+    if (y::Field(s.map, "rules").IsDefined() || y::Field(s.map, "any_of").IsDefined()) return;
+    if (cls->rules.empty()) {
+      const bool given = y::Field(s.map, "space").IsDefined() || y::Field(s.map, "min").IsDefined() ||
+                         y::Field(s.map, "max").IsDefined();
+      if (!given) y::Fail(s.file, s.map, "colour class '" + cls->name + "' needs rules, any_of or min/max");
+      cls->rules.emplace_back();
+    }
+    read(s, &cls->rules.back());
+  });
+}
+
+void ReadColorClasses(const y::Slot& s, PerceptionConfig* c) {
+  const auto name = [c](const y::Slot& n, ColorClassConfig* cls) {
+    cls->name = y::String(n.file, n.value, n.what);
+    if (cls->name.empty()) y::Fail(n.file, n.map, "a colour class needs a name");
+    if (c->ClassId(cls->name) != 0) y::Fail(n.file, n.map, "colour class '" + cls->name + "' defined twice");
+  };
+  const auto& rule = RuleKeys();
+  const y::Key<ColorClassConfig> keys[] = {
+      y::Required<ColorClassConfig>("name", name),
+      y::Optional<ColorClassConfig>(
+          "rules", [](const y::Slot& r, ColorClassConfig* cls) { cls->rules = ReadRules(r.file, r.value, r.what); }),
+      y::Optional<ColorClassConfig>("any_of", ReadAnyOf),
+      OwnRuleKey(rule[0]),
+      OwnRuleKey(rule[1]),
+      OwnRuleKey(rule[2]),
+      y::Optional("draw_bgr", &ColorClassConfig::draw_bgr, 0, 255)};
+  y::List(s.file, s.value, s.what, 1);
   c->color_classes.clear();
-  for (const auto& item : n) {
-    y::CheckKeys(r.file, item, "colour class", {"name", "rules", "any_of", "space", "min", "max", "draw_bgr"});
+  for (const auto& item : s.value) {
     ColorClassConfig cls;
-    cls.name = y::String(r.file, y::Require(r.file, item, "name", "colour class"), "name");
-    r.Check(!cls.name.empty(), item, "a colour class needs a name");
-    r.Check(c->ClassId(cls.name) == 0, item, "colour class '" + cls.name + "' defined twice");
-    if (const YAML::Node rules = item["rules"]; rules.IsDefined()) {
-      for (const auto& rule : y::List(r.file, rules, "rules", 1)) {
-        y::CheckKeys(r.file, rule, "colour rule", {"space", "min", "max"});
-        cls.rules.push_back(ReadRule(r, rule));
-      }
-    } else if (!item["any_of"].IsDefined()) {
-      r.Check(item["space"].IsDefined() || item["min"].IsDefined() || item["max"].IsDefined(), item,
-              "colour class '" + cls.name + "' needs rules, any_of or min/max");
-      cls.rules.push_back(ReadRule(r, item));
-    }
-    if (const YAML::Node any_of = item["any_of"]; any_of.IsDefined()) {
-      for (const auto& alternative : y::List(r.file, any_of, "any_of", 1)) {
-        std::vector<ColorRule>& rules = cls.any_of.emplace_back();
-        for (const auto& rule : y::List(r.file, alternative, "any_of alternative", 1)) {
-          y::CheckKeys(r.file, rule, "colour rule", {"space", "min", "max"});
-          rules.push_back(ReadRule(r, rule));
-        }
-      }
-    }
-    y::Get(r.file, item, "draw_bgr", &cls.draw_bgr, 0, 255);
+    y::Read({s.file, item, "colour class"}, keys, &cls);
     c->color_classes.push_back(std::move(cls));
   }
-  r.Check(c->color_classes.size() < 255, n, "at most 254 colour classes");
+  if (c->color_classes.size() >= 255) y::Fail(s.file, s.value, "at most 254 colour classes");
 }
 
-void ReadCandidate(const Reader& r, const YAML::Node& c, FaceCandidateConfig* candidate) {
-  const std::string& file = r.file;
-  y::CheckKeys(file, c, "face.candidate",
-               {"min_area_px", "min_width_px", "max_axis_ratio", "min_fill", "min_aspect", "max_aspect", "slack",
-                "upsample_to_px", "min_window_inside", "border_margin_px", "part_width_ratio", "border_exempt_height",
-                "close_up_accept_score"});
-  auto& k = *candidate;
-  y::Get(file, c, "close_up_accept_score", &k.close_up_accept_score, 1e-6, 1.0);
-  y::Get(file, c, "border_exempt_height", &k.border_exempt_height, 0.0, 1.0);
-  y::Get(file, c, "border_margin_px", &k.border_margin_px, 0, 10000);
-  y::Get(file, c, "part_width_ratio", &k.part_width_ratio, 0.0, 100.0);
-  y::Get(file, c, "min_area_px", &k.min_area_px, 0, kMaxPx);
-  y::Get(file, c, "min_width_px", &k.min_width_px, 0, 1 << 20);
-  y::Get(file, c, "max_axis_ratio", &k.max_axis_ratio, 1.0, 1000.0);
-  y::Get(file, c, "min_fill", &k.min_fill, 0.0, 1.0);
-  y::Get(file, c, "slack", &k.slack, 0.0, 2.0);
-  y::Get(file, c, "min_aspect", &k.min_aspect, 1e-3, 1000.0);
-  y::Get(file, c, "max_aspect", &k.max_aspect, 1e-3, 1000.0);
-  r.Check(k.max_aspect >= k.min_aspect, c, "face candidate aspect needs 0 < min_aspect <= max_aspect");
-  y::Get(file, c, "upsample_to_px", &k.upsample_to_px, 0, 512);
-  y::Get(file, c, "min_window_inside", &k.min_window_inside, 0.0, 1.0);
+void ReadCandidate(const y::Slot& s, FaceCandidateConfig* candidate) {
+  using K = FaceCandidateConfig;
+  const y::Key<K> keys[] = {y::Optional("min_area_px", &K::min_area_px, 0, kMaxPx),
+                            y::Optional("min_width_px", &K::min_width_px, 0, 1 << 20),
+                            y::Optional("max_axis_ratio", &K::max_axis_ratio, 1.0, 1000.0),
+                            y::Optional("min_fill", &K::min_fill, 0.0, 1.0),
+                            y::Optional("min_aspect", &K::min_aspect, 1e-3, 1000.0),
+                            ThenCheck<K>(y::Optional("max_aspect", &K::max_aspect, 1e-3, 1000.0),
+                                         [](const y::Slot& a, const K& k) {
+                                           if (!(k.max_aspect >= k.min_aspect)) {
+                                             y::Fail(a.file, a.map,
+                                                     "face candidate aspect needs 0 < min_aspect <= max_aspect");
+                                           }
+                                         }),
+                            y::Optional("slack", &K::slack, 0.0, 2.0),
+                            y::Optional("upsample_to_px", &K::upsample_to_px, 0, 512),
+                            y::Optional("min_window_inside", &K::min_window_inside, 0.0, 1.0),
+                            y::Optional("border_margin_px", &K::border_margin_px, 0, 10000),
+                            y::Optional("part_width_ratio", &K::part_width_ratio, 0.0, 100.0),
+                            y::Optional("border_exempt_height", &K::border_exempt_height, 0.0, 1.0),
+                            y::Optional("close_up_accept_score", &K::close_up_accept_score, 1e-6, 1.0)};
+  y::Read({s.file, s.value, "face.candidate"}, keys, candidate);
 }
 
-void ReadRatioTemplate(const Reader& r, const YAML::Node& t, RatioTemplateConfig* ratio_template) {
-  const std::string& file = r.file;
-  y::CheckKeys(file, t, "face.template",
-               {"ratio_threshold", "accept_score", "scale_step", "min_cell_px", "min_window_fraction",
-                "max_window_fraction", "position_steps", "refine_top", "black_level_percentile", "above_fraction",
-                "above_accept_score", "small_black_level_percentile", "small_below_px", "small_first_look_score",
-                "small_accept_score", "group_weights", "relations"});
-  auto& k = *ratio_template;
-  y::Get(file, t, "refine_top", &k.refine_top, 0, 16);
-  y::Get(file, t, "black_level_percentile", &k.black_level_percentile, 0.0, 50.0);
-  y::Get(file, t, "above_fraction", &k.above_fraction, 0.0, 1.0);
-  y::Get(file, t, "above_accept_score", &k.above_accept_score, 1e-6, 1.0);
-  y::Get(file, t, "small_black_level_percentile", &k.small_black_level_percentile, 0.0, 50.0);
-  y::Get(file, t, "small_below_px", &k.small_below_px, 0, 4096);
-  y::Get(file, t, "small_first_look_score", &k.small_first_look_score, 0.0, 1.0);
-  y::Get(file, t, "small_accept_score", &k.small_accept_score, 1e-6, 1.0);
-  y::Get(file, t, "ratio_threshold", &k.ratio_threshold, 1.0, 1000.0);
-  y::Get(file, t, "accept_score", &k.accept_score, 1e-6, 1.0);
-  y::Get(file, t, "scale_step", &k.scale_step, 1.01, 2.0);
-  y::Get(file, t, "min_cell_px", &k.min_cell_px, 0.5, 1000.0);
-  y::Get(file, t, "min_window_fraction", &k.min_window_fraction, 0.0, 100.0);
-  y::Get(file, t, "max_window_fraction", &k.max_window_fraction, 0.0, 100.0);
-  r.Check(k.max_window_fraction >= k.min_window_fraction, t,
-          "window fractions need 0 <= min_window_fraction <= max_window_fraction");
-  y::Get(file, t, "position_steps", &k.position_steps, 1, 1000);
-  y::Get(file, t, "group_weights", &k.group_weights, 0.0, 1000.0);
-  if (const YAML::Node rel = t["relations"]; rel.IsDefined()) {
-    k.relations.clear();
-    for (const auto& item : y::List(file, rel, "relations", 1)) {
-      r.Check(item.IsSequence() && item.size() == 3, item, "a relation is [bright_region, dark_region, group]");
-      TemplateRelation tr{y::String(file, item[0], "relation"), y::String(file, item[1], "relation"),
-                          static_cast<int>(y::Integer(file, item[2], "relation group", 1, 4))};
-      r.Check(TemplateRegionId(tr.bright) >= 0, item[0], "unknown template region '" + tr.bright + "'");
-      r.Check(TemplateRegionId(tr.dark) >= 0, item[1], "unknown template region '" + tr.dark + "'");
-      k.relations.push_back(tr);
-    }
-  }
+TemplateRelation ReadRelation(const std::string& file, const YAML::Node& item) {
+  if (!(item.IsSequence() && item.size() == 3))
+    y::Fail(file, item, "a relation is [bright_region, dark_region, group]");
+  TemplateRelation tr{y::String(file, item[0], "relation"), y::String(file, item[1], "relation"),
+                      static_cast<int>(y::Integer(file, item[2], "relation group", 1, 4))};
+  if (TemplateRegionId(tr.bright) < 0) y::Fail(file, item[0], "unknown template region '" + tr.bright + "'");
+  if (TemplateRegionId(tr.dark) < 0) y::Fail(file, item[1], "unknown template region '" + tr.dark + "'");
+  return tr;
 }
 
-void ReadVerifier(const Reader& r, const YAML::Node& v, FaceVerifierConfig* verifier) {
-  const std::string& file = r.file;
-  y::CheckKeys(file, v, "face.verifier",
-               {"model", "min_score", "min_window_px", "relocate", "relocate_min_score", "search_refused_min_px",
-                "search_refused_min_score"});
-  if (y::Get(file, v, "model", &verifier->model) && !verifier->model.empty()) {
-    const std::filesystem::path model(verifier->model);
-    if (model.is_relative()) verifier->model = (std::filesystem::path(file).parent_path() / model).string();
-  }
-  y::Get(file, v, "min_score", &verifier->min_score, -100.0, 100.0);
-  y::Get(file, v, "min_window_px", &verifier->min_window_px, 0.0, 1e5);
-  y::Get(file, v, "relocate", &verifier->relocate);
-  y::Get(file, v, "relocate_min_score", &verifier->relocate_min_score, -100.0, 100.0);
-  y::Get(file, v, "search_refused_min_px", &verifier->search_refused_min_px, 0, 1 << 20);
-  y::Get(file, v, "search_refused_min_score", &verifier->search_refused_min_score, -100.0, 100.0);
+void ReadRelations(const y::Slot& s, RatioTemplateConfig* t) {
+  t->relations.clear();
+  for (const auto& item : y::List(s.file, s.value, s.what, 1)) t->relations.push_back(ReadRelation(s.file, item));
+}
+
+void ReadRatioTemplate(const y::Slot& s, RatioTemplateConfig* ratio_template) {
+  using K = RatioTemplateConfig;
+  const y::Key<K> keys[] = {
+      y::Optional("ratio_threshold", &K::ratio_threshold, 1.0, 1000.0),
+      y::Optional("accept_score", &K::accept_score, 1e-6, 1.0),
+      y::Optional("scale_step", &K::scale_step, 1.01, 2.0),
+      y::Optional("min_cell_px", &K::min_cell_px, 0.5, 1000.0),
+      y::Optional("min_window_fraction", &K::min_window_fraction, 0.0, 100.0),
+      ThenCheck<K>(y::Optional("max_window_fraction", &K::max_window_fraction, 0.0, 100.0),
+                   [](const y::Slot& a, const K& k) {
+                     if (!(k.max_window_fraction >= k.min_window_fraction)) {
+                       y::Fail(a.file, a.map, "window fractions need 0 <= min_window_fraction <= max_window_fraction");
+                     }
+                   }),
+      y::Optional("position_steps", &K::position_steps, 1, 1000),
+      y::Optional("refine_top", &K::refine_top, 0, 16),
+      y::Optional("black_level_percentile", &K::black_level_percentile, 0.0, 50.0),
+      y::Optional("above_fraction", &K::above_fraction, 0.0, 1.0),
+      y::Optional("above_accept_score", &K::above_accept_score, 1e-6, 1.0),
+      y::Optional("small_black_level_percentile", &K::small_black_level_percentile, 0.0, 50.0),
+      y::Optional("small_below_px", &K::small_below_px, 0, 4096),
+      y::Optional("small_first_look_score", &K::small_first_look_score, 0.0, 1.0),
+      y::Optional("small_accept_score", &K::small_accept_score, 1e-6, 1.0),
+      y::Optional("group_weights", &K::group_weights, 0.0, 1000.0),
+      y::Optional<K>("relations", ReadRelations)};
+  y::Read({s.file, s.value, "face.template"}, keys, ratio_template);
+}
+
+// a path in the config, from the config's folder when relative
+std::string BesideConfig(const std::string& file, const std::string& path) {
+  return (std::filesystem::path(file).parent_path() / path).string();
+}
+
+void ReadVerifierModel(const y::Slot& s, FaceVerifierConfig* v) {
+  v->model = y::String(s.file, s.value, s.what);
+  if (!v->model.empty() && std::filesystem::path(v->model).is_relative()) v->model = BesideConfig(s.file, v->model);
+}
+
+void ReadVerifier(const y::Slot& s, FaceVerifierConfig* verifier) {
+  using K = FaceVerifierConfig;
+  const y::Key<K> keys[] = {y::Optional<K>("model", ReadVerifierModel),
+                            y::Optional("min_score", &K::min_score, -100.0, 100.0),
+                            y::Optional("min_window_px", &K::min_window_px, 0.0, 1e5),
+                            y::Optional("relocate", &K::relocate),
+                            y::Optional("relocate_min_score", &K::relocate_min_score, -100.0, 100.0),
+                            y::Optional("search_refused_min_px", &K::search_refused_min_px, 0, 1 << 20),
+                            y::Optional("search_refused_min_score", &K::search_refused_min_score, -100.0, 100.0)};
+  y::Read({s.file, s.value, "face.verifier"}, keys, verifier);
 }
 
 // the keys every skin search has, besides its own
-void ReadSkinSearch(const std::string& file, const YAML::Node& n, std::string_view name,
-                    std::span<const std::string_view> own, SkinSearchConfig* s) {
-  static constexpr std::array<std::string_view, 4> kKeys = {"min_region_px", "slack", "min_face_fraction",
-                                                            "min_face_px"};
-  y::CheckKeys(file, n, name, kKeys, own);
-  y::Get(file, n, "min_region_px", &s->min_region_px, 1, 1 << 20);
-  y::Get(file, n, "slack", &s->slack, 0.0, 5.0);
-  y::Get(file, n, "min_face_fraction", &s->min_face_fraction, 0.0, 1.0);
-  y::Get(file, n, "min_face_px", &s->min_face_px, 1, 1 << 20);
+const std::array<y::Key<SkinSearchConfig>, 4>& SkinSearchKeys() {
+  using K = SkinSearchConfig;
+  static const std::array<y::Key<K>, 4> keys = {y::Optional("min_region_px", &K::min_region_px, 1, 1 << 20),
+                                                y::Optional("slack", &K::slack, 0.0, 5.0),
+                                                y::Optional("min_face_fraction", &K::min_face_fraction, 0.0, 1.0),
+                                                y::Optional("min_face_px", &K::min_face_px, 1, 1 << 20)};
+  return keys;
 }
 
-void ReadSkinHaar(const Reader& r, const YAML::Node& n, SkinHaarConfig* h) {
-  const std::string& file = r.file;
-  static constexpr std::array<std::string_view, 2> kOwn = {"cascade", "min_neighbours"};
-  ReadSkinSearch(file, n, "face.skin_haar", kOwn, h);
-  if (y::Get(file, n, "cascade", &h->cascade) && std::filesystem::path(h->cascade).is_relative()) {
-    h->cascade = (std::filesystem::path(file).parent_path() / h->cascade).string();  // beside the config
-  }
-  y::Get(file, n, "min_neighbours", &h->min_neighbours, 0, 1000);
+// a skin search: the shared keys, then its own
+template <typename T>
+void ReadSkinSearch(const y::Slot& s, std::string_view where, std::span<const y::Key<T>> own, T* search) {
+  y::CheckKeys(s.file, s.value, where, y::Names(SkinSearchKeys()), y::Names(own));
+  const y::Map map{s.file, s.value, where};
+  y::ReadKeys<SkinSearchConfig>(map, SkinSearchKeys(), search);
+  y::ReadKeys(map, own, search);
 }
 
-void ReadSkinHog(const Reader& r, const YAML::Node& n, SkinHogConfig* h) {
-  static constexpr std::array<std::string_view, 2> kOwn = {"min_score", "max_search_px"};
-  ReadSkinSearch(r.file, n, "face.skin_hog", kOwn, h);
-  y::Get(r.file, n, "min_score", &h->min_score, -10.0, 10.0);
-  y::Get(r.file, n, "max_search_px", &h->max_search_px, 0.0, 1e9);
+void ReadCascade(const y::Slot& s, SkinHaarConfig* h) {
+  h->cascade = y::String(s.file, s.value, s.what);
+  if (std::filesystem::path(h->cascade).is_relative()) h->cascade = BesideConfig(s.file, h->cascade);
+}
+
+void ReadSkinHaar(const y::Slot& s, SkinHaarConfig* h) {
+  const y::Key<SkinHaarConfig> own[] = {y::Optional<SkinHaarConfig>("cascade", ReadCascade),
+                                        y::Optional("min_neighbours", &SkinHaarConfig::min_neighbours, 0, 1000)};
+  ReadSkinSearch<SkinHaarConfig>(s, "face.skin_haar", own, h);
+}
+
+void ReadSkinHog(const y::Slot& s, SkinHogConfig* h) {
+  const y::Key<SkinHogConfig> own[] = {y::Optional("min_score", &SkinHogConfig::min_score, -10.0, 10.0),
+                                       y::Optional("max_search_px", &SkinHogConfig::max_search_px, 0.0, 1e9)};
+  ReadSkinSearch<SkinHogConfig>(s, "face.skin_hog", own, h);
 }
 
 // face.detector and face.camera_detector
-void ReadDetectorKind(const Reader& r, const YAML::Node& n, const char* key, FaceDetectorKind* kind) {
-  const YAML::Node d = n[key];
-  if (!d.IsDefined()) return;
-  std::string name;
-  y::Get(r.file, n, key, &name);
-  const std::optional<FaceDetectorKind> named = FaceDetectorKindNamed(name);
-  if (!named) {
-    std::vector<std::string_view> names;
-    for (const FaceFinderRegistration& f : FaceFinderRegistry()) names.push_back(f.name);
-    y::Fail(r.file, d, std::string(key) + " must be " + OneOf(names));
-  }
-  *kind = *named;
+y::Key<FaceConfig> DetectorKind(std::string_view key, FaceDetectorKind FaceConfig::*member) {
+  return y::Optional<FaceConfig>(key, [member](const y::Slot& s, FaceConfig* f) {
+    const std::optional<FaceDetectorKind> named = FaceDetectorKindNamed(y::String(s.file, s.value, s.what));
+    if (!named) {
+      std::vector<std::string_view> names;
+      for (const FaceFinderRegistration& r : FaceFinderRegistry()) names.push_back(r.name);
+      y::Fail(s.file, s.value, std::string(s.key) + " must be " + OneOf(names));
+    }
+    f->*member = *named;
+  });
 }
 
-void ReadFace(const Reader& r, const YAML::Node& n, FaceConfig* f) {
-  const std::string& file = r.file;
-  // the keys packed, as clang-format packs a list of up to 19 (at 20 it goes one to a line)
-  // clang-format off
-  static constexpr std::array<std::string_view, 13> kKeys = {
-      "candidate", "template", "width_m", "window_fraction", "strength", "max_faces", "max_distance_m",
-      "distance_from", "skin_fraction", "window_fraction_min", "window_fraction_max", "off_axis_correction",
-      "verifier"};
+void ReadDistanceFrom(const y::Slot& s, FaceConfig* f) {
+  const std::string source = y::String(s.file, s.value, s.what);
+  if (source != "skin" && source != "window" && source != "skin_within_window") {
+    y::Fail(s.file, s.value, "distance_from must be 'window', 'skin' or 'skin_within_window'");
+  }
+  f->distance_from = source == "skin"     ? DistanceSource::kSkin
+                     : source == "window" ? DistanceSource::kWindow
+                                          : DistanceSource::kSkinWithinWindow;
+}
+
+// the given member read by `read` (a nested mapping of the face)
+template <typename M>
+y::Key<FaceConfig> Nested(std::string_view key, M FaceConfig::*member, void (*read)(const y::Slot&, M*)) {
+  return y::Optional<FaceConfig>(key, [member, read](const y::Slot& s, FaceConfig* f) { read(s, &(f->*member)); });
+}
+
+void ReadFace(const y::Slot& s, FaceConfig* face) {
+  using K = FaceConfig;
+  const y::Key<K> keys[] = {
+      Nested("candidate", &K::candidate, ReadCandidate),
+      Nested("template", &K::ratio_template, ReadRatioTemplate),
+      y::Optional("width_m", &K::width_m, 1e-3, 10.0),
+      y::Optional("window_fraction", &K::window_fraction, 1e-3, 2.0),
+      StrengthKey(&K::strength),
+      y::Optional("max_faces", &K::max_faces, 1, 1000),
+      y::Optional("max_distance_m", &K::max_distance_m, 1e-3, 1000.0),
+      y::Optional<K>("distance_from", ReadDistanceFrom),
+      y::Optional("skin_fraction", &K::skin_fraction, 1e-3, 2.0),
+      y::Optional("window_fraction_min", &K::window_fraction_min, 1e-3, 2.0),
+      ThenCheck<K>(y::Optional("window_fraction_max", &K::window_fraction_max, 1e-3, 2.0),
+                   [](const y::Slot& w, const K& f) {
+                     if (!(f.window_fraction_min <= f.window_fraction_max)) {
+                       y::Fail(w.file, w.value.IsDefined() ? w.value : w.map,
+                               "face window fractions need window_fraction_min <= window_fraction_max");
+                     }
+                   }),
+      y::Optional("off_axis_correction", &K::off_axis_correction),
+      Nested("verifier", &K::verifier, ReadVerifier)};
   // which detector finds faces, and the settings of those that are no ratio template
-  static constexpr std::array<std::string_view, 7> kDetectorKeys = {
-      "detector", "camera_detector", "skin_haar", "skin_hog", "blazeface_model", "blazeface_min_score",
-      "blazeface_box_fraction"};
-  // clang-format on
-  y::CheckKeys(file, n, "face", kKeys, kDetectorKeys);
-  if (const YAML::Node v = n["verifier"]; v.IsDefined()) ReadVerifier(r, v, &f->verifier);
-  if (const YAML::Node h = n["skin_haar"]; h.IsDefined()) ReadSkinHaar(r, h, &f->skin_haar);
-  if (const YAML::Node h = n["skin_hog"]; h.IsDefined()) ReadSkinHog(r, h, &f->skin_hog);
-  ReadDetectorKind(r, n, "detector", &f->detector);
-  ReadDetectorKind(r, n, "camera_detector", &f->camera_detector);
-  y::Get(file, n, "blazeface_model", &f->blazeface_model);
-  y::Get(file, n, "blazeface_min_score", &f->blazeface_min_score, 0.01, 0.99);
-  y::Get(file, n, "blazeface_box_fraction", &f->blazeface_box_fraction, 0.1, 5.0);
-  if (const YAML::Node d = n["distance_from"]; d.IsDefined()) {
-    std::string source;
-    y::Get(file, n, "distance_from", &source);
-    r.Check(source == "skin" || source == "window" || source == "skin_within_window", d,
-            "distance_from must be 'window', 'skin' or 'skin_within_window'");
-    f->distance_from = source == "skin"     ? DistanceSource::kSkin
-                       : source == "window" ? DistanceSource::kWindow
-                                            : DistanceSource::kSkinWithinWindow;
-  }
-  y::Get(file, n, "skin_fraction", &f->skin_fraction, 1e-3, 2.0);
-  y::Get(file, n, "window_fraction_min", &f->window_fraction_min, 1e-3, 2.0);
-  y::Get(file, n, "window_fraction_max", &f->window_fraction_max, 1e-3, 2.0);
-  r.Check(f->window_fraction_min <= f->window_fraction_max,
-          n["window_fraction_max"].IsDefined() ? n["window_fraction_max"] : n,
-          "face window fractions need window_fraction_min <= window_fraction_max");
-  y::Get(file, n, "off_axis_correction", &f->off_axis_correction);
-  y::Get(file, n, "max_distance_m", &f->max_distance_m, 1e-3, 1000.0);
-  y::Get(file, n, "width_m", &f->width_m, 1e-3, 10.0);
-  y::Get(file, n, "window_fraction", &f->window_fraction, 1e-3, 2.0);
-  y::Get(file, n, "max_faces", &f->max_faces, 1, 1000);
-  ReadStrength(r, n["strength"], &f->strength);
-  if (const YAML::Node c = n["candidate"]; c.IsDefined()) ReadCandidate(r, c, &f->candidate);
-  if (const YAML::Node t = n["template"]; t.IsDefined()) ReadRatioTemplate(r, t, &f->ratio_template);
+  const y::Key<K> detector_keys[] = {DetectorKind("detector", &K::detector),
+                                     DetectorKind("camera_detector", &K::camera_detector),
+                                     Nested("skin_haar", &K::skin_haar, ReadSkinHaar),
+                                     Nested("skin_hog", &K::skin_hog, ReadSkinHog),
+                                     y::Optional("blazeface_model", &K::blazeface_model),
+                                     y::Optional("blazeface_min_score", &K::blazeface_min_score, 0.01, 0.99),
+                                     y::Optional("blazeface_box_fraction", &K::blazeface_box_fraction, 0.1, 5.0)};
+  y::CheckKeys(s.file, s.value, "face", y::Names(keys), y::Names(detector_keys));
+  const y::Map map{s.file, s.value, "face"};
+  y::ReadKeys(map, detector_keys, face);
+  y::ReadKeys(map, keys, face);
 }
 
-void ReadTracking(const Reader& r, const YAML::Node& n, TrackingConfig* t) {
-  const std::string& file = r.file;
-  y::CheckKeys(
-      file, n, "tracking",
-      {"enabled", "tick_s", "gate_deg", "max_distance_ratio", "max_missed_ticks", "miss_decay", "strength_alpha",
-       "measurement_noise_deg", "acceleration_noise_deg_s2", "coast_velocity_decay", "smooth_direction", "max_tracks"});
-  y::Get(file, n, "enabled", &t->enabled);
-  y::Get(file, n, "tick_s", &t->tick_s, 1e-4, 10.0);
-  y::Get(file, n, "gate_deg", &t->gate_deg, 1e-3, 180.0);
-  y::Get(file, n, "max_distance_ratio", &t->max_distance_ratio, 1.0, 100.0);
-  y::Get(file, n, "max_missed_ticks", &t->max_missed_ticks, 0, 1000);
-  y::Get(file, n, "miss_decay", &t->miss_decay, 0.0, 1.0);
-  y::Get(file, n, "strength_alpha", &t->strength_alpha, 1e-3, 1.0);
-  y::Get(file, n, "measurement_noise_deg", &t->measurement_noise_deg, 1e-4, 90.0);
-  y::Get(file, n, "acceleration_noise_deg_s2", &t->acceleration_noise_deg_s2, 1e-4, 1e6);
-  y::Get(file, n, "coast_velocity_decay", &t->coast_velocity_decay, 0.0, 1.0);
-  y::Get(file, n, "smooth_direction", &t->smooth_direction);
-  y::Get(file, n, "max_tracks", &t->max_tracks, 1, 256);
+void ReadTracking(const y::Slot& s, TrackingConfig* tracking) {
+  using K = TrackingConfig;
+  const y::Key<K> keys[] = {y::Optional("enabled", &K::enabled),
+                            y::Optional("tick_s", &K::tick_s, 1e-4, 10.0),
+                            y::Optional("gate_deg", &K::gate_deg, 1e-3, 180.0),
+                            y::Optional("max_distance_ratio", &K::max_distance_ratio, 1.0, 100.0),
+                            y::Optional("max_missed_ticks", &K::max_missed_ticks, 0, 1000),
+                            y::Optional("miss_decay", &K::miss_decay, 0.0, 1.0),
+                            y::Optional("strength_alpha", &K::strength_alpha, 1e-3, 1.0),
+                            y::Optional("measurement_noise_deg", &K::measurement_noise_deg, 1e-4, 90.0),
+                            y::Optional("acceleration_noise_deg_s2", &K::acceleration_noise_deg_s2, 1e-4, 1e6),
+                            y::Optional("coast_velocity_decay", &K::coast_velocity_decay, 0.0, 1.0),
+                            y::Optional("smooth_direction", &K::smooth_direction),
+                            y::Optional("max_tracks", &K::max_tracks, 1, 256)};
+  ReadMap<K>(s, keys, tracking);
 }
 
-void ReadToy(const Reader& r, const YAML::Node& n, ToyConfig* toy) {
-  const std::string& file = r.file;
-  y::CheckKeys(file, n, "toy",
-               {"ball_diameter_m", "min_roundness", "max_area_ratio", "touch_tolerance", "min_area_px", "strength"});
-  auto& t = *toy;
-  y::Get(file, n, "ball_diameter_m", &t.ball_diameter_m, 1e-3, 10.0);
-  y::Get(file, n, "min_roundness", &t.min_roundness, 0.0, 1.0);
-  y::Get(file, n, "max_area_ratio", &t.max_area_ratio, 1.0, 1000.0);
-  y::Get(file, n, "touch_tolerance", &t.touch_tolerance, 0.0, 0.999);
-  y::Get(file, n, "min_area_px", &t.min_area_px, 0, kMaxPx);
-  ReadStrength(r, n["strength"], &t.strength);
+void ReadToy(const y::Slot& s, ToyConfig* toy) {
+  using K = ToyConfig;
+  const y::Key<K> keys[] = {y::Optional("ball_diameter_m", &K::ball_diameter_m, 1e-3, 10.0),
+                            y::Optional("min_roundness", &K::min_roundness, 0.0, 1.0),
+                            y::Optional("max_area_ratio", &K::max_area_ratio, 1.0, 1000.0),
+                            y::Optional("touch_tolerance", &K::touch_tolerance, 0.0, 0.999),
+                            y::Optional("min_area_px", &K::min_area_px, 0, kMaxPx),
+                            StrengthKey(&K::strength)};
+  ReadMap<K>(s, keys, toy);
 }
 
-void ReadTux(const Reader& r, const YAML::Node& n, TuxConfig* tux) {
-  const std::string& file = r.file;
-  y::CheckKeys(file, n, "tux",
-               {"height_m", "min_black_area_px", "min_white_fraction", "max_white_fraction", "max_white_offset",
-                "yellow_margin", "min_yellow_area_px", "min_yellow_fraction", "min_belly_inside", "min_belly_height",
-                "min_belly_width", "min_belly_fill", "min_distance_m", "strength", "max_tilt_deg", "round_axis_ratio"});
-  auto& t = *tux;
-  y::Get(file, n, "height_m", &t.height_m, 1e-3, 10.0);
-  y::Get(file, n, "min_black_area_px", &t.min_black_area_px, 0, kMaxPx);
-  y::Get(file, n, "min_white_fraction", &t.min_white_fraction, 0.0, 1000.0);
-  y::Get(file, n, "max_white_fraction", &t.max_white_fraction, 0.0, 1000.0);
-  r.Check(t.max_white_fraction >= t.min_white_fraction, n, "white fractions: min > max");
-  y::Get(file, n, "max_white_offset", &t.max_white_offset, 0.0, 1000.0);
-  y::Get(file, n, "yellow_margin", &t.yellow_margin, 0.0, 1000.0);
-  y::Get(file, n, "min_yellow_area_px", &t.min_yellow_area_px, 0, kMaxPx);
-  y::Get(file, n, "min_yellow_fraction", &t.min_yellow_fraction, 0.0, 1.0);
-  y::Get(file, n, "min_belly_inside", &t.min_belly_inside, 0.0, 1.0);
-  y::Get(file, n, "min_belly_height", &t.min_belly_height, 0.0, 1.0);
-  y::Get(file, n, "min_belly_width", &t.min_belly_width, 0.0, 1.0);
-  y::Get(file, n, "min_belly_fill", &t.min_belly_fill, 0.0, 1.0);
-  y::Get(file, n, "min_distance_m", &t.min_distance_m, 0.0, 100.0);
-  y::Get(file, n, "max_tilt_deg", &t.max_tilt_deg, 0.0, 90.0);
-  y::Get(file, n, "round_axis_ratio", &t.round_axis_ratio, 1.0, 100.0);
-  ReadStrength(r, n["strength"], &t.strength);
+void ReadTux(const y::Slot& s, TuxConfig* tux) {
+  using K = TuxConfig;
+  const y::Key<K> keys[] = {y::Optional("height_m", &K::height_m, 1e-3, 10.0),
+                            y::Optional("min_black_area_px", &K::min_black_area_px, 0, kMaxPx),
+                            y::Optional("min_white_fraction", &K::min_white_fraction, 0.0, 1000.0),
+                            ThenCheck<K>(y::Optional("max_white_fraction", &K::max_white_fraction, 0.0, 1000.0),
+                                         [](const y::Slot& w, const K& t) {
+                                           if (!(t.max_white_fraction >= t.min_white_fraction)) {
+                                             y::Fail(w.file, w.map, "white fractions: min > max");
+                                           }
+                                         }),
+                            y::Optional("max_white_offset", &K::max_white_offset, 0.0, 1000.0),
+                            y::Optional("yellow_margin", &K::yellow_margin, 0.0, 1000.0),
+                            y::Optional("min_yellow_area_px", &K::min_yellow_area_px, 0, kMaxPx),
+                            y::Optional("min_yellow_fraction", &K::min_yellow_fraction, 0.0, 1.0),
+                            y::Optional("min_belly_inside", &K::min_belly_inside, 0.0, 1.0),
+                            y::Optional("min_belly_height", &K::min_belly_height, 0.0, 1.0),
+                            y::Optional("min_belly_width", &K::min_belly_width, 0.0, 1.0),
+                            y::Optional("min_belly_fill", &K::min_belly_fill, 0.0, 1.0),
+                            y::Optional("min_distance_m", &K::min_distance_m, 0.0, 100.0),
+                            // its faults after those of its siblings, as before
+                            y::Last(StrengthKey(&K::strength)),
+                            y::Optional("max_tilt_deg", &K::max_tilt_deg, 0.0, 90.0),
+                            y::Optional("round_axis_ratio", &K::round_axis_ratio, 1.0, 100.0)};
+  ReadMap<K>(s, keys, tux);
 }
 
-void ReadSound(const Reader& r, const YAML::Node& n, SoundConfig* sound) {
-  const std::string& file = r.file;
-  y::CheckKeys(file, n, "sound",
-               {"left_mic_m", "right_mic_m", "min_distance_m", "head_shadow", "full_scale", "min_strength"});
-  auto& s = *sound;
-  y::Get(file, n, "left_mic_m", &s.mics.left_m, -10.0, 10.0);
-  y::Get(file, n, "right_mic_m", &s.mics.right_m, -10.0, 10.0);
-  r.Check(s.mics.left_m[1] > s.mics.right_m[1], n, "the left mic must be at larger y than the right");
-  y::Get(file, n, "min_distance_m", &s.min_distance_m, 1e-3, 100.0);
-  y::Get(file, n, "head_shadow", &s.head_shadow, 0.0, 1.0);
-  y::Get(file, n, "full_scale", &s.full_scale, 1e-9, 1e9);
-  y::Get(file, n, "min_strength", &s.min_strength, 0.0, 1.0);
+void ReadSound(const y::Slot& s, SoundConfig* sound) {
+  const y::Key<MicPositions> mics[] = {
+      y::Optional("left_mic_m", &MicPositions::left_m, -10.0, 10.0),
+      ThenCheck<MicPositions>(y::Optional("right_mic_m", &MicPositions::right_m, -10.0, 10.0),
+                              [](const y::Slot& r, const MicPositions& m) {
+                                if (!(m.left_m[1] > m.right_m[1])) {
+                                  y::Fail(r.file, r.map, "the left mic must be at larger y than the right");
+                                }
+                              })};
+  using K = SoundConfig;
+  const y::Key<K> keys[] = {y::Optional("min_distance_m", &K::min_distance_m, 1e-3, 100.0),
+                            y::Optional("head_shadow", &K::head_shadow, 0.0, 1.0),
+                            y::Optional("full_scale", &K::full_scale, 1e-9, 1e9),
+                            y::Optional("min_strength", &K::min_strength, 0.0, 1.0)};
+  y::CheckKeys(s.file, s.value, "sound", y::Names(mics), y::Names(keys));
+  const y::Map map{s.file, s.value, "sound"};
+  y::ReadKeys(map, mics, &sound->mics);
+  y::ReadKeys(map, keys, sound);
 }
 
-void Parse(const Reader& r, const YAML::Node& root, PerceptionConfig* c) {
-  const std::string& file = r.file;
-  y::CheckKeys(file, root, "the perception config",
-               {"camera", "color_classes", "segmentation", "face", "toy", "tux", "sound", "fusion", "tracking"});
-  if (const YAML::Node n = root["camera"]; n.IsDefined()) {
-    y::CheckKeys(file, n, "camera", {"width_px", "height_px", "fovy_deg"});
-    y::Get(file, n, "width_px", &c->camera.width_px, 1, 16384);
-    y::Get(file, n, "height_px", &c->camera.height_px, 1, 16384);
-    y::Get(file, n, "fovy_deg", &c->camera.fovy_deg, 1.0, 179.0);
-  }
-  if (root["color_classes"].IsDefined()) ReadColorClasses(r, root["color_classes"], c);
-  if (const YAML::Node n = root["segmentation"]; n.IsDefined()) {
-    y::CheckKeys(file, n, "segmentation", {"min_area_px", "connectivity", "max_regions"});
-    y::Get(file, n, "min_area_px", &c->segmentation.min_area_px, 1, kMaxPx);
-    y::Get(file, n, "connectivity", &c->segmentation.connectivity, 4, 8);
-    r.Check(c->segmentation.connectivity == 4 || c->segmentation.connectivity == 8, n["connectivity"],
-            "connectivity must be 4 or 8");
-    y::Get(file, n, "max_regions", &c->segmentation.max_regions, 1, 1 << 20);
-  }
-  if (root["face"].IsDefined()) ReadFace(r, root["face"], &c->face);
-  if (const YAML::Node n = root["toy"]; n.IsDefined()) ReadToy(r, n, &c->toy);
-  if (const YAML::Node n = root["tux"]; n.IsDefined()) ReadTux(r, n, &c->tux);
-  if (const YAML::Node n = root["sound"]; n.IsDefined()) ReadSound(r, n, &c->sound);
-  if (const YAML::Node n = root["fusion"]; n.IsDefined()) {
-    y::CheckKeys(file, n, "fusion", {"max_angle_deg"});
-    y::Get(file, n, "max_angle_deg", &c->fusion.max_angle_deg, 1e-3, 180.0);
-  }
-  if (const YAML::Node n = root["tracking"]; n.IsDefined()) ReadTracking(r, n, &c->tracking);
+void ReadCamera(const y::Slot& s, CameraIntrinsics* camera) {
+  using K = CameraIntrinsics;
+  const y::Key<K> keys[] = {y::Optional("width_px", &K::width_px, 1, 16384),
+                            y::Optional("height_px", &K::height_px, 1, 16384),
+                            y::Optional("fovy_deg", &K::fovy_deg, 1.0, 179.0)};
+  ReadMap<K>(s, keys, camera);
+}
+
+void ReadConnectivity(const y::Slot& s, SegmentationConfig* g) {
+  g->connectivity = static_cast<int>(y::Integer(s.file, s.value, s.what, 4, 8));
+  if (g->connectivity != 4 && g->connectivity != 8) y::Fail(s.file, s.value, "connectivity must be 4 or 8");
+}
+
+void ReadSegmentation(const y::Slot& s, SegmentationConfig* segmentation) {
+  using K = SegmentationConfig;
+  const y::Key<K> keys[] = {y::Optional("min_area_px", &K::min_area_px, 1, kMaxPx),
+                            y::Optional<K>("connectivity", ReadConnectivity),
+                            y::Optional("max_regions", &K::max_regions, 1, 1 << 20)};
+  ReadMap<K>(s, keys, segmentation);
+}
+
+void ReadFusion(const y::Slot& s, FusionConfig* fusion) {
+  const y::Key<FusionConfig> keys[] = {y::Optional("max_angle_deg", &FusionConfig::max_angle_deg, 1e-3, 180.0)};
+  ReadMap<FusionConfig>(s, keys, fusion);
+}
+
+// a part of the config read by `read`
+template <typename M>
+y::Key<PerceptionConfig> Part(std::string_view key, M PerceptionConfig::*member, void (*read)(const y::Slot&, M*)) {
+  return y::Optional<PerceptionConfig>(
+      key, [member, read](const y::Slot& s, PerceptionConfig* c) { read(s, &(c->*member)); });
+}
+
+void Parse(const std::string& file, const YAML::Node& root, PerceptionConfig* c) {
+  using K = PerceptionConfig;
+  const y::Key<K> keys[] = {Part("camera", &K::camera, ReadCamera),
+                            y::Optional<K>("color_classes", ReadColorClasses),
+                            Part("segmentation", &K::segmentation, ReadSegmentation),
+                            Part("face", &K::face, ReadFace),
+                            Part("toy", &K::toy, ReadToy),
+                            Part("tux", &K::tux, ReadTux),
+                            Part("sound", &K::sound, ReadSound),
+                            Part("fusion", &K::fusion, ReadFusion),
+                            Part("tracking", &K::tracking, ReadTracking)};
+  y::Read({file, root, "the perception config"}, keys, c);
 }
 
 }  // namespace
 
 PerceptionConfig ParsePerceptionConfig(const std::string& yaml_text, const std::string& file) {
   PerceptionConfig c = DefaultPerceptionConfig();
-  Parse(Reader{file}, y::LoadText(yaml_text, file), &c);
+  Parse(file, y::LoadText(yaml_text, file), &c);
   ValidatePerceptionConfig(c, file);
   return c;
 }

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <utility>
 
-#include "common/yaml_fields.h"
+#include "common/yaml_keys.h"
 
 namespace mexi {
 
@@ -13,40 +13,69 @@ bool AnnotatedPhoto::Shows(PerceptType type) const {
   return std::find(objects.begin(), objects.end(), Name(type)) != objects.end();
 }
 
-std::vector<AnnotatedPhoto> LoadAnnotatedPhotos(const std::string& path) {
-  const YAML::Node root = yaml::LoadFile(path);
-  yaml::CheckKeys(path, root, "photographs", {"photos"});
-  std::vector<AnnotatedPhoto> photos;
-  for (const YAML::Node& n : yaml::List(path, yaml::Require(path, root, "photos", "photographs"), "photos")) {
-    yaml::CheckKeys(path, n, "photo", {"file", "package", "objects", "faces", "known_false", "template_false", "note"});
-    AnnotatedPhoto p;
-    p.file = yaml::String(path, yaml::Require(path, n, "file", "photo"), "file");
-    if (std::filesystem::path(p.file).is_relative()) {
-      p.file = (std::filesystem::path(path).parent_path() / p.file).string();  // beside the file
-    }
-    p.objects = yaml::Strings(path, yaml::Require(path, n, "objects", "photo"), "objects");
-    for (const std::string& o : p.objects) {
-      if (o != "face" && o != "toy" && o != "tux") {
-        yaml::Fail(path, n["objects"], "objects: '" + o + "' is none of face, toy, tux");
-      }
-    }
-    if (const YAML::Node faces = yaml::Field(n, "faces"); faces.IsDefined()) {
-      for (const YAML::Node& f : yaml::List(path, faces, "faces")) {
-        yaml::CheckKeys(path, f, "face", {"box", "grey", "missed", "template_missed", "note"});
-        const auto b = yaml::Vector<std::array<int, 4>>(path, yaml::Require(path, f, "box", "face"), "box", 4, 0, 1e6);
-        if (b[2] <= 0 || b[3] <= 0) yaml::Fail(path, f["box"], "box: width and height must be positive");
-        AnnotatedFace face;
-        face.box = cv::Rect(b[0], b[1], b[2], b[3]);
-        yaml::Get(path, f, "grey", &face.grey);
-        yaml::Get(path, f, "missed", &face.missed);
-        yaml::Get(path, f, "template_missed", &face.template_missed);
-        p.faces.push_back(face);
-      }
-    }
-    yaml::Get(path, n, "known_false", &p.known_false, 0, 1000);
-    yaml::Get(path, n, "template_false", &p.template_false, 0, 1000);
-    photos.push_back(std::move(p));
+namespace {
+
+namespace y = mexi::yaml;
+
+// kept in the file for people, not read
+void NotRead(const y::Slot&, void*) {}
+
+void ReadFaceBox(const y::Slot& s, AnnotatedFace* face) {
+  const auto b = y::Value<std::array<int, 4>>(s.file, s.value, s.what, 0, 1e6);
+  if (b[2] <= 0 || b[3] <= 0) y::Fail(s.file, s.value, "box: width and height must be positive");
+  face->box = cv::Rect(b[0], b[1], b[2], b[3]);
+}
+
+void ReadPhotoFaces(const y::Slot& s, AnnotatedPhoto* p) {
+  const y::Key<AnnotatedFace> keys[] = {
+      y::Required<AnnotatedFace>("box", ReadFaceBox), y::Optional("grey", &AnnotatedFace::grey),
+      y::Optional("missed", &AnnotatedFace::missed), y::Optional("template_missed", &AnnotatedFace::template_missed),
+      y::Optional<AnnotatedFace>("note", NotRead)};
+  for (const YAML::Node& f : y::List(s.file, s.value, s.what)) {
+    AnnotatedFace face;
+    y::Read({s.file, f, "face"}, keys, &face);
+    p->faces.push_back(face);
   }
+}
+
+void ReadPhotoFile(const y::Slot& s, AnnotatedPhoto* p) {
+  p->file = y::String(s.file, s.value, s.what);
+  if (std::filesystem::path(p->file).is_relative()) {
+    p->file = (std::filesystem::path(s.file).parent_path() / p->file).string();  // beside the file
+  }
+}
+
+void ReadPhotoObjects(const y::Slot& s, AnnotatedPhoto* p) {
+  p->objects = y::Strings(s.file, s.value, s.what);
+  for (const std::string& o : p->objects) {
+    if (o != "face" && o != "toy" && o != "tux")
+      y::Fail(s.file, s.value, "objects: '" + o + "' is none of face, toy, tux");
+  }
+}
+
+void ReadPhotoList(const y::Slot& s, std::vector<AnnotatedPhoto>* photos) {
+  const y::Key<AnnotatedPhoto> keys[] = {y::Required<AnnotatedPhoto>("file", ReadPhotoFile),
+                                         y::Optional<AnnotatedPhoto>("package", NotRead),
+                                         y::Required<AnnotatedPhoto>("objects", ReadPhotoObjects),
+                                         y::Optional<AnnotatedPhoto>("faces", ReadPhotoFaces),
+                                         y::Optional("known_false", &AnnotatedPhoto::known_false, 0, 1000),
+                                         y::Optional("template_false", &AnnotatedPhoto::template_false, 0, 1000),
+                                         y::Optional<AnnotatedPhoto>("note", NotRead)};
+  for (const YAML::Node& n : y::List(s.file, s.value, s.what)) {
+    AnnotatedPhoto p;
+    y::Read({s.file, n, "photo"}, keys, &p);
+    photos->push_back(std::move(p));
+  }
+}
+
+}  // namespace
+
+std::vector<AnnotatedPhoto> LoadAnnotatedPhotos(const std::string& path) {
+  const YAML::Node root = y::LoadFile(path);
+  const y::Key<std::vector<AnnotatedPhoto>> keys[] = {
+      y::Required<std::vector<AnnotatedPhoto>>("photos", ReadPhotoList)};
+  std::vector<AnnotatedPhoto> photos;
+  y::Read({path, root, "photographs"}, keys, &photos);
   return photos;
 }
 

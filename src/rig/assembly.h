@@ -1,7 +1,7 @@
 #pragma once
 // The assembly of one run (as Drake's DiagramBuilder is kept apart from its Simulator): loads
 // the configs, builds the scene and the towers, resolves the head's geometry from the model,
-// and chooses the seams' implementations. Nothing here runs a tick; Loop does (app/loop.h).
+// and chooses the seams' implementations. Nothing here runs a tick; Loop does (loop/loop.h).
 //
 //   scenario + run config ----> SceneWorld (MuJoCo + actors + sounds)
 //                          |--> HeadSensors (eye intrinsics, microphones: from the model)

@@ -1,7 +1,7 @@
 #pragma once
 // A rig and its full loop in one object, for the commands that step a scenario without
 // observers (`mexi gallery`, `mexi eval-perception`). `mexi run` and `mexi bench`
-// wire the rig and the loop themselves (app/runner.h, commands/bench_command.cc).
+// wire the rig and the loop themselves (run/runner.h, commands/bench_command.cc).
 
 #include <memory>
 #include <string>

@@ -4,10 +4,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
-#include <tuple>
+#include <string_view>
 #include <utility>
 
-#include "common/yaml_fields.h"
+#include "common/yaml_keys.h"
 
 namespace mexi {
 
@@ -22,6 +22,39 @@ void MakeAbsolute(RunConfig* c) {
        {&c->servo_config, &c->perception_config, &c->behavior_config, &c->emotion_config, &c->speech_config}) {
     *p = UnderRoot(*p);
   }
+}
+
+void ReadGl(const y::Slot& s, RunConfig* c) {
+  const std::string platform = y::String(s.file, s.value, s.what);
+  if (platform != "osmesa" && platform != "egl") y::Fail(s.file, s.value, "gl must be 'osmesa' or 'egl'");
+  c->gl = platform == "egl" ? GlPlatform::kEgl : GlPlatform::kOsMesa;
+}
+
+// the eyes' tessellation of round geoms; 0 keeps the model's
+y::Key<RenderSettings> Tessellation(std::string_view key, int RenderSettings::*member, int least) {
+  return y::Optional<RenderSettings>(key, [member, least](const y::Slot& s, RenderSettings* r) {
+    r->*member = static_cast<int>(y::Integer(s.file, s.value, s.what, 0, 256));
+    if (r->*member != 0 && r->*member < least) {
+      y::Fail(s.file, s.value, std::string(s.key) + ": 0 (the model's) or at least " + std::to_string(least));
+    }
+  });
+}
+
+void ReadRender(const y::Slot& s, RenderSettings* r) {
+  const y::Key<RenderSettings> keys[] = {
+      y::Optional("eye_width_px", &RenderSettings::eye_width_px, 16, 4096),
+      y::Optional("eye_height_px", &RenderSettings::eye_height_px, 16, 4096),
+      y::Optional("view_width_px", &RenderSettings::view_width_px, 16, 4096),
+      y::Optional("view_height_px", &RenderSettings::view_height_px, 16, 4096),
+      y::Optional("shadows", &RenderSettings::shadows),
+      y::Optional("reflections", &RenderSettings::reflections),
+      y::Optional("multisamples", &RenderSettings::multisamples, 0, 16),
+      y::Optional("frustum_culling", &RenderSettings::frustum_culling),
+      y::Optional("plane_grid_m", &RenderSettings::plane_grid_m, 0.0, 100.0),
+      y::Optional("plane_textures_trilinear", &RenderSettings::plane_textures_trilinear),
+      Tessellation("eye_geom_slices", &RenderSettings::eye_geom_slices, 3),
+      Tessellation("eye_geom_stacks", &RenderSettings::eye_geom_stacks, 2)};
+  y::Read({s.file, s.value, "render"}, keys, r);
 }
 }  // namespace
 
@@ -38,57 +71,20 @@ RunConfig DefaultRunConfig() {
 
 RunConfig LoadRunConfig(const std::string& path) {
   const YAML::Node root = y::LoadFile(path);
-  y::CheckKeys(path, root, "run config",
-               {"tick_rate_hz", "pwm_frame_s", "render", "video_camera", "servo_config", "perception_config",
-                "behavior_config", "emotion_config", "speech_config", "speech", "parallel_eyes", "gl"});
+  const y::Key<RunConfig> keys[] = {
+      y::Optional("tick_rate_hz", &RunConfig::tick_rate_hz, 1, 1000),
+      y::Optional("pwm_frame_s", &RunConfig::pwm_frame_s, 0.002, 0.1),
+      // after its siblings, as its faults were reported
+      y::Last(y::Optional<RunConfig>("render", [](const y::Slot& s, RunConfig* c) { ReadRender(s, &c->render); })),
+      y::Optional("video_camera", &RunConfig::video_camera), y::Optional("servo_config", &RunConfig::servo_config),
+      y::Optional("perception_config", &RunConfig::perception_config),
+      y::Optional("behavior_config", &RunConfig::behavior_config),
+      y::Optional("emotion_config", &RunConfig::emotion_config),
+      y::Optional("speech_config", &RunConfig::speech_config), y::Optional("speech", &RunConfig::speech),
+      y::Optional("parallel_eyes", &RunConfig::parallel_eyes), y::Optional<RunConfig>("gl", ReadGl)};
   RunConfig c;
-  for (auto [key, value] : {std::pair{"servo_config", &c.servo_config},
-                            {"perception_config", &c.perception_config},
-                            {"behavior_config", &c.behavior_config},
-                            {"emotion_config", &c.emotion_config},
-                            {"speech_config", &c.speech_config}}) {
-    y::Get(path, root, key, value);
-  }
-  y::Get(path, root, "speech", &c.speech);
-  y::Get(path, root, "parallel_eyes", &c.parallel_eyes);
-  if (const YAML::Node gl = y::Field(root, "gl"); gl.IsDefined()) {
-    std::string platform;
-    y::Get(path, root, "gl", &platform);
-    if (platform != "osmesa" && platform != "egl")
-      throw InputError(path, y::LineOf(gl), "gl must be 'osmesa' or 'egl'");
-    c.gl = platform == "egl" ? GlPlatform::kEgl : GlPlatform::kOsMesa;
-  }
+  y::Read({path, root, "run config"}, keys, &c);
   MakeAbsolute(&c);
-  y::Get(path, root, "tick_rate_hz", &c.tick_rate_hz, 1, 1000);
-  y::Get(path, root, "pwm_frame_s", &c.pwm_frame_s, 0.002, 0.1);
-  y::Get(path, root, "video_camera", &c.video_camera);
-  if (auto r = y::Field(root, "render"); r.IsDefined()) {
-    y::CheckKeys(
-        path, r, "render",
-        {"eye_width_px", "eye_height_px", "view_width_px", "view_height_px", "shadows", "reflections", "multisamples",
-         "frustum_culling", "plane_grid_m", "plane_textures_trilinear", "eye_geom_slices", "eye_geom_stacks"});
-    auto& s = c.render;
-    for (auto [key, value] : {std::pair{"eye_width_px", &s.eye_width_px},
-                              {"eye_height_px", &s.eye_height_px},
-                              {"view_width_px", &s.view_width_px},
-                              {"view_height_px", &s.view_height_px}}) {
-      y::Get(path, r, key, value, 16, 4096);
-    }
-    y::Get(path, r, "shadows", &s.shadows);
-    y::Get(path, r, "reflections", &s.reflections);
-    y::Get(path, r, "multisamples", &s.multisamples, 0, 16);
-    y::Get(path, r, "frustum_culling", &s.frustum_culling);
-    y::Get(path, r, "plane_grid_m", &s.plane_grid_m, 0.0, 100.0);
-    y::Get(path, r, "plane_textures_trilinear", &s.plane_textures_trilinear);
-    // the eyes' tessellation of round geoms; 0 keeps the model's
-    for (auto [key, value, least] :
-         {std::tuple{"eye_geom_slices", &s.eye_geom_slices, 3}, {"eye_geom_stacks", &s.eye_geom_stacks, 2}}) {
-      if (y::Get(path, r, key, value, 0, 256) && *value != 0 && *value < least) {
-        throw InputError(path, y::LineOf(y::Field(r, key)),
-                         std::string(key) + ": 0 (the model's) or at least " + std::to_string(least));
-      }
-    }
-  }
   // the PWM frames must tile a tick, so that every tick sees the same number of them
   const double frames = 1.0 / (c.tick_rate_hz * c.pwm_frame_s);
   if (std::abs(frames - std::round(frames)) > 1e-9 || frames < 1) {

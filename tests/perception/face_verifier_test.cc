@@ -85,6 +85,30 @@ TEST(FaceVerifierTest, ABadModelIsAnInputErrorNamingTheFileAndLine) {
   EXPECT_THROW(LoadFaceVerifierModel(test::SourcePath("no/such/model.yaml")), InputError);
 }
 
+TEST(FaceVerifierTest, AModelsKeysAreAllRequiredButItsProvenance) {
+  const std::string head =
+      "side_fraction: 1.2\ncentre_y: 0.55\nsize_px: 32\nblock_px: 16\nstride_px: 8\ncell_px: 8\nbins: 9\n";
+  const FaceVerifierModel m = LoadFaceVerifierModel(WriteModel(head + "bias: -2.5\nweights: [1, 2]\ntrained_on: x\n"));
+  EXPECT_EQ(m.bias, -2.5);
+  EXPECT_EQ(m.weights.size(), 2u);
+  EXPECT_EQ(m.cell_px, 8);
+  try {
+    LoadFaceVerifierModel(WriteModel(head + "bias: 0\nweights: [1]\nwhen: now\n"));
+    FAIL() << "an unknown key loaded";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 10);
+    EXPECT_EQ(e.message(),
+              "face verifier: unknown field 'when' (expected one of: side_fraction, centre_y, size_px, block_px, "
+              "stride_px, cell_px, bins, bias, weights, trained_on)");
+  }
+  try {
+    LoadFaceVerifierModel(WriteModel("centre_y: 0.55\n"));
+    FAIL() << "a model without side_fraction loaded";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.message(), "face verifier: missing field 'side_fraction'");
+  }
+}
+
 // dlib's chips 22-54 were not trained on (tools/train_face_verifier.py): on each, the template's
 // window scores as a face, and a window moved down onto mouth and chin does not, and is moved back
 TEST(FaceVerifierTest, HeldOutFacesScoreAsFacesAndAWindowOnTheChinMovesBackOntoTheFace) {

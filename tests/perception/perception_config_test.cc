@@ -280,6 +280,114 @@ INSTANTIATE_TEST_SUITE_P(
                                   4, "min"}}),
     testing::BadNumberCaseName);
 
+// the unknown-key lists, in the order the key tables give them (the messages before the tables)
+TEST(PerceptionConfigTest, UnknownKeysListTheMappingsKeysInOrder) {
+  std::string msg;
+  EXPECT_EQ(ErrorLine("nope: 1\n", &msg), 1);
+  EXPECT_EQ(msg,
+            "the perception config: unknown field 'nope' (expected one of: camera, color_classes, segmentation, face, "
+            "toy, tux, sound, fusion, tracking)");
+  EXPECT_EQ(ErrorLine("face:\n  nope: 1\n", &msg), 2);
+  EXPECT_EQ(msg,
+            "face: unknown field 'nope' (expected one of: candidate, template, width_m, window_fraction, strength, "
+            "max_faces, max_distance_m, distance_from, skin_fraction, window_fraction_min, window_fraction_max, "
+            "off_axis_correction, verifier, detector, camera_detector, skin_haar, skin_hog, blazeface_model, "
+            "blazeface_min_score, blazeface_box_fraction)");
+  EXPECT_EQ(ErrorLine("face:\n  skin_haar:\n    nope: 1\n", &msg), 3);
+  EXPECT_EQ(msg,
+            "face.skin_haar: unknown field 'nope' (expected one of: min_region_px, slack, min_face_fraction, "
+            "min_face_px, cascade, min_neighbours)");
+  EXPECT_EQ(ErrorLine("face:\n  skin_hog:\n    nope: 1\n", &msg), 3);
+  EXPECT_EQ(msg,
+            "face.skin_hog: unknown field 'nope' (expected one of: min_region_px, slack, min_face_fraction, "
+            "min_face_px, min_score, max_search_px)");
+  EXPECT_EQ(ErrorLine("sound:\n  nope: 1\n", &msg), 2);
+  EXPECT_EQ(msg,
+            "sound: unknown field 'nope' (expected one of: left_mic_m, right_mic_m, min_distance_m, head_shadow, "
+            "full_scale, min_strength)");
+  EXPECT_EQ(ErrorLine("toy:\n  strength:\n    near: 1\n", &msg), 3);
+  EXPECT_EQ(msg, "strength: unknown field 'near' (expected one of: near_m, far_m)");
+  EXPECT_EQ(ErrorLine("color_classes:\n  - {name: skin, nope: 1}\n", &msg), 2);
+  EXPECT_EQ(msg,
+            "colour class: unknown field 'nope' (expected one of: name, rules, any_of, space, min, max, draw_bgr)");
+  EXPECT_EQ(ErrorLine("color_classes:\n  - name: skin\n    rules:\n      - {space: hsv, hue: 1}\n", &msg), 4);
+  EXPECT_EQ(msg, "colour rule: unknown field 'hue' (expected one of: space, min, max)");
+  EXPECT_EQ(ErrorLine("color_classes:\n  - {space: hsv}\n", &msg), 2);
+  EXPECT_EQ(msg, "colour class: missing field 'name'");
+}
+
+TEST(PerceptionConfigTest, TheTablesReadEveryKeyIntoItsField) {
+  const PerceptionConfig c = ParsePerceptionConfig(
+      "camera: {width_px: 64, height_px: 48, fovy_deg: 50}\n"
+      "segmentation: {min_area_px: 5, connectivity: 4, max_regions: 7}\n"
+      "face:\n"
+      "  skin_hog: {min_region_px: 30, slack: 0.25, min_face_fraction: 0.5, min_face_px: 31, min_score: 0.5,"
+      " max_search_px: 100}\n"
+      "  candidate: {min_aspect: 0.9, max_aspect: 1.9, close_up_accept_score: 0.5}\n"
+      "  template: {min_window_fraction: 0.3, max_window_fraction: 0.9, group_weights: [4, 3, 2, 1]}\n"
+      "  strength: {near_m: 1, far_m: 2}\n"
+      "  window_fraction_max: 0.6\n"
+      "  distance_from: skin\n"
+      "sound: {left_mic_m: [0, 0.1, 0], right_mic_m: [0, -0.1, 0], full_scale: 2}\n"
+      "tux: {min_white_fraction: 0.1, max_white_fraction: 0.2, strength: {near_m: 0.1, far_m: 0.2}}\n"
+      "toy: {min_area_px: 9, strength: {far_m: 4}}\n"
+      "fusion: {max_angle_deg: 3}\n"
+      "tracking: {max_tracks: 3, smooth_direction: false}\n",
+      "p.yaml");
+  EXPECT_EQ(c.camera.width_px, 64);
+  EXPECT_EQ(c.camera.height_px, 48);
+  EXPECT_EQ(c.camera.fovy_deg, 50.0);
+  EXPECT_EQ(c.segmentation.connectivity, 4);
+  EXPECT_EQ(c.segmentation.max_regions, 7);
+  EXPECT_EQ(c.face.skin_hog.min_region_px, 30);
+  EXPECT_EQ(c.face.skin_hog.slack, 0.25);
+  EXPECT_EQ(c.face.skin_hog.min_face_fraction, 0.5);
+  EXPECT_EQ(c.face.skin_hog.min_face_px, 31);
+  EXPECT_EQ(c.face.skin_hog.min_score, 0.5);
+  EXPECT_EQ(c.face.skin_hog.max_search_px, 100.0);
+  EXPECT_EQ(c.face.skin_haar.min_region_px, DefaultPerceptionConfig().face.skin_haar.min_region_px);
+  EXPECT_EQ(c.face.candidate.max_aspect, 1.9);
+  EXPECT_EQ(c.face.candidate.close_up_accept_score, 0.5);
+  EXPECT_EQ(c.face.ratio_template.max_window_fraction, 0.9);
+  EXPECT_EQ(c.face.ratio_template.group_weights[0], 4.0);
+  EXPECT_EQ(c.face.strength.near_m, 1.0);
+  EXPECT_EQ(c.face.window_fraction_max, 0.6);
+  EXPECT_EQ(c.face.distance_from, DistanceSource::kSkin);
+  EXPECT_EQ(c.sound.mics.left_m[1], 0.1);
+  EXPECT_EQ(c.sound.full_scale, 2.0);
+  EXPECT_EQ(c.tux.max_white_fraction, 0.2);
+  EXPECT_EQ(c.tux.strength.far_m, 0.2);
+  EXPECT_EQ(c.toy.min_area_px, 9);
+  EXPECT_EQ(c.toy.strength.far_m, 4.0);
+  EXPECT_EQ(c.fusion.max_angle_deg, 3.0);
+  EXPECT_EQ(c.tracking.max_tracks, 3);
+  EXPECT_FALSE(c.tracking.smooth_direction);
+}
+
+// a class's own space/min/max are not read beside rules or any_of (as before the key tables)
+TEST(PerceptionConfigTest, AClassesOwnRuleIsIgnoredBesideItsRules) {
+  PerceptionConfig c = ParsePerceptionConfig(
+      "color_classes:\n"
+      "  - {name: toy_a, space: lab, min: [9, 9, 9], rules: [{space: hsv, min: [90, 0.4, 0.2], max: [150, 1, 1]}]}\n"
+      "  - {name: toy_b, space: hsv, min: [270, 0.4, 0.2], max: [330, 1, 1]}\n"
+      "  - {name: tux_yellow, space: hsv, min: [40, 0.5, 0.4], max: [70, 1, 1]}\n"
+      "  - {name: tux_black, space: hsv, min: [0, 0, 0], max: [360, 1, 0.2]}\n"
+      "  - {name: tux_white, space: hsv, min: [0, 0, 0.6], max: [360, 0.2, 1]}\n"
+      "  - name: skin\n"
+      "    max: [1, 1, 1]\n"
+      "    any_of:\n"
+      "      - [{space: rg, min: [0.3, 0.2, 90], max: [0.5, 0.4, 765]}]\n",
+      "p.yaml");
+  ASSERT_EQ(c.color_classes[0].rules.size(), 1u);
+  EXPECT_EQ(c.color_classes[0].rules[0].space, ColorSpace::kHsv);
+  EXPECT_EQ(c.color_classes[1].rules.size(), 1u);
+  EXPECT_EQ(c.color_classes[1].rules[0].max[0], 330.0);
+  const ColorClassConfig& skin = c.color_classes[5];
+  EXPECT_TRUE(skin.rules.empty());
+  ASSERT_EQ(skin.any_of.size(), 1u);
+  EXPECT_EQ(skin.any_of[0][0].space, ColorSpace::kRg);
+}
+
 TEST(PerceptionConfigTest, MissingFileIsAnInputError) {
   try {
     LoadPerceptionConfig("/nonexistent/perception.yaml");

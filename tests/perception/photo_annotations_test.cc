@@ -54,6 +54,37 @@ TEST(PhotoAnnotationsTest, AFaceIsFoundByADetectionCentredInItsBox) {
   EXPECT_EQ(tally.false_faces, 1);
 }
 
+TEST(PhotoAnnotationsTest, KeysForPeopleAreAllowedAndTheRestRefused) {
+  std::string msg;
+  EXPECT_EQ(ErrorLine("photos:\n  - {file: a.jpg, package: lfw, objects: [face], note: x,"
+                      " faces: [{box: [1, 2, 3, 4], grey: true, note: y}], known_false: 2}\n"),
+            -1);
+  const auto photos = LoadAnnotatedPhotos(Write("photo_annotations_ok.yaml",
+                                                "photos:\n  - {file: a.jpg, objects: [face, toy], template_false: 3,"
+                                                " faces: [{box: [1, 2, 3, 4], template_missed: true}]}\n"));
+  ASSERT_EQ(photos.size(), 1u);
+  EXPECT_EQ(photos[0].objects.size(), 2u);
+  EXPECT_EQ(photos[0].template_false, 3);
+  ASSERT_EQ(photos[0].faces.size(), 1u);
+  EXPECT_EQ(photos[0].faces[0].box, cv::Rect(1, 2, 3, 4));
+  EXPECT_TRUE(photos[0].faces[0].template_missed);
+  EXPECT_FALSE(photos[0].faces[0].grey);
+  EXPECT_EQ(ErrorLine("photos:\n  - {file: a.jpg, objects: [face], nope: 1}\n", &msg), 2);
+  EXPECT_NE(msg.find("photo: unknown field 'nope' (expected one of: file, package, objects, faces, known_false, "
+                     "template_false, note)"),
+            std::string::npos)
+      << msg;
+  EXPECT_EQ(
+      ErrorLine("photos:\n  - file: a.jpg\n    objects: [face]\n    faces:\n      - {box: [1, 2, 3, 4], nope: 1}\n",
+                &msg),
+      5);
+  EXPECT_NE(msg.find("face: unknown field 'nope' (expected one of: box, grey, missed, template_missed, note)"),
+            std::string::npos)
+      << msg;
+  EXPECT_EQ(ErrorLine("photos:\n  - {objects: [face]}\n", &msg), 2);
+  EXPECT_NE(msg.find("photo: missing field 'file'"), std::string::npos) << msg;
+}
+
 TEST(PhotoAnnotationsTest, BadFilesNameTheLine) {
   std::string msg;
   EXPECT_EQ(ErrorLine("photos:\n  - {file: a.png, objects: [face], faces: [{box: [1, 2, 3]}]}\n"), 2);

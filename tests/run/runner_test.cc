@@ -193,6 +193,44 @@ TEST(RunConfigTest, RenderSettingsAreReadAndCheckedWithTheirLine) {
   EXPECT_THROW(LoadRunConfig(path.string()), InputError);
 }
 
+TEST(RunConfigTest, UnknownKeysListTheTablesKeysInOrder) {
+  const fs::path path = fs::temp_directory_path() / "mexi_run_config_keys.yaml";
+  const auto message = [&](const std::string& text) -> std::string {
+    std::ofstream(path) << text;
+    try {
+      LoadRunConfig(path.string());
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_NE(message("speech: false\nnope: 1\n")
+                .find(path.string() +
+                      ":2: run config: unknown field 'nope' (expected one of: tick_rate_hz, pwm_frame_s, render, "
+                      "video_camera, servo_config, perception_config, behavior_config, emotion_config, "
+                      "speech_config, speech, parallel_eyes, gl)"),
+            std::string::npos);
+  EXPECT_NE(message("render:\n  eyes: 2\n")
+                .find(path.string() +
+                      ":2: render: unknown field 'eyes' (expected one of: eye_width_px, eye_height_px, view_width_px, "
+                      "view_height_px, shadows, reflections, multisamples, frustum_culling, plane_grid_m, "
+                      "plane_textures_trilinear, eye_geom_slices, eye_geom_stacks)"),
+            std::string::npos);
+  std::ofstream(path) << "tick_rate_hz: 50\npwm_frame_s: 0.01\nvideo_camera: front\nspeech: false\n"
+                         "render: {eye_width_px: 64, shadows: true, multisamples: 4, eye_geom_slices: 3}\n";
+  const RunConfig c = LoadRunConfig(path.string());
+  EXPECT_EQ(c.tick_rate_hz, 50.0);
+  EXPECT_EQ(c.pwm_frame_s, 0.01);
+  EXPECT_EQ(c.video_camera, "front");
+  EXPECT_FALSE(c.speech);
+  EXPECT_EQ(c.render.eye_width_px, 64);
+  EXPECT_TRUE(c.render.shadows);
+  EXPECT_EQ(c.render.multisamples, 4);
+  EXPECT_EQ(c.render.eye_geom_slices, 3);
+  EXPECT_EQ(c.servo_config, DefaultRunConfig().servo_config) << "made absolute as the defaults";
+  EXPECT_NE(message("tick_rate_hz: 30\n").find("a tick must hold a whole number of PWM frames"), std::string::npos);
+}
+
 TEST(RunConfigTest, GlPlatformIsOsMesaOrEgl) {
   const fs::path path = fs::temp_directory_path() / "mexi_run_config_gl.yaml";
   const auto write = [&](const std::string& text) { std::ofstream(path) << text; };
