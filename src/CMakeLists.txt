@@ -3,7 +3,7 @@
 # common <- scenario, sim, hardware, perception <- behavior <- emotion; speech, viewer;
 # the top floor: loop <- rig <- {run, evaluation} <- cli, outputs -> loop; reports -> common only
 foreach(dir common scenario sim hardware perception behavior emotion speech viewer
-            loop rig outputs run reports evaluation cli)
+            loop rig outputs run reports evaluation cli python)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

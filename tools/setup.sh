@@ -25,6 +25,7 @@ build_packages=(
   libpng-dev                                        # PNG files written without OpenCV's codecs
   libeigen3-dev libglfw3-dev libyaml-cpp-dev libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
   libespeak-ng-dev libsndfile1-dev                  # speech synthesis, WAV files
+  pybind11-dev python3-dev                          # the Python package mexi (docs/python.md)
 )
 test_packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
@@ -37,6 +38,7 @@ test_packages=(
   clang-format                                      # the layout of .clang-format, checked by a test
   slurmctld slurmd slurm-client munge               # a single-node Slurm (the cluster test)
   chromium libxml2-utils                            # the HTML report in a real browser, xmllint for JUnit
+  python3-pytest                                    # the Python package's tests (tests/python)
 )
 case "$layer" in
   run) packages=("${run_packages[@]}") ;;
