@@ -8,10 +8,10 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "perception/face_verifier.h"
-#include "perception/haar_face_detector.h"
+#include "perception/faces/face_verifier.h"
+#include "perception/faces/haar_face_detector.h"
 #include "perception/perception.h"
-#include "perception/ratio_template_finder.h"
+#include "perception/faces/ratio_template_finder.h"
 
 namespace mexi {
 namespace {

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Trains the face verifier (src/perception/face_verifier.h): a linear SVM over the HOG of the
+"""Trains the face verifier (src/perception/faces/face_verifier.h): a linear SVM over the HOG of the
 face around each ratio-template window, and writes config/face_verifier.yaml. It trains on the
 tuned part of every face set only and then reports the held-out part (docs/perception.md,
 section 2.6):
@@ -231,7 +231,7 @@ def main():
             kept = ', '.join(f'> {t:g}: {np.mean(s > t):.3f}' for t in [-1.0, -0.5, 0.0])
             print(f'  {part:5} {name:9} {len(s):4} windows, share scored {kept}')
     with open(args.out, 'w') as f:
-        f.write('# The face verifier (src/perception/face_verifier.h), written by\n'
+        f.write('# The face verifier (src/perception/faces/face_verifier.h), written by\n'
                 '# tools/train_face_verifier.py: do not edit by hand, run the tool again.\n')
         f.write(f'trained_on: "tuned parts only: LFW faces 0-{LFW_TUNED - 1} and non-faces 100-{99 + LFW_TUNED}, '
                 f'dlib chips 0-{DLIB_TUNED - 1}, the tuned photographs, the photo survey; '

@@ -13,7 +13,7 @@
 #include <utility>
 
 #include "common/input_error.h"
-#include "perception/haar_face_detector.h"
+#include "perception/faces/haar_face_detector.h"
 #include "rig/assembly.h"
 #include "scenario/scenario.h"
 

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <string>
 
-#include "perception/blazeface_detector.h"
+#include "perception/faces/blazeface_detector.h"
 
 namespace mexi {
 

@@ -11,7 +11,7 @@
 #include "common/input_error.h"
 #include "outputs/image_file.h"
 #include "outputs/video_recorder.h"
-#include "perception/face_verifier.h"
+#include "perception/faces/face_verifier.h"
 #include "perception/perception.h"
 #include "rig/run_config.h"
 #include "sim/media_io.h"

@@ -11,8 +11,8 @@
 #include "rig/closed_loop.h"
 #include "outputs/image_file.h"
 #include "common/input_error.h"
-#include "perception/blazeface_detector.h"
-#include "perception/haar_face_detector.h"
+#include "perception/faces/blazeface_detector.h"
+#include "perception/faces/haar_face_detector.h"
 
 namespace mexi {
 

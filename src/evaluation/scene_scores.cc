@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "common/input_error.h"
-#include "perception/haar_face_detector.h"
+#include "perception/faces/haar_face_detector.h"
 #include "rig/closed_loop.h"
 
 namespace mexi {

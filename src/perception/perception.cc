@@ -6,7 +6,7 @@
 
 #include <spdlog/spdlog.h>
 
-#include "perception/face_finder_registry.h"
+#include "perception/faces/face_finder_registry.h"
 
 namespace mexi {
 

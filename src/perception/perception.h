@@ -13,7 +13,7 @@
 
 #include "common/helper_thread.h"
 #include "perception/color_segmenter.h"
-#include "perception/face_finder.h"
+#include "perception/faces/face_finder.h"
 #include "perception/object_detectors.h"
 #include "common/percept.h"
 #include "perception/percept_tracker.h"

@@ -14,8 +14,8 @@
 
 #include "common/input_error.h"
 #include "common/yaml_keys.h"
-#include "perception/face_finder_registry.h"
-#include "perception/ratio_template.h"
+#include "perception/faces/face_finder_registry.h"
+#include "perception/faces/ratio_template.h"
 
 namespace mexi {
 

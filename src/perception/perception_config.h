@@ -139,7 +139,7 @@ enum class FaceDetectorKind : std::uint8_t { kRatioTemplate, kBlazeFace, kSkinHa
 std::string_view Name(FaceDetectorKind kind);
 std::optional<FaceDetectorKind> FaceDetectorKindNamed(std::string_view name);
 
-/// The verifier's place in the ratio-template detector (perception/face_verifier.h).
+/// The verifier's place in the ratio-template detector (perception/faces/face_verifier.h).
 struct FaceVerifierConfig {
   std::string model;                // the model file (a relative path is from the config's folder); empty: none
   double min_score = -0.5;          // an accepted window the verifier scores lower is looked for nearby,

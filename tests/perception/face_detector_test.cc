@@ -1,4 +1,4 @@
-#include "perception/face_judge.h"
+#include "perception/faces/face_judge.h"
 
 #include <cmath>
 #include <cstdio>
@@ -9,10 +9,10 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "perception/haar_face_detector.h"
-#include "perception/hog_face_detector.h"
+#include "perception/faces/haar_face_detector.h"
+#include "perception/faces/hog_face_detector.h"
 #include "perception/perception.h"
-#include "perception/ratio_template_finder.h"
+#include "perception/faces/ratio_template_finder.h"
 #include "perception/test_util.h"
 
 namespace mexi {

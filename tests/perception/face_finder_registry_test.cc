@@ -1,4 +1,4 @@
-#include "perception/face_finder_registry.h"
+#include "perception/faces/face_finder_registry.h"
 
 #include <iterator>
 #include <string>
@@ -8,9 +8,9 @@
 #include <opencv2/imgproc.hpp>
 
 #include "common/input_error.h"
-#include "perception/blazeface_detector.h"
+#include "perception/faces/blazeface_detector.h"
 #include "perception/color_segmenter.h"
-#include "perception/face_finder.h"
+#include "perception/faces/face_finder.h"
 #include "perception/perception_config.h"
 #include "perception/test_util.h"
 

@@ -18,9 +18,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "perception/blazeface_detector.h"
-#include "perception/face_verifier.h"
-#include "perception/haar_face_detector.h"
+#include "perception/faces/blazeface_detector.h"
+#include "perception/faces/face_verifier.h"
+#include "perception/faces/haar_face_detector.h"
 #include "perception/perception.h"
 #include "perception/photo_annotations.h"
 #include "perception/test_util.h"

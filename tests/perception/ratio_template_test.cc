@@ -1,4 +1,4 @@
-#include "perception/ratio_template.h"
+#include "perception/faces/ratio_template.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
-#include "perception/ratio_template_finder.h"
+#include "perception/faces/ratio_template_finder.h"
 #include "perception/test_util.h"
 
 namespace mexi {

@@ -19,8 +19,8 @@
 #include "evaluation/photo_eval.h"
 #include "rig/run_config.h"
 #include "common/input_error.h"
-#include "perception/blazeface_detector.h"
-#include "perception/face_finder_registry.h"
+#include "perception/faces/blazeface_detector.h"
+#include "perception/faces/face_finder_registry.h"
 #include "scenario/scenario.h"
 
 namespace mexi::cli {

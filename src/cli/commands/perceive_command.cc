@@ -8,7 +8,7 @@
 
 #include "cli/commands/command.h"
 #include "evaluation/perceive_media.h"
-#include "perception/face_finder_registry.h"
+#include "perception/faces/face_finder_registry.h"
 
 namespace mexi::cli {
 

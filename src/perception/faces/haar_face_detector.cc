@@ -1,4 +1,4 @@
-#include "perception/haar_face_detector.h"
+#include "perception/faces/haar_face_detector.h"
 
 #include <opencv2/imgproc.hpp>
 

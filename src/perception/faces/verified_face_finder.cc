@@ -1,4 +1,4 @@
-#include "perception/verified_face_finder.h"
+#include "perception/faces/verified_face_finder.h"
 
 #include <utility>
 

@@ -1,4 +1,4 @@
-#include "perception/face_judge.h"
+#include "perception/faces/face_judge.h"
 
 #include <algorithm>
 #include <cmath>

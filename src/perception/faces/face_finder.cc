@@ -1,4 +1,4 @@
-#include "perception/face_finder.h"
+#include "perception/faces/face_finder.h"
 
 namespace mexi {
 

@@ -9,7 +9,7 @@
 #include <opencv2/core.hpp>
 
 #include "perception/color_segmenter.h"
-#include "perception/ratio_template.h"
+#include "perception/faces/ratio_template.h"
 
 namespace mexi {
 

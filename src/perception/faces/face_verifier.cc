@@ -1,4 +1,4 @@
-#include "perception/face_verifier.h"
+#include "perception/faces/face_verifier.h"
 
 #include <algorithm>
 #include <cmath>

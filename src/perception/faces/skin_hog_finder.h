@@ -6,9 +6,9 @@
 
 #include <opencv2/core.hpp>
 
-#include "perception/hog_face_detector.h"
+#include "perception/faces/hog_face_detector.h"
 #include "perception/perception_config.h"
-#include "perception/skin_search_finder.h"
+#include "perception/faces/skin_search_finder.h"
 
 namespace mexi {
 

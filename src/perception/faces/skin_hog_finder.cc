@@ -1,4 +1,4 @@
-#include "perception/skin_hog_finder.h"
+#include "perception/faces/skin_hog_finder.h"
 
 namespace mexi {
 

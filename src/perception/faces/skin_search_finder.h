@@ -9,8 +9,8 @@
 #include <opencv2/core.hpp>
 
 #include "perception/color_segmenter.h"
-#include "perception/face_finder.h"
-#include "perception/face_judge.h"
+#include "perception/faces/face_finder.h"
+#include "perception/faces/face_judge.h"
 #include "perception/perception_config.h"
 
 namespace mexi {

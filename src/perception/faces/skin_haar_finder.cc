@@ -1,4 +1,4 @@
-#include "perception/skin_haar_finder.h"
+#include "perception/faces/skin_haar_finder.h"
 
 #include "common/input_error.h"
 

@@ -1,4 +1,4 @@
-#include "perception/skin_search_finder.h"
+#include "perception/faces/skin_search_finder.h"
 
 #include <algorithm>
 #include <cstddef>

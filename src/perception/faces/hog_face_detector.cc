@@ -1,4 +1,4 @@
-#include "perception/hog_face_detector.h"
+#include "perception/faces/hog_face_detector.h"
 
 #include <cmath>
 

@@ -5,9 +5,9 @@
 
 #include <opencv2/core.hpp>
 
-#include "perception/haar_face_detector.h"
+#include "perception/faces/haar_face_detector.h"
 #include "perception/perception_config.h"
-#include "perception/skin_search_finder.h"
+#include "perception/faces/skin_search_finder.h"
 
 namespace mexi {
 

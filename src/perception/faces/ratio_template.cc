@@ -1,4 +1,4 @@
-#include "perception/ratio_template.h"
+#include "perception/faces/ratio_template.h"
 
 #include <algorithm>
 #include <cmath>

@@ -10,11 +10,11 @@
 #include <opencv2/core.hpp>
 
 #include "perception/color_segmenter.h"
-#include "perception/face_finder.h"
-#include "perception/face_judge.h"
-#include "perception/face_verifier.h"
+#include "perception/faces/face_finder.h"
+#include "perception/faces/face_judge.h"
+#include "perception/faces/face_verifier.h"
 #include "perception/perception_config.h"
-#include "perception/ratio_template_finder.h"
+#include "perception/faces/ratio_template_finder.h"
 
 namespace mexi {
 

@@ -1,4 +1,4 @@
-#include "perception/blazeface_finder.h"
+#include "perception/faces/blazeface_finder.h"
 
 #include <algorithm>
 

@@ -6,9 +6,9 @@
 
 #include <opencv2/core.hpp>
 
-#include "perception/blazeface_detector.h"
-#include "perception/face_finder.h"
-#include "perception/face_judge.h"
+#include "perception/faces/blazeface_detector.h"
+#include "perception/faces/face_finder.h"
+#include "perception/faces/face_judge.h"
 #include "perception/perception_config.h"
 
 namespace mexi {

@@ -1,4 +1,4 @@
-#include "perception/face_finder_registry.h"
+#include "perception/faces/face_finder_registry.h"
 
 #include <algorithm>
 #include <array>
@@ -6,12 +6,12 @@
 #include <utility>
 
 #include "common/input_error.h"
-#include "perception/blazeface_finder.h"
-#include "perception/face_finder.h"
-#include "perception/ratio_template_finder.h"
-#include "perception/skin_haar_finder.h"
-#include "perception/skin_hog_finder.h"
-#include "perception/verified_face_finder.h"
+#include "perception/faces/blazeface_finder.h"
+#include "perception/faces/face_finder.h"
+#include "perception/faces/ratio_template_finder.h"
+#include "perception/faces/skin_haar_finder.h"
+#include "perception/faces/skin_hog_finder.h"
+#include "perception/faces/verified_face_finder.h"
 
 namespace mexi {
 

@@ -1,4 +1,4 @@
-#include "perception/ratio_template_finder.h"
+#include "perception/faces/ratio_template_finder.h"
 
 #include <algorithm>
 #include <array>

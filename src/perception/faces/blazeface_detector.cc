@@ -1,4 +1,4 @@
-#include "perception/blazeface_detector.h"
+#include "perception/faces/blazeface_detector.h"
 
 #include <algorithm>
 #include <cmath>
