@@ -1,4 +1,4 @@
-// mexi: the command line of the MEXI twin. One subcommand per file in src/app/commands/.
+// mexi: the command line of the MEXI twin. One subcommand per file in src/cli/commands/.
 // Exit codes: 0 everything held, 1 an expectation failed, 2 bad input.
 
 #include <spdlog/spdlog.h>
@@ -37,7 +37,7 @@ bool IsUnknownSubcommand(const CLI::App& app, int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  mexi::MarkMainEntry();  // start-up is measured from the process's start (app/startup_timer.h)
+  mexi::MarkMainEntry();  // start-up is measured from the process's start (loop/startup_timer.h)
   // OpenCV's own warnings (a video backend probing, a codec) would add lines to the one error
   cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
   CLI::App app{"MEXI twin: a physics-simulated digital twin of the MEXI robot head"};

@@ -30,13 +30,7 @@ int WriteAll(int fd, std::string_view bytes) {
 }
 
 // the folder's entry for a renamed file reaches the disk too
-void SyncFolder(const std::filesystem::path& file) {
-  const std::filesystem::path dir = file.has_parent_path() ? file.parent_path() : ".";
-  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd < 0) return;
-  ::fsync(fd);
-  ::close(fd);
-}
+void SyncFolder(const std::filesystem::path& file) { SyncDirectory(file.has_parent_path() ? file.parent_path() : "."); }
 
 void Rename(const std::filesystem::path& part, const std::filesystem::path& path) {
   std::error_code ec;
@@ -59,6 +53,13 @@ void WriteWholeFile(const std::filesystem::path& path, std::string_view text) {
   const int close_error = ::close(fd) == 0 ? 0 : errno;
   if (flush_error != 0 || close_error != 0) Fail(flush_error != 0 ? flush_error : close_error, part, path);
   Rename(part, path);
+}
+
+void SyncDirectory(const std::filesystem::path& dir) {
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return;
+  ::fsync(fd);
+  ::close(fd);
 }
 
 void SyncFile(const std::filesystem::path& path) {

@@ -34,6 +34,9 @@ void WriteWholeFile(const std::filesystem::path& path, std::string_view text);
 /// Flushes an existing file to the disk. @throws WriteError.
 void SyncFile(const std::filesystem::path& path);
 
+/// Flushes a folder's entries (names made, renamed or removed in it) to the disk; best effort.
+void SyncDirectory(const std::filesystem::path& dir);
+
 /// An output under its temporary name until Commit. Destroyed uncommitted, it removes the file.
 class PendingFile {
  public:

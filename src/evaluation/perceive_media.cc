@@ -9,7 +9,9 @@
 #include <opencv2/videoio.hpp>
 
 #include "common/input_error.h"
+#include "common/whole_file.h"
 #include "outputs/image_file.h"
+#include "outputs/output_folder.h"
 #include "outputs/video_recorder.h"
 #include "perception/faces/face_verifier.h"
 #include "perception/perception.h"
@@ -140,14 +142,24 @@ PerceptionConfig RealImageConfig(const std::string& config_path, const std::stri
 }
 
 std::size_t PerceiveMedia(const PerceiveSpec& spec, const PerceptionConfig& config) {
-  fs::create_directories(spec.out_dir);
+  // staged and swapped in whole when every frame is done (outputs/output_folder.h); a failure
+  // leaves the folder as it was. An earlier input's annotated image is replaced too
+  OutputFolder folder(
+      spec.out_dir,
+      OwnedNames{{"percepts.json", "annotated.mp4"}, {"_annotated.png", ".part", ".part.png", ".partial.mp4"}},
+      Unfinished::kDiscard);
   nlohmann::json frames = nlohmann::json::array();
-  const fs::path out(spec.out_dir);
-  if (IsImageFile(spec.input))
-    PerceiveImage(spec, config, out, &frames);
-  else
-    PerceiveVideo(spec, config, out, &frames);
-  std::ofstream(out / "percepts.json") << frames.dump(1) << "\n";
+  const fs::path out = folder.staging();
+  try {
+    if (IsImageFile(spec.input))
+      PerceiveImage(spec, config, out, &frames);
+    else
+      PerceiveVideo(spec, config, out, &frames);
+    WriteWholeFile(out / "percepts.json", frames.dump(1) + "\n");
+  } catch (const WriteError& e) {
+    throw WriteError(e.code().value(), folder.InFinalTerms(e.what()));  // the file it would have been
+  }
+  folder.Commit();
   return frames.size();
 }
 

@@ -17,7 +17,7 @@ namespace mexi {
 
 class RunVideo final : public TickObserver {
  public:
-  /// `view_camera`: the model camera that films the head. @throws InputError when the file
+  /// `view_camera`: the model camera that films the head. @throws WriteError when the file
   /// cannot be written.
   RunVideo(const std::string& path, const std::string& caption, const TickSignals& signals, const MujocoWorld& world,
            OffscreenRenderer& renderer, int view_camera, const RenderSettings& render, double fps);

@@ -59,10 +59,12 @@ const std::vector<double>& Trace::Column(const std::string& name) const {
 }
 
 void Trace::OpenFile(const std::string& path) {
-  file_ = std::make_unique<StreamedFile>(path);
+  auto file = std::make_unique<StreamedFile>(path);
   std::string header;
   for (const auto& n : names_) header += (header.empty() ? "" : ",") + n;
-  file_->Append(header + "\n");
+  // a file without its header is no trace: one that cannot be written is removed, not kept
+  file->Append(header + "\n");
+  file_ = std::move(file);
 }
 
 void Trace::CommitRow() {

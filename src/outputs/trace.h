@@ -33,7 +33,8 @@ class Trace {
   /// (no copies, no freed blocks left behind in the heap).
   void ReserveRows(std::size_t rows);
 
-  /// Opens `<path>.part` for streaming. @throws WriteError when it cannot be written.
+  /// Opens `<path>.part` for streaming and writes the header. @throws WriteError when it cannot
+  /// be written (no file is left then, and the trace has none).
   void OpenFile(const std::string& path);
   /// The row being filled (all NaN at start).
   void Set(int column, double value) { row_[column] = value; }

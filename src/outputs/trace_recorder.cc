@@ -2,13 +2,11 @@
 
 namespace mexi {
 
-TraceRecorder::TraceRecorder(const TickSignals& signals, const std::vector<std::string>& kept, std::size_t rows,
-                             const std::string& path)
+TraceRecorder::TraceRecorder(const TickSignals& signals, const std::vector<std::string>& kept, std::size_t rows)
     : signals_(signals), values_(signals.names().size()) {
   for (const auto& name : signals.names()) trace_.AddColumn(name);
   trace_.KeepInMemoryOnly(kept);
   trace_.ReserveRows(rows);
-  trace_.OpenFile(path);
 }
 
 void TraceRecorder::OnTick(const TickRecord& record) {

@@ -12,10 +12,12 @@ namespace mexi {
 
 class TraceRecorder final : public TickObserver {
  public:
-  /// Streams to `path`; keeps in memory only the columns in `kept` (what the expectations and
-  /// the plot read), with room for `rows` ticks. @throws InputError when it cannot write.
-  TraceRecorder(const TickSignals& signals, const std::vector<std::string>& kept, std::size_t rows,
-                const std::string& path);
+  /// Keeps in memory only the columns in `kept` (what the expectations and the plot read), with
+  /// room for `rows` ticks; the file comes with Open.
+  TraceRecorder(const TickSignals& signals, const std::vector<std::string>& kept, std::size_t rows);
+  /// Streams the rows to `path` from now on. @throws WriteError when it cannot be written (the
+  /// trace then has no file, and its rows are kept in memory only).
+  void Open(const std::string& path) { trace_.OpenFile(path); }
 
   void OnTick(const TickRecord& record) override;
 

@@ -6,8 +6,6 @@
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
 
-#include "common/input_error.h"
-
 namespace mexi {
 
 namespace {
@@ -23,7 +21,9 @@ VideoRecorder::VideoRecorder(const std::string& path, cv::Size frame_size, doubl
   // avc1 = H.264 (libx264 through FFmpeg), which browsers play
   writer_.open(partial_path_, cv::CAP_FFMPEG, media::Fourcc('a', 'v', 'c', '1'), fps, frame_size, true);
   if (!writer_.isOpened()) {
-    throw InputError(partial_path_, 0, "cannot open the video for writing (H.264 via FFmpeg; is the folder writable?)");
+    // the output folder was checked: what is left is a full disk or a missing encoder, and
+    // either way the run cannot be completed (not bad input)
+    throw WriteError(EIO, fmt::format("cannot write {}: cannot open the video for writing (H.264 via FFmpeg)", path_));
   }
 }
 

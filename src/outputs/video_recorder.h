@@ -14,7 +14,7 @@ namespace mexi {
 
 class VideoRecorder {
  public:
-  /// @throws InputError when the file cannot be opened for writing with an H.264 encoder.
+  /// @throws WriteError when the file cannot be opened for writing with an H.264 encoder.
   VideoRecorder(const std::string& path, cv::Size frame_size, double fps);
   ~VideoRecorder();  // closes the file (a failure leaves no file)
   VideoRecorder(const VideoRecorder&) = delete;

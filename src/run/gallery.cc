@@ -12,7 +12,9 @@
 
 #include "behavior/behavior_system.h"
 #include "common/input_error.h"
+#include "common/whole_file.h"
 #include "outputs/image_file.h"
+#include "outputs/output_folder.h"
 #include "outputs/video_recorder.h"
 #include "rig/closed_loop.h"
 
@@ -30,7 +32,15 @@ constexpr Expression kExpressions[] = {{"neutral", "Neutral"},
                                        {"sadness", "LookSad"},
                                        {"anger", "LookAngry"},
                                        {"disgust", "LookDisgusted"}};
-constexpr double kHold_s = 3.0;    // each expression is held this long
+constexpr double kHold_s = 3.0;  // each expression is held this long
+
+// what a gallery writes into its folder (an earlier gallery's are replaced, other files kept)
+OwnedNames GalleryOutputNames() {
+  OwnedNames owned{{"contact_sheet.png", "gallery.mp4", "gallery.json", "scene.xml", "assets"},
+                   {".part", ".part.png", ".partial.mp4"}};
+  for (const Expression& e : kExpressions) owned.names.push_back(fmt::format("{}.png", e.emotion));
+  return owned;
+}
 constexpr double kSettle_s = 2.2;  // ... and photographed once the servos have arrived
 
 // the pose one expression behaviour commands on its own (its gain 1, every other 0)
@@ -104,15 +114,8 @@ void WriteContactSheet(const std::vector<cv::Mat>& stills, const std::string& pa
   WriteImageFile(path, sheet);
 }
 
-}  // namespace
-
-int MakeGallery(RunConfig config, const std::string& out_dir) {
-  config.speech = false;
-  const Scenario scenario = GalleryScenario(LoadBehaviorSystemConfig(config.behavior_config));
-  fs::create_directories(out_dir);
-  const fs::path out(out_dir);
-  ClosedLoop loop(scenario, config, ServoBusOptions{}, ProjectRoot() + "/models/mexi.xml", ProjectRoot() + "/data",
-                  out_dir);
+// every expression filmed into `out`: the pictures, the video, gallery.json, the contact sheet
+int FilmGallery(const Scenario& scenario, const RunConfig& config, ClosedLoop& loop, const fs::path& out) {
   const int front = loop.world().camera_id("front");
   if (front < 0) throw InputError("models/mexi.xml", 0, "the model has no camera named 'front'");
   VideoRecorder video((out / "gallery.mp4").string(), {config.render.view_width_px, config.render.view_height_px},
@@ -141,11 +144,31 @@ int MakeGallery(RunConfig config, const std::string& out_dir) {
   }
   video.Close();
   // where the face's regions are: boxes [left, top, right, bottom] in pixels of each picture
-  std::ofstream((out / "gallery.json").string())
-      << nlohmann::json{{"view_px", {view.cols, view.rows}}, {"camera", "front"}, {"expressions", regions}}.dump(2)
-      << "\n";
+  const nlohmann::json index = {{"view_px", {view.cols, view.rows}}, {"camera", "front"}, {"expressions", regions}};
+  WriteWholeFile(out / "gallery.json", index.dump(2) + "\n");
   WriteContactSheet(stills, (out / "contact_sheet.png").string());
   return static_cast<int>(stills.size());
+}
+
+}  // namespace
+
+int MakeGallery(RunConfig config, const std::string& out_dir) {
+  config.speech = false;
+  const Scenario scenario = GalleryScenario(LoadBehaviorSystemConfig(config.behavior_config));
+  // staged and swapped in whole, and only when every picture is there: a gallery that fails
+  // half-way leaves the one before it
+  OutputFolder folder(out_dir, GalleryOutputNames(), Unfinished::kDiscard);
+  ClosedLoop loop(scenario, config, ServoBusOptions{}, ProjectRoot() + "/models/mexi.xml", ProjectRoot() + "/data",
+                  folder.staging().string());
+  folder.Open();
+  int expressions = 0;
+  try {
+    expressions = FilmGallery(scenario, config, loop, folder.staging());
+  } catch (const WriteError& e) {
+    throw WriteError(e.code().value(), folder.InFinalTerms(e.what()));  // the file it would have been
+  }
+  folder.Commit();
+  return expressions;
 }
 
 }  // namespace mexi

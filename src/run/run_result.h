@@ -40,7 +40,7 @@ struct RunResult {
   int ticks = 0;
   double wall_s = 0;
   StageTimes stage;
-  StartupTimes startup;                         // to the end of the first tick (app/startup_timer.h)
+  StartupTimes startup;                         // to the end of the first tick (loop/startup_timer.h)
   std::vector<ExpectationResult> expectations;  // the scenario's
   std::vector<ExpectationResult> checks;        // every run's own: no MuJoCo warning, servo limits
   bool passed = true;                           // completed, and every expectation and check held

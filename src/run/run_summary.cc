@@ -9,8 +9,9 @@
 #include <fstream>
 #include <iterator>
 
-#include "rig/speech_director.h"
 #include "common/whole_file.h"
+#include "outputs/kill_point.h"
+#include "rig/speech_director.h"
 #include "sim/mujoco_world.h"
 
 namespace mexi {
@@ -151,6 +152,7 @@ void FinishVideo(VideoRecorder& video, const fs::path& out, const std::string& w
     video.Close();
     return;
   }
+  KillPoint("video");
   PendingFile with_sound(out / "video.mp4", out / "video.sound.mp4");
   const fs::path log = out / "mux.log";
   const ToolStatus mux = MuxAudio(video.partial_path(), wav, with_sound.part().string(), log.string());
@@ -226,7 +228,7 @@ void WriteSummary(const SummaryContext& c, const RunResult& result) {
   summary["pwm_frames_checked"] = c.rig.limit_check ? c.rig.limit_check->frames_checked : 0L;
   summary["limit_violations"] = c.rig.limit_check ? c.rig.limit_check->violations : 0L;
   if (c.options.viewer) summary["viewer_frames"] = result.viewer_frames;
-  summary["outputs"] = OutputsJson(result.out_dir);
+  summary["outputs"] = OutputsJson(c.dir);
   summary["said"] = c.said;
   if (video) summary["video_frames"] = result.video_frames;
   summary["expectations"] = ToJson(result.expectations);
@@ -234,7 +236,7 @@ void WriteSummary(const SummaryContext& c, const RunResult& result) {
   summary["servo_bus"] = {{"down_share", result.bus.down_share()}, {"down_ticks", result.bus.down_ticks},
                           {"outages", result.bus.outages},         {"longest_outage_s", result.bus.longest_s},
                           {"reconnects", result.bus.reconnects},   {"max_outage_s", c.options.bus.max_outage_s}};
-  WriteWholeFile(fs::path(result.out_dir) / "summary.json", summary.dump(2) + "\n");
+  WriteWholeFile(c.dir / "summary.json", summary.dump(2) + "\n");
 }
 
 }  // namespace mexi

@@ -2,6 +2,7 @@
 // The end of a run: the verdict (the scenario's expectations and every run's own checks), what
 // MEXI said (speech.wav, said/, the video's sound track), the plot and summary.json.
 
+#include <filesystem>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -43,8 +44,10 @@ struct SummaryContext {
   const Trace& trace;
   int planned_ticks = 0;
   nlohmann::json said;
+  std::filesystem::path dir;  // where the run writes (its staging folder)
 };
-/// Writes summary.json (through a .part file, flushed, renamed when complete). @throws WriteError.
+/// Writes summary.json into context.dir (through a .part file, flushed, renamed when complete).
+/// @throws WriteError.
 void WriteSummary(const SummaryContext& context, const RunResult& result);
 
 }  // namespace mexi

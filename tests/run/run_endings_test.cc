@@ -15,6 +15,7 @@
 #include <string>
 #include <thread>
 
+#include "test_utils/output_folders.h"
 #include "test_utils/run_mexi.h"
 #include "test_utils/run_outputs.h"
 
@@ -53,10 +54,12 @@ CsvShape ReadCsvShape(const fs::path& p) {
   return shape;
 }
 
-// waits until the run has streamed at least `rows` ticks of its trace
-bool WaitForRows(MexiProcess& mexi, const fs::path& part, std::size_t rows) {
+// waits until the run into `out` has streamed at least `rows` ticks of its trace (in its staging
+// folder beside `out`)
+bool WaitForRows(MexiProcess& mexi, const fs::path& out, std::size_t rows) {
   for (int i = 0; i < 1200 && mexi.Running(); ++i) {
-    if (fs::exists(part) && ReadCsvShape(part).rows >= rows) return true;
+    const fs::path part = mexi::testing::StagedFile(out, "trace.csv.part");
+    if (!part.empty() && fs::exists(part) && ReadCsvShape(part).rows >= rows) return true;
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   return false;
@@ -71,7 +74,7 @@ TEST_P(InterruptTest, SignalMidRunKeepsTraceVideoAndSummary) {
   MexiProcess mexi("run " + kSource + "/scenarios/example_session.yaml --record --quiet --out " + out.string(),
                    (out / "log.txt").string());
   ASSERT_TRUE(mexi.started());
-  ASSERT_TRUE(WaitForRows(mexi, out / "trace.csv.part", 25)) << "the run did not get going";
+  ASSERT_TRUE(WaitForRows(mexi, out, 25)) << "the run did not get going";
   mexi.Signal(signo);
   const int code = mexi.Wait();
   std::ifstream log_file(out / "log.txt");

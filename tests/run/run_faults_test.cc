@@ -23,6 +23,7 @@
 #include <thread>
 #include <vector>
 
+#include "test_utils/output_folders.h"
 #include "test_utils/run_mexi.h"
 #include "test_utils/run_outputs.h"
 
@@ -154,9 +155,9 @@ TEST(FailedStartTest, BadModelLeavesTheFolderAsItWas) {
   const auto bad = RunMexi(run + " --model " + model.string());
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
   EXPECT_EQ(Snapshot(out), before) << bad.output;
-  // nothing beside it either (the staging folder is gone)
+  // nothing beside it either (the staging folder and the lock are gone)
   for (const auto& e : fs::directory_iterator(out.parent_path())) {
-    EXPECT_EQ(e.path().filename().string().find(".mexi_run_faults_bad_model.starting"), std::string::npos);
+    EXPECT_NE(e.path().filename().string().rfind(".mexi_run_faults_bad_model.", 0), 0u) << e.path();
   }
 }
 
@@ -223,9 +224,12 @@ class Firmware {
   std::unique_ptr<MexiProcess> process_;
 };
 
-bool WaitForRows(MexiProcess& mexi, const fs::path& part, int rows) {
+// waits until the run into `out` has streamed `rows` ticks (its trace grows in the staging
+// folder beside `out`)
+bool WaitForRows(MexiProcess& mexi, const fs::path& out, int rows) {
   for (int i = 0; i < 1200 && mexi.Running(); ++i) {
-    const std::string text = ReadText(part);
+    const fs::path part = mexi::testing::StagedFile(out, "trace.csv.part");
+    const std::string text = part.empty() ? std::string() : ReadText(part);
     if (std::count(text.begin(), text.end(), '\n') > rows) return true;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
@@ -250,7 +254,7 @@ TEST(InterruptSpeechTest, SpeechWavHasTheRunsLengthNotThePlannedOne) {
   const fs::path out = FreshDir("interrupt_speech");
   const fs::path log = out.parent_path() / "mexi_run_faults_interrupt_speech.log";
   MexiProcess mexi("run " + kSource + "/scenarios/example_session.yaml --quiet --out " + out.string(), log.string());
-  ASSERT_TRUE(WaitForRows(mexi, out / "trace.csv.part", 75)) << ReadText(log);
+  ASSERT_TRUE(WaitForRows(mexi, out, 75)) << ReadText(log);
   mexi.Signal(SIGINT);
   EXPECT_EQ(mexi.Wait(), 130) << ReadText(log);
   const nlohmann::json summary = ReadJson(out / "summary.json");
@@ -267,7 +271,7 @@ TEST(LostLinkTest, FirmwareKilledMidRunFailsTheRunAndItsReturnIsCounted) {
   MexiProcess run("run " + kSource + "/scenarios/servo_tour.yaml --backend serial --no-speech --quiet --port " +
                       link.string() + " --out " + out.string(),
                   (out.parent_path() / "mexi_run_faults_lost_link.log").string());
-  ASSERT_TRUE(WaitForRows(run, out / "trace.csv.part", 50)) << "the run did not get going";
+  ASSERT_TRUE(WaitForRows(run, out, 50)) << "the run did not get going";
   first.Kill();  // the controller is gone for 2.5 s, and back within a reconnect period (1 s)
   std::this_thread::sleep_for(std::chrono::milliseconds(2500));
   Firmware second(out.parent_path(), link, 2);
@@ -316,7 +320,7 @@ TEST(LostLinkTest, LiveWithItsControllerGoneFailsToo) {
   const fs::path log_path = out.parent_path() / "mexi_run_faults_lost_link_live.log";
   MexiProcess live("live --camera " + clip.string() + " --no-speech --port " + link.string() + " --out " + out.string(),
                    log_path.string());
-  ASSERT_TRUE(WaitForRows(live, out / "trace.csv.part", 25)) << "the live run did not get going";
+  ASSERT_TRUE(WaitForRows(live, out, 25)) << "the live run did not get going";
   firmware.Kill();  // gone for the rest of the clip (about 5 s)
   EXPECT_EQ(live.Wait(), 1) << ReadText(log_path);
   const nlohmann::json summary = ReadJson(out / "summary.json");

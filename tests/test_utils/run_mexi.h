@@ -24,8 +24,9 @@ struct MexiResult {
   std::string output;
 };
 
-inline MexiResult RunMexi(const std::string& args) {
-  const std::string cmd = std::string(MEXI_BINARY_DIR) + "/mexi " + args + " 2>&1";
+/// `env`: NAME=VALUE words put before the command (a test hook, a preloaded library).
+inline MexiResult RunMexi(const std::string& args, const std::string& env = "") {
+  const std::string cmd = env + (env.empty() ? "" : " ") + std::string(MEXI_BINARY_DIR) + "/mexi " + args + " 2>&1";
   MexiResult r;
   FILE* p = popen(cmd.c_str(), "r");
   if (p == nullptr) return r;
@@ -36,10 +37,11 @@ inline MexiResult RunMexi(const std::string& args) {
   return r;
 }
 
-/// `mexi` in the background (arguments split at spaces; stdout and stderr to `log_path`).
+/// `mexi` in the background (arguments split at spaces; stdout and stderr to `log_path`; `env`:
+/// NAME=VALUE entries added to the environment).
 class MexiProcess {
  public:
-  MexiProcess(const std::string& args, const std::string& log_path) {
+  MexiProcess(const std::string& args, const std::string& log_path, const std::vector<std::string>& env = {}) {
     std::vector<std::string> words{std::string(MEXI_BINARY_DIR) + "/mexi"};
     std::istringstream in(args);
     for (std::string w; in >> w;) words.push_back(w);
@@ -50,7 +52,12 @@ class MexiProcess {
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_addopen(&actions, 1, log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_adddup2(&actions, 1, 2);
-    if (posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ) != 0) pid_ = -1;
+    std::vector<std::string> env_words = env;
+    std::vector<char*> envp;
+    for (auto& e : env_words) envp.push_back(e.data());
+    for (char** e = environ; *e != nullptr; ++e) envp.push_back(*e);
+    envp.push_back(nullptr);
+    if (posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), envp.data()) != 0) pid_ = -1;
     posix_spawn_file_actions_destroy(&actions);
   }
   ~MexiProcess() {
@@ -63,6 +70,7 @@ class MexiProcess {
   MexiProcess& operator=(const MexiProcess&) = delete;
 
   bool started() const { return pid_ > 0; }
+  pid_t pid() const { return pid_; }
   void Signal(int signo) const { kill(pid_, signo); }
   /// True while it runs.
   bool Running() {

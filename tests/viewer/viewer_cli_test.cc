@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "test_utils/run_mexi.h"
+#include "test_utils/output_folders.h"
 #include "test_utils/run_outputs.h"
 #include "xvfb.h"
 
@@ -73,7 +74,8 @@ TEST_F(ViewerCliTest, RunsAtTheChosenSpeedAndShowsEveryTick) {
 TEST_F(ViewerCliTest, KeysPauseStepAndQuit) {
   if (!HaveXdotool()) GTEST_SKIP() << "xdotool is not installed (tools/setup.sh installs it)";
   const fs::path out = FreshDir("keys");
-  const fs::path part = out / "trace.csv.part";
+  // the trace grows in the run's staging folder until the run ends (outputs/output_folder.h)
+  const auto rows = [&out] { return TraceRows(mexi::testing::StagedFile(out, "trace.csv.part")); };
   MexiProcess mexi("run " + kSource + "/scenarios/example_session.yaml --viewer --no-speech --out " + out.string(),
                    (out / "log.txt").string());
   ASSERT_TRUE(mexi.started());
@@ -88,25 +90,25 @@ TEST_F(ViewerCliTest, KeysPauseStepAndQuit) {
     if (window.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
   ASSERT_FALSE(window.empty()) << "no viewer window appeared";
-  for (int i = 0; i < 200 && TraceRows(part) < 10; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  ASSERT_GE(TraceRows(part), 10u) << "the run does not advance";
+  for (int i = 0; i < 200 && rows() < 10; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  ASSERT_GE(rows(), 10u) << "the run does not advance";
 
   // space pauses: no tick runs while paused
   Key(window, "space");
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
-  const std::size_t paused_at = TraceRows(part);
+  const std::size_t paused_at = rows();
   std::this_thread::sleep_for(std::chrono::milliseconds(1000));
-  EXPECT_EQ(TraceRows(part), paused_at) << "ticks ran while paused";
+  EXPECT_EQ(rows(), paused_at) << "ticks ran while paused";
   // s steps one tick at a time
   Key(window, "s");
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
   Key(window, "s");
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
-  EXPECT_EQ(TraceRows(part), paused_at + 2);
+  EXPECT_EQ(rows(), paused_at + 2);
   // space resumes
   Key(window, "space");
   std::this_thread::sleep_for(std::chrono::milliseconds(1000));
-  EXPECT_GT(TraceRows(part), paused_at + 2 + 5);
+  EXPECT_GT(rows(), paused_at + 2 + 5);
 
   // q quits; what ran is written
   Key(window, "q");

@@ -12,11 +12,13 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "run/batch.h"
 #include "cli/commands/command.h"
+#include "common/input_error.h"
+#include "common/whole_file.h"
+#include "outputs/output_folder.h"
 #include "reports/html_report.h"
 #include "reports/junit_xml.h"
-#include "common/whole_file.h"
+#include "run/batch.h"
 #include "scenario/scenario.h"
 
 namespace mexi::cli {
@@ -136,10 +138,20 @@ void WriteBatchJson(const BatchArgs& a, const std::vector<BatchResult>& results,
   const std::string name = a.plan.shard.count == 1
                                ? std::string("batch.json")
                                : fmt::format("batch_shard{}of{}.json", a.plan.shard.index, a.plan.shard.count);
-  const auto path = std::filesystem::path(a.plan.out_dir) / name;
-  std::ofstream(path.string() + ".part") << j.dump(2) << "\n";
+  WriteWholeFile(std::filesystem::path(a.plan.out_dir) / name, j.dump(2) + "\n");
+}
+
+// the batch's folder, shared with the other shards of a job array: a run into the folder itself
+// (which would swap it away under the batch) is refused while the batch runs, and so is the
+// batch while such a run writes it; each run's own folder is locked by the run
+FolderLock LockBatchFolder(const std::string& out_dir) {
+  std::filesystem::path dir = std::filesystem::absolute(out_dir).lexically_normal();
+  if (!dir.has_filename()) dir = dir.parent_path();
+  // the lock first: a batch refused must not make the folder a run is about to swap in
   std::error_code ec;
-  std::filesystem::rename(path.string() + ".part", path, ec);
+  std::filesystem::create_directories(dir.parent_path(), ec);
+  if (ec) throw InputError(out_dir, 0, "cannot create the output folder: " + ec.message());
+  return FolderLock(dir, LockKind::kShared);
 }
 
 int Batch(BatchArgs& a) {
@@ -147,6 +159,7 @@ int Batch(BatchArgs& a) {
   for (int s = 1; s <= a.seed_count; ++s) a.plan.seeds.push_back(static_cast<std::uint64_t>(s));
   if (!a.seeds.empty()) a.plan.seeds = a.seeds;
   const std::vector<BatchRun> runs = ExpandRuns(a.plan);
+  const FolderLock lock = LockBatchFolder(a.plan.out_dir);
 
   BatchOptions options;
   options.jobs = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -166,8 +179,16 @@ int Batch(BatchArgs& a) {
 
   std::fputs(FormatBatchTable(results, wall_s).c_str(), stdout);
   for (const auto& r : results) {
-    if (r.outcome != RunOutcome::kOk)
-      std::printf("  %s: see %s/run.log\n", OutcomeText(r).c_str(), r.run.out_dir.c_str());
+    if (r.outcome == RunOutcome::kOk) continue;
+    const std::filesystem::path log = std::filesystem::path(r.run.out_dir) / "run.log";
+    std::string last = LastLines(log, 1);
+    if (!last.empty() && last.back() == '\n') last.pop_back();
+    // a run refused (another writer holds its folder) says by whom
+    if (r.outcome == RunOutcome::kBadInput && !last.empty()) {
+      std::printf("  %s: %s (%s)\n", OutcomeText(r).c_str(), last.c_str(), log.c_str());
+    } else {
+      std::printf("  %s: see %s\n", OutcomeText(r).c_str(), log.c_str());
+    }
   }
   std::optional<EfficiencyFigures> efficiency;
   if (a.efficiency) {

@@ -1,5 +1,5 @@
 #pragma once
-// The subcommands of `mexi`, one file each (src/app/commands/<name>_command.cc). Each adds its
+// The subcommands of `mexi`, one file each (src/cli/commands/<name>_command.cc). Each adds its
 // CLI11 subcommand and returns what to run when it was chosen; main() owns parsing and turns
 // InputError into exit code 2.
 

@@ -6,9 +6,10 @@
 #include <memory>
 
 #include "cli/commands/command.h"
+#include "common/whole_file.h"
+#include "outputs/output_folder.h"
 #include "rig/run_config.h"
 #include "run/runner.h"
-#include "common/whole_file.h"
 #include "scenario/scenario.h"
 
 namespace mexi::cli {
@@ -31,11 +32,15 @@ int Live(LiveArgs& a) {
   a.options.progress = false;
   RunConfig config = a.config.empty() ? DefaultRunConfig() : LoadRunConfig(a.config);
   if (a.no_speech) config.speech = false;
+  // the recording is staged and swapped in whole, as a run's (outputs/output_folder.h)
+  OutputFolder folder(RunOutDir(scenario, a.options), RunOutputNames());
   RunResult r;
   try {
-    r = RunScenario(scenario, config, a.options);
+    r = RunScenario(scenario, config, a.options, folder);
+    folder.Commit();
   } catch (const WriteError& e) {
-    std::fprintf(stderr, "error: the run could not be completed: %s\n", e.what());
+    std::fprintf(stderr, "error: the run could not be completed: %s\n", folder.InFinalTerms(e.what()).c_str());
+    folder.Commit();
     return kExitIncomplete;
   }
   for (const auto& c : r.checks) {

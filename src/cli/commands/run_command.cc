@@ -5,12 +5,14 @@
 #include <memory>
 
 #include "cli/commands/command.h"
+#include "common/input_error.h"
+#include "common/whole_file.h"
+#include "outputs/kill_point.h"
+#include "outputs/output_folder.h"
 #include "reports/html_report.h"
 #include "reports/junit_xml.h"
 #include "rig/run_config.h"
 #include "run/runner.h"
-#include "common/input_error.h"
-#include "common/whole_file.h"
 #include "scenario/scenario.h"
 
 namespace mexi::cli {
@@ -30,21 +32,24 @@ struct RunArgs {
   CLI::Option* seed_opt = nullptr;
 };
 
-// report.html in the run's folder, and the JUnit file when asked for
-void WriteReports(const RunArgs& a, const Scenario& scenario, const RunResult& r) {
+// report.html, written into the staging folder so that it is swapped in with the run it reports
+RunReport WriteReport(const RunArgs& a, const Scenario& scenario, const RunResult& r, const OutputFolder& folder) {
   RunReport report;
   report.scenario = scenario.name;
   report.file = a.scenario;
-  report.out_dir = r.out_dir;
+  report.out_dir = folder.staging();
   report.wall_s = r.wall_s;
   report.ok = r.passed && r.stop_signal == 0;
   report.result = r.stop_signal != 0 ? r.ended() : (r.passed ? "ok" : "FAIL");
   ReadSummary(report);
+  KillPoint("report");
   WriteWholeFile(report.out_dir / "report.html", RunHtml(report));
-  if (!a.junit.empty()) WriteWholeFile(a.junit, JUnitXml({report}));
+  report.out_dir = r.out_dir;  // what the JUnit file names
+  return report;
 }
 
 int RunAndReport(RunArgs& a);
+int RunInto(RunArgs& a, const Scenario& scenario, const RunConfig& config, OutputFolder& folder);
 
 int Run(RunArgs& a) {
   try {
@@ -86,7 +91,17 @@ int RunAndReport(RunArgs& a) {
     a.options.viewer = a.viewer_options;
     a.options.viewer->speed = a.speed;
   }
-  const RunResult r = RunScenario(scenario, config, a.options);
+  // a second run into the folder is refused here, before anything is built
+  OutputFolder folder(RunOutDir(scenario, a.options), RunOutputNames());
+  try {
+    return RunInto(a, scenario, config, folder);
+  } catch (const WriteError& e) {
+    throw WriteError(e.code().value(), folder.InFinalTerms(e.what()));  // the folder is swapped in on the way out
+  }
+}
+
+int RunInto(RunArgs& a, const Scenario& scenario, const RunConfig& config, OutputFolder& folder) {
+  const RunResult r = RunScenario(scenario, config, a.options, folder);
   for (const auto* list : {&r.expectations, &r.checks}) {
     for (const auto& e : *list) {
       std::printf("  %s  %-6s %s: %s\n", e.passed ? "ok  " : "FAIL", std::string(Name(e.kind)).c_str(), e.name.c_str(),
@@ -97,7 +112,9 @@ int RunAndReport(RunArgs& a) {
   std::printf("%s: %s, %d ticks, %.1f s simulated in %.1f s wall (%.1fx real time); servo bus %s; outputs in %s\n",
               scenario.name.c_str(), r.ended().c_str(), r.ticks, simulated_s, r.wall_s,
               r.wall_s > 0 ? simulated_s / r.wall_s : 0.0, r.bus.Describe().c_str(), r.out_dir.c_str());
-  WriteReports(a, scenario, r);
+  const RunReport report = WriteReport(a, scenario, r, folder);
+  folder.Commit();
+  if (!a.junit.empty()) WriteWholeFile(a.junit, JUnitXml({report}));
   // interrupted: the shell's convention, 128 + the signal
   if (r.stop_signal != 0) return 128 + r.stop_signal;
   return r.passed ? kExitOk : kExitFailed;
