@@ -247,4 +247,81 @@ int BatchExitCode(const std::vector<BatchResult>& results) {
   return failed ? 1 : 0;
 }
 
+std::optional<EfficiencyFigures> MeasureEfficiency(const std::vector<BatchResult>& results, BatchOptions options,
+                                                   double wall_s, const std::string& out_dir) {
+  std::vector<BatchRun> runs;
+  double simulated_s = 0;
+  const std::filesystem::path alone_dir = std::filesystem::path(out_dir) / ".alone";
+  for (const auto& r : results) {
+    runs.push_back(r.run);
+    runs.back().out_dir = (alone_dir / std::filesystem::path(r.run.out_dir).filename()).string();
+    simulated_s += r.simulated_s.value_or(0.0);
+  }
+  if (runs.empty()) return std::nullopt;
+  const int jobs = static_cast<int>(std::min<std::size_t>(runs.size(), static_cast<std::size_t>(options.jobs)));
+  // each alone as a single `mexi run` would be: both threads for the eyes
+  std::erase(options.extra_args, std::string("--serial-eyes"));
+  options.jobs = 1;
+  const std::vector<BatchResult> alone = RunBatch(runs, options);
+  std::error_code ec;
+  std::filesystem::remove_all(alone_dir, ec);
+  double alone_simulated_s = 0, alone_wall_s = 0;
+  for (const BatchResult& single : alone) {
+    if (single.outcome != RunOutcome::kOk || !single.simulated_s || single.wall_s <= 0) return std::nullopt;
+    alone_simulated_s += *single.simulated_s;
+    alone_wall_s += single.wall_s;
+  }
+  EfficiencyFigures f;
+  f.batch_rtf = simulated_s / wall_s;
+  f.jobs = jobs;
+  f.single_rtf = alone_simulated_s / alone_wall_s;
+  f.runs = static_cast<int>(alone.size());
+  f.efficiency = BatchEfficiency(simulated_s, wall_s, jobs, f.single_rtf);
+  return f;
+}
+
+nlohmann::json BatchJson(const Shard& shard, const std::vector<BatchResult>& results, double wall_s,
+                         const std::optional<EfficiencyFigures>& efficiency) {
+  nlohmann::json j;
+  j["shard"] = {{"index", shard.index}, {"count", shard.count}};
+  j["wall_s"] = wall_s;
+  if (efficiency) {
+    j["efficiency"] = {{"efficiency", efficiency->efficiency},
+                       {"batch_rtf", efficiency->batch_rtf},
+                       {"jobs", efficiency->jobs},
+                       {"single_rtf", efficiency->single_rtf},
+                       {"runs_alone", efficiency->runs}};
+  }
+  auto& runs = j["runs"] = nlohmann::json::array();
+  for (const auto& r : results) {
+    nlohmann::json row = {{"scenario", r.run.scenario_name},
+                          {"file", r.run.scenario_file},
+                          {"seed", r.run.seed},
+                          {"out", r.run.out_dir},
+                          {"result", OutcomeText(r)},
+                          {"wall_s", r.wall_s},
+                          {"expectations_passed", r.expectations_passed},
+                          {"expectations_total", r.expectations_total}};
+    if (r.exit_code >= 0) row["exit_code"] = r.exit_code;
+    if (r.signal != 0) row["signal"] = r.signal;
+    if (r.simulated_s) row["simulated_s"] = *r.simulated_s;
+    runs.push_back(row);
+  }
+  return j;
+}
+
+std::string ShardFileName(const std::string& stem, const std::string& ext, const Shard& shard) {
+  return shard.count == 1 ? stem + ext : fmt::format("{}_shard{}of{}{}", stem, shard.index, shard.count, ext);
+}
+
+FolderLock LockBatchFolder(const std::string& out_dir) {
+  std::filesystem::path dir = std::filesystem::absolute(out_dir).lexically_normal();
+  if (!dir.has_filename()) dir = dir.parent_path();
+  // the lock first: a batch refused must not make the folder a run is about to swap in
+  std::error_code ec;
+  std::filesystem::create_directories(dir.parent_path(), ec);
+  if (ec) throw InputError(out_dir, 0, "cannot create the output folder: " + ec.message());
+  return FolderLock(dir, LockKind::kShared);
+}
+
 }  // namespace mexi

@@ -8,6 +8,10 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
+#include "outputs/output_folder.h"
+
 namespace mexi {
 
 /// Keep runs whose index k (in expansion order) has k % count == index.
@@ -82,5 +86,32 @@ std::string FormatBatchTable(const std::vector<BatchResult>& results, double bat
 
 /// 0 all ok, 2 if any run had bad input, else 1 if any failed or crashed.
 int BatchExitCode(const std::vector<BatchResult>& results);
+
+/// The batch against the same runs alone, run again after it on the same machine.
+struct EfficiencyFigures {
+  double batch_rtf = 0;
+  int jobs = 0;
+  double single_rtf = 0;  // the runs alone: their simulated seconds over their wall seconds
+  int runs = 0;
+  double efficiency = 0;
+};
+
+/// Runs the batch's runs again, one at a time, each as a single `mexi run` would run (both
+/// threads for the eyes), in <out_dir>/.alone (removed after); none when any did not complete.
+std::optional<EfficiencyFigures> MeasureEfficiency(const std::vector<BatchResult>& results, BatchOptions options,
+                                                   double wall_s, const std::string& out_dir);
+
+/// batch.json: the shard, the wall time, the efficiency when measured, and a row per run.
+nlohmann::json BatchJson(const Shard& shard, const std::vector<BatchResult>& results, double wall_s,
+                         const std::optional<EfficiencyFigures>& efficiency);
+
+/// `<stem><ext>`, or `<stem>_shard<I>of<N><ext>` in a job array's shared folder (one file per shard).
+std::string ShardFileName(const std::string& stem, const std::string& ext, const Shard& shard);
+
+/// The batch's folder, locked shared with the other shards of a job array: a run into the folder
+/// itself (which would swap it away under the batch) is refused while the batch runs, and so is
+/// the batch while such a run writes it; each run's own folder is locked by the run.
+/// @throws InputError when the folder cannot be made or another writer holds it.
+FolderLock LockBatchFolder(const std::string& out_dir);
 
 }  // namespace mexi

@@ -2,6 +2,7 @@
 // gives the same trace, byte for byte, at --jobs 1, --jobs 2 and as a plain `mexi run`.
 
 #include "run/batch.h"
+#include "run/run_reports.h"
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -230,6 +231,70 @@ TEST(BatchTest, ExitCodes) {
   EXPECT_EQ(shard.exit_code, 2) << shard.output;
   EXPECT_NE(shard.output.find("--shard"), std::string::npos) << shard.output;
   EXPECT_EQ(Mexi("batch " + failing + " --seeds 2 --seed 3").exit_code, 2) << "--seeds and --seed exclude each other";
+}
+
+}  // namespace
+}  // namespace mexi
+
+namespace mexi {
+namespace {
+
+// a batch's result as a child would leave it, without running one
+BatchResult Finished(const std::string& name, RunOutcome outcome, const fs::path& out_dir) {
+  BatchResult r;
+  r.run.scenario_name = name;
+  r.run.scenario_file = name + ".yaml";
+  r.run.seed = 7;
+  r.run.out_dir = out_dir.string();
+  r.outcome = outcome;
+  r.exit_code = outcome == RunOutcome::kOk ? 0 : 2;
+  r.wall_s = 1.5;
+  r.simulated_s = 3.0;
+  r.expectations_passed = 2;
+  r.expectations_total = 3;
+  return r;
+}
+
+TEST(BatchOutputsTest, BatchJsonHasTheShardEveryRunAndTheEfficiencyWhenMeasured) {
+  const fs::path dir = TempDir("json");
+  const std::vector<BatchResult> results = {Finished("a", RunOutcome::kOk, dir / "a_s7"),
+                                            Finished("b", RunOutcome::kBadInput, dir / "b_s7")};
+  const nlohmann::json plain = BatchJson(Shard{1, 4}, results, 9.0, std::nullopt);
+  EXPECT_EQ(plain["shard"]["index"], 1);
+  EXPECT_EQ(plain["shard"]["count"], 4);
+  EXPECT_FALSE(plain.contains("efficiency"));
+  ASSERT_EQ(plain["runs"].size(), 2u);
+  EXPECT_EQ(plain["runs"][0]["result"], "ok");
+  EXPECT_EQ(plain["runs"][1]["result"], "bad input");
+  EXPECT_EQ(plain["runs"][1]["exit_code"], 2);
+  EXPECT_EQ(plain["runs"][0]["simulated_s"], 3.0);
+  EfficiencyFigures figures;
+  figures.efficiency = 0.8;
+  figures.jobs = 2;
+  EXPECT_EQ(BatchJson(Shard{}, results, 9.0, figures)["efficiency"]["jobs"], 2);
+}
+
+TEST(BatchOutputsTest, AShardsFilesAreNamedForItInASharedFolder) {
+  EXPECT_EQ(ShardFileName("index", ".html", Shard{}), "index.html");
+  EXPECT_EQ(ShardFileName("batch", ".json", Shard{2, 3}), "batch_shard2of3.json");
+}
+
+TEST(BatchOutputsTest, AChildWithoutAVerdictIsReportedWithItsLogsLastLines) {
+  const fs::path dir = TempDir("reports");
+  fs::create_directories(dir / "b_s7");
+  Write(dir / "b_s7" / "run.log", "starting\nb.yaml:3: unknown key 'wobble'\n");
+  const std::vector<RunReport> reports = ReportsOfBatch({Finished("b", RunOutcome::kBadInput, dir / "b_s7")});
+  ASSERT_EQ(reports.size(), 1u);
+  EXPECT_FALSE(reports[0].ok);
+  EXPECT_EQ(reports[0].result, "bad input");
+  EXPECT_EQ(reports[0].seed, 7u);
+  EXPECT_NE(reports[0].message.find("unknown key 'wobble'"), std::string::npos) << reports[0].message;
+}
+
+TEST(BatchOutputsTest, ShardsShareTheBatchsFolderLock) {
+  const fs::path dir = TempDir("lock") / "batch";
+  const FolderLock first = LockBatchFolder(dir.string());
+  EXPECT_NO_THROW(LockBatchFolder(dir.string()));  // another shard of the same job array
 }
 
 }  // namespace

@@ -19,6 +19,7 @@
 #include "reports/html_report.h"
 #include "reports/junit_xml.h"
 #include "run/batch.h"
+#include "run/run_reports.h"
 #include "scenario/scenario.h"
 
 namespace mexi::cli {
@@ -36,122 +37,12 @@ struct BatchArgs {
   bool efficiency = false;
 };
 
-// the batch against the same runs alone, run again after it on the same machine
-struct EfficiencyFigures {
-  double batch_rtf = 0;
-  int jobs = 0;
-  double single_rtf = 0;  // the runs alone: their simulated seconds over their wall seconds
-  int runs = 0;
-  double efficiency = 0;
-};
-
-std::optional<EfficiencyFigures> MeasureEfficiency(const std::vector<BatchResult>& results, BatchOptions options,
-                                                   double wall_s, const std::string& out_dir) {
-  std::vector<BatchRun> runs;
-  double simulated_s = 0;
-  const std::filesystem::path alone_dir = std::filesystem::path(out_dir) / ".alone";
-  for (const auto& r : results) {
-    runs.push_back(r.run);
-    runs.back().out_dir = (alone_dir / std::filesystem::path(r.run.out_dir).filename()).string();
-    simulated_s += r.simulated_s.value_or(0.0);
-  }
-  if (runs.empty()) return std::nullopt;
-  const int jobs = static_cast<int>(std::min<std::size_t>(runs.size(), static_cast<std::size_t>(options.jobs)));
-  // each alone as a single `mexi run` would be: both threads for the eyes
-  std::erase(options.extra_args, std::string("--serial-eyes"));
-  options.jobs = 1;
-  const std::vector<BatchResult> alone = RunBatch(runs, options);
-  std::error_code ec;
-  std::filesystem::remove_all(alone_dir, ec);
-  double alone_simulated_s = 0, alone_wall_s = 0;
-  for (const BatchResult& single : alone) {
-    if (single.outcome != RunOutcome::kOk || !single.simulated_s || single.wall_s <= 0) return std::nullopt;
-    alone_simulated_s += *single.simulated_s;
-    alone_wall_s += single.wall_s;
-  }
-  EfficiencyFigures f;
-  f.batch_rtf = simulated_s / wall_s;
-  f.jobs = jobs;
-  f.single_rtf = alone_simulated_s / alone_wall_s;
-  f.runs = static_cast<int>(alone.size());
-  f.efficiency = BatchEfficiency(simulated_s, wall_s, jobs, f.single_rtf);
-  return f;
-}
-
-// what each child left in its folder, for the HTML page and the JUnit file
-std::vector<RunReport> Reports(const std::vector<BatchResult>& results) {
-  std::vector<RunReport> reports;
-  for (const auto& r : results) {
-    RunReport report;
-    report.scenario = r.run.scenario_name;
-    report.file = r.run.scenario_file;
-    report.seed = r.run.seed;
-    report.out_dir = r.run.out_dir;
-    report.result = OutcomeText(r);
-    report.ok = r.outcome == RunOutcome::kOk;
-    report.wall_s = r.wall_s;
-    if (r.has_summary) ReadSummary(report);
-    if (report.message.empty() && !report.verdict) report.message = LastLines(report.out_dir / "run.log", 8);
-    reports.push_back(std::move(report));
-  }
-  return reports;
-}
-
 // index.html (index_shard<I>of<N>.html in a job array's shared folder), and the JUnit file
 void WriteReports(const BatchArgs& a, const std::vector<BatchResult>& results, double wall_s) {
-  const std::vector<RunReport> reports = Reports(results);
-  const std::string page = a.plan.shard.count == 1
-                               ? std::string("index.html")
-                               : fmt::format("index_shard{}of{}.html", a.plan.shard.index, a.plan.shard.count);
-  WriteWholeFile(std::filesystem::path(a.plan.out_dir) / page, BatchHtml(reports, a.plan.out_dir, wall_s));
+  const std::vector<RunReport> reports = ReportsOfBatch(results);
+  WriteWholeFile(std::filesystem::path(a.plan.out_dir) / ShardFileName("index", ".html", a.plan.shard),
+                 BatchHtml(reports, a.plan.out_dir, wall_s));
   if (!a.junit.empty()) WriteWholeFile(a.junit, JUnitXml(reports));
-}
-
-void WriteBatchJson(const BatchArgs& a, const std::vector<BatchResult>& results, double wall_s,
-                    const std::optional<EfficiencyFigures>& efficiency) {
-  nlohmann::json j;
-  j["shard"] = {{"index", a.plan.shard.index}, {"count", a.plan.shard.count}};
-  j["wall_s"] = wall_s;
-  if (efficiency) {
-    j["efficiency"] = {{"efficiency", efficiency->efficiency},
-                       {"batch_rtf", efficiency->batch_rtf},
-                       {"jobs", efficiency->jobs},
-                       {"single_rtf", efficiency->single_rtf},
-                       {"runs_alone", efficiency->runs}};
-  }
-  auto& runs = j["runs"] = nlohmann::json::array();
-  for (const auto& r : results) {
-    nlohmann::json row = {{"scenario", r.run.scenario_name},
-                          {"file", r.run.scenario_file},
-                          {"seed", r.run.seed},
-                          {"out", r.run.out_dir},
-                          {"result", OutcomeText(r)},
-                          {"wall_s", r.wall_s},
-                          {"expectations_passed", r.expectations_passed},
-                          {"expectations_total", r.expectations_total}};
-    if (r.exit_code >= 0) row["exit_code"] = r.exit_code;
-    if (r.signal != 0) row["signal"] = r.signal;
-    if (r.simulated_s) row["simulated_s"] = *r.simulated_s;
-    runs.push_back(row);
-  }
-  // one file per shard: the shards of a job array share the output folder
-  const std::string name = a.plan.shard.count == 1
-                               ? std::string("batch.json")
-                               : fmt::format("batch_shard{}of{}.json", a.plan.shard.index, a.plan.shard.count);
-  WriteWholeFile(std::filesystem::path(a.plan.out_dir) / name, j.dump(2) + "\n");
-}
-
-// the batch's folder, shared with the other shards of a job array: a run into the folder itself
-// (which would swap it away under the batch) is refused while the batch runs, and so is the
-// batch while such a run writes it; each run's own folder is locked by the run
-FolderLock LockBatchFolder(const std::string& out_dir) {
-  std::filesystem::path dir = std::filesystem::absolute(out_dir).lexically_normal();
-  if (!dir.has_filename()) dir = dir.parent_path();
-  // the lock first: a batch refused must not make the folder a run is about to swap in
-  std::error_code ec;
-  std::filesystem::create_directories(dir.parent_path(), ec);
-  if (ec) throw InputError(out_dir, 0, "cannot create the output folder: " + ec.message());
-  return FolderLock(dir, LockKind::kShared);
 }
 
 int Batch(BatchArgs& a) {
@@ -203,7 +94,8 @@ int Batch(BatchArgs& a) {
   }
   std::error_code ec;
   std::filesystem::create_directories(a.plan.out_dir, ec);
-  WriteBatchJson(a, results, wall_s, efficiency);
+  WriteWholeFile(std::filesystem::path(a.plan.out_dir) / ShardFileName("batch", ".json", a.plan.shard),
+                 BatchJson(a.plan.shard, results, wall_s, efficiency).dump(2) + "\n");
   WriteReports(a, results, wall_s);
   return BatchExitCode(results);
 }

@@ -7,11 +7,10 @@
 #include "cli/commands/command.h"
 #include "common/input_error.h"
 #include "common/whole_file.h"
-#include "outputs/kill_point.h"
 #include "outputs/output_folder.h"
-#include "reports/html_report.h"
 #include "reports/junit_xml.h"
 #include "rig/run_config.h"
+#include "run/run_reports.h"
 #include "run/runner.h"
 #include "scenario/scenario.h"
 
@@ -32,22 +31,6 @@ struct RunArgs {
   CLI::Option* seed_opt = nullptr;
 };
 
-// report.html, written into the staging folder so that it is swapped in with the run it reports
-RunReport WriteReport(const RunArgs& a, const Scenario& scenario, const RunResult& r, const OutputFolder& folder) {
-  RunReport report;
-  report.scenario = scenario.name;
-  report.file = a.scenario;
-  report.out_dir = folder.staging();
-  report.wall_s = r.wall_s;
-  report.ok = r.passed && r.stop_signal == 0;
-  report.result = r.stop_signal != 0 ? r.ended() : (r.passed ? "ok" : "FAIL");
-  ReadSummary(report);
-  KillPoint("report");
-  WriteWholeFile(report.out_dir / "report.html", RunHtml(report));
-  report.out_dir = r.out_dir;  // what the JUnit file names
-  return report;
-}
-
 int RunAndReport(RunArgs& a);
 int RunInto(RunArgs& a, const Scenario& scenario, const RunConfig& config, OutputFolder& folder);
 
@@ -62,12 +45,7 @@ int Run(RunArgs& a) {
   } catch (const InputError& e) {
     // the CI system still gets its case: an error, with the message the terminal shows
     if (!a.junit.empty()) {
-      RunReport report;
-      report.scenario = std::filesystem::path(a.scenario).stem().string();
-      report.file = a.scenario;
-      report.result = "bad input";
-      report.message = e.what();
-      WriteWholeFile(a.junit, JUnitXml({report}));
+      WriteWholeFile(a.junit, JUnitXml({ReportOfBadInput(a.scenario, e.what())}));
     }
     throw;
   }
@@ -112,7 +90,7 @@ int RunInto(RunArgs& a, const Scenario& scenario, const RunConfig& config, Outpu
   std::printf("%s: %s, %d ticks, %.1f s simulated in %.1f s wall (%.1fx real time); servo bus %s; outputs in %s\n",
               scenario.name.c_str(), r.ended().c_str(), r.ticks, simulated_s, r.wall_s,
               r.wall_s > 0 ? simulated_s / r.wall_s : 0.0, r.bus.Describe().c_str(), r.out_dir.c_str());
-  const RunReport report = WriteReport(a, scenario, r, folder);
+  const RunReport report = WriteRunReport(a.scenario, scenario.name, r, folder.staging());
   folder.Commit();
   if (!a.junit.empty()) WriteWholeFile(a.junit, JUnitXml({report}));
   // interrupted: the shell's convention, 128 + the signal
