@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "test_utils/output_folders.h"
+#include "test_utils/camera_clip.h"
 #include "test_utils/run_mexi.h"
 #include "test_utils/run_outputs.h"
 
@@ -298,23 +299,11 @@ TEST(LostLinkTest, FirmwareKilledMidRunFailsTheRunAndItsReturnIsCounted) {
   EXPECT_NE(log.find("1 reconnect"), std::string::npos) << log;
 }
 
-// a camera clip of `seconds` at 25 fps (moving bars), for `mexi live --camera FILE`
-fs::path WriteCameraClip(const fs::path& path, double seconds) {
-  cv::VideoWriter clip(path.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), 25.0,
-                       cv::Size(320, 240));
-  for (int i = 0; i < static_cast<int>(seconds * 25); ++i) {
-    cv::Mat frame(240, 320, CV_8UC3, cv::Scalar(40, 40, 40));
-    cv::rectangle(frame, cv::Rect((i * 4) % 320, 60, 40, 120), cv::Scalar(200, 180, 160), cv::FILLED);
-    clip.write(frame);
-  }
-  return path;
-}
-
 // hardware mode keeps the same rule: a robot that lost its controller did not do what it was told
 TEST(LostLinkTest, LiveWithItsControllerGoneFailsToo) {
   const fs::path out = FreshDir("lost_link_live");
   const fs::path link = out.parent_path() / "mexi_run_faults_live_port";
-  const fs::path clip = WriteCameraClip(out.parent_path() / "mexi_run_faults_camera.mp4", 6.0);
+  const fs::path clip = mexi::testing::WriteCameraClip(out.parent_path() / "mexi_run_faults_camera.mp4", 6.0);
   ASSERT_TRUE(cv::VideoCapture(clip.string(), cv::CAP_FFMPEG).isOpened());
   Firmware firmware(out.parent_path(), link, 3);
   const fs::path log_path = out.parent_path() / "mexi_run_faults_lost_link_live.log";

@@ -16,6 +16,7 @@
 #include <string>
 
 #include "test_utils/output_folders.h"
+#include "test_utils/camera_clip.h"
 #include "test_utils/run_mexi.h"
 #include "test_utils/run_outputs.h"
 
@@ -236,22 +237,10 @@ TEST(WriteFailureTest, GalleryLeavesNoHalfGallery) {
   EXPECT_FALSE(fs::exists(out)) << "all or nothing";
 }
 
-// a camera clip for `mexi live --camera FILE`
-fs::path WriteClip(const fs::path& path, double seconds) {
-  cv::VideoWriter clip(path.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), 25.0,
-                       cv::Size(320, 240));
-  for (int i = 0; i < static_cast<int>(seconds * 25); ++i) {
-    cv::Mat frame(240, 320, CV_8UC3, cv::Scalar(40, 40, 40));
-    cv::rectangle(frame, cv::Rect((i * 4) % 320, 60, 40, 120), cv::Scalar(200, 180, 160), cv::FILLED);
-    clip.write(frame);
-  }
-  return path;
-}
-
 TEST(WriteFailureTest, LivesRecording) {
   const fs::path dir = FreshDir("live");
   const fs::path out = dir / "live";
-  const fs::path clip = WriteClip(dir / "camera.mp4", 1.0);
+  const fs::path clip = mexi::testing::WriteCameraClip(dir / "camera.mp4", 1.0);
   const auto r = RunFailing(
       "video.partial", "live --camera " + clip.string() + " --backend mock --no-speech --record --out " + out.string());
   ExpectFailedWhole(r, out, (out / "video.mp4").string(), false);
