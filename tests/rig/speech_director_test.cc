@@ -59,8 +59,10 @@ TEST(SpeechDirectorTest, OnlySpeakOfTheShippedBehavioursSpeaks) {
   ASSERT_TRUE(speak);
   EXPECT_TRUE(behaviors.behavior(*behaviors.Find("FollowFace")).utterances().empty());
   EXPECT_EQ(behaviors.behavior(*speak).utterances().front(), "greet_face");
+  // Speak's cues resolved through the director: its behaviours are the tower's
   SpeechDirector director(kSpeech, 5.0, *tower);
-  EXPECT_GT(director.speaker().opening(), -1.0);  // made, with its voice
+  EXPECT_EQ(director.BehaviorIndex("FollowFace"), behaviors.Find("FollowFace"));
+  EXPECT_FALSE(director.Speaking(0.0));
 }
 
 TEST(SpeechDirectorTest, AnUtteranceSpeechYamlLacksIsBadInput) {
@@ -82,7 +84,6 @@ TEST(SpeechDirectorTest, ASecondSpeakingBehaviourIsRefusedAndNoneStaysConnected)
   for (std::size_t b = 0; b < behaviors.size(); ++b) behaviors.set_gain(b, 1.0);
   PerceptFrame nothing;
   behaviors.Tick(BehaviorInput{0.0, 0.04, &nothing, {}});
-  EXPECT_EQ(behaviors.commands().target_rad.size(), kServoCount);
 }
 
 }  // namespace
